@@ -1,0 +1,50 @@
+# plyfrac: combined finite/discrete element analysis of fracture and
+# delamination in laminated composites, built on deal.II.
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4.0 REQUIRED
+  HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR} /usr/share/cmake/deal.II)
+foreach(_feature TRILINOS P4EST MPI)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR "plyfrac needs deal.II configured with ${_feature}.")
+  endif()
+endforeach()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+deal_ii_initialize_cached_variables()
+project(plyfrac CXX)
+
+option(PLYFRAC_NATIVE "Compile plyfrac's own code with -march=native" OFF)
+
+file(GLOB_RECURSE PLYFRAC_LIBRARY_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+
+add_library(plyfrac_lib SHARED ${PLYFRAC_LIBRARY_SOURCES})
+set_target_properties(plyfrac_lib PROPERTIES OUTPUT_NAME plyfrac)
+target_include_directories(plyfrac_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(plyfrac_lib PUBLIC Eigen3::Eigen)
+deal_ii_setup_target(plyfrac_lib)
+target_compile_options(plyfrac_lib PRIVATE
+  $<$<CONFIG:Release>:-O3> -Wall -Wextra -Wno-unused-parameter)
+if(PLYFRAC_NATIVE)
+  target_compile_options(plyfrac_lib PRIVATE -march=native)
+endif()
+target_precompile_headers(plyfrac_lib PRIVATE
+  ${CMAKE_SOURCE_DIR}/include/plyfrac/precompiled.h)
+
+add_executable(plyfrac ${CMAKE_SOURCE_DIR}/source/main.cc)
+target_link_libraries(plyfrac plyfrac_lib)
+deal_ii_setup_target(plyfrac)
+
+enable_testing()
+add_subdirectory(tests)

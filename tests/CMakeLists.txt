@@ -1,0 +1,14 @@
+# Test suite: deal.II's test machinery. Each folder is a ctest label:
+#   unit        - programs that check one layer against closed forms
+#   application - runs of the plyfrac executable or of whole simulations
+#   mpi         - the same on 2 ranks (files named *.mpirun=2.output)
+set(TEST_LIBRARIES plyfrac_lib)
+set(TEST_TARGET plyfrac)
+set(TEST_TIME_LIMIT 900)
+set(_plyfrac_test_env
+  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1")
+foreach(_category unit application mpi)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_category})
+    add_subdirectory(${_category})
+  endif()
+endforeach()

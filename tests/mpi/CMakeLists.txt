@@ -1,0 +1,6 @@
+deal_ii_pickup_tests()
+# Open MPI refuses to start as root unless told it may (CI runs as root).
+get_property(_tests DIRECTORY PROPERTY TESTS)
+if(_tests)
+  set_tests_properties(${_tests} PROPERTIES ENVIRONMENT "${_plyfrac_test_env}")
+endif()
