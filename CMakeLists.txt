@@ -48,3 +48,14 @@ deal_ii_setup_target(plyfrac)
 
 enable_testing()
 add_subdirectory(tests)
+
+# Performance programs (not tests): each benchmarks/*.cc is one executable.
+file(GLOB PLYFRAC_BENCHMARK_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/benchmarks/*.cc)
+foreach(_source ${PLYFRAC_BENCHMARK_SOURCES})
+  get_filename_component(_name ${_source} NAME_WE)
+  add_executable(benchmark_${_name} ${_source})
+  target_link_libraries(benchmark_${_name} plyfrac_lib)
+  target_compile_options(benchmark_${_name} PRIVATE $<$<CONFIG:Release>:-O3>)
+  deal_ii_setup_target(benchmark_${_name})
+endforeach()
