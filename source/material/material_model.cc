@@ -1,0 +1,265 @@
+#include <plyfrac/material/crack_direction.h>
+#include <plyfrac/material/frame_rotation.h>
+#include <plyfrac/material/material_model.h>
+
+#include <cmath>
+#include <limits>
+
+namespace plyfrac
+{
+  namespace material
+  {
+    std::string
+    failure_mode_name(const FailureMode mode)
+    {
+      switch (mode)
+        {
+          case FailureMode::none:
+            return "none";
+          case FailureMode::fibre_tension:
+            return "fibre tension";
+          case FailureMode::fibre_compression:
+            return "fibre compression";
+          case FailureMode::matrix_tension:
+            return "matrix tension";
+          case FailureMode::matrix_compression:
+            return "matrix compression";
+          case FailureMode::shear:
+            return "shear";
+          case FailureMode::principal_stress:
+            return "principal stress";
+        }
+      return "unknown";
+    }
+
+
+
+    void
+    MaterialState::pack(double *data) const
+    {
+      unsigned int k = 0;
+      for (unsigned int i = 0; i < 6; ++i)
+        data[k++] = plastic_strain[i];
+      for (unsigned int i = 0; i < 6; ++i)
+        data[k++] = stress[i];
+      data[k++] = kappa;
+      data[k++] = softening;
+      data[k++] = static_cast<double>(failure_mode);
+      data[k++] = failure_index;
+      data[k++] = fracture_indicator;
+      data[k++] = (cracked ? 1. : 0.);
+      data[k++] = dissipated_energy;
+      data[k++] = damage;
+      for (unsigned int i = 0; i < 3; ++i)
+        data[k++] = crack_normal[i];
+    }
+
+
+
+    void
+    MaterialState::unpack(const double *data)
+    {
+      unsigned int k = 0;
+      for (unsigned int i = 0; i < 6; ++i)
+        plastic_strain[i] = data[k++];
+      for (unsigned int i = 0; i < 6; ++i)
+        stress[i] = data[k++];
+      kappa              = data[k++];
+      softening          = data[k++];
+      failure_mode       = static_cast<unsigned int>(std::lround(data[k++]));
+      failure_index      = data[k++];
+      fracture_indicator = data[k++];
+      cracked            = (data[k++] > 0.5);
+      dissipated_energy  = data[k++];
+      damage             = data[k++];
+      for (unsigned int i = 0; i < 3; ++i)
+        crack_normal[i] = data[k++];
+    }
+
+
+
+    MaterialState
+    MaterialModel::initial_state() const
+    {
+      return MaterialState();
+    }
+
+
+
+    double
+    MaterialModel::max_characteristic_length(const FailureMode) const
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+
+
+
+    bool
+    MaterialModel::cell_too_large(const double h, const FailureMode mode) const
+    {
+      return h > max_characteristic_length(mode);
+    }
+
+
+
+    Eigen::Vector3d
+    MaterialModel::fibre_crack_normal(const MaterialState &state) const
+    {
+      return material::fibre_crack_normal(state.mode(), state.stress);
+    }
+
+
+
+    Eigen::Vector3d
+    MaterialModel::acoustic_crack_normal(const Matrix6 &tangent) const
+    {
+      return acoustic_normal_3d(tangent).normal;
+    }
+
+
+
+    LinearElasticMaterial::LinearElasticMaterial(
+      const OrthotropicElasticConstants &constants)
+        : C(constants.stiffness())
+    {}
+
+
+
+    MaterialResponse
+    LinearElasticMaterial::update(const Vector6       &total_strain_ply,
+                                  const MaterialState &old_state,
+                                  MaterialState       &new_state,
+                                  const double) const
+    {
+      MaterialResponse response;
+      response.stress  = C * total_strain_ply;
+      response.tangent = C;
+      new_state        = old_state;
+      new_state.stress = response.stress;
+      return response;
+    }
+
+
+
+    Matrix6
+    LinearElasticMaterial::elastic_stiffness() const
+    {
+      return C;
+    }
+
+
+
+    double
+    LinearElasticMaterial::failure_index(const Vector6 &) const
+    {
+      return 0.;
+    }
+
+
+
+    std::string
+    LinearElasticMaterial::name() const
+    {
+      return "linear elastic";
+    }
+
+
+
+    MixedControlResult
+    solve_mixed_control(const MaterialModel       &model,
+                        const Eigen::Matrix3d     &R,
+                        const Vector6             &strain_global,
+                        const std::array<bool, 6> &prescribed,
+                        const MaterialState       &old_state,
+                        MaterialState             &new_state,
+                        const double               characteristic_length_mm,
+                        const double               tolerance_MPa,
+                        const unsigned int         max_iterations)
+    {
+      const Matrix6 T = stress_to_global(R);
+
+      unsigned int free_index[6], prescribed_index[6];
+      unsigned int n_free = 0, n_prescribed = 0;
+      for (unsigned int i = 0; i < 6; ++i)
+        if (prescribed[i])
+          prescribed_index[n_prescribed++] = i;
+        else
+          free_index[n_free++] = i;
+
+      MixedControlResult result;
+      result.strain = strain_global;
+
+      Matrix6 D_global = Matrix6::Zero();
+      for (unsigned int it = 0;; ++it)
+        {
+          const Vector6 strain_ply = T.transpose() * result.strain;
+          result.ply_response      = model.update(strain_ply,
+                                             old_state,
+                                             new_state,
+                                             characteristic_length_mm);
+          result.stress            = T * result.ply_response.stress;
+          D_global = T * result.ply_response.tangent * T.transpose();
+
+          double residual = 0.;
+          for (unsigned int k = 0; k < n_free; ++k)
+            residual =
+              std::max(residual, std::abs(result.stress[free_index[k]]));
+          result.residuals.push_back(residual);
+          result.iterations = it;
+          if (!std::isfinite(residual))
+            break;
+          if (residual <= tolerance_MPa)
+            {
+              result.converged = true;
+              break;
+            }
+          if (it >= max_iterations)
+            break;
+
+          Eigen::MatrixXd Dff(n_free, n_free);
+          Eigen::VectorXd rf(n_free);
+          for (unsigned int a = 0; a < n_free; ++a)
+            {
+              rf[a] = result.stress[free_index[a]];
+              for (unsigned int b = 0; b < n_free; ++b)
+                Dff(a, b) = D_global(free_index[a], free_index[b]);
+            }
+          const Eigen::VectorXd d = Dff.fullPivLu().solve(-rf);
+          for (unsigned int a = 0; a < n_free; ++a)
+            if (std::isfinite(d[a]))
+              result.strain[free_index[a]] += d[a];
+        }
+      result.converged = result.converged && result.ply_response.converged;
+
+      // Condensed tangent on the prescribed entries.
+      result.tangent.setZero();
+      if (n_free == 0)
+        result.tangent = D_global;
+      else
+        {
+          Eigen::MatrixXd Dff(n_free, n_free), Dfp(n_free, n_prescribed),
+            Dpf(n_prescribed, n_free);
+          for (unsigned int a = 0; a < n_free; ++a)
+            {
+              for (unsigned int b = 0; b < n_free; ++b)
+                Dff(a, b) = D_global(free_index[a], free_index[b]);
+              for (unsigned int b = 0; b < n_prescribed; ++b)
+                {
+                  Dfp(a, b) = D_global(free_index[a], prescribed_index[b]);
+                  Dpf(b, a) = D_global(prescribed_index[b], free_index[a]);
+                }
+            }
+          const Eigen::MatrixXd X = Dff.fullPivLu().solve(Dfp);
+          for (unsigned int a = 0; a < n_prescribed; ++a)
+            for (unsigned int b = 0; b < n_prescribed; ++b)
+              {
+                double v = D_global(prescribed_index[a], prescribed_index[b]);
+                for (unsigned int k = 0; k < n_free; ++k)
+                  v -= Dpf(a, k) * X(k, b);
+                result.tangent(prescribed_index[a], prescribed_index[b]) = v;
+              }
+        }
+      return result;
+    }
+  } // namespace material
+} // namespace plyfrac
