@@ -32,8 +32,8 @@ file(GLOB_RECURSE PLYFRAC_LIBRARY_SOURCES CONFIGURE_DEPENDS
 add_library(plyfrac_lib SHARED ${PLYFRAC_LIBRARY_SOURCES})
 set_target_properties(plyfrac_lib PROPERTIES OUTPUT_NAME plyfrac)
 target_include_directories(plyfrac_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(plyfrac_lib PUBLIC Eigen3::Eigen)
 deal_ii_setup_target(plyfrac_lib)
+target_link_libraries(plyfrac_lib Eigen3::Eigen)
 target_compile_options(plyfrac_lib PRIVATE
   $<$<CONFIG:Release>:-O3> -Wall -Wextra -Wno-unused-parameter)
 if(PLYFRAC_NATIVE)

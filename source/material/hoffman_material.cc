@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -367,7 +369,7 @@ namespace plyfrac
                                      : select_failure_mode(sigma_tr));
       const double kappa_n = old_state.kappa;
       const double s_n     = softening_factor(kappa_n, mode, h).first;
-      const double tol     = parameters.tolerance;
+      double       tol     = parameters.tolerance;
 
       const double seq_tr = equivalent_stress(sigma_tr);
       if (!std::isfinite(seq_tr))
@@ -385,6 +387,16 @@ namespace plyfrac
           response.tangent = C;
           return response;
         }
+
+      // Round-off floor of r1 = 1 - s/sigma_eq: the stress is computed from
+      // strains of size sigma_eq_trial, the residual compared with s.
+      {
+        const double s_floor =
+          (parameters.softening ? parameters.residual_softening : s_n);
+        tol = std::max(tol,
+                       8. * std::numeric_limits<double>::epsilon() * seq_tr /
+                         s_floor);
+      }
 
       // Local Newton on (dlambda, dkappa), dkappa = kappa - kappa_n.
       auto evaluate = [&](Iterate &x) {
@@ -471,6 +483,7 @@ namespace plyfrac
           const double m0 = merit(x);
           Iterate      best;
           double       m_best = std::numeric_limits<double>::max();
+          bool         sufficient = false;
           for (unsigned int k = 0; k < 12; ++k)
             {
               Iterate y;
@@ -484,14 +497,110 @@ namespace plyfrac
                   best   = y;
                 }
               if (std::isfinite(m) && m <= (1. - 1e-4 * alpha) * m0)
-                break;
+                {
+                  sufficient = true;
+                  break;
+                }
               alpha *= 0.5;
             }
           if (m_best == std::numeric_limits<double>::max())
             break;
           x = best;
+          if (!sufficient || alpha < 1. / 64.)
+            break; // (almost) no descent: leave it to the bracketed solve
         }
       response.iterations = it;
+
+      if (!converged)
+        {
+          // Fallback: nested, bracketed solve. For fixed dkappa, r1 = 0 is
+          // solved for dlambda (safeguarded Newton, r1 is nearly linear in
+          // dlambda); then g(dkappa) = r2 is bracketed on [0, hi] (g(0) < 0,
+          // g grows linearly once s reaches s_res) and solved by Newton
+          // with bisection, dg/ddkappa = J22 - J21 J12 / J11.
+          unsigned int n_inner = 0;
+          auto         solve_r1 = [&](Iterate &y) -> bool {
+            double lo = 0., hi = std::numeric_limits<double>::infinity();
+            y.dlambda = std::max(y.dlambda, 0.);
+            evaluate(y);
+            for (unsigned int k = 0; k < 200; ++k, ++n_inner)
+              {
+                if (!std::isfinite(y.r1))
+                  {if (getenv("HDBG")) fprintf(stderr, "nonfinite dl %.6e\n", y.dlambda);
+                  return false;}
+                if (std::abs(y.r1) <= 0.1 * tol)
+                  return true;
+                if (y.r1 > 0.)
+                  lo = y.dlambda;
+                else
+                  hi = y.dlambda;
+                double next = -1.;
+                if (y.seq > 0.)
+                  {
+                    const double J11 =
+                      -(y.s / (y.seq * y.seq)) * y.n_eq.dot(y.Q * y.a);
+                    if (J11 < 0.)
+                      next = y.dlambda - y.r1 / J11;
+                  }
+                if (!(next > lo && next < hi))
+                  next = (std::isfinite(hi) ? 0.5 * (lo + hi) :
+                                              std::max(2. * lo, 1e-300));
+                if (std::isfinite(hi) && hi - lo <= 1e-13 * hi && getenv("HDBG")) fprintf(stderr, "collapse dl %.6e r1 %.3e lo %.6e hi %.6e seq %.3e s %.3e\n", y.dlambda, y.r1, lo, hi, y.seq, y.s);
+                if (std::isfinite(hi) && hi - lo <= 1e-13 * hi)
+                  return std::abs(y.r1) <= 1e3 * tol;
+                y.dlambda = next;
+                evaluate(y);
+              }
+            if (getenv("HDBG")) fprintf(stderr, "inner fail dl %.6e r1 %.3e lo %.6e hi %.6e\n", y.dlambda, y.r1, lo, hi);
+            return false;
+          };
+
+          Iterate y;
+          y.dkappa  = 0.;
+          y.dlambda = 0.;
+          bool ok   = solve_r1(y);
+          double lo = 0., hi = std::numeric_limits<double>::infinity();
+          for (unsigned int k = 0; ok && k < 200; ++k)
+            {
+              const double g = y.r2;
+              if (std::abs(g) <= tol * std::max(y.dkappa, 1e-14) && k > 0)
+                {
+                  converged = true;
+                  break;
+                }
+              if (g < 0.)
+                lo = y.dkappa;
+              else
+                hi = y.dkappa;
+              const Vector6 Qa  = y.Q * y.a;
+              const Vector6 Qp  = y.Q * p;
+              const double  c   = sqrt_2_3 * y.dlambda / y.norm_a;
+              const double  J11 = -(y.s / (y.seq * y.seq)) * y.n_eq.dot(Qa);
+              const double  J12 =
+                y.ds * (-1. / y.seq -
+                        (y.s / (y.seq * y.seq)) * y.dlambda * y.n_eq.dot(Qp));
+              const double J21 = -sqrt_2_3 * y.norm_a + c * y.a.dot(P * Qa);
+              const double J22 =
+                1. + c * y.ds * (y.dlambda * y.a.dot(P * Qp) - y.a.dot(p));
+              const double dg = J22 - J21 * J12 / J11;
+              double       next = y.dkappa - g / dg;
+              if (!std::isfinite(next) || !(next > lo && next < hi))
+                next = (std::isfinite(hi) ?
+                          0.5 * (lo + hi) :
+                          std::max(2. * lo, lo + 2. * std::abs(g)));
+              if (std::isfinite(hi) && hi - lo <= 1e-12 * hi)
+                {
+                  converged = std::abs(g) <= 1e3 * tol * std::max(y.dkappa, 1e-14);
+                  break;
+                }
+              y.dkappa = next;
+              ok       = solve_r1(y);
+              if (getenv("HDBG")) fprintf(stderr, "k %u dk %.6e dl %.6e s %.4e g %.3e lo %.3e hi %.3e ok %d r1 %.3e seq %.3e tol %.2e\n", k, y.dkappa, y.dlambda, y.s, y.r2, lo, hi, (int)ok, y.r1, y.seq, tol);
+            }
+          response.iterations += n_inner;
+          if (converged)
+            x = y;
+        }
 
       if (!converged)
         {

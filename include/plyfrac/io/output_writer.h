@@ -1,0 +1,81 @@
+#ifndef plyfrac_io_output_writer_h
+#define plyfrac_io_output_writer_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+
+#include <plyfrac/io/parameter_reader.h>
+#include <plyfrac/solver/step_observer.h>
+
+#include <fstream>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace plyfrac
+{
+  namespace io
+  {
+    /**
+     * Writes what a driver reports: .vtu/.pvtu/.pvd fields for ParaView
+     * (displacement, velocity, global and ply-frame stress, ply, fibre
+     * direction, MPI rank), statistics.csv (time, energies, loads,
+     * reactions per boundary id, probe displacements, iterations) and a
+     * progress line on the terminal.
+     */
+    template <int dim>
+    class OutputWriter : public solver::StepObserver<dim>
+    {
+    public:
+      OutputWriter(const OutputParameters &parameters,
+                   MPI_Comm                comm,
+                   std::ostream &          terminal);
+
+      bool
+      wants_report(const unsigned int step,
+                   const double       t,
+                   const bool         last) override;
+
+      void
+      report(const solver::SolidModel<dim> & model,
+             const solver::StepReport<dim> & report,
+             const solver::VectorType &      displacement,
+             const solver::VectorType &      velocity) override;
+
+      void
+      after_step(const solver::StepReport<dim> &report) override;
+
+      void
+      message(const std::string &text) override;
+
+      /// The last report, for the run's summary.
+      const solver::StepReport<dim> &
+      last_report() const
+      {
+        return last;
+      }
+
+    private:
+      void
+      write_fields(const solver::SolidModel<dim> &model,
+                   const solver::StepReport<dim> &report,
+                   const solver::VectorType &     displacement,
+                   const solver::VectorType &     velocity);
+      void
+      write_statistics(const solver::StepReport<dim> &report);
+
+      OutputParameters                          parameters;
+      MPI_Comm                                  comm;
+      dealii::ConditionalOStream                out;
+      bool                                      fields_due     = false;
+      bool                                      statistics_due = false;
+      std::vector<std::pair<double, std::string>> pvd_records;
+      std::unique_ptr<std::ofstream>            statistics;
+      dealii::Timer                             wall;
+      double                                    last_progress = 0.;
+      solver::StepReport<dim>                   last;
+    };
+  } // namespace io
+} // namespace plyfrac
+
+#endif

@@ -1,0 +1,77 @@
+#ifndef plyfrac_solver_model_parameters_h
+#define plyfrac_solver_model_parameters_h
+
+#include <deal.II/base/point.h>
+
+#include <plyfrac/geometry/geometry_parameters.h>
+#include <plyfrac/material/material_parameters.h>
+#include <plyfrac/material/plane_reduction.h>
+#include <plyfrac/solver/loading.h>
+
+#include <string>
+#include <vector>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /// Which solver drives the model.
+    enum class SolverType
+    {
+      static_implicit,
+      explicit_dynamics
+    };
+
+    /// Parameters of subsection "Solver" (times in s).
+    struct SolverParameters
+    {
+      SolverType type = SolverType::static_implicit;
+      /// End time (s); for a static run the pseudo-time of the last step.
+      double end_time = 1.;
+
+      // Static.
+      unsigned int load_steps            = 1;
+      double       linear_tolerance      = 1e-12;
+      unsigned int max_linear_iterations = 2000;
+      double       newton_tolerance      = 1e-9;
+      unsigned int max_newton_iterations = 10;
+
+      // Explicit.
+      /// Fixed time step (s); 0 = safety factor x estimated stable step.
+      double       time_step        = 0.;
+      double       safety_factor    = 0.9;
+      unsigned int power_iterations = 60;
+      /// Rayleigh damping C = alpha M + beta K (alpha in 1/s, beta in s).
+      double rayleigh_alpha = 0.;
+      double rayleigh_beta  = 0.;
+      /// Warn when a cell rotates by more than this (degrees).
+      double rotation_warning = 5.;
+      /// Stop as unstable when the mechanical energy exceeds this factor
+      /// times the energy put in (plus the initial energy).
+      double energy_growth_limit = 10.;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// Everything a model needs to run (the io layer fills it).
+    template <int dim>
+    struct ModelParameters
+    {
+      material::PlaneAssumption assumption =
+        (dim == 3 ? material::PlaneAssumption::three_dimensional :
+                    material::PlaneAssumption::plane_stress);
+      geometry::GeometryParameters               geometry;
+      std::vector<material::MaterialParameters>  materials;
+      LoadingParameters<dim>                     loading;
+      SolverParameters                           solver;
+      unsigned int                               degree             = 1;
+      unsigned int                               global_refinements = 0;
+      std::vector<dealii::Point<dim>>            probes;
+    };
+  } // namespace solver
+} // namespace plyfrac
+
+#endif

@@ -1,0 +1,34 @@
+#ifndef plyfrac_solver_static_solver_h
+#define plyfrac_solver_static_solver_h
+
+#include <plyfrac/solver/step_observer.h>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /// Figures of a static run.
+    struct StaticSummary
+    {
+      unsigned int steps                  = 0;
+      unsigned int newton_iterations      = 0;
+      unsigned int linear_iterations      = 0;
+      unsigned int n_dofs                 = 0;
+      double       wall_seconds_linear    = 0.;
+      double       wall_seconds_assembly  = 0.;
+    };
+
+    /**
+     * Quasi-static load stepping: at each step t_k = k T / N the Dirichlet
+     * values and loads of t_k are applied and Newton-Raphson iterates
+     * K du = f_ext - f_int(u) until the residual falls below the tolerance,
+     * with CG preconditioned by Trilinos ML AMG whose near null space is the
+     * rigid-body modes. Throws RunError when Newton or CG does not converge.
+     */
+    template <int dim>
+    StaticSummary
+    run_static(SolidModel<dim> &model, StepObserver<dim> &observer);
+  } // namespace solver
+} // namespace plyfrac
+
+#endif

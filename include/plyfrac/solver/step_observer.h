@@ -1,0 +1,80 @@
+#ifndef plyfrac_solver_step_observer_h
+#define plyfrac_solver_step_observer_h
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/types.h>
+
+#include <plyfrac/solver/solid_model.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /// What a driver knows after a step (energies in mJ = N mm, forces N).
+    template <int dim>
+    struct StepReport
+    {
+      unsigned int step      = 0;
+      double       time      = 0.;
+      double       time_step = 0.;
+      double       kinetic_energy  = 0.;
+      double       internal_energy = 0.;
+      double       external_work   = 0.;
+      double       damping_work    = 0.;
+      dealii::Tensor<1, dim>                                 applied_load;
+      std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> reactions;
+      std::vector<dealii::Tensor<1, dim>>                    probes;
+      unsigned int newton_iterations = 0;
+      unsigned int linear_iterations = 0;
+      /// Fraction of the run done (0..1), for progress reports.
+      double progress = 0.;
+      bool   last     = false;
+
+      /// |E_kin + E_int + W_damp - W_ext| (mJ).
+      double
+      energy_error() const
+      {
+        return std::abs(kinetic_energy + internal_energy + damping_work -
+                        external_work);
+      }
+    };
+
+    /**
+     * Receives the steps of a driver (the io layer writes files from it).
+     */
+    template <int dim>
+    class StepObserver
+    {
+    public:
+      virtual ~StepObserver() = default;
+
+      /// Whether step @p step at time @p t wants a full report.
+      virtual bool
+      wants_report(const unsigned int step, const double t, const bool last) = 0;
+
+      /// A full report, with the displacement and velocity (ghosted).
+      virtual void
+      report(const SolidModel<dim> & model,
+             const StepReport<dim> & report,
+             const VectorType &      displacement,
+             const VectorType &      velocity) = 0;
+
+      /// Called after every step (cheap; e.g. a progress line).
+      virtual void
+      after_step(const StepReport<dim> &report)
+      {
+        (void)report;
+      }
+
+      /// A warning or information line.
+      virtual void
+      message(const std::string &text) = 0;
+    };
+  } // namespace solver
+} // namespace plyfrac
+
+#endif

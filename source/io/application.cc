@@ -1,0 +1,268 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/io/application.h>
+#include <plyfrac/io/output_writer.h>
+#include <plyfrac/io/parameter_reader.h>
+#include <plyfrac/solver/explicit_solver.h>
+#include <plyfrac/solver/static_solver.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace plyfrac
+{
+  namespace io
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      const char *usage =
+        "plyfrac: combined finite/discrete element analysis of laminated "
+        "composites\n\n"
+        "usage:\n"
+        "  plyfrac case.prm                run the case (also under mpirun)\n"
+        "  plyfrac --print-parameters      print every parameter with its\n"
+        "                                  documentation as a valid .prm\n"
+        "  plyfrac --help                  this text\n\n"
+        "Units: N, mm, MPa, s, t/mm^3. Results go to Output/Directory:\n"
+        "a .pvd for ParaView, statistics.csv, original.prm, parameters.prm.\n";
+
+      /// Distinct mesh vertices (each counted on one rank), all ranks.
+      template <int dim>
+      types::global_dof_index
+      count_vertices(const solver::SolidModel<dim> &model)
+      {
+        std::set<types::global_dof_index> owned;
+        const auto &owned_dofs = model.space->locally_owned_dofs;
+        for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int v : cell->vertex_indices())
+              {
+                const auto dof =
+                  cell->vertex_dof_index(v, 0, cell->active_fe_index());
+                if (owned_dofs.is_element(dof))
+                  owned.insert(dof);
+              }
+        return Utilities::MPI::sum<types::global_dof_index>(owned.size(),
+                                                            model.comm);
+      }
+
+
+
+      template <int dim>
+      void
+      print_summary(const solver::SolidModel<dim> & model,
+                    const solver::StepReport<dim> & last,
+                    std::ostream &                  out)
+      {
+        out << "Final time " << last.time << " s";
+        if (last.probes.size() > 0)
+          {
+            out << "; probe displacements (mm):";
+            for (const auto &p : last.probes)
+              out << " (" << p << ")";
+          }
+        out << "\n";
+        for (const auto &r : last.reactions)
+          out << "Reaction on boundary " << int(r.first) << " (N): "
+              << r.second << "\n";
+        (void)model;
+      }
+
+
+
+      template <int dim>
+      int
+      run_model(const RunParameters &         run,
+                const solver::ModelParameters<dim> &parameters,
+                MPI_Comm                      comm,
+                std::ostream &                terminal)
+      {
+        const bool         root = Utilities::MPI::this_mpi_process(comm) == 0;
+        ConditionalOStream out(terminal, root);
+        Timer              total;
+        total.start();
+
+        solver::SolidModel<dim> model(parameters, comm);
+        model.setup();
+
+        // Only now, with valid input and a valid model, touch the disk.
+        if (root)
+          {
+            std::filesystem::create_directories(run.output.directory);
+            std::ofstream(run.output.directory + "/original.prm")
+              << run.input_text;
+            std::ofstream(run.output.directory + "/parameters.prm")
+              << run.full_parameters;
+          }
+        MPI_Barrier(comm);
+
+        const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+        const auto         n_cells = model.triangulation.n_global_active_cells();
+        const auto         n_dofs  = model.space->dof_handler.n_dofs();
+        out << "plyfrac " << dim << "-D: " << n_cells << " cells, " << n_dofs
+            << " DoFs, degree " << parameters.degree << ", " << n_ranks
+            << " MPI rank(s)" << std::endl;
+
+        OutputWriter<dim> writer(run.output, comm, terminal);
+        if (parameters.solver.type == solver::SolverType::explicit_dynamics)
+          {
+            const auto s = solver::run_explicit(model, writer);
+            out << "Explicit: " << s.steps << " steps of " << s.time_step
+                << " s (estimated stable step "
+                << s.estimated_critical_time_step << " s)" << std::endl;
+            print_summary(model, writer.last_report(), terminal);
+            if (run.output.print_timing)
+              {
+                const double core_seconds = s.wall_seconds_stepping * n_ranks;
+                const double n_q =
+                  std::pow(parameters.degree + 1, dim) * double(n_cells);
+                const double vertices = count_vertices(model);
+                out << std::setprecision(4) << "Throughput per core: "
+                    << n_cells * double(s.steps) / core_seconds
+                    << " cell-steps/s, "
+                    << n_dofs * double(s.steps) / core_seconds
+                    << " DoF-steps/s, " << n_q * s.steps / core_seconds
+                    << " quadrature-point-steps/s, "
+                    << vertices * s.steps / core_seconds
+                    << " vertex-steps/s (" << s.wall_seconds_stepping
+                    << " s stepping, " << vertices << " vertices)"
+                    << std::endl;
+              }
+          }
+        else
+          {
+            const auto s = solver::run_static(model, writer);
+            out << "Static: " << s.steps << " load step(s), "
+                << s.newton_iterations << " Newton iteration(s), "
+                << s.linear_iterations << " CG iteration(s)" << std::endl;
+            print_summary(model, writer.last_report(), terminal);
+            if (run.output.print_timing && s.linear_iterations > 0)
+              out << std::setprecision(4) << "Linear solver: "
+                  << 1e6 * s.wall_seconds_linear * n_ranks /
+                       (double(n_dofs) * s.linear_iterations)
+                  << " us per DoF per CG iteration (AMG setup included), "
+                  << "assembly " << s.wall_seconds_assembly << " s"
+                  << std::endl;
+          }
+        if (run.output.print_timing)
+          out << "Wall time " << total.wall_time() << " s" << std::endl;
+        if (run.output.write_fields)
+          out << "Open " << run.output.directory << "/"
+              << run.output.base_name << ".pvd in ParaView." << std::endl;
+        return 0;
+      }
+
+
+
+      int
+      run_parameters(const RunParameters &run,
+                     MPI_Comm             comm,
+                     std::ostream &       out,
+                     std::ostream &       err)
+      {
+        const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+        try
+          {
+            return run.dimension == 2 ? run_model(run, run.model_2d, comm, out) :
+                                        run_model(run, run.model_3d, comm, out);
+          }
+        catch (const InputError &e)
+          {
+            if (root)
+              err << "plyfrac: error in " << run.input_file << ", entry '"
+                  << e.path() << "': " << e.what() << std::endl;
+            return 1;
+          }
+        catch (const RunError &e)
+          {
+            if (root)
+              err << "plyfrac: the run failed: " << e.what() << std::endl;
+            return 2;
+          }
+      }
+    } // namespace
+
+
+
+    int
+    run_case_text(const std::string &text,
+                  const std::string &name,
+                  MPI_Comm           comm,
+                  std::ostream &     out,
+                  std::ostream &     err)
+    {
+      RunParameters run;
+      try
+        {
+          run = read_parameters_from_text(text, name);
+        }
+      catch (const InputFileError &e)
+        {
+          if (Utilities::MPI::this_mpi_process(comm) == 0)
+            err << "plyfrac: error: " << e.what() << std::endl;
+          return 1;
+        }
+      return run_parameters(run, comm, out, err);
+    }
+
+
+
+    int
+    run_application(int argc, char **argv, MPI_Comm comm)
+    {
+      const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+      try
+        {
+          if (argc != 2)
+            {
+              if (root)
+                std::cerr << usage;
+              return 1;
+            }
+          const std::string argument = argv[1];
+          if (argument == "--help" || argument == "-h")
+            {
+              if (root)
+                std::cout << usage;
+              return 0;
+            }
+          if (argument == "--print-parameters")
+            {
+              if (root)
+                std::cout << default_parameters();
+              return 0;
+            }
+          RunParameters run;
+          try
+            {
+              run = read_parameters(argument);
+            }
+          catch (const InputFileError &e)
+            {
+              if (root)
+                std::cerr << "plyfrac: error: " << e.what() << std::endl;
+              return 1;
+            }
+          return run_parameters(run, comm, std::cout, std::cerr);
+        }
+      catch (const std::exception &e)
+        {
+          std::cerr << "plyfrac: internal error: " << e.what() << std::endl;
+          return 3;
+        }
+      catch (...)
+        {
+          std::cerr << "plyfrac: unknown internal error" << std::endl;
+          return 3;
+        }
+    }
+  } // namespace io
+} // namespace plyfrac

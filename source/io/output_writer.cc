@@ -1,0 +1,211 @@
+#include <plyfrac/io/output_writer.h>
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <iomanip>
+
+namespace plyfrac
+{
+  namespace io
+  {
+    using namespace dealii;
+
+    template <int dim>
+    OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
+                                    MPI_Comm                comm,
+                                    std::ostream &          terminal)
+      : parameters(parameters)
+      , comm(comm)
+      , out(terminal, Utilities::MPI::this_mpi_process(comm) == 0)
+    {
+      wall.start();
+    }
+
+
+
+    template <int dim>
+    bool
+    OutputWriter<dim>::wants_report(const unsigned int step,
+                                    const double,
+                                    const bool last_step)
+    {
+      fields_due = parameters.write_fields &&
+                   (step == 0 || last_step ||
+                    (parameters.field_interval > 0 &&
+                     step % parameters.field_interval == 0));
+      statistics_due = (step == 0 || last_step ||
+                        step % parameters.statistics_interval == 0);
+      return fields_due || statistics_due;
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::report(const solver::SolidModel<dim> &model,
+                              const solver::StepReport<dim> &r,
+                              const solver::VectorType &     displacement,
+                              const solver::VectorType &     velocity)
+    {
+      last = r;
+      if (fields_due)
+        write_fields(model, r, displacement, velocity);
+      if (statistics_due)
+        write_statistics(r);
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::write_fields(const solver::SolidModel<dim> &model,
+                                    const solver::StepReport<dim> &r,
+                                    const solver::VectorType &     u,
+                                    const solver::VectorType &     v)
+    {
+      const auto &space  = *model.space;
+      const auto  fields = model.cell_fields(u);
+
+      DataOut<dim> data_out;
+      data_out.attach_dof_handler(space.dof_handler);
+      const std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        vector_type(dim,
+                    DataComponentInterpretation::component_is_part_of_vector);
+      data_out.add_data_vector(u,
+                               std::vector<std::string>(dim, "displacement"),
+                               DataOut<dim>::type_dof_data,
+                               vector_type);
+      if (v.size() == u.size())
+        data_out.add_data_vector(v,
+                                 std::vector<std::string>(dim, "velocity"),
+                                 DataOut<dim>::type_dof_data,
+                                 vector_type);
+
+      const unsigned int n_cells = model.triangulation.n_active_cells();
+      const char *global_names[6] = {"stress_xx", "stress_yy", "stress_zz",
+                                     "stress_xy", "stress_yz", "stress_zx"};
+      const char *ply_names[6]    = {"stress_11", "stress_22", "stress_33",
+                                  "stress_12", "stress_23", "stress_31"};
+      std::vector<Vector<float>> cell_data(6 + 6 + 3 + 2,
+                                           Vector<float>(n_cells));
+      for (const auto &cell : model.triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int i = cell->active_cell_index();
+            for (unsigned int k = 0; k < 6; ++k)
+              {
+                cell_data[k](i)     = fields.stress[i][k];
+                cell_data[6 + k](i) = fields.ply_stress[i][k];
+              }
+            for (unsigned int k = 0; k < 3; ++k)
+              cell_data[12 + k](i) = fields.fibre[i][k];
+            cell_data[15](i) = cell->material_id();
+            cell_data[16](i) = cell->subdomain_id();
+          }
+      for (unsigned int k = 0; k < 6; ++k)
+        {
+          data_out.add_data_vector(cell_data[k], global_names[k]);
+          data_out.add_data_vector(cell_data[6 + k], ply_names[k]);
+        }
+      data_out.add_data_vector(cell_data[12], "fibre_x");
+      data_out.add_data_vector(cell_data[13], "fibre_y");
+      data_out.add_data_vector(cell_data[14], "fibre_z");
+      data_out.add_data_vector(cell_data[15], "ply");
+      data_out.add_data_vector(cell_data[16], "mpi_rank");
+      data_out.build_patches(space.mapping[0], space.degree);
+
+      const std::string pvtu = data_out.write_vtu_with_pvtu_record(
+        parameters.directory + "/",
+        parameters.base_name,
+        pvd_records.size(),
+        comm,
+        4);
+      pvd_records.emplace_back(r.time, pvtu);
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::ofstream pvd(parameters.directory + "/" + parameters.base_name +
+                            ".pvd");
+          DataOutBase::write_pvd_record(pvd, pvd_records);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::write_statistics(const solver::StepReport<dim> &r)
+    {
+      if (Utilities::MPI::this_mpi_process(comm) != 0)
+        return;
+      const char *axes = "xyz";
+      if (!statistics)
+        {
+          statistics = std::make_unique<std::ofstream>(parameters.directory +
+                                                       "/statistics.csv");
+          std::ostream &s = *statistics;
+          s << "step,time_s,time_step_s,kinetic_energy_mJ,internal_energy_mJ,"
+               "external_work_mJ,damping_work_mJ,energy_error_mJ";
+          for (unsigned int d = 0; d < dim; ++d)
+            s << ",load_" << axes[d] << "_N";
+          for (const auto &reaction : r.reactions)
+            for (unsigned int d = 0; d < dim; ++d)
+              s << ",reaction_" << int(reaction.first) << "_" << axes[d]
+                << "_N";
+          for (unsigned int p = 0; p < r.probes.size(); ++p)
+            for (unsigned int d = 0; d < dim; ++d)
+              s << ",probe" << p << "_u" << axes[d] << "_mm";
+          s << ",newton_iterations,linear_iterations\n";
+        }
+      std::ostream &s = *statistics;
+      s << std::setprecision(10) << r.step << ',' << r.time << ','
+        << r.time_step << ',' << r.kinetic_energy << ',' << r.internal_energy
+        << ',' << r.external_work << ',' << r.damping_work << ','
+        << r.energy_error();
+      for (unsigned int d = 0; d < dim; ++d)
+        s << ',' << r.applied_load[d];
+      for (const auto &reaction : r.reactions)
+        for (unsigned int d = 0; d < dim; ++d)
+          s << ',' << reaction.second[d];
+      for (const auto &p : r.probes)
+        for (unsigned int d = 0; d < dim; ++d)
+          s << ',' << p[d];
+      s << ',' << r.newton_iterations << ',' << r.linear_iterations << '\n';
+      s.flush();
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::after_step(const solver::StepReport<dim> &r)
+    {
+      if (parameters.progress_interval <= 0.)
+        return;
+      const double now = wall.wall_time();
+      if (now - last_progress < parameters.progress_interval)
+        return;
+      last_progress = now;
+      const double left =
+        r.progress > 0. ? now * (1. - r.progress) / r.progress : 0.;
+      out << "  step " << r.step << "  t = " << r.time << " s  dt = "
+          << r.time_step << " s  " << std::fixed << std::setprecision(1)
+          << 100. * r.progress << " %  about " << left << " s left"
+          << std::defaultfloat << std::setprecision(6) << std::endl;
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::message(const std::string &text)
+    {
+      out << text << std::endl;
+    }
+
+
+
+    template class OutputWriter<2>;
+    template class OutputWriter<3>;
+  } // namespace io
+} // namespace plyfrac

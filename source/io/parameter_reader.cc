@@ -1,0 +1,352 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/io/parameter_reader.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace plyfrac
+{
+  namespace io
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      void
+      declare_top_level(ParameterHandler &prm)
+      {
+        prm.declare_entry("Dimension",
+                          "2",
+                          Patterns::Integer(2, 3),
+                          "Space dimension: 2 (a cross-section in the x-y "
+                          "plane, width out of plane) or 3 (solid).");
+        prm.declare_entry("Plane assumption",
+                          "plane stress",
+                          Patterns::Selection("plane stress|plane strain"),
+                          "2-D only: 'plane stress' (no stress across the "
+                          "width: narrow strip) or 'plane strain' (no strain "
+                          "across the width: wide plate, cylindrical "
+                          "bending).");
+        prm.enter_subsection("Finite elements");
+        prm.declare_entry("Degree",
+                          "2",
+                          Patterns::Integer(1, 2),
+                          "Polynomial degree of the displacement (1 or 2); "
+                          "Q1 cells in thin plies lock in bending.");
+        prm.declare_entry("Global refinements",
+                          "0",
+                          Patterns::Integer(0, 8),
+                          "Uniform refinements of the built mesh (each "
+                          "halves the cell size).");
+        prm.leave_subsection();
+
+        prm.enter_subsection("Output");
+        prm.declare_entry("Directory",
+                          "output",
+                          Patterns::Anything(),
+                          "Folder for results; the run copies its input "
+                          "(original.prm) and the full parameter set "
+                          "(parameters.prm) there.");
+        prm.declare_entry("Base name", "solution", Patterns::Anything(),
+                          "Base name of the .pvd/.pvtu/.vtu files.");
+        prm.declare_entry("Write fields", "true", Patterns::Bool(),
+                          "Write VTU/PVTU/PVD files for ParaView.");
+        prm.declare_entry("Field interval",
+                          "0",
+                          Patterns::Integer(0),
+                          "Write fields every this many steps (0: only the "
+                          "first and the last step).");
+        prm.declare_entry("Statistics interval",
+                          "1",
+                          Patterns::Integer(1),
+                          "Append a line to statistics.csv every this many "
+                          "steps.");
+        prm.declare_entry("Probe points",
+                          "",
+                          Patterns::Anything(),
+                          "Points (mm) whose displacement (mm) enters the "
+                          "statistics, separated by ';', each 'x, y' or "
+                          "'x, y, z'.");
+        prm.declare_entry("Progress interval",
+                          "10",
+                          Patterns::Double(0.),
+                          "Wall-clock seconds between progress lines (0: "
+                          "none).");
+        prm.declare_entry("Print timing",
+                          "true",
+                          Patterns::Bool(),
+                          "Print wall times and throughput at the end (turn "
+                          "off for reproducible output).");
+        prm.leave_subsection();
+      }
+
+
+
+      void
+      declare_all(ParameterHandler &prm, const std::vector<std::string> &names)
+      {
+        declare_top_level(prm);
+        geometry::GeometryParameters::declare_parameters(prm);
+        material::MaterialParameters::declare_parameters(prm, names);
+        solver::LoadingParameters<3>::declare_parameters(prm);
+        solver::SolverParameters::declare_parameters(prm);
+      }
+
+
+
+      /// The text of deal.II's exception after "Additional information:".
+      std::string
+      plain_message(const std::string &what)
+      {
+        const std::string key = "Additional information:";
+        std::size_t       start = what.find(key);
+        std::string       text =
+          (start == std::string::npos ? what :
+                                        what.substr(start + key.size()));
+        const std::size_t stack = text.find("Stacktrace:");
+        if (stack != std::string::npos)
+          text = text.substr(0, stack);
+        std::string out;
+        bool        space = false;
+        for (const char c : text)
+          if (c == '\n' || c == ' ' || c == '\t')
+            space = !out.empty();
+          else
+            {
+              if (space)
+                out += ' ';
+              out += c;
+              space = false;
+            }
+        return out;
+      }
+
+
+
+      /// Line (1-based) of "set entry" inside subsection path, or 0.
+      unsigned int
+      locate_entry(const std::string &text,
+                   const std::string &subsection,
+                   const std::string &entry)
+      {
+        const std::vector<std::string> path =
+          subsection.empty() ? std::vector<std::string>() :
+                               Utilities::split_string_list(subsection, '/');
+        std::vector<std::string> stack;
+        std::istringstream       in(text);
+        std::string              line;
+        unsigned int             number = 0;
+        while (std::getline(in, line))
+          {
+            ++number;
+            std::string l = line.substr(0, line.find('#'));
+            l             = Utilities::trim(l);
+            if (l.rfind("subsection ", 0) == 0)
+              stack.push_back(Utilities::trim(l.substr(11)));
+            else if (l == "end" && !stack.empty())
+              stack.pop_back();
+            else if (l.rfind("set ", 0) == 0)
+              {
+                const std::size_t eq = l.find('=');
+                const std::string name =
+                  Utilities::trim(l.substr(4, eq == std::string::npos ?
+                                                std::string::npos :
+                                                eq - 4));
+                if (name == entry && stack == path)
+                  return number;
+              }
+          }
+        return 0;
+      }
+
+
+
+      std::vector<Point<3>>
+      parse_points(const std::string &text, const unsigned int dim)
+      {
+        std::vector<Point<3>> points;
+        for (const std::string &item : Utilities::split_string_list(text, ';'))
+          {
+            std::vector<double> c;
+            try
+              {
+                c = Utilities::string_to_double(
+                  Utilities::split_string_list(item));
+              }
+            catch (...)
+              {
+                throw InputError("Output",
+                                 "Probe points",
+                                 "cannot read the point '" + item + "'");
+              }
+            if (c.size() < dim || c.size() > 3)
+              throw InputError("Output",
+                               "Probe points",
+                               "the point '" + item + "' needs " +
+                                 std::to_string(dim) + " coordinates");
+            Point<3> p;
+            for (unsigned int d = 0; d < c.size(); ++d)
+              p[d] = c[d];
+            points.push_back(p);
+          }
+        return points;
+      }
+
+
+
+      template <int dim>
+      void
+      parse_model(ParameterHandler &              prm,
+                  const std::vector<std::string> &names,
+                  const std::string &             input_directory,
+                  const std::vector<Point<3>> &   probes,
+                  solver::ModelParameters<dim> &  model)
+      {
+        if (dim == 2)
+          model.assumption = prm.get("Plane assumption") == "plane strain" ?
+                               material::PlaneAssumption::plane_strain :
+                               material::PlaneAssumption::plane_stress;
+        else
+          model.assumption = material::PlaneAssumption::three_dimensional;
+        prm.enter_subsection("Finite elements");
+        model.degree             = prm.get_integer("Degree");
+        model.global_refinements = prm.get_integer("Global refinements");
+        prm.leave_subsection();
+        model.materials = material::MaterialParameters::parse_parameters(prm);
+        model.geometry.parse_parameters(prm, names, dim, input_directory);
+        model.loading.parse_parameters(prm);
+        model.solver.parse_parameters(prm);
+        model.probes.clear();
+        for (const Point<3> &p : probes)
+          {
+            Point<dim> q;
+            for (unsigned int d = 0; d < dim; ++d)
+              q[d] = p[d];
+            model.probes.push_back(q);
+          }
+      }
+
+
+
+      RunParameters
+      parse_text(const std::string &text,
+                 const std::string &name,
+                 const std::string &input_directory)
+      {
+        RunParameters run;
+        run.input_file = name;
+        run.input_text = text;
+
+        // Pass 1: the dimension and the material names decide what is
+        // declared in pass 2.
+        std::vector<std::string> names;
+        {
+          ParameterHandler first;
+          declare_top_level(first);
+          material::MaterialParameters::declare_parameters(first, {});
+          try
+            {
+              std::istringstream in(text);
+              first.parse_input(in, name, "", true);
+            }
+          catch (const std::exception &e)
+            {
+              throw InputFileError(name + ": " + plain_message(e.what()));
+            }
+          run.dimension = first.get_integer("Dimension");
+          names         = material::MaterialParameters::parse_names(first);
+        }
+
+        ParameterHandler prm;
+        declare_all(prm, names);
+        try
+          {
+            std::istringstream in(text);
+            prm.parse_input(in, name, "", false);
+          }
+        catch (const std::exception &e)
+          {
+            throw InputFileError(name + ": " + plain_message(e.what()));
+          }
+
+        try
+          {
+            prm.enter_subsection("Output");
+            run.output.directory           = prm.get("Directory");
+            run.output.base_name           = prm.get("Base name");
+            run.output.write_fields        = prm.get_bool("Write fields");
+            run.output.field_interval      = prm.get_integer("Field interval");
+            run.output.statistics_interval =
+              prm.get_integer("Statistics interval");
+            run.output.progress_interval = prm.get_double("Progress interval");
+            run.output.print_timing      = prm.get_bool("Print timing");
+            const auto probes =
+              parse_points(prm.get("Probe points"), run.dimension);
+            prm.leave_subsection();
+            if (run.dimension == 2)
+              parse_model(prm, names, input_directory, probes, run.model_2d);
+            else
+              parse_model(prm, names, input_directory, probes, run.model_3d);
+          }
+        catch (const InputError &e)
+          {
+            const unsigned int line =
+              locate_entry(text, e.subsection, e.entry);
+            std::ostringstream message;
+            message << name;
+            if (line > 0)
+              message << ", line " << line;
+            message << ", entry '" << e.path() << "': " << e.what();
+            throw InputFileError(message.str());
+          }
+
+        std::ostringstream full;
+        prm.print_parameters(full, ParameterHandler::PRM);
+        run.full_parameters = full.str();
+        return run;
+      }
+    } // namespace
+
+
+
+    RunParameters
+    read_parameters_from_text(const std::string &text,
+                              const std::string &name,
+                              const std::string &input_directory)
+    {
+      return parse_text(text, name, input_directory);
+    }
+
+
+
+    RunParameters
+    read_parameters(const std::string &filename)
+    {
+      std::ifstream in(filename);
+      if (!in)
+        throw InputFileError("cannot open the parameter file '" + filename +
+                             "'");
+      std::stringstream buffer;
+      buffer << in.rdbuf();
+      const std::size_t slash = filename.rfind('/');
+      const std::string directory =
+        slash == std::string::npos ? "." : filename.substr(0, slash);
+      return parse_text(buffer.str(), filename, directory);
+    }
+
+
+
+    std::string
+    default_parameters()
+    {
+      ParameterHandler prm;
+      declare_all(prm, {"T300-1034C"});
+      std::ostringstream out;
+      prm.print_parameters(out, ParameterHandler::PRM);
+      return out.str();
+    }
+  } // namespace io
+} // namespace plyfrac

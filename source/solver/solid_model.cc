@@ -1,0 +1,811 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/geometry/mesh_builder.h>
+#include <plyfrac/material/frame_rotation.h>
+#include <plyfrac/material/plane_reduction.h>
+#include <plyfrac/solver/solid_model.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/hp/fe_values.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// Voigt index of the symmetric pair (i, j) in dim dimensions.
+      template <int dim>
+      unsigned int
+      voigt(const unsigned int i, const unsigned int j)
+      {
+        if (i == j)
+          return i;
+        if (dim == 2)
+          return 2;
+        const unsigned int s = i + j; // 01 -> 3, 12 -> 4, 02 -> 5
+        return s == 1 ? 3 : (s == 3 ? 4 : 5);
+      }
+
+      /// Global 3-D stiffness reduced to the model's dimension as a tensor.
+      template <int dim>
+      SymmetricTensor<4, dim>
+      to_tensor(const material::Matrix6 &       C,
+                const material::PlaneAssumption assumption)
+      {
+        Eigen::MatrixXd reduced;
+        if (dim == 2)
+          reduced = material::reduce_to_plane(C, assumption);
+        else
+          reduced = C;
+        SymmetricTensor<4, dim> T;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = i; j < dim; ++j)
+            for (unsigned int k = 0; k < dim; ++k)
+              for (unsigned int l = k; l < dim; ++l)
+                T[i][j][k][l] = reduced(voigt<dim>(i, j), voigt<dim>(k, l));
+        return T;
+      }
+
+      Eigen::Matrix3d
+      to_eigen(const Tensor<2, 3> &R)
+      {
+        Eigen::Matrix3d m;
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            m(i, j) = R[i][j];
+        return m;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    SolidModel<dim>::SolidModel(const ModelParameters<dim> &parameters,
+                                MPI_Comm                    comm)
+      : comm(comm)
+      , parameters(parameters)
+      , triangulation(comm)
+    {}
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::thickness_scale() const
+    {
+      return dim == 2 ? parameters.geometry.width : 1.;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup()
+    {
+      geometry::create_mesh(parameters.geometry, triangulation);
+      triangulation.refine_global(parameters.global_refinements);
+
+      space = std::make_unique<discretization::FESpace<dim>>(
+        triangulation,
+        parameters.degree,
+        geometry::is_curved(parameters.geometry));
+      space->distribute_dofs();
+
+      hanging_constraints.clear();
+      hanging_constraints.reinit(space->locally_relevant_dofs);
+      DoFTools::make_hanging_node_constraints(space->dof_handler,
+                                              hanging_constraints);
+      hanging_constraints.close();
+
+      setup_material_data();
+      setup_mass();
+      setup_dirichlet_dofs();
+      setup_loads();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::initialize_vector(VectorType &v) const
+    {
+      v.reinit(space->locally_owned_dofs, space->locally_relevant_dofs, comm);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_material_data()
+    {
+      ply_stiffness.clear();
+      for (const auto &m : parameters.materials)
+        ply_stiffness.push_back(m.elastic.stiffness());
+
+      n_q_points = space->quadrature[0].size();
+      point_stiffness.resize(triangulation.n_active_cells() * n_q_points);
+      point_frame.resize(triangulation.n_active_cells() * n_q_points);
+      hp::FEValues<dim> hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_quadrature_points);
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            hp_values.reinit(cell);
+            const auto &values = hp_values.get_present_fe_values();
+            const geometry::Ply &ply =
+              parameters.geometry.laminate.plies[cell->material_id()];
+            const unsigned int base = cell->active_cell_index() * n_q_points;
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                const Tensor<2, 3> R = geometry::material_frame(
+                  parameters.geometry, ply, values.quadrature_point(q));
+                point_frame[base + q] = R;
+                point_stiffness[base + q] =
+                  to_tensor<dim>(material::rotate_stiffness_to_global(
+                                   ply_stiffness[ply.material], to_eigen(R)),
+                                 parameters.assumption);
+              }
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_mass()
+    {
+      initialize_vector(mass);
+      hp::FEValues<dim> hp_values(space->mapping,
+                                  space->fe,
+                                  space->lumping_quadrature,
+                                  update_values | update_JxW_values);
+      Vector<double>                       local_mass;
+      std::vector<types::global_dof_index> dofs;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            hp_values.reinit(cell);
+            const auto &       values = hp_values.get_present_fe_values();
+            const unsigned int n      = values.dofs_per_cell;
+            const double       rho =
+              parameters
+                .materials[parameters.geometry.laminate
+                             .plies[cell->material_id()]
+                             .material]
+                .density;
+            local_mass.reinit(n);
+            // Gauss-Lobatto points coincide with the nodes: the mass matrix
+            // integrated with them is diagonal.
+            for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const double phi = values.shape_value(i, q);
+                  local_mass(i) +=
+                    rho * phi * phi * values.JxW(q) * thickness_scale();
+                }
+            dofs.resize(n);
+            cell->get_dof_indices(dofs);
+            hanging_constraints.distribute_local_to_global(local_mass,
+                                                           dofs,
+                                                           mass);
+          }
+      mass.compress(VectorOperation::add);
+      // Constrained (hanging) DoFs get a unit mass so M^{-1} stays finite;
+      // their acceleration is overwritten by the constraints.
+      for (const auto i : space->locally_owned_dofs)
+        if (hanging_constraints.is_constrained(i))
+          mass(i) = 1.;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_dirichlet_dofs()
+    {
+      dirichlet_dofs.clear();
+      reaction_dofs.clear();
+      const auto &      loading = parameters.loading;
+      auto mark = [&](const types::boundary_id id,
+                      const ComponentMask &    mask,
+                      const int                prescribed_index) {
+        std::map<types::global_dof_index, double> values;
+        VectorTools::interpolate_boundary_values(
+          space->mapping,
+          space->dof_handler,
+          id,
+          Functions::ZeroFunction<dim>(dim),
+          values,
+          mask);
+        for (const auto &v : values)
+          dirichlet_dofs[v.first] = prescribed_index;
+        reaction_dofs[id]; // a reaction entry for every Dirichlet boundary
+      };
+      for (unsigned int p = 0; p < loading.prescribed.size(); ++p)
+        {
+          ComponentMask mask(dim, false);
+          mask.set(loading.prescribed[p].component, true);
+          mark(loading.prescribed[p].boundary, mask, p);
+        }
+      for (const auto &s : loading.symmetry)
+        {
+          ComponentMask mask(dim, false);
+          mask.set(s.second, true);
+          mark(s.first, mask, -1);
+        }
+      for (const auto id : loading.clamped)
+        mark(id, ComponentMask(dim, true), -1);
+
+      // DoFs (owned, with component) on each boundary id with a Dirichlet
+      // condition, for the reactions.
+      for (auto &entry : reaction_dofs)
+        {
+          std::map<types::global_dof_index, double> values;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              values.clear();
+              ComponentMask mask(dim, false);
+              mask.set(d, true);
+              VectorTools::interpolate_boundary_values(
+                space->mapping,
+                space->dof_handler,
+                entry.first,
+                Functions::ZeroFunction<dim>(dim),
+                values,
+                mask);
+              for (const auto &v : values)
+                if (space->locally_owned_dofs.is_element(v.first) &&
+                    dirichlet_dofs.count(v.first))
+                  entry.second.emplace_back(v.first, d);
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::make_constraints(const double               t,
+                                      AffineConstraints<double> &constraints,
+                                      const bool homogeneous) const
+    {
+      constraints.clear();
+      constraints.reinit(space->locally_relevant_dofs);
+      DoFTools::make_hanging_node_constraints(space->dof_handler, constraints);
+      for (const auto &d : dirichlet_dofs)
+        if (!constraints.is_constrained(d.first))
+          {
+            double value = 0.;
+            if (d.second >= 0 && !homogeneous)
+              {
+                const auto &p = parameters.loading.prescribed[d.second];
+                value         = p.amplitude * p.history.value(t);
+              }
+            constraints.add_line(d.first);
+            constraints.set_inhomogeneity(d.first, value);
+          }
+      constraints.close();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::apply_dirichlet_values(const double t, VectorType &u) const
+    {
+      for (const auto &d : dirichlet_dofs)
+        if (space->locally_owned_dofs.is_element(d.first))
+          {
+            double value = 0.;
+            if (d.second >= 0)
+              {
+                const auto &p = parameters.loading.prescribed[d.second];
+                value         = p.amplitude * p.history.value(t);
+              }
+            u(d.first) = value;
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::zero_dirichlet(VectorType &v) const
+    {
+      for (const auto &d : dirichlet_dofs)
+        if (space->locally_owned_dofs.is_element(d.first))
+          v(d.first) = 0.;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::internal_force(const VectorType &u, VectorType &f) const
+    {
+      f = 0.;
+      hp::FEValues<dim> hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_gradients | update_JxW_values);
+      const FEValuesExtractors::Vector     displacement(0);
+      Vector<double>                       local_u, local_f;
+      std::vector<types::global_dof_index> dofs;
+      std::vector<SymmetricTensor<2, dim>> strains(n_q_points);
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            hp_values.reinit(cell);
+            const auto &       values = hp_values.get_present_fe_values();
+            const unsigned int n      = values.dofs_per_cell;
+            dofs.resize(n);
+            cell->get_dof_indices(dofs);
+            local_u.reinit(n);
+            local_f.reinit(n);
+            for (unsigned int i = 0; i < n; ++i)
+              local_u(i) = u(dofs[i]);
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                strains[q] = 0.;
+                for (unsigned int i = 0; i < n; ++i)
+                  strains[q] +=
+                    local_u(i) * values[displacement].symmetric_gradient(i, q);
+              }
+            const unsigned int base = cell->active_cell_index() * n_q_points;
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                const SymmetricTensor<2, dim> stress =
+                  point_stiffness[base + q] * strains[q];
+                const double JxW = values.JxW(q) * thickness_scale();
+                for (unsigned int i = 0; i < n; ++i)
+                  local_f(i) +=
+                    (stress *
+                     values[displacement].symmetric_gradient(i, q)) *
+                    JxW;
+              }
+            hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+          }
+      f.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::assemble_stiffness(
+      const AffineConstraints<double> &constraints,
+      TrilinosWrappers::SparseMatrix & K) const
+    {
+      if (K.m() == 0)
+        {
+          DynamicSparsityPattern dsp(space->locally_relevant_dofs);
+          DoFTools::make_sparsity_pattern(space->dof_handler,
+                                          dsp,
+                                          constraints,
+                                          false);
+          SparsityTools::distribute_sparsity_pattern(
+            dsp, space->locally_owned_dofs, comm, space->locally_relevant_dofs);
+          K.reinit(space->locally_owned_dofs,
+                   space->locally_owned_dofs,
+                   dsp,
+                   comm);
+        }
+      K = 0.;
+
+      hp::FEValues<dim> hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_gradients | update_JxW_values);
+      const FEValuesExtractors::Vector     displacement(0);
+      FullMatrix<double>                   local_K;
+      std::vector<types::global_dof_index> dofs;
+      std::vector<SymmetricTensor<2, dim>> sym_grad;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            hp_values.reinit(cell);
+            const auto &       values = hp_values.get_present_fe_values();
+            const unsigned int n      = values.dofs_per_cell;
+            local_K.reinit(n, n);
+            sym_grad.resize(n);
+            const unsigned int base = cell->active_cell_index() * n_q_points;
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                for (unsigned int i = 0; i < n; ++i)
+                  sym_grad[i] = values[displacement].symmetric_gradient(i, q);
+                const double JxW = values.JxW(q) * thickness_scale();
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    const SymmetricTensor<2, dim> Ci =
+                      point_stiffness[base + q] * sym_grad[i];
+                    for (unsigned int j = 0; j < n; ++j)
+                      local_K(i, j) += (Ci * sym_grad[j]) * JxW;
+                  }
+              }
+            dofs.resize(n);
+            cell->get_dof_indices(dofs);
+            constraints.distribute_local_to_global(local_K, dofs, K);
+          }
+      K.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_loads()
+    {
+      const auto &loading = parameters.loading;
+      initialize_vector(point_load_vector);
+      initialize_vector(patch_load_vector);
+      initialize_vector(body_load_vector);
+
+      // Point load on the nearest vertex: every rank proposes its nearest
+      // vertex of an owned cell, the globally nearest one wins (ties to the
+      // lowest rank).
+      if (loading.point_force.norm() > 0.)
+        {
+          double                                          best = 1e300;
+          typename DoFHandler<dim>::active_cell_iterator best_cell;
+          unsigned int                                    best_vertex = 0;
+          for (const auto &cell : space->dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              for (const unsigned int v : cell->vertex_indices())
+                {
+                  const double d =
+                    cell->vertex(v).distance(loading.point_position);
+                  if (d < best - 1e-12)
+                    {
+                      best        = d;
+                      best_cell   = cell;
+                      best_vertex = v;
+                    }
+                }
+          const double global_best = Utilities::MPI::min(best, comm);
+          const unsigned int my_rank = Utilities::MPI::this_mpi_process(comm);
+          const unsigned int candidate =
+            (best <= global_best * (1. + 1e-12) + 1e-14 ? my_rank :
+                                                           numbers::invalid_unsigned_int);
+          const unsigned int winner = Utilities::MPI::min(candidate, comm);
+          if (winner == my_rank)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const auto dof = best_cell->vertex_dof_index(
+                  best_vertex, d, best_cell->active_fe_index());
+                point_load_vector(dof) += loading.point_force[d];
+              }
+          point_load_vector.compress(VectorOperation::add);
+        }
+
+      // Patch and body loads by quadrature.
+      hp::FEFaceValues<dim> hp_face(space->mapping,
+                                    space->fe,
+                                    space->face_quadrature,
+                                    update_values | update_JxW_values |
+                                      update_quadrature_points);
+      hp::FEValues<dim>     hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_values | update_JxW_values);
+      const FEValuesExtractors::Vector     displacement(0);
+      std::vector<types::global_dof_index> dofs;
+      Vector<double>                       local;
+      auto in_patch = [&](const Point<dim> &c) {
+        for (unsigned int d = 0; d < dim; ++d)
+          if (std::abs(c[d] - loading.patch_center[d]) >
+              0.5 * loading.patch_size[d] * (1. + 1e-12))
+            return false;
+        return true;
+      };
+      double patch_area  = 0.;
+      double body_volume = 0.;
+      if (loading.patch_boundary >= 0)
+        for (const auto &cell : space->dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == loading.patch_boundary &&
+                  in_patch(cell->face(f)->center()))
+                {
+                  hp_face.reinit(cell, f);
+                  const auto &fv = hp_face.get_present_fe_values();
+                  for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+                    patch_area += fv.JxW(q) * thickness_scale();
+                }
+      patch_area = Utilities::MPI::sum(patch_area, comm);
+      if (loading.patch_boundary >= 0 && loading.patch_force.norm() > 0. &&
+          !(patch_area > 0.))
+        throw InputError("Loads/Patch load",
+                         "Patch center",
+                         "no face of boundary id " +
+                           std::to_string(loading.patch_boundary) +
+                           " has its centre inside the patch box");
+
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int n = cell->get_fe().n_dofs_per_cell();
+            dofs.resize(n);
+            cell->get_dof_indices(dofs);
+            if (patch_area > 0.)
+              for (const unsigned int f : cell->face_indices())
+                if (cell->face(f)->at_boundary() &&
+                    cell->face(f)->boundary_id() == loading.patch_boundary &&
+                    in_patch(cell->face(f)->center()))
+                  {
+                    hp_face.reinit(cell, f);
+                    const auto &fv = hp_face.get_present_fe_values();
+                    local.reinit(n);
+                    const Tensor<1, dim> traction =
+                      loading.patch_force / patch_area;
+                    for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+                      for (unsigned int i = 0; i < n; ++i)
+                        local(i) += traction * fv[displacement].value(i, q) *
+                                    fv.JxW(q) * thickness_scale();
+                    hanging_constraints.distribute_local_to_global(
+                      local, dofs, patch_load_vector);
+                  }
+            if (loading.body_force.norm() > 0.)
+              {
+                hp_values.reinit(cell);
+                const auto &v = hp_values.get_present_fe_values();
+                for (unsigned int q = 0; q < v.n_quadrature_points; ++q)
+                  body_volume += v.JxW(q) * thickness_scale();
+                local.reinit(n);
+                for (unsigned int q = 0; q < v.n_quadrature_points; ++q)
+                  for (unsigned int i = 0; i < n; ++i)
+                    local(i) += loading.body_force * v[displacement].value(i, q) *
+                                v.JxW(q) * thickness_scale();
+                hanging_constraints.distribute_local_to_global(
+                  local, dofs, body_load_vector);
+              }
+          }
+      patch_load_vector.compress(VectorOperation::add);
+      body_load_vector.compress(VectorOperation::add);
+      body_total = Utilities::MPI::sum(body_volume, comm) * loading.body_force;
+
+      // Probe locations.
+      probe_locations.clear();
+      for (const Point<dim> &p : parameters.probes)
+        {
+          ProbeLocation location;
+          try
+            {
+              const auto found = GridTools::find_active_cell_around_point(
+                space->mapping, space->dof_handler, p);
+              if (found.first.state() == IteratorState::valid &&
+                  found.first->is_locally_owned())
+                {
+                  location.found      = true;
+                  location.cell       = found.first;
+                  location.unit_point = found.second;
+                }
+            }
+          catch (...)
+            {}
+          // Exactly one rank evaluates each probe.
+          const unsigned int my_rank = Utilities::MPI::this_mpi_process(comm);
+          const unsigned int owner   = Utilities::MPI::min(
+            location.found ? my_rank : numbers::invalid_unsigned_int, comm);
+          if (owner == numbers::invalid_unsigned_int)
+            throw InputError("Output",
+                             "Probe points",
+                             "a probe point lies outside the mesh");
+          location.found = (owner == my_rank);
+          probe_locations.push_back(location);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::external_force(const double t, VectorType &f) const
+    {
+      const auto &loading = parameters.loading;
+      f                   = 0.;
+      f.add(loading.point_history.value(t), point_load_vector);
+      f.add(loading.patch_history.value(t), patch_load_vector);
+      f.add(loading.body_history.value(t), body_load_vector);
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    SolidModel<dim>::applied_load(const double t) const
+    {
+      const auto &loading = parameters.loading;
+      Tensor<1, dim> total = loading.point_history.value(t) * loading.point_force +
+                             loading.patch_history.value(t) * loading.patch_force;
+      total += loading.body_history.value(t) * body_total;
+      return total;
+    }
+
+
+
+    template <int dim>
+    std::map<types::boundary_id, Tensor<1, dim>>
+    SolidModel<dim>::reactions(const VectorType &residual) const
+    {
+      std::map<types::boundary_id, Tensor<1, dim>> result;
+      for (const auto &entry : reaction_dofs)
+        {
+          Tensor<1, dim> sum;
+          for (const auto &dof : entry.second)
+            sum[dof.second] += residual(dof.first);
+          for (unsigned int d = 0; d < dim; ++d)
+            sum[d] = Utilities::MPI::sum(sum[d], comm);
+          result[entry.first] = sum;
+        }
+      return result;
+    }
+
+
+
+    template <int dim>
+    std::vector<Tensor<1, dim>>
+    SolidModel<dim>::probe_values(const VectorType &u) const
+    {
+      std::vector<Tensor<1, dim>> result(probe_locations.size());
+      for (unsigned int p = 0; p < probe_locations.size(); ++p)
+        {
+          Tensor<1, dim> value;
+          if (probe_locations[p].found)
+            {
+              const auto &cell = probe_locations[p].cell;
+              const Quadrature<dim> point(probe_locations[p].unit_point);
+              FEValues<dim>         fv(space->mapping[0],
+                               cell->get_fe(),
+                               point,
+                               update_values);
+              fv.reinit(cell);
+              std::vector<Vector<double>> values(1, Vector<double>(dim));
+              fv.get_function_values(u, values);
+              for (unsigned int d = 0; d < dim; ++d)
+                value[d] = values[0][d];
+            }
+          for (unsigned int d = 0; d < dim; ++d)
+            result[p][d] = Utilities::MPI::sum(value[d], comm);
+        }
+      return result;
+    }
+
+
+
+    template <int dim>
+    CellFields
+    SolidModel<dim>::cell_fields(const VectorType &u) const
+    {
+      CellFields fields;
+      const unsigned int n_cells = triangulation.n_active_cells();
+      fields.stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
+      fields.ply_stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
+      fields.fibre.assign(n_cells, {{0, 0, 0}});
+      hp::FEValues<dim> hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_gradients | update_JxW_values);
+      const FEValuesExtractors::Vector displacement(0);
+      std::vector<Tensor<2, dim>>      gradients(n_q_points);
+      double                           max_rotation = 0.;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            hp_values.reinit(cell);
+            const auto &values = hp_values.get_present_fe_values();
+            values[displacement].get_function_gradients(u, gradients);
+            const geometry::Ply &ply =
+              parameters.geometry.laminate.plies[cell->material_id()];
+            const unsigned int base  = cell->active_cell_index() * n_q_points;
+            const unsigned int index = cell->active_cell_index();
+            double             volume = 0.;
+            material::Vector6  sigma_avg = material::Vector6::Zero();
+            material::Vector6  ply_avg   = material::Vector6::Zero();
+            Tensor<2, dim>     grad_avg;
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                const Eigen::Matrix3d   R = to_eigen(point_frame[base + q]);
+                const material::Matrix6 C = material::rotate_stiffness_to_global(
+                  ply_stiffness[ply.material], R);
+                const SymmetricTensor<2, dim> e = symmetrize(gradients[q]);
+                material::Vector6             eps;
+                if (dim == 2)
+                  eps = material::expand_in_plane_strain(
+                    C,
+                    parameters.assumption,
+                    Eigen::Vector3d(e[0][0], e[1][1], 2. * e[0][1]));
+                else
+                  for (unsigned int i = 0; i < dim; ++i)
+                    for (unsigned int j = i; j < dim; ++j)
+                      eps(voigt<3>(i, j)) = (i == j ? 1. : 2.) * e[i][j];
+                const material::Vector6 sigma = C * eps;
+                const material::Vector6 sigma_ply =
+                  material::stress_to_global(R.transpose()) * sigma;
+                sigma_avg += values.JxW(q) * sigma;
+                ply_avg += values.JxW(q) * sigma_ply;
+                grad_avg += values.JxW(q) * gradients[q];
+                volume += values.JxW(q);
+              }
+            for (unsigned int k = 0; k < 6; ++k)
+              {
+                fields.stress[index][k]     = sigma_avg(k) / volume;
+                fields.ply_stress[index][k] = ply_avg(k) / volume;
+              }
+            const Tensor<2, 3> &R = point_frame[base];
+            for (unsigned int d = 0; d < 3; ++d)
+              fields.fibre[index][d] = R[d][0];
+            grad_avg /= volume;
+            double w2 = 0.;
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = i + 1; j < dim; ++j)
+                w2 += std::pow(0.5 * (grad_avg[i][j] - grad_avg[j][i]), 2);
+            max_rotation = std::max(max_rotation, std::sqrt(w2) * 180. / M_PI);
+          }
+      fields.max_rotation = Utilities::MPI::max(max_rotation, comm);
+      return fields;
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::max_eigenvalue_estimate(const unsigned int n) const
+    {
+      // Power iteration on M^{-1} K restricted to the free DoFs, started
+      // from a deterministic pseudo-random vector; returns the last
+      // Rayleigh quotient x^T K x / x^T M x.
+      VectorType x, y;
+      initialize_vector(x);
+      initialize_vector(y);
+      for (const auto i : space->locally_owned_dofs)
+        x(i) = 0.5 + 0.5 * std::sin(1.618 * i + 0.7 * (i % 7));
+      zero_dirichlet(x);
+      hanging_constraints.distribute(x);
+      double lambda = 0.;
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          x.update_ghost_values();
+          internal_force(x, y);
+          zero_dirichlet(y);
+          double xKx = 0., xMx = 0.;
+          for (const auto i : space->locally_owned_dofs)
+            if (!hanging_constraints.is_constrained(i))
+              {
+                xKx += x(i) * y(i);
+                xMx += x(i) * x(i) * mass(i);
+              }
+          xKx    = Utilities::MPI::sum(xKx, comm);
+          xMx    = Utilities::MPI::sum(xMx, comm);
+          lambda = xKx / xMx;
+          x.zero_out_ghost_values();
+          for (const auto i : space->locally_owned_dofs)
+            x(i) = y(i) / mass(i);
+          hanging_constraints.distribute(x);
+          const double norm = x.l2_norm();
+          if (!(norm > 0.))
+            throw RunError("power iteration found no free degree of "
+                           "freedom");
+          x /= norm;
+        }
+      return lambda;
+    }
+
+
+
+    template class SolidModel<2>;
+    template class SolidModel<3>;
+  } // namespace solver
+} // namespace plyfrac

@@ -1,0 +1,110 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/solver/model_parameters.h>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    void
+    SolverParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      prm.declare_entry("Type",
+                        "static",
+                        Patterns::Selection("static|explicit"),
+                        "'static': implicit quasi-static load stepping with "
+                        "Newton-Raphson and AMG-preconditioned CG; "
+                        "'explicit': central-difference dynamics with a "
+                        "lumped mass.");
+      prm.declare_entry("End time",
+                        "1",
+                        Patterns::Double(0.),
+                        "End time (s). For a static run the pseudo-time of "
+                        "the last load step, at which the load histories are "
+                        "evaluated.");
+      prm.enter_subsection("Static");
+      prm.declare_entry("Load steps", "1", Patterns::Integer(1),
+                        "Number of equal load steps.");
+      prm.declare_entry("Linear solver tolerance",
+                        "1e-12",
+                        Patterns::Double(0., 1.),
+                        "CG stops when the residual falls below this "
+                        "fraction of the Newton residual (dimensionless).");
+      prm.declare_entry("Max linear iterations", "2000",
+                        Patterns::Integer(1), "CG iteration limit.");
+      prm.declare_entry("Newton tolerance",
+                        "1e-9",
+                        Patterns::Double(0., 1.),
+                        "Newton stops when |f_ext - f_int| on free DoFs falls "
+                        "below this fraction of the largest force norm "
+                        "(dimensionless).");
+      prm.declare_entry("Max Newton iterations", "10", Patterns::Integer(1),
+                        "Newton iteration limit per load step.");
+      prm.leave_subsection();
+      prm.enter_subsection("Explicit");
+      prm.declare_entry("Time step",
+                        "0",
+                        Patterns::Double(0.),
+                        "Fixed time step (s); 0 = Safety factor times the "
+                        "stable step estimated by power iteration on "
+                        "M^-1 K.");
+      prm.declare_entry("Safety factor",
+                        "0.9",
+                        Patterns::Double(0., 2.),
+                        "Fraction of the estimated stable time step used "
+                        "(dimensionless).");
+      prm.declare_entry("Power iterations", "60", Patterns::Integer(5),
+                        "Power iterations for the largest eigenvalue of "
+                        "M^-1 K.");
+      prm.declare_entry("Rayleigh alpha", "0", Patterns::Double(0.),
+                        "Mass-proportional damping (1/s).");
+      prm.declare_entry("Rayleigh beta", "0", Patterns::Double(0.),
+                        "Stiffness-proportional damping (s).");
+      prm.declare_entry("Rotation warning",
+                        "5",
+                        Patterns::Double(0.),
+                        "Warn when a cell rotates by more than this (degrees): "
+                        "the kinematics are small-strain.");
+      prm.declare_entry("Energy growth limit",
+                        "10",
+                        Patterns::Double(1.),
+                        "Stop as unstable when kinetic plus internal energy "
+                        "exceeds this factor times the work put in "
+                        "(dimensionless).");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    SolverParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      type     = prm.get("Type") == "static" ? SolverType::static_implicit :
+                                               SolverType::explicit_dynamics;
+      end_time = prm.get_double("End time");
+      if (!(end_time > 0.))
+        throw InputError("Solver", "End time", "must be positive (s)");
+      prm.enter_subsection("Static");
+      load_steps            = prm.get_integer("Load steps");
+      linear_tolerance      = prm.get_double("Linear solver tolerance");
+      max_linear_iterations = prm.get_integer("Max linear iterations");
+      newton_tolerance      = prm.get_double("Newton tolerance");
+      max_newton_iterations = prm.get_integer("Max Newton iterations");
+      prm.leave_subsection();
+      prm.enter_subsection("Explicit");
+      time_step           = prm.get_double("Time step");
+      safety_factor       = prm.get_double("Safety factor");
+      power_iterations    = prm.get_integer("Power iterations");
+      rayleigh_alpha      = prm.get_double("Rayleigh alpha");
+      rayleigh_beta       = prm.get_double("Rayleigh beta");
+      rotation_warning    = prm.get_double("Rotation warning");
+      energy_growth_limit = prm.get_double("Energy growth limit");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+  } // namespace solver
+} // namespace plyfrac

@@ -1,0 +1,243 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/solver/static_solver.h>
+
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /**
+       * Rigid-body modes (dim translations, 1 or 3 rotations) at the support
+       * points of the locally owned DoFs, stored mode after mode as ML's
+       * "null space: vectors" expects.
+       */
+      template <int dim>
+      std::vector<double>
+      rigid_body_modes(const SolidModel<dim> &model)
+      {
+        const auto &space = *model.space;
+        std::map<types::global_dof_index, Point<dim>> support_points;
+        DoFTools::map_dofs_to_support_points(space.mapping,
+                                             space.dof_handler,
+                                             support_points);
+        const unsigned int n_modes = (dim == 2 ? 3 : 6);
+        const unsigned int n_local = space.locally_owned_dofs.n_elements();
+        std::vector<double> modes(n_modes * n_local, 0.);
+        std::vector<unsigned int> component(space.dof_handler.n_dofs(), 0);
+        // Component of each owned DoF from the cells.
+        std::vector<types::global_dof_index> dofs;
+        for (const auto &cell : space.dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned() || cell->is_ghost())
+            {
+              dofs.resize(cell->get_fe().n_dofs_per_cell());
+              cell->get_dof_indices(dofs);
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                if (space.locally_owned_dofs.is_element(dofs[i]))
+                  component[dofs[i]] =
+                    cell->get_fe().system_to_component_index(i).first;
+            }
+        unsigned int local = 0;
+        for (const auto i : space.locally_owned_dofs)
+          {
+            const Point<dim> &x = support_points[i];
+            const unsigned int c = component[i];
+            modes[c * n_local + local] = 1.;
+            if (dim == 2)
+              modes[2 * n_local + local] = (c == 0 ? -x[1] : x[0]);
+            else
+              {
+                // Rotations about z, x, y.
+                const double rz[3] = {-x[1], x[0], 0.};
+                const double rx[3] = {0., -x[2], x[1]};
+                const double ry[3] = {x[2], 0., -x[0]};
+                modes[3 * n_local + local] = rz[c];
+                modes[4 * n_local + local] = rx[c];
+                modes[5 * n_local + local] = ry[c];
+              }
+            ++local;
+          }
+        return modes;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    StaticSummary
+    run_static(SolidModel<dim> &model, StepObserver<dim> &observer)
+    {
+      const SolverParameters &prm = model.parameters.solver;
+      StaticSummary           summary;
+      summary.n_dofs = model.space->dof_handler.n_dofs();
+
+      VectorType u, du, f_int, f_ext, residual, v;
+      for (VectorType *x : {&u, &du, &f_int, &f_ext, &residual, &v})
+        model.initialize_vector(*x);
+
+      AffineConstraints<double> homogeneous, inhomogeneous;
+      model.make_constraints(0., homogeneous, true);
+      TrilinosWrappers::SparseMatrix K;
+      std::vector<double>            modes = rigid_body_modes(model);
+
+      double W_ext = 0.;
+      VectorType f_ext_old;
+      model.initialize_vector(f_ext_old);
+      VectorType u_old;
+      model.initialize_vector(u_old);
+
+      auto residual_of = [&](const double t) {
+        u.update_ghost_values();
+        model.internal_force(u, f_int);
+        model.external_force(t, f_ext);
+        u.zero_out_ghost_values();
+        for (const auto i : model.space->locally_owned_dofs)
+          residual(i) = f_int(i) - f_ext(i);
+      };
+
+      if (observer.wants_report(0, 0., false))
+        {
+          StepReport<dim> r;
+          residual_of(0.);
+          r.reactions = model.reactions(residual);
+          u.update_ghost_values();
+          r.probes = model.probe_values(u);
+          observer.report(model, r, u, v);
+          u.zero_out_ghost_values();
+        }
+
+      Timer assembly_timer, linear_timer;
+      for (unsigned int step = 1; step <= prm.load_steps; ++step)
+        {
+          const double t = prm.end_time * step / prm.load_steps;
+          u_old          = u;
+          model.apply_dirichlet_values(t, u);
+          model.hanging_constraints.distribute(u);
+
+          unsigned int iteration = 0, linear_iterations = 0;
+          double       reference = 0.;
+          for (;; ++iteration)
+            {
+              residual_of(t);
+              reference = std::max({reference, f_int.l2_norm(),
+                                    f_ext.l2_norm(), 1e-300});
+              // Only free DoFs carry a residual to be removed.
+              VectorType rhs(residual);
+              for (const auto i : model.space->locally_owned_dofs)
+                if (homogeneous.is_constrained(i))
+                  rhs(i) = 0.;
+              rhs *= -1.;
+              const double norm = rhs.l2_norm();
+              if (!std::isfinite(norm))
+                throw RunError("the static solver's residual is not a number "
+                               "at load step " + std::to_string(step));
+              if (norm <= prm.newton_tolerance * reference)
+                break;
+              if (iteration >= prm.max_newton_iterations)
+                {
+                  std::ostringstream s;
+                  s << "Newton-Raphson did not converge at load step " << step
+                    << " (t = " << t << " s): residual " << norm
+                    << " N after " << iteration
+                    << " iterations, tolerance "
+                    << prm.newton_tolerance * reference
+                    << " N; use more Solver/Static/Load steps";
+                  throw RunError(s.str());
+                }
+
+              assembly_timer.start();
+              model.assemble_stiffness(homogeneous, K);
+              assembly_timer.stop();
+
+              linear_timer.start();
+              TrilinosWrappers::PreconditionAMG                 amg;
+              TrilinosWrappers::PreconditionAMG::AdditionalData data;
+              data.elliptic              = true;
+              data.higher_order_elements = (model.parameters.degree > 1);
+              data.smoother_sweeps       = 2;
+              data.aggregation_threshold = 0.02;
+              Teuchos::ParameterList           ml;
+              std::unique_ptr<Epetra_MultiVector> constant_modes;
+              data.set_parameters(ml, constant_modes, K);
+              ml.set("null space: type", "pre-computed");
+              ml.set("null space: dimension", dim == 2 ? 3 : 6);
+              ml.set("null space: vectors", modes.data());
+              amg.initialize(K, ml);
+
+              SolverControl control(prm.max_linear_iterations,
+                                    prm.linear_tolerance * norm);
+              SolverCG<VectorType> cg(control);
+              du = 0.;
+              try
+                {
+                  cg.solve(K, du, rhs, amg);
+                }
+              catch (const SolverControl::NoConvergence &e)
+                {
+                  std::ostringstream s;
+                  s << "CG did not converge at load step " << step << ": "
+                    << e.last_step << " iterations, residual "
+                    << e.last_residual << " N";
+                  throw RunError(s.str());
+                }
+              linear_timer.stop();
+              linear_iterations += control.last_step();
+              homogeneous.distribute(du);
+              u += du;
+            }
+          summary.newton_iterations += iteration;
+          summary.linear_iterations += linear_iterations;
+          summary.steps = step;
+
+          // Work of the loads and supports (trapezoidal in the load).
+          VectorType increment(u);
+          increment -= u_old;
+          W_ext += 0.5 * (increment * f_ext + increment * f_ext_old);
+          f_ext_old = f_ext;
+
+          const bool last = (step == prm.load_steps);
+          if (observer.wants_report(step, t, last))
+            {
+              StepReport<dim> r;
+              r.step              = step;
+              r.time              = t;
+              r.internal_energy   = 0.5 * (u * f_int);
+              r.external_work     = W_ext;
+              r.applied_load      = model.applied_load(t);
+              r.reactions         = model.reactions(residual);
+              r.newton_iterations = iteration;
+              r.linear_iterations = linear_iterations;
+              r.progress          = double(step) / prm.load_steps;
+              r.last              = last;
+              u.update_ghost_values();
+              r.probes = model.probe_values(u);
+              observer.report(model, r, u, v);
+              u.zero_out_ghost_values();
+            }
+        }
+      summary.wall_seconds_assembly = assembly_timer.wall_time();
+      summary.wall_seconds_linear   = linear_timer.wall_time();
+      return summary;
+    }
+
+
+
+    template StaticSummary
+    run_static<2>(SolidModel<2> &, StepObserver<2> &);
+    template StaticSummary
+    run_static<3>(SolidModel<3> &, StepObserver<3> &);
+  } // namespace solver
+} // namespace plyfrac
