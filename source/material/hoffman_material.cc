@@ -3,8 +3,6 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -393,9 +391,17 @@ namespace plyfrac
       {
         const double s_floor =
           (parameters.softening ? parameters.residual_softening : s_n);
-        tol = std::max(tol,
-                       8. * std::numeric_limits<double>::epsilon() * seq_tr /
-                         s_floor);
+        const double eps = std::numeric_limits<double>::epsilon();
+        tol              = std::max(tol, 8. * eps * seq_tr / s_floor);
+        // e = eps - eps_p_n cancels when the plastic strain is large.
+        const double stress_noise =
+          C.cwiseAbs().maxCoeff() *
+          (total_strain_ply.cwiseAbs().maxCoeff() +
+           old_state.plastic_strain.cwiseAbs().maxCoeff());
+        const double seq_noise =
+          stress_noise *
+          (p.cwiseAbs().sum() + std::sqrt(6. * P.cwiseAbs().maxCoeff()));
+        tol = std::max(tol, 8. * eps * seq_noise / s_n);
       }
 
       // Local Newton on (dlambda, dkappa), dkappa = kappa - kappa_n.
@@ -482,7 +488,7 @@ namespace plyfrac
             alpha = std::min(alpha, 0.5 * x.dkappa / -step[1]);
           const double m0 = merit(x);
           Iterate      best;
-          double       m_best = std::numeric_limits<double>::max();
+          double       m_best     = std::numeric_limits<double>::max();
           bool         sufficient = false;
           for (unsigned int k = 0; k < 12; ++k)
             {
@@ -519,15 +525,19 @@ namespace plyfrac
           // g grows linearly once s reaches s_res) and solved by Newton
           // with bisection, dg/ddkappa = J22 - J21 J12 / J11.
           unsigned int n_inner = 0;
-          auto         solve_r1 = [&](Iterate &y) -> bool {
+          // Growth scale of dlambda while no upper bracket is known.
+          const double dlambda_scale =
+            1e-6 * e.norm() /
+            std::max(flow_direction(sigma_tr, s_n).norm(),
+                     std::numeric_limits<double>::min());
+          auto solve_r1 = [&](Iterate &y) -> bool {
             double lo = 0., hi = std::numeric_limits<double>::infinity();
             y.dlambda = std::max(y.dlambda, 0.);
             evaluate(y);
             for (unsigned int k = 0; k < 200; ++k, ++n_inner)
               {
                 if (!std::isfinite(y.r1))
-                  {if (getenv("HDBG")) fprintf(stderr, "nonfinite dl %.6e\n", y.dlambda);
-                  return false;}
+                  return false;
                 if (std::abs(y.r1) <= 0.1 * tol)
                   return true;
                 if (y.r1 > 0.)
@@ -543,22 +553,20 @@ namespace plyfrac
                       next = y.dlambda - y.r1 / J11;
                   }
                 if (!(next > lo && next < hi))
-                  next = (std::isfinite(hi) ? 0.5 * (lo + hi) :
-                                              std::max(2. * lo, 1e-300));
-                if (std::isfinite(hi) && hi - lo <= 1e-13 * hi && getenv("HDBG")) fprintf(stderr, "collapse dl %.6e r1 %.3e lo %.6e hi %.6e seq %.3e s %.3e\n", y.dlambda, y.r1, lo, hi, y.seq, y.s);
+                  next = (std::isfinite(hi) ? 0.5 * (lo + hi)
+                                            : std::max(2. * lo, dlambda_scale));
                 if (std::isfinite(hi) && hi - lo <= 1e-13 * hi)
                   return std::abs(y.r1) <= 1e3 * tol;
                 y.dlambda = next;
                 evaluate(y);
               }
-            if (getenv("HDBG")) fprintf(stderr, "inner fail dl %.6e r1 %.3e lo %.6e hi %.6e\n", y.dlambda, y.r1, lo, hi);
             return false;
           };
 
           Iterate y;
           y.dkappa  = 0.;
           y.dlambda = 0.;
-          bool ok   = solve_r1(y);
+          bool   ok = solve_r1(y);
           double lo = 0., hi = std::numeric_limits<double>::infinity();
           for (unsigned int k = 0; ok && k < 200; ++k)
             {
@@ -582,20 +590,20 @@ namespace plyfrac
               const double J21 = -sqrt_2_3 * y.norm_a + c * y.a.dot(P * Qa);
               const double J22 =
                 1. + c * y.ds * (y.dlambda * y.a.dot(P * Qp) - y.a.dot(p));
-              const double dg = J22 - J21 * J12 / J11;
+              const double dg   = J22 - J21 * J12 / J11;
               double       next = y.dkappa - g / dg;
               if (!std::isfinite(next) || !(next > lo && next < hi))
-                next = (std::isfinite(hi) ?
-                          0.5 * (lo + hi) :
-                          std::max(2. * lo, lo + 2. * std::abs(g)));
+                next = (std::isfinite(hi)
+                          ? 0.5 * (lo + hi)
+                          : std::max(2. * lo, lo + 2. * std::abs(g)));
               if (std::isfinite(hi) && hi - lo <= 1e-12 * hi)
                 {
-                  converged = std::abs(g) <= 1e3 * tol * std::max(y.dkappa, 1e-14);
+                  converged =
+                    std::abs(g) <= 1e3 * tol * std::max(y.dkappa, 1e-14);
                   break;
                 }
               y.dkappa = next;
               ok       = solve_r1(y);
-              if (getenv("HDBG")) fprintf(stderr, "k %u dk %.6e dl %.6e s %.4e g %.3e lo %.3e hi %.3e ok %d r1 %.3e seq %.3e tol %.2e\n", k, y.dkappa, y.dlambda, y.s, y.r2, lo, hi, (int)ok, y.r1, y.seq, tol);
             }
           response.iterations += n_inner;
           if (converged)
