@@ -1,0 +1,134 @@
+// [0/90/0] cantilever of benchmarks.md: plies 1 mm (h = 3 mm), width
+// b = 10 mm, length L = 100 mm, tip load P = 10 N spread over the end face,
+// clamped at x = 0, Q2 elements.
+//
+// Closed forms (derived again here):
+//  EI = b sum_k E_k int (y - 1.5)^2 dy over ply k, with E_x = 146800 MPa for
+//  the 0 degree plies and 11400 MPa for the 90 degree ply in plane stress:
+//  EI = 10 (146800 (2 (1.5^3 - 0.5^3)/3) + 11400 (2 0.5^3 / 3)) = 3.19017e6
+//  N mm^2, bending deflection P L^3 / (3 EI) = 1.04488 mm. In plane strain
+//  E_x = E / (1 - nu12 nu21) in every ply: EI = 3.21262e6, 1.03757 mm
+//  (= cylindrical bending P L^3 / (3 b D11)).
+//  Shear (Timoshenko, energy form): delta_s = (L b / P) int tau^2 / G dy with
+//  the layered shear stress tau(y) = P / EI int_y^h E (eta - 1.5) b d eta / b
+//  and G = G13 = 6184 MPa in the 0 degree plies (x-y = 1-3 plane), G23 =
+//  4380 MPa in the 90 degree ply (x-y = 2-3 plane); computed below by
+//  quadrature of that formula.
+// Tolerance 1 % on bending + shear (issue 2); the 3-D strip must lie between
+// the narrow-beam value 1.0428 and the plane-stress value 1.0449 (plus shear),
+// widened by the same 1 % discretisation allowance.
+#include "../tests.h"
+
+using namespace plyfrac_tests;
+
+namespace
+{
+  /// Bending and shear deflection of the layered section (mm).
+  std::pair<double, double>
+  beam_deflection(const double E0, const double E90)
+  {
+    const double b = 10., L = 100., P = 10., G0 = 6184., G90 = 4380.;
+    const int    n = 30000;
+    const double dy = 3. / n;
+    std::vector<double> y(n), E(n), G(n);
+    double              EI = 0.;
+    for (int i = 0; i < n; ++i)
+      {
+        y[i] = (i + 0.5) * dy;
+        const bool zero_ply = (y[i] < 1. || y[i] > 2.);
+        E[i] = zero_ply ? E0 : E90;
+        G[i] = zero_ply ? G0 : G90;
+        EI += b * E[i] * (y[i] - 1.5) * (y[i] - 1.5) * dy;
+      }
+    double first_moment = 0., shear = 0.;
+    for (int i = n - 1; i >= 0; --i)
+      {
+        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
+        const double tau = P / EI * first_moment;
+        shear += L * b / P * tau * tau / G[i] * dy;
+        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
+      }
+    return {P * L * L * L / (3. * EI), shear};
+  }
+
+  std::string
+  case_text(const unsigned int dim, const std::string &assumption)
+  {
+    return "set Dimension = " + std::to_string(dim) +
+           "\n"
+           "set Plane assumption = " + assumption +
+           "\n"
+           "subsection Geometry\n"
+           "  set Stacking sequence = 0/90/0\n"
+           "  set Ply thicknesses = 1\n"
+           "  set Cells per ply = " + (dim == 2 ? "2" : "1") +
+           "\n"
+           "  set Width = 10\n"
+           "  set Cells along width = 4\n"
+           "  subsection Laminate\n"
+           "    set Length = 100\n"
+           "    set Cells along length = " + (dim == 2 ? "100" : "50") +
+           "\n"
+           "  end\n"
+           "end\n"
+           "subsection Finite elements\n"
+           "  set Degree = 2\n"
+           "end\n"
+           "subsection Boundary conditions\n"
+           "  set Clamped = 0\n"
+           "end\n"
+           "subsection Loads\n"
+           "  subsection Patch load\n"
+           "    set Boundary id = 1\n"
+           "    set Total force = 0, " + (dim == 2 ? "-10" : "0, -10") +
+           "\n"
+           "  end\n"
+           "end\n"
+           "subsection Output\n"
+           "  set Probe points = " + (dim == 2 ? "100, 1.5" : "100, 5, 1.5") +
+           "\n"
+           "end\n";
+  }
+
+  template <int dim>
+  double
+  tip_deflection(const std::string &assumption)
+  {
+    solver::SolidModel<dim> model(model_from_text<dim>(case_text(dim,
+                                                                 assumption)),
+                                  MPI_COMM_WORLD);
+    model.setup();
+    Recorder<dim> recorder;
+    solver::run_static(model, recorder);
+    return -recorder.reports.back().probes[0][dim - 1];
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const double nu21 = 0.3 * 11400. / 146800.;
+  const auto   stress = beam_deflection(146800., 11400.);
+  const auto   strain =
+    beam_deflection(146800. / (1. - 0.3 * nu21), 11400. / (1. - 0.3 * nu21));
+  if (root())
+    std::cout << std::setprecision(5) << "plane stress: bending "
+              << stress.first << " mm + shear " << stress.second << " mm\n"
+              << "plane strain: bending " << strain.first << " mm + shear "
+              << strain.second << " mm" << std::endl;
+
+  check_relative("2-D plane stress tip deflection (mm)",
+                 tip_deflection<2>("plane stress"),
+                 stress.first + stress.second,
+                 0.01);
+  check_relative("2-D plane strain tip deflection (mm)",
+                 tip_deflection<2>("plane strain"),
+                 strain.first + strain.second,
+                 0.01);
+  check_range("3-D strip tip deflection (mm)",
+              tip_deflection<3>("plane stress"),
+              0.99 * (1.0428 + stress.second),
+              1.01 * (1.0449 + stress.second));
+  return failures();
+}
