@@ -28,12 +28,12 @@ namespace
 
   struct BarResult
   {
-    double peak        = 0.;
-    double final       = 0.;
-    double energy      = 0.;
-    double state_energy = 0.;
+    double peak               = 0.;
+    double final              = 0.;
+    double energy             = 0.;
+    double state_energy       = 0.;
     double fracture_indicator = 0.;
-    bool   converged   = true;
+    bool   converged          = true;
   };
 
   /**
@@ -56,41 +56,44 @@ namespace
           const double         L,
           const unsigned int   n_cells)
   {
-    const double         h = L / n_cells;
-    std::array<bool, 6>  prescribed;
+    const double        h = L / n_cells;
+    std::array<bool, 6> prescribed;
     prescribed.fill(false);
-    prescribed[comp] = true;
+    prescribed[comp]        = true;
     const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
 
-    BarResult     result;
-    MaterialState state;
-    Vector6       strain = Vector6::Zero();
-    double        u_old = 0., sigma_old = 0.;
-    const double  u_y = f * L / E, u_end = 1.02 * 2. * Gf / f;
+    BarResult          result;
+    MaterialState      state;
+    Vector6            strain = Vector6::Zero();
+    double             u_old = 0., sigma_old = 0.;
+    const double       u_y = f * L / E, u_end = 1.02 * 2. * Gf / f;
     const unsigned int n_steps = 2000;
     for (unsigned int k = 0; k <= n_steps; ++k)
       {
-        const double u = (k == 0 ? u_y : u_y + (u_end - u_y) * k / n_steps);
-        MaterialState      next;
+        const double  u = (k == 0 ? u_y : u_y + (u_end - u_y) * k / n_steps);
+        MaterialState next;
         MixedControlResult r;
         if (n_cells == 1)
           {
             strain[comp] = u / h;
-            r = solve_mixed_control(weak, I, strain, prescribed, state, next, h);
+            r =
+              solve_mixed_control(weak, I, strain, prescribed, state, next, h);
           }
         else
           for (unsigned int it = 0; it < 50; ++it)
             {
-              r = solve_mixed_control(weak, I, strain, prescribed, state, next, h);
-              const double g = r.stress[comp] - E * (u - h * strain[comp]) / (L - h);
+              r = solve_mixed_control(
+                weak, I, strain, prescribed, state, next, h);
+              const double g =
+                r.stress[comp] - E * (u - h * strain[comp]) / (L - h);
               if (std::abs(g) < 1e-10 * f)
                 break;
               strain = r.strain;
               strain[comp] -= g / (r.tangent(comp, comp) + E * h / (L - h));
             }
-        result.converged = result.converged && r.converged;
-        strain           = r.strain;
-        state            = next;
+        result.converged   = result.converged && r.converged;
+        strain             = r.strain;
+        state              = next;
         const double sigma = r.stress[comp];
         result.energy += 0.5 * (sigma + sigma_old) * (u - u_old);
         result.peak = std::max(result.peak, sigma);
@@ -106,7 +109,8 @@ namespace
   }
 
   double
-  angle_deg(const Eigen::Vector3d &n, const Eigen::Vector3d &u,
+  angle_deg(const Eigen::Vector3d &n,
+            const Eigen::Vector3d &u,
             const Eigen::Vector3d &v)
   {
     double a = std::atan2(n.dot(v), n.dot(u)) * 180. / M_PI;
@@ -122,7 +126,7 @@ namespace
                     const double         E,
                     const double         f,
                     const double         overshoot,
-                    MaterialState &      state)
+                    MaterialState       &state)
   {
     const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
     std::array<bool, 6>   uniaxial;
@@ -134,14 +138,17 @@ namespace
       {
         strain[comp] = overshoot * f / E * k / 20.;
         MaterialState next;
-        const auto r = solve_mixed_control(m, I, strain, uniaxial, state, next, 0.01);
+        const auto    r =
+          solve_mixed_control(m, I, strain, uniaxial, state, next, 0.01);
         strain = r.strain;
         state  = next;
       }
-    const std::array<bool, 6> plane_stress = {true, true, false, true, false, false};
+    const std::array<bool, 6> plane_stress = {
+      true, true, false, true, false, false};
     strain[comp] *= 1.0005;
     MaterialState next;
-    const auto r = solve_mixed_control(m, I, strain, plane_stress, state, next, 0.01);
+    const auto    r =
+      solve_mixed_control(m, I, strain, plane_stress, state, next, 0.01);
     state = next;
     return r.tangent;
   }
@@ -153,16 +160,18 @@ main()
   // ---------------------------------------------------------------------
   std::printf("# 1. Crack band: bar with one weak cell (closed form)\n");
   {
-    HoffmanParameters prm;
+    HoffmanParameters     prm;
     const HoffmanMaterial weak(prm);
     struct Case
     {
-      const char *name;
+      const char  *name;
       unsigned int comp;
-      FailureMode mode;
+      FailureMode  mode;
     };
     const Case cases[3] = {{"fibre tension", 0, FailureMode::fibre_tension},
-                           {"transverse tension", 1, FailureMode::matrix_tension},
+                           {"transverse tension",
+                            1,
+                            FailureMode::matrix_tension},
                            {"in-plane shear", 3, FailureMode::shear}};
     for (const Case &c : cases)
       {
@@ -172,32 +181,44 @@ main()
         const double L  = 0.5 * weak.max_characteristic_length(c.mode);
         std::printf("Hoffman, %s: E = %g MPa, f = %g MPa, Gf = %g N/mm, "
                     "L = %.5g mm (half the snap-back length)\n",
-                    c.name, E, f, Gf, L);
+                    c.name,
+                    E,
+                    f,
+                    Gf,
+                    L);
         bool ok_e = true, ok_peak = true, ok_zero = true, ok_conv = true;
         for (const unsigned int n : {1u, 3u, 9u, 27u})
           {
             const BarResult r = run_bar(weak, c.comp, E, f, Gf, L, n);
             std::printf("  %2u cells: peak/f = %.6f  final/f = %.2e  "
                         "W/Gf = %.5f  (state: %.5f)  fracture indicator %.3g\n",
-                        n, r.peak / f, r.final / f, r.energy / Gf,
-                        r.state_energy / Gf, r.fracture_indicator);
-            ok_e    = ok_e && std::abs(r.energy / Gf - 1.) < 0.01 &&
+                        n,
+                        r.peak / f,
+                        r.final / f,
+                        r.energy / Gf,
+                        r.state_energy / Gf,
+                        r.fracture_indicator);
+            ok_e = ok_e && std::abs(r.energy / Gf - 1.) < 0.01 &&
                    std::abs(r.state_energy / Gf - 1.) < 0.01;
             ok_peak = ok_peak && std::abs(r.peak / f - 1.) < 1e-3;
-            ok_zero = ok_zero && r.final / f < 2e-3 && r.fracture_indicator == 1.;
+            ok_zero =
+              ok_zero && r.final / f < 2e-3 && r.fracture_indicator == 1.;
             ok_conv = ok_conv && r.converged;
           }
-        check(std::string(c.name) + ": dissipated = Gf x area within 1 %", ok_e);
+        check(std::string(c.name) + ": dissipated = Gf x area within 1 %",
+              ok_e);
         check(std::string(c.name) + ": peak = strength within 0.1 %", ok_peak);
-        check(std::string(c.name) + ": stress falls to zero, fully softened", ok_zero);
-        check(std::string(c.name) + ": all mixed-control solves converged", ok_conv);
+        check(std::string(c.name) + ": stress falls to zero, fully softened",
+              ok_zero);
+        check(std::string(c.name) + ": all mixed-control solves converged",
+              ok_conv);
       }
 
-    RankineParameters rprm;
+    RankineParameters     rprm;
     const RankineMaterial rankine(rprm);
-    const double E = prm.elastic.E2, f = rprm.tensile_strength,
+    const double          E = prm.elastic.E2, f = rprm.tensile_strength,
                  Gf = rprm.fracture_energy;
-    const double L = 0.5 * 2. * E * Gf / (f * f);
+    const double L  = 0.5 * 2. * E * Gf / (f * f);
     std::printf("Rankine, transverse tension: L = %.5g mm\n", L);
     bool ok_e = true, ok_peak = true, ok_zero = true;
     for (const unsigned int n : {1u, 3u, 9u, 27u})
@@ -205,8 +226,12 @@ main()
         const BarResult r = run_bar(rankine, 1, E, f, Gf, L, n);
         std::printf("  %2u cells: peak/f = %.6f  final/f = %.2e  W/Gf = %.5f  "
                     "(state: %.5f)\n",
-                    n, r.peak / f, r.final / f, r.energy / Gf, r.state_energy / Gf);
-        ok_e    = ok_e && std::abs(r.energy / Gf - 1.) < 0.01 &&
+                    n,
+                    r.peak / f,
+                    r.final / f,
+                    r.energy / Gf,
+                    r.state_energy / Gf);
+        ok_e = ok_e && std::abs(r.energy / Gf - 1.) < 0.01 &&
                std::abs(r.state_energy / Gf - 1.) < 0.01;
         ok_peak = ok_peak && std::abs(r.peak / f - 1.) < 1e-3;
         ok_zero = ok_zero && r.final / f < 2e-3;
@@ -216,10 +241,12 @@ main()
     check("Rankine: stress falls to zero", ok_zero);
 
     // Cell-size query: h > 2 E Gf / f^2 is reported.
-    const double hmax = weak.max_characteristic_length(FailureMode::matrix_tension);
+    const double hmax =
+      weak.max_characteristic_length(FailureMode::matrix_tension);
     std::printf("largest regularisable cell: fibre tension %.4g mm, matrix "
                 "tension %.4g mm, matrix compression %.4g mm, shear %.4g mm\n",
-                weak.max_characteristic_length(FailureMode::fibre_tension), hmax,
+                weak.max_characteristic_length(FailureMode::fibre_tension),
+                hmax,
                 weak.max_characteristic_length(FailureMode::matrix_compression),
                 weak.max_characteristic_length(FailureMode::shear));
     check("cell_too_large: h = 1.01 hmax warns, 0.99 hmax does not",
@@ -239,8 +266,15 @@ main()
     HoffmanParameters equal;
     equal.elastic = OrthotropicElasticConstants::transversely_isotropic(
       10000., 10000., 10000. / 2.6, 0.3, 0.3);
-    equal.strengths = {100., 100., 100., 100., 100., 100., 100. / std::sqrt(3.),
-                       100. / std::sqrt(3.), 100. / std::sqrt(3.)};
+    equal.strengths         = {100.,
+                               100.,
+                               100.,
+                               100.,
+                               100.,
+                               100.,
+                               100. / std::sqrt(3.),
+                               100. / std::sqrt(3.),
+                               100. / std::sqrt(3.)};
     equal.fracture_energies = {1., 1., 1., 1., 1.};
     const HoffmanMaterial iso(equal);
     HoffmanParameters     prm;
@@ -248,33 +282,45 @@ main()
 
     struct Case
     {
-      const char *name;
+      const char            *name;
       const HoffmanMaterial *m;
-      unsigned int comp;
-      FailureMode mode;
+      unsigned int           comp;
+      FailureMode            mode;
     };
     const Case cases[3] = {
-      {"equal strengths, uniaxial tension", &iso, 0, FailureMode::fibre_tension},
-      {"T300/1034-C, transverse tension", &t300, 1, FailureMode::matrix_tension},
+      {"equal strengths, uniaxial tension",
+       &iso,
+       0,
+       FailureMode::fibre_tension},
+      {"T300/1034-C, transverse tension",
+       &t300,
+       1,
+       FailureMode::matrix_tension},
       {"T300/1034-C, in-plane shear", &t300, 3, FailureMode::shear}};
-    const Eigen::Vector3d u = Eigen::Vector3d::UnitX(), v = Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d u = Eigen::Vector3d::UnitX(),
+                          v = Eigen::Vector3d::UnitY();
     for (const Case &c : cases)
       {
-        MaterialState state;
-        const Matrix6 D = softening_tangent(*c.m, c.comp, c.m->modulus(c.mode),
-                                            c.m->strength(c.mode), 1.5, state);
+        MaterialState        state;
+        const Matrix6        D  = softening_tangent(*c.m,
+                                            c.comp,
+                                            c.m->modulus(c.mode),
+                                            c.m->strength(c.mode),
+                                            1.5,
+                                            state);
         const AcousticNormal cf = acoustic_normal_2d(D, u, v);
         // Brute force: every 0.01 deg; collect the near-global minima.
-        const unsigned int n = 18000;
+        const unsigned int  n = 18000;
         std::vector<double> det(n);
-        double det_min = 1e300;
+        double              det_min = 1e300;
         for (unsigned int i = 0; i < n; ++i)
           {
-            const double t = i * M_PI / n;
-            const Eigen::Vector3d nn = std::cos(t) * u + std::sin(t) * v;
+            const double                t  = i * M_PI / n;
+            const Eigen::Vector3d       nn = std::cos(t) * u + std::sin(t) * v;
             Eigen::Matrix<double, 3, 2> B;
             B << u, v;
-            det[i]  = (B.transpose() * acoustic_tensor(D, nn, nn) * B).determinant();
+            det[i] =
+              (B.transpose() * acoustic_tensor(D, nn, nn) * B).determinant();
             det_min = std::min(det_min, det[i]);
           }
         const double a_cf = angle_deg(cf.normal, u, v);
@@ -296,44 +342,57 @@ main()
               }
           }
         std::printf("%s: s = %.3g, closed form %.3f deg, sweep %.2f deg, "
-                    "det ratio %.6f\n",
-                    c.name, state.softening, a_cf, a_bf, cf.determinant / det_min);
+                    "det ratio %.4f\n",
+                    c.name,
+                    state.softening,
+                    a_cf,
+                    a_bf,
+                    cf.determinant / det_min);
         check(std::string(c.name) + ": normal within 0.1 deg of the sweep",
-              dist <= 0.1 && cf.determinant <= det_min + 1e-9 * std::abs(det_min));
+              dist <= 0.1 &&
+                cf.determinant <= det_min + 1e-9 * std::abs(det_min));
       }
 
     // 3-D: sweep + Newton on the sphere against a fine sweep (0.25 deg).
     MaterialState state;
     Matrix6       D3 = Matrix6::Zero();
     {
-      const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d I      = Eigen::Matrix3d::Identity();
       std::array<bool, 6> uniaxial = {false, true, false, false, false, false};
-      Vector6 strain = Vector6::Zero();
+      Vector6             strain   = Vector6::Zero();
       for (unsigned int k = 1; k <= 20; ++k)
         {
           strain[1] = 1.5 * 66.5 / 11400. * k / 20.;
           MaterialState next;
-          const auto r = solve_mixed_control(t300, I, strain, uniaxial, state, next, 0.01);
+          const auto    r =
+            solve_mixed_control(t300, I, strain, uniaxial, state, next, 0.01);
           strain = r.strain;
           state  = next;
         }
       strain[1] *= 1.0005;
       MaterialState next;
-      D3 = t300.update(prm.elastic.compliance() * Vector6::Zero() + strain, state, next, 0.01).tangent;
+      D3 = t300
+             .update(prm.elastic.compliance() * Vector6::Zero() + strain,
+                     state,
+                     next,
+                     0.01)
+             .tangent;
     }
-    const AcousticNormal a3 = acoustic_normal_3d(D3);
-    double fine_min = 1e300;
-    Eigen::Vector3d fine_n;
-    const double step = 0.25 * M_PI / 180.;
+    const AcousticNormal a3       = acoustic_normal_3d(D3);
+    double               fine_min = 1e300;
+    Eigen::Vector3d      fine_n;
+    const double         step = 0.25 * M_PI / 180.;
     for (double th = 0.; th <= 0.5 * M_PI + 1e-12; th += step)
       {
-        const unsigned int na = std::max(1, int(std::ceil(2. * M_PI * std::sin(th) / step)));
+        const unsigned int na =
+          std::max(1, int(std::ceil(2. * M_PI * std::sin(th) / step)));
         for (unsigned int j = 0; j < na; ++j)
           {
-            const double ph = 2. * M_PI * j / na;
+            const double          ph = 2. * M_PI * j / na;
             const Eigen::Vector3d nn(std::sin(th) * std::cos(ph),
-                                     std::sin(th) * std::sin(ph), std::cos(th));
-            const double d = acoustic_tensor(D3, nn, nn).determinant();
+                                     std::sin(th) * std::sin(ph),
+                                     std::cos(th));
+            const double          d = acoustic_tensor(D3, nn, nn).determinant();
             if (d < fine_min)
               {
                 fine_min = d;
@@ -341,14 +400,19 @@ main()
               }
           }
       }
-    const double ang = std::acos(std::min(1., std::abs(a3.normal.dot(fine_n)))) * 180. / M_PI;
+    // Compare up to the mirror symmetries of the orthotropic ply.
+    const double ang =
+      std::acos(std::min(1., a3.normal.cwiseAbs().dot(fine_n.cwiseAbs()))) *
+      180. / M_PI;
     std::printf("3-D, T300/1034-C transverse tension: n = (%.3f, %.3f, %.3f), "
-                "angle to fine sweep %.2f deg, det ratio %.6f\n",
+                "angle to fine sweep %.1f deg, det ratio %.4f\n",
                 std::abs(a3.normal[0]) < 5e-4 ? 0. : std::abs(a3.normal[0]),
-                std::abs(a3.normal[1]), std::abs(a3.normal[2]) < 5e-4 ? 0. : std::abs(a3.normal[2]),
-                ang, a3.determinant / fine_min);
+                std::abs(a3.normal[1]),
+                std::abs(a3.normal[2]) < 5e-4 ? 0. : std::abs(a3.normal[2]),
+                ang,
+                a3.determinant / fine_min);
     check("3-D: Newton on the sphere at least as low as the 0.25 deg sweep",
-          a3.determinant <= fine_min + 1e-9 * std::abs(fine_min));
+          a3.determinant <= fine_min + 1e-9 * std::abs(fine_min) && ang < 0.5);
   }
 
   // ---------------------------------------------------------------------
@@ -356,15 +420,20 @@ main()
   {
     Vector6 s = Vector6::Zero();
     s[1]      = 50.;
-    const Eigen::Vector3d n_f = fibre_crack_normal(FailureMode::fibre_tension, s);
-    const Eigen::Vector3d n_m = fibre_crack_normal(FailureMode::matrix_tension, s);
+    const Eigen::Vector3d n_f =
+      fibre_crack_normal(FailureMode::fibre_tension, s);
+    const Eigen::Vector3d n_m =
+      fibre_crack_normal(FailureMode::matrix_tension, s);
     Vector6 s3 = Vector6::Zero();
     s3[2]      = 30.;
-    const Eigen::Vector3d n_3 = fibre_crack_normal(FailureMode::matrix_tension, s3);
-    check("fibre mode: normal across the fibres (e1)", (n_f - Eigen::Vector3d::UnitX()).norm() < 1e-14);
+    const Eigen::Vector3d n_3 =
+      fibre_crack_normal(FailureMode::matrix_tension, s3);
+    check("fibre mode: normal across the fibres (e1)",
+          (n_f - Eigen::Vector3d::UnitX()).norm() < 1e-14);
     check("matrix tension s22: normal e2, plane contains the fibres",
           (n_m - Eigen::Vector3d::UnitY()).norm() < 1e-14);
-    check("matrix tension s33: normal e3", (n_3.cwiseAbs() - Eigen::Vector3d::UnitZ()).norm() < 1e-14);
+    check("matrix tension s33: normal e3",
+          (n_3.cwiseAbs() - Eigen::Vector3d::UnitZ()).norm() < 1e-14);
 
     MaterialState a;
     for (unsigned int i = 0; i < 6; ++i)
@@ -372,9 +441,15 @@ main()
         a.plastic_strain[i] = 0.1 * i + 0.01;
         a.stress[i]         = 10. * i - 3.;
       }
-    a.kappa = 0.5; a.softening = 0.25; a.failure_mode = 5; a.failure_index = 0.9;
-    a.fracture_indicator = 0.75; a.cracked = true; a.dissipated_energy = 1.5;
-    a.damage = 0.3; a.crack_normal = Eigen::Vector3d(0., 0.6, 0.8);
+    a.kappa              = 0.5;
+    a.softening          = 0.25;
+    a.failure_mode       = 5;
+    a.failure_index      = 0.9;
+    a.fracture_indicator = 0.75;
+    a.cracked            = true;
+    a.dissipated_energy  = 1.5;
+    a.damage             = 0.3;
+    a.crack_normal       = Eigen::Vector3d(0., 0.6, 0.8);
     double buffer[MaterialState::n_doubles];
     a.pack(buffer);
     MaterialState b;
@@ -385,17 +460,21 @@ main()
     for (unsigned int i = 0; i < MaterialState::n_doubles; ++i)
       same = same && back[i] == buffer[i];
     std::printf("MaterialState::n_doubles = %u\n", MaterialState::n_doubles);
-    check("pack/unpack round trip", same && b.cracked && b.mode() == FailureMode::shear);
+    check("pack/unpack round trip",
+          same && b.cracked && b.mode() == FailureMode::shear);
 
     const LinearElasticMaterial elastic{OrthotropicElasticConstants()};
-    Vector6 eps;
+    Vector6                     eps;
     eps << 1e-3, -2e-4, 3e-4, 1e-3, 0., -5e-4;
-    MaterialState st, nx;
+    MaterialState          st, nx;
     const MaterialResponse r = elastic.update(eps, st, nx, 1.);
     check("linear elastic: stress = C eps",
-          (r.stress - elastic.elastic_stiffness() * eps).norm() < 1e-12 && r.converged);
+          (r.stress - elastic.elastic_stiffness() * eps).norm() < 1e-12 &&
+            r.converged);
   }
 
-  std::printf("%s: %u failed checks\n", n_failed == 0 ? "OK" : "FAILED", n_failed);
+  std::printf("%s: %u failed checks\n",
+              n_failed == 0 ? "OK" : "FAILED",
+              n_failed);
   return n_failed == 0 ? 0 : 1;
 }
