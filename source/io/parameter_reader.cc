@@ -5,6 +5,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace plyfrac
@@ -121,6 +122,12 @@ namespace plyfrac
               out += c;
               space = false;
             }
+        // deal.II says "Line <12> of file <case.prm>: ..."; say it plainly.
+        const std::regex located("^Line <([0-9]+)> of file <([^>]*)>: (.*)$");
+        std::smatch      match;
+        if (std::regex_match(out, match, located))
+          return match[2].str() + ", line " + match[1].str() + ": " +
+                 match[3].str();
         return out;
       }
 
@@ -254,7 +261,7 @@ namespace plyfrac
             }
           catch (const std::exception &e)
             {
-              throw InputFileError(name + ": " + plain_message(e.what()));
+              throw InputFileError(plain_message(e.what()));
             }
           run.dimension = first.get_integer("Dimension");
           names         = material::MaterialParameters::parse_names(first);
@@ -269,7 +276,7 @@ namespace plyfrac
           }
         catch (const std::exception &e)
           {
-            throw InputFileError(name + ": " + plain_message(e.what()));
+            throw InputFileError(plain_message(e.what()));
           }
 
         try

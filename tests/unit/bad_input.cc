@@ -1,0 +1,118 @@
+// Bad input (issue 2): each case must stop with one message that names the
+// entry (and the file and line where known), a non-zero exit code, and no
+// output folder. The message is printed so that a change of wording is
+// noticed; the check is that it names the entry.
+#include <plyfrac/io/application.h>
+
+#include "../tests.h"
+
+#include <filesystem>
+#include <sstream>
+
+using namespace plyfrac_tests;
+
+namespace
+{
+  const std::string good =
+    "set Dimension = 2\n"
+    "subsection Geometry\n"
+    "  set Stacking sequence = 0/90/0\n"
+    "  subsection Laminate\n"
+    "    set Length = 20\n"
+    "    set Cells along length = 10\n"
+    "  end\n"
+    "end\n"
+    "subsection Boundary conditions\n"
+    "  set Clamped = 0\n"
+    "end\n"
+    "subsection Output\n"
+    "  set Directory = bad_input_output\n"
+    "  set Print timing = false\n"
+    "end\n";
+
+  void
+  expect_error(const std::string &description,
+               const std::string &text,
+               const std::string &must_contain)
+  {
+    std::filesystem::remove_all("bad_input_output");
+    std::ostringstream out, err;
+    const int code = io::run_case_text(text, "case.prm", MPI_COMM_WORLD, out,
+                                       err);
+    std::string message = err.str();
+    if (!message.empty() && message.back() == '\n')
+      message.pop_back();
+    std::cout << description << ":\n  " << message << std::endl;
+    check("  exit code non-zero, message names '" + must_contain +
+            "', no output written",
+          code != 0 && message.find(must_contain) != std::string::npos &&
+            !std::filesystem::exists("bad_input_output"));
+  }
+
+  std::string
+  replace(std::string text, const std::string &from, const std::string &to)
+  {
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+
+  {
+    std::filesystem::remove_all("bad_input_output");
+    std::ostringstream out, err;
+    const int code = io::run_case_text(good, "case.prm", MPI_COMM_WORLD, out,
+                                       err);
+    check("the good case runs and writes its folder",
+          code == 0 && std::filesystem::exists("bad_input_output/"
+                                               "parameters.prm") &&
+            std::filesystem::exists("bad_input_output/original.prm") &&
+            std::filesystem::exists("bad_input_output/solution.pvd"));
+  }
+
+  expect_error("unknown entry",
+               replace(good, "set Length = 20", "set Lenght = 20"),
+               "Lenght");
+  expect_error("wrong type",
+               replace(good, "set Length = 20", "set Length = twenty"),
+               "Length");
+  expect_error("value out of range",
+               replace(good, "set Dimension = 2",
+                       "set Dimension = 2\nsubsection Finite elements\n"
+                       "  set Degree = 5\nend"),
+               "Degree");
+  expect_error("missing mesh file",
+               replace(good, "set Stacking sequence = 0/90/0",
+                       "set Stacking sequence = 0/90/0\n  set Type = gmsh\n"
+                       "  subsection Gmsh\n    set Mesh file = nowhere.msh\n"
+                       "    set Ply physical groups = 1, 2, 3\n  end"),
+               "Mesh file");
+  expect_error("compliance not positive definite",
+               good + "subsection Materials\n  subsection T300-1034C\n"
+                      "    set nu23 = 1.2\n  end\nend\n",
+               "nu23");
+  expect_error("a 45 degree ply in a 2-D model",
+               replace(good, "0/90/0", "0/45/0"),
+               "Stacking sequence");
+  expect_error("ply list of the wrong length",
+               replace(good, "set Stacking sequence = 0/90/0",
+                       "set Stacking sequence = 0/90/0\n"
+                       "  set Ply thicknesses = 1, 2"),
+               "Ply thicknesses");
+  expect_error("bad time history",
+               replace(good, "set Clamped = 0",
+                       "set Clamped = 0\n"
+                       "  set Prescribed displacement = 1:y:0.1:ramp(-1)"),
+               "Prescribed displacement");
+  expect_error("unknown material",
+               replace(good, "set Stacking sequence = 0/90/0",
+                       "set Stacking sequence = 0/90/0\n"
+                       "  set Ply materials = IM7"),
+               "Ply materials");
+  std::filesystem::remove_all("bad_input_output");
+  return failures();
+}
