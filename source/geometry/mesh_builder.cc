@@ -6,6 +6,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/manifold_lib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -118,12 +119,14 @@ namespace plyfrac
       void
       create_bend(const GeometryParameters &prm, Triangulation<dim> &tria)
       {
-        // Straight block in (xi, t[, z]) with xi in [0, 1] along the arc and
-        // t the radial position from the inner surface, then mapped onto the
-        // arc r = R_i + t, theta = xi * arc angle.
+        // Straight block in (xi, s[, z]) with xi in [0, 1] along the arc and
+        // s the depth below the outer surface, mapped onto the arc
+        // r = R_o - s, theta = xi * arc angle (this orientation keeps the
+        // Jacobian positive).
         std::vector<std::vector<double>> steps(dim);
         steps[0].assign(prm.cells_along_arc, 1. / prm.cells_along_arc);
         steps[1] = prm.laminate.cell_sizes_through_thickness();
+        std::reverse(steps[1].begin(), steps[1].end());
         if (dim == 3)
           steps[2].assign(prm.cells_along_width,
                           prm.width / prm.cells_along_width);
@@ -134,20 +137,34 @@ namespace plyfrac
           corner[2] = prm.width;
         GridGenerator::subdivided_hyper_rectangle(
           tria, steps, Point<dim>(), corner, true);
-        assign_plies_by_thickness(prm, tria, 1);
 
         const double inner = prm.inner_radius;
+        const double outer = inner + prm.laminate.thickness();
         const double angle = prm.arc_angle * numbers::PI / 180.;
         GridTools::transform(
-          [inner, angle](const Point<dim> &q) {
-            Point<dim>   p    = q;
-            const double r    = inner + q[1];
-            const double th   = q[0] * angle;
-            p[0]              = r * std::cos(th);
-            p[1]              = r * std::sin(th);
+          [outer, angle](const Point<dim> &q) {
+            Point<dim>   p  = q;
+            const double r  = outer - q[1];
+            const double th = q[0] * angle;
+            p[0]            = r * std::cos(th);
+            p[1]            = r * std::sin(th);
             return p;
           },
           tria);
+        // Plies by radius (ply 0 inside); inner surface 2, outer surface 3.
+        for (const auto &cell : tria.active_cell_iterators())
+          {
+            const Point<dim> c = cell->center();
+            cell->set_material_id(prm.laminate.ply_at(
+              std::hypot(c[0], c[1]) - inner));
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                {
+                  const auto id = cell->face(f)->boundary_id();
+                  if (id == 2 || id == 3)
+                    cell->face(f)->set_boundary_id(id == 2 ? 3 : 2);
+                }
+          }
         tria.set_all_manifold_ids(0);
         if (dim == 2)
           tria.set_manifold(0, PolarManifold<dim>(Point<dim>()));
