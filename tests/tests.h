@@ -2,11 +2,11 @@
 #ifndef plyfrac_tests_h
 #define plyfrac_tests_h
 
-#include <deal.II/base/mpi.h>
-
 #include <plyfrac/io/parameter_reader.h>
 #include <plyfrac/solver/explicit_solver.h>
 #include <plyfrac/solver/static_solver.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <cmath>
 #include <iomanip>
@@ -83,7 +83,7 @@ namespace plyfrac_tests
   {
   public:
     explicit Recorder(const bool every_step = false)
-      : every_step(every_step)
+        : every_step(every_step)
     {}
     bool
     wants_report(const unsigned int, const double, const bool last) override

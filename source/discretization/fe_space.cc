@@ -16,8 +16,8 @@ namespace plyfrac
     FESpace<dim>::FESpace(const parallel::distributed::Triangulation<dim> &tria,
                           const unsigned int degree,
                           const bool         curved)
-      : degree(degree)
-      , dof_handler(tria)
+        : degree(degree)
+        , dof_handler(tria)
     {
       fe.push_back(FESystem<dim>(FE_Q<dim>(degree), dim));
       quadrature.push_back(QGauss<dim>(degree + 1));

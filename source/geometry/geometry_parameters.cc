@@ -83,7 +83,10 @@ namespace plyfrac
                         "120",
                         Double(0., 359.),
                         "Angle of the arc (degrees).");
-      prm.declare_entry("Cells along arc", "48", Integer(1), "Cells along the "
+      prm.declare_entry("Cells along arc",
+                        "48",
+                        Integer(1),
+                        "Cells along the "
                         "arc.");
       prm.leave_subsection();
 
@@ -113,7 +116,7 @@ namespace plyfrac
       std::vector<T>
       expand_to_plies(const std::vector<T> &values,
                       const unsigned int    n_plies,
-                      const std::string &   entry)
+                      const std::string    &entry)
       {
         if (values.size() == 1)
           return std::vector<T>(n_plies, values[0]);
@@ -141,10 +144,10 @@ namespace plyfrac
 
     void
     GeometryParameters::parse_parameters(
-      dealii::ParameterHandler &      prm,
+      dealii::ParameterHandler       &prm,
       const std::vector<std::string> &known_materials,
       const unsigned int              dim,
-      const std::string &             input_directory)
+      const std::string              &input_directory)
     {
       using dealii::Utilities::split_string_list;
       using dealii::Utilities::string_to_double;
@@ -152,9 +155,9 @@ namespace plyfrac
 
       prm.enter_subsection("Geometry");
       const std::string type_name = prm.get("Type");
-      type = (type_name == "laminate" ? GeometryType::laminate :
-              type_name == "bend"     ? GeometryType::bend :
-                                        GeometryType::gmsh);
+      type = (type_name == "laminate" ? GeometryType::laminate
+              : type_name == "bend"   ? GeometryType::bend
+                                      : GeometryType::gmsh);
 
       std::vector<double> angles;
       try
@@ -166,10 +169,10 @@ namespace plyfrac
         {
           throw InputError("Geometry", "Stacking sequence", e.what());
         }
-      const unsigned int n_plies = angles.size();
+      const unsigned int        n_plies = angles.size();
       const std::vector<double> thicknesses =
-        expand_to_plies(string_to_double(split_string_list(
-                          prm.get("Ply thicknesses"))),
+        expand_to_plies(string_to_double(
+                          split_string_list(prm.get("Ply thicknesses"))),
                         n_plies,
                         "Ply thicknesses");
       const std::vector<std::string> materials =
@@ -177,8 +180,8 @@ namespace plyfrac
                         n_plies,
                         "Ply materials");
       const std::vector<int> cells =
-        expand_to_plies(string_to_int(split_string_list(
-                          prm.get("Cells per ply"))),
+        expand_to_plies(string_to_int(
+                          split_string_list(prm.get("Cells per ply"))),
                         n_plies,
                         "Cells per ply");
       width             = prm.get_double("Width");
@@ -202,8 +205,8 @@ namespace plyfrac
           if (found == known_materials.end())
             throw InputError("Geometry",
                              "Ply materials",
-                             "the material '" + materials[p] +
-                               "' of ply " + std::to_string(p) +
+                             "the material '" + materials[p] + "' of ply " +
+                               std::to_string(p) +
                                " is not among the names of subsection "
                                "Materials ('Names')");
           ply.material = found - known_materials.begin();

@@ -48,8 +48,8 @@ namespace plyfrac
     std::vector<double>
     Laminate::parse_stacking_sequence(const std::string &sequence)
     {
-      std::string s = strip(sequence);
-      bool symmetric = false;
+      std::string s         = strip(sequence);
+      bool        symmetric = false;
       if (!s.empty() && (s.back() == 's' || s.back() == 'S'))
         {
           symmetric = true;
@@ -59,7 +59,8 @@ namespace plyfrac
         {
           if (s.back() != ']')
             throw std::invalid_argument("unbalanced brackets in the stacking "
-                                        "sequence '" + sequence + "'");
+                                        "sequence '" +
+                                        sequence + "'");
           s = s.substr(1, s.size() - 2);
         }
       if (s.empty())
@@ -69,14 +70,14 @@ namespace plyfrac
       std::size_t         start = 0;
       while (start <= s.size())
         {
-          const std::size_t slash = std::min(s.find('/', start), s.size());
-          const std::string token = s.substr(start, slash - start);
+          const std::size_t slash      = std::min(s.find('/', start), s.size());
+          const std::string token      = s.substr(start, slash - start);
           const std::size_t underscore = token.find('_');
           unsigned int      repeat     = 1;
           std::string       angle_text = token;
           if (underscore != std::string::npos)
             {
-              angle_text = token.substr(0, underscore);
+              angle_text              = token.substr(0, underscore);
               const std::string count = token.substr(underscore + 1);
               if (count.empty() ||
                   !std::all_of(count.begin(), count.end(), ::isdigit) ||

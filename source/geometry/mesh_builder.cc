@@ -23,9 +23,9 @@ namespace plyfrac
       double
       hashed_noise(const double x, const double y, const double z, int salt)
       {
-        double v = std::sin(12.9898 * x + 78.233 * y + 37.719 * z +
-                            4.1414 * salt) *
-                   43758.5453;
+        double v =
+          std::sin(12.9898 * x + 78.233 * y + 37.719 * z + 4.1414 * salt) *
+          43758.5453;
         return v - std::floor(v) - 0.5;
       }
 
@@ -38,8 +38,7 @@ namespace plyfrac
                           const unsigned int        first_axis_cells)
       {
         std::vector<std::vector<double>> steps(dim);
-        steps[0].assign(first_axis_cells,
-                        first_axis_length / first_axis_cells);
+        steps[0].assign(first_axis_cells, first_axis_length / first_axis_cells);
         const unsigned int thickness_axis = (dim == 2 ? 1 : 2);
         steps[thickness_axis] = prm.laminate.cell_sizes_through_thickness();
         if (dim == 3)
@@ -53,7 +52,7 @@ namespace plyfrac
       template <int dim>
       void
       assign_plies_by_thickness(const GeometryParameters &prm,
-                                Triangulation<dim> &      tria,
+                                Triangulation<dim>       &tria,
                                 const unsigned int        thickness_axis)
       {
         for (const auto &cell : tria.active_cell_iterators())
@@ -66,7 +65,7 @@ namespace plyfrac
       template <int dim>
       void
       create_flat_laminate(const GeometryParameters &prm,
-                           Triangulation<dim> &      tria)
+                           Triangulation<dim>       &tria)
       {
         const auto steps =
           laminate_step_sizes<dim>(prm, prm.length, prm.cells_along_length);
@@ -155,8 +154,8 @@ namespace plyfrac
         for (const auto &cell : tria.active_cell_iterators())
           {
             const Point<dim> c = cell->center();
-            cell->set_material_id(prm.laminate.ply_at(
-              std::hypot(c[0], c[1]) - inner));
+            cell->set_material_id(
+              prm.laminate.ply_at(std::hypot(c[0], c[1]) - inner));
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary())
                 {
@@ -195,7 +194,7 @@ namespace plyfrac
           }
         for (const auto &cell : tria.active_cell_iterators())
           {
-            const auto tag = cell->material_id();
+            const auto tag   = cell->material_id();
             const auto found = std::find(prm.ply_physical_groups.begin(),
                                          prm.ply_physical_groups.end(),
                                          tag);
@@ -235,19 +234,19 @@ namespace plyfrac
     template <int dim>
     Tensor<2, 3>
     material_frame(const GeometryParameters &parameters,
-                   const Ply &               ply,
-                   const Point<dim> &        p)
+                   const Ply                &ply,
+                   const Point<dim>         &p)
     {
       // Along-laminate direction e_l, width direction e_w, normal e_n.
       Tensor<1, 3> e_l, e_w, e_n;
       if (parameters.type == GeometryType::bend)
         {
           const double theta = std::atan2(p[1], p[0]);
-          e_l[0] = -std::sin(theta);
-          e_l[1] = std::cos(theta);
-          e_n[0] = std::cos(theta);
-          e_n[1] = std::sin(theta);
-          e_w[2] = 1.;
+          e_l[0]             = -std::sin(theta);
+          e_l[1]             = std::cos(theta);
+          e_n[0]             = std::cos(theta);
+          e_n[1]             = std::sin(theta);
+          e_w[2]             = 1.;
         }
       else if (dim == 2)
         {
@@ -290,8 +289,12 @@ namespace plyfrac
     template void
     create_mesh<3>(const GeometryParameters &, Triangulation<3> &);
     template Tensor<2, 3>
-    material_frame<2>(const GeometryParameters &, const Ply &, const Point<2> &);
+    material_frame<2>(const GeometryParameters &,
+                      const Ply &,
+                      const Point<2> &);
     template Tensor<2, 3>
-    material_frame<3>(const GeometryParameters &, const Ply &, const Point<3> &);
+    material_frame<3>(const GeometryParameters &,
+                      const Ply &,
+                      const Point<3> &);
   } // namespace geometry
 } // namespace plyfrac

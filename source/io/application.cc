@@ -41,7 +41,8 @@ namespace plyfrac
       {
         std::set<types::global_dof_index> owned;
         const auto &owned_dofs = model.space->locally_owned_dofs;
-        for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+        for (const auto &cell :
+             model.space->dof_handler.active_cell_iterators())
           if (cell->is_locally_owned())
             for (const unsigned int v : cell->vertex_indices())
               {
@@ -58,9 +59,9 @@ namespace plyfrac
 
       template <int dim>
       void
-      print_summary(const solver::SolidModel<dim> & model,
-                    const solver::StepReport<dim> & last,
-                    std::ostream &                  out)
+      print_summary(const solver::SolidModel<dim> &model,
+                    const solver::StepReport<dim> &last,
+                    std::ostream                  &out)
       {
         out << "Final time " << last.time << " s";
         if (last.probes.size() > 0)
@@ -71,8 +72,8 @@ namespace plyfrac
           }
         out << "\n";
         for (const auto &r : last.reactions)
-          out << "Reaction on boundary " << int(r.first) << " (N): "
-              << r.second << "\n";
+          out << "Reaction on boundary " << int(r.first) << " (N): " << r.second
+              << "\n";
         (void)model;
       }
 
@@ -80,10 +81,10 @@ namespace plyfrac
 
       template <int dim>
       int
-      run_model(const RunParameters &         run,
+      run_model(const RunParameters                &run,
                 const solver::ModelParameters<dim> &parameters,
-                MPI_Comm                      comm,
-                std::ostream &                terminal)
+                MPI_Comm                            comm,
+                std::ostream                       &terminal)
       {
         const bool         root = Utilities::MPI::this_mpi_process(comm) == 0;
         ConditionalOStream out(terminal, root);
@@ -105,8 +106,8 @@ namespace plyfrac
         MPI_Barrier(comm);
 
         const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
-        const auto         n_cells = model.triangulation.n_global_active_cells();
-        const auto         n_dofs  = model.space->dof_handler.n_dofs();
+        const auto n_cells = model.triangulation.n_global_active_cells();
+        const auto n_dofs  = model.space->dof_handler.n_dofs();
         out << "plyfrac " << dim << "-D: " << n_cells << " cells, " << n_dofs
             << " DoFs, degree " << parameters.degree << ", " << n_ranks
             << " MPI rank(s)" << std::endl;
@@ -131,10 +132,9 @@ namespace plyfrac
                     << n_dofs * double(s.steps) / core_seconds
                     << " DoF-steps/s, " << n_q * s.steps / core_seconds
                     << " quadrature-point-steps/s, "
-                    << vertices * s.steps / core_seconds
-                    << " vertex-steps/s (" << s.wall_seconds_stepping
-                    << " s stepping, " << vertices << " vertices)"
-                    << std::endl;
+                    << vertices * s.steps / core_seconds << " vertex-steps/s ("
+                    << s.wall_seconds_stepping << " s stepping, " << vertices
+                    << " vertices)" << std::endl;
               }
           }
         else
@@ -155,8 +155,8 @@ namespace plyfrac
         if (run.output.print_timing)
           out << "Wall time " << total.wall_time() << " s" << std::endl;
         if (run.output.write_fields)
-          out << "Open " << run.output.directory << "/"
-              << run.output.base_name << ".pvd in ParaView." << std::endl;
+          out << "Open " << run.output.directory << "/" << run.output.base_name
+              << ".pvd in ParaView." << std::endl;
         return 0;
       }
 
@@ -165,14 +165,14 @@ namespace plyfrac
       int
       run_parameters(const RunParameters &run,
                      MPI_Comm             comm,
-                     std::ostream &       out,
-                     std::ostream &       err)
+                     std::ostream        &out,
+                     std::ostream        &err)
       {
         const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
         try
           {
-            return run.dimension == 2 ? run_model(run, run.model_2d, comm, out) :
-                                        run_model(run, run.model_3d, comm, out);
+            return run.dimension == 2 ? run_model(run, run.model_2d, comm, out)
+                                      : run_model(run, run.model_3d, comm, out);
           }
         catch (const InputError &e)
           {
@@ -196,8 +196,8 @@ namespace plyfrac
     run_case_text(const std::string &text,
                   const std::string &name,
                   MPI_Comm           comm,
-                  std::ostream &     out,
-                  std::ostream &     err)
+                  std::ostream      &out,
+                  std::ostream      &err)
     {
       RunParameters run;
       try

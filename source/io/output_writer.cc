@@ -14,10 +14,10 @@ namespace plyfrac
     template <int dim>
     OutputWriter<dim>::OutputWriter(const OutputParameters &parameters,
                                     MPI_Comm                comm,
-                                    std::ostream &          terminal)
-      : parameters(parameters)
-      , comm(comm)
-      , out(terminal, Utilities::MPI::this_mpi_process(comm) == 0)
+                                    std::ostream           &terminal)
+        : parameters(parameters)
+        , comm(comm)
+        , out(terminal, Utilities::MPI::this_mpi_process(comm) == 0)
     {
       wall.start();
     }
@@ -30,12 +30,12 @@ namespace plyfrac
                                     const double,
                                     const bool last_step)
     {
-      fields_due = parameters.write_fields &&
-                   (step == 0 || last_step ||
-                    (parameters.field_interval > 0 &&
-                     step % parameters.field_interval == 0));
-      statistics_due = (step == 0 || last_step ||
-                        step % parameters.statistics_interval == 0);
+      fields_due =
+        parameters.write_fields && (step == 0 || last_step ||
+                                    (parameters.field_interval > 0 &&
+                                     step % parameters.field_interval == 0));
+      statistics_due =
+        (step == 0 || last_step || step % parameters.statistics_interval == 0);
       return fields_due || statistics_due;
     }
 
@@ -45,8 +45,8 @@ namespace plyfrac
     void
     OutputWriter<dim>::report(const solver::SolidModel<dim> &model,
                               const solver::StepReport<dim> &r,
-                              const solver::VectorType &     displacement,
-                              const solver::VectorType &     velocity)
+                              const solver::VectorType      &displacement,
+                              const solver::VectorType      &velocity)
     {
       last = r;
       if (fields_due)
@@ -61,15 +61,16 @@ namespace plyfrac
     void
     OutputWriter<dim>::write_fields(const solver::SolidModel<dim> &model,
                                     const solver::StepReport<dim> &r,
-                                    const solver::VectorType &     u,
-                                    const solver::VectorType &     v)
+                                    const solver::VectorType      &u,
+                                    const solver::VectorType      &v)
     {
       const auto &space  = *model.space;
       const auto  fields = model.cell_fields(u);
 
       DataOut<dim> data_out;
       data_out.attach_dof_handler(space.dof_handler);
-      const std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      const std::vector<
+        DataComponentInterpretation::DataComponentInterpretation>
         vector_type(dim,
                     DataComponentInterpretation::component_is_part_of_vector);
       data_out.add_data_vector(u,
@@ -82,11 +83,19 @@ namespace plyfrac
                                  DataOut<dim>::type_dof_data,
                                  vector_type);
 
-      const unsigned int n_cells = model.triangulation.n_active_cells();
-      const char *global_names[6] = {"stress_xx", "stress_yy", "stress_zz",
-                                     "stress_xy", "stress_yz", "stress_zx"};
-      const char *ply_names[6]    = {"stress_11", "stress_22", "stress_33",
-                                  "stress_12", "stress_23", "stress_31"};
+      const unsigned int         n_cells = model.triangulation.n_active_cells();
+      const char                *global_names[6] = {"stress_xx",
+                                                    "stress_yy",
+                                                    "stress_zz",
+                                                    "stress_xy",
+                                                    "stress_yz",
+                                                    "stress_zx"};
+      const char                *ply_names[6]    = {"stress_11",
+                                                    "stress_22",
+                                                    "stress_33",
+                                                    "stress_12",
+                                                    "stress_23",
+                                                    "stress_31"};
       std::vector<Vector<float>> cell_data(6 + 6 + 3 + 2,
                                            Vector<float>(n_cells));
       for (const auto &cell : model.triangulation.active_cell_iterators())
@@ -115,12 +124,12 @@ namespace plyfrac
       data_out.add_data_vector(cell_data[16], "mpi_rank");
       data_out.build_patches(space.mapping[0], space.degree);
 
-      const std::string pvtu = data_out.write_vtu_with_pvtu_record(
-        parameters.directory + "/",
-        parameters.base_name,
-        pvd_records.size(),
-        comm,
-        4);
+      const std::string pvtu =
+        data_out.write_vtu_with_pvtu_record(parameters.directory + "/",
+                                            parameters.base_name,
+                                            pvd_records.size(),
+                                            comm,
+                                            4);
       pvd_records.emplace_back(r.time, pvtu);
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         {
@@ -188,10 +197,11 @@ namespace plyfrac
       last_progress = now;
       const double left =
         r.progress > 0. ? now * (1. - r.progress) / r.progress : 0.;
-      out << "  step " << r.step << "  t = " << r.time << " s  dt = "
-          << r.time_step << " s  " << std::fixed << std::setprecision(1)
-          << 100. * r.progress << " %  about " << left << " s left"
-          << std::defaultfloat << std::setprecision(6) << std::endl;
+      out << "  step " << r.step << "  t = " << r.time
+          << " s  dt = " << r.time_step << " s  " << std::fixed
+          << std::setprecision(1) << 100. * r.progress << " %  about " << left
+          << " s left" << std::defaultfloat << std::setprecision(6)
+          << std::endl;
     }
 
 

@@ -51,9 +51,13 @@ namespace plyfrac
                           "Folder for results; the run copies its input "
                           "(original.prm) and the full parameter set "
                           "(parameters.prm) there.");
-        prm.declare_entry("Base name", "solution", Patterns::Anything(),
+        prm.declare_entry("Base name",
+                          "solution",
+                          Patterns::Anything(),
                           "Base name of the .pvd/.pvtu/.vtu files.");
-        prm.declare_entry("Write fields", "true", Patterns::Bool(),
+        prm.declare_entry("Write fields",
+                          "true",
+                          Patterns::Bool(),
                           "Write VTU/PVTU/PVD files for ParaView.");
         prm.declare_entry("Field interval",
                           "0",
@@ -102,11 +106,10 @@ namespace plyfrac
       std::string
       plain_message(const std::string &what)
       {
-        const std::string key = "Additional information:";
+        const std::string key   = "Additional information:";
         std::size_t       start = what.find(key);
         std::string       text =
-          (start == std::string::npos ? what :
-                                        what.substr(start + key.size()));
+          (start == std::string::npos ? what : what.substr(start + key.size()));
         const std::size_t stack = text.find("Stacktrace:");
         if (stack != std::string::npos)
           text = text.substr(0, stack);
@@ -140,8 +143,8 @@ namespace plyfrac
                    const std::string &entry)
       {
         const std::vector<std::string> path =
-          subsection.empty() ? std::vector<std::string>() :
-                               Utilities::split_string_list(subsection, '/');
+          subsection.empty() ? std::vector<std::string>()
+                             : Utilities::split_string_list(subsection, '/');
         std::vector<std::string> stack;
         std::istringstream       in(text);
         std::string              line;
@@ -157,11 +160,9 @@ namespace plyfrac
               stack.pop_back();
             else if (l.rfind("set ", 0) == 0)
               {
-                const std::size_t eq = l.find('=');
-                const std::string name =
-                  Utilities::trim(l.substr(4, eq == std::string::npos ?
-                                                std::string::npos :
-                                                eq - 4));
+                const std::size_t eq   = l.find('=');
+                const std::string name = Utilities::trim(l.substr(
+                  4, eq == std::string::npos ? std::string::npos : eq - 4));
                 if (name == entry && stack == path)
                   return number;
               }
@@ -206,16 +207,16 @@ namespace plyfrac
 
       template <int dim>
       void
-      parse_model(ParameterHandler &              prm,
+      parse_model(ParameterHandler               &prm,
                   const std::vector<std::string> &names,
-                  const std::string &             input_directory,
-                  const std::vector<Point<3>> &   probes,
-                  solver::ModelParameters<dim> &  model)
+                  const std::string              &input_directory,
+                  const std::vector<Point<3>>    &probes,
+                  solver::ModelParameters<dim>   &model)
       {
         if (dim == 2)
-          model.assumption = prm.get("Plane assumption") == "plane strain" ?
-                               material::PlaneAssumption::plane_strain :
-                               material::PlaneAssumption::plane_stress;
+          model.assumption = prm.get("Plane assumption") == "plane strain"
+                               ? material::PlaneAssumption::plane_strain
+                               : material::PlaneAssumption::plane_stress;
         else
           model.assumption = material::PlaneAssumption::three_dimensional;
         prm.enter_subsection("Finite elements");
@@ -282,10 +283,10 @@ namespace plyfrac
         try
           {
             prm.enter_subsection("Output");
-            run.output.directory           = prm.get("Directory");
-            run.output.base_name           = prm.get("Base name");
-            run.output.write_fields        = prm.get_bool("Write fields");
-            run.output.field_interval      = prm.get_integer("Field interval");
+            run.output.directory      = prm.get("Directory");
+            run.output.base_name      = prm.get("Base name");
+            run.output.write_fields   = prm.get_bool("Write fields");
+            run.output.field_interval = prm.get_integer("Field interval");
             run.output.statistics_interval =
               prm.get_integer("Statistics interval");
             run.output.progress_interval = prm.get_double("Progress interval");
@@ -300,8 +301,7 @@ namespace plyfrac
           }
         catch (const InputError &e)
           {
-            const unsigned int line =
-              locate_entry(text, e.subsection, e.entry);
+            const unsigned int line = locate_entry(text, e.subsection, e.entry);
             std::ostringstream message;
             message << name;
             if (line > 0)

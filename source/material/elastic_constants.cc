@@ -78,7 +78,7 @@ namespace plyfrac
       // Leading principal minors of the normal block of the compliance,
       // in the order 1, 12, 123: the constant that first enters the minor
       // that turns non-positive is the one reported.
-      const Matrix6 S = compliance();
+      const Matrix6 S        = compliance();
       const double  minor_12 = S(0, 0) * S(1, 1) - S(0, 1) * S(0, 1);
       const double  minor_13 = S(0, 0) * S(2, 2) - S(0, 2) * S(0, 2);
       const double  minor_23 = S(1, 1) * S(2, 2) - S(1, 2) * S(1, 2);
@@ -86,8 +86,8 @@ namespace plyfrac
         std::ostringstream message;
         message << "the compliance of these elastic constants is not "
                 << "positive definite (no strain energy is stored for some "
-                << "strains): " << entry << " must satisfy |" << entry
-                << "| < " << limit;
+                << "strains): " << entry << " must satisfy |" << entry << "| < "
+                << limit;
         throw InvalidElasticConstants(entry, message.str());
       };
       if (!(minor_12 > 0.))
@@ -102,8 +102,7 @@ namespace plyfrac
           std::ostringstream message;
           message << "the compliance of these elastic constants is not "
                   << "positive definite: 1 - nu12 nu21 - nu23 nu32 - "
-                  << "nu13 nu31 - 2 nu21 nu32 nu13 = "
-                  << det * E1 * E2 * E3
+                  << "nu13 nu31 - 2 nu21 nu32 nu13 = " << det * E1 * E2 * E3
                   << " must be positive; reduce nu23 (or nu12, nu13)";
           throw InvalidElasticConstants("nu23", message.str());
         }

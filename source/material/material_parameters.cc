@@ -14,7 +14,7 @@ namespace plyfrac
 
     void
     MaterialParameters::declare_parameters(
-      dealii::ParameterHandler &      prm,
+      dealii::ParameterHandler       &prm,
       const std::vector<std::string> &names)
     {
       prm.enter_subsection("Materials");
@@ -43,8 +43,14 @@ namespace plyfrac
                             "11400",
                             Double(),
                             "Through-thickness modulus (MPa).");
-          prm.declare_entry("G12", "6184", Double(), "Shear modulus 1-2 (MPa).");
-          prm.declare_entry("G13", "6184", Double(), "Shear modulus 1-3 (MPa).");
+          prm.declare_entry("G12",
+                            "6184",
+                            Double(),
+                            "Shear modulus 1-2 (MPa).");
+          prm.declare_entry("G13",
+                            "6184",
+                            Double(),
+                            "Shear modulus 1-3 (MPa).");
           prm.declare_entry("G23",
                             "4380",
                             Double(),
@@ -79,8 +85,7 @@ namespace plyfrac
     MaterialParameters::parse_names(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Materials");
-      const auto names =
-        dealii::Utilities::split_string_list(prm.get("Names"));
+      const auto names = dealii::Utilities::split_string_list(prm.get("Names"));
       prm.leave_subsection();
       return names;
     }
@@ -97,14 +102,14 @@ namespace plyfrac
         {
           prm.enter_subsection(name);
           MaterialParameters m;
-          m.name = name;
+          m.name                         = name;
           OrthotropicElasticConstants &c = m.elastic;
-          c.E1   = prm.get_double("E11");
-          c.E2   = prm.get_double("E22");
-          c.G12  = prm.get_double("G12");
-          c.nu12 = prm.get_double("nu12");
-          c.nu23 = prm.get_double("nu23");
-          c.G23  = prm.get_double("G23");
+          c.E1                           = prm.get_double("E11");
+          c.E2                           = prm.get_double("E22");
+          c.G12                          = prm.get_double("G12");
+          c.nu12                         = prm.get_double("nu12");
+          c.nu23                         = prm.get_double("nu23");
+          c.G23                          = prm.get_double("G23");
           if (prm.get("Symmetry") == "orthotropic")
             {
               c.E3   = prm.get_double("E33");

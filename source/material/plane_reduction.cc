@@ -34,7 +34,7 @@ namespace plyfrac
 
 
     Vector6
-    expand_in_plane_strain(const Matrix6 &        C,
+    expand_in_plane_strain(const Matrix6         &C,
                            const PlaneAssumption  assumption,
                            const Eigen::Vector3d &in_plane_strain)
     {

@@ -19,9 +19,9 @@ namespace plyfrac
       template <int dim>
       double
       free_dot(const SolidModel<dim> &model,
-               const VectorType &     a,
-               const VectorType &     b,
-               const VectorType *     weight = nullptr)
+               const VectorType      &a,
+               const VectorType      &b,
+               const VectorType      *weight = nullptr)
       {
         double sum = 0.;
         for (const auto i : model.space->locally_owned_dofs)
@@ -34,8 +34,8 @@ namespace plyfrac
       template <int dim>
       double
       dirichlet_dot(const SolidModel<dim> &model,
-                    const VectorType &     a,
-                    const VectorType &     b)
+                    const VectorType      &a,
+                    const VectorType      &b)
       {
         double sum = 0.;
         for (const auto i : model.space->locally_owned_dofs)
@@ -72,9 +72,9 @@ namespace plyfrac
       ExplicitSummary         summary;
       summary.estimated_critical_time_step =
         estimate_critical_time_step(model, prm.power_iterations);
-      double dt = prm.time_step > 0. ?
-                    prm.time_step :
-                    prm.safety_factor * summary.estimated_critical_time_step;
+      double dt = prm.time_step > 0.
+                    ? prm.time_step
+                    : prm.safety_factor * summary.estimated_critical_time_step;
       if (prm.time_step > summary.estimated_critical_time_step)
         {
           std::ostringstream s;
@@ -86,14 +86,25 @@ namespace plyfrac
       summary.time_step = dt;
       const unsigned int n_steps =
         std::max<unsigned int>(1, std::ceil(prm.end_time / dt - 1e-9));
-      dt = prm.end_time / n_steps;
+      dt                = prm.end_time / n_steps;
       summary.time_step = dt;
 
       const VectorType &M = model.lumped_mass();
-      VectorType        u, u_old, v, a, f_int, f_int_old, f_ext, f_ext_old,
-        f_damp, residual, du, v_full, kv;
-      for (VectorType *x : {&u, &u_old, &v, &a, &f_int, &f_int_old, &f_ext,
-                            &f_ext_old, &f_damp, &residual, &du, &v_full, &kv})
+      VectorType u, u_old, v, a, f_int, f_int_old, f_ext, f_ext_old, f_damp,
+        residual, du, v_full, kv;
+      for (VectorType *x : {&u,
+                            &u_old,
+                            &v,
+                            &a,
+                            &f_int,
+                            &f_int_old,
+                            &f_ext,
+                            &f_ext_old,
+                            &f_damp,
+                            &residual,
+                            &du,
+                            &v_full,
+                            &kv})
         model.initialize_vector(*x);
 
       // Initial state: at rest, Dirichlet values of t = 0.
@@ -201,16 +212,16 @@ namespace plyfrac
           // through the residual on Dirichlet DoFs.
           du = u;
           du -= u_old;
-          E_int += 0.5 * (free_dot(model, du, f_int) +
-                          free_dot(model, du, f_int_old));
-          W_ext += 0.5 * (free_dot(model, du, f_ext) +
-                          free_dot(model, du, f_ext_old));
+          E_int +=
+            0.5 * (free_dot(model, du, f_int) + free_dot(model, du, f_int_old));
+          W_ext +=
+            0.5 * (free_dot(model, du, f_ext) + free_dot(model, du, f_ext_old));
           W_ext += dirichlet_dot(model, du, residual);
           W_damp += free_dot(model, du, f_damp);
 
-          const bool       last = (step == n_steps);
-          StepReport<dim> r    = make_report(step, last);
-          const double     mechanical = r.kinetic_energy + r.internal_energy;
+          const bool      last       = (step == n_steps);
+          StepReport<dim> r          = make_report(step, last);
+          const double    mechanical = r.kinetic_energy + r.internal_energy;
           max_energy = std::max(max_energy, std::abs(W_ext) + 1e-300);
           if (!std::isfinite(mechanical) ||
               (step > 10 &&
@@ -218,8 +229,8 @@ namespace plyfrac
                mechanical > 1e-12))
             {
               std::ostringstream s;
-              s << "explicit time integration became unstable at step "
-                << step << " (t = " << t << " s): the kinetic plus internal "
+              s << "explicit time integration became unstable at step " << step
+                << " (t = " << t << " s): the kinetic plus internal "
                 << "energy " << mechanical << " mJ exceeds "
                 << prm.energy_growth_limit << " times the work put in ("
                 << max_energy << " mJ). The time step " << dt
@@ -230,9 +241,11 @@ namespace plyfrac
                    "step was written.";
               throw RunError(s.str());
             }
-          max_energy_seen = std::max(
-            {max_energy_seen, r.kinetic_energy, r.internal_energy,
-             std::abs(W_ext), 1e-300});
+          max_energy_seen    = std::max({max_energy_seen,
+                                         r.kinetic_energy,
+                                         r.internal_energy,
+                                         std::abs(W_ext),
+                                         1e-300});
           const double scale = max_energy_seen;
           summary.max_relative_energy_error =
             std::max(summary.max_relative_energy_error,

@@ -33,13 +33,12 @@ namespace plyfrac
 
       template <int dim>
       Tensor<1, dim>
-      parse_vector(ParameterHandler & prm,
+      parse_vector(ParameterHandler  &prm,
                    const std::string &section,
                    const std::string &entry)
       {
-        const auto values =
-          Utilities::string_to_double(Utilities::split_string_list(
-            prm.get(entry)));
+        const auto values = Utilities::string_to_double(
+          Utilities::split_string_list(prm.get(entry)));
         if (values.size() < dim || values.size() > 3)
           throw InputError(section,
                            entry,
@@ -55,7 +54,7 @@ namespace plyfrac
 
 
       TimeFunction
-      parse_history(ParameterHandler & prm,
+      parse_history(ParameterHandler  &prm,
                     const std::string &section,
                     const std::string &entry)
       {
@@ -72,7 +71,7 @@ namespace plyfrac
 
 
       void
-      declare_vector(ParameterHandler & prm,
+      declare_vector(ParameterHandler  &prm,
                      const std::string &name,
                      const std::string &help)
       {
@@ -123,7 +122,9 @@ namespace plyfrac
                         "Point (mm); the load acts on the nearest mesh "
                         "vertex.");
       declare_vector(prm, "Force", "Force vector (N).");
-      prm.declare_entry("History", "constant", Patterns::Anything(),
+      prm.declare_entry("History",
+                        "constant",
+                        Patterns::Anything(),
                         history_help);
       prm.leave_subsection();
       prm.enter_subsection("Patch load");
@@ -141,12 +142,16 @@ namespace plyfrac
                      "Total force",
                      "Total force (N), spread as a uniform traction "
                      "(MPa) over the patch.");
-      prm.declare_entry("History", "constant", Patterns::Anything(),
+      prm.declare_entry("History",
+                        "constant",
+                        Patterns::Anything(),
                         history_help);
       prm.leave_subsection();
       prm.enter_subsection("Body force");
       declare_vector(prm, "Force density", "Body force density (N/mm^3).");
-      prm.declare_entry("History", "constant", Patterns::Anything(),
+      prm.declare_entry("History",
+                        "constant",
+                        Patterns::Anything(),
                         history_help);
       prm.leave_subsection();
       prm.leave_subsection();
@@ -212,7 +217,8 @@ namespace plyfrac
               throw InputError(bc,
                                "Prescribed displacement",
                                "cannot read the boundary id or the amplitude "
-                               "in '" + item + "'");
+                               "in '" +
+                                 item + "'");
             }
           p.component =
             parse_component(parts[1], dim, bc, "Prescribed displacement");
@@ -242,8 +248,8 @@ namespace plyfrac
       patch_boundary = prm.get_integer("Boundary id");
       patch_center =
         Point<dim>(parse_vector<dim>(prm, "Loads/Patch load", "Patch center"));
-      patch_size  = parse_vector<dim>(prm, "Loads/Patch load", "Patch size");
-      patch_force = parse_vector<dim>(prm, "Loads/Patch load", "Total force");
+      patch_size    = parse_vector<dim>(prm, "Loads/Patch load", "Patch size");
+      patch_force   = parse_vector<dim>(prm, "Loads/Patch load", "Total force");
       patch_history = parse_history(prm, "Loads/Patch load", "History");
       prm.leave_subsection();
       prm.enter_subsection("Body force");

@@ -9,8 +9,8 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/hp/fe_values.h>
-#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
@@ -39,7 +39,7 @@ namespace plyfrac
       /// Global 3-D stiffness reduced to the model's dimension as a tensor.
       template <int dim>
       SymmetricTensor<4, dim>
-      to_tensor(const material::Matrix6 &       C,
+      to_tensor(const material::Matrix6        &C,
                 const material::PlaneAssumption assumption)
       {
         Eigen::MatrixXd reduced;
@@ -72,9 +72,9 @@ namespace plyfrac
     template <int dim>
     SolidModel<dim>::SolidModel(const ModelParameters<dim> &parameters,
                                 MPI_Comm                    comm)
-      : comm(comm)
-      , parameters(parameters)
-      , triangulation(comm)
+        : comm(comm)
+        , parameters(parameters)
+        , triangulation(comm)
     {}
 
 
@@ -95,10 +95,11 @@ namespace plyfrac
       geometry::create_mesh(parameters.geometry, triangulation);
       triangulation.refine_global(parameters.global_refinements);
 
-      space = std::make_unique<discretization::FESpace<dim>>(
-        triangulation,
-        parameters.degree,
-        geometry::is_curved(parameters.geometry));
+      space =
+        std::make_unique<discretization::FESpace<dim>>(triangulation,
+                                                       parameters.degree,
+                                                       geometry::is_curved(
+                                                         parameters.geometry));
       space->distribute_dofs();
 
       hanging_constraints.clear();
@@ -143,14 +144,16 @@ namespace plyfrac
         if (cell->is_locally_owned())
           {
             hp_values.reinit(cell);
-            const auto &values = hp_values.get_present_fe_values();
+            const auto          &values = hp_values.get_present_fe_values();
             const geometry::Ply &ply =
               parameters.geometry.laminate.plies[cell->material_id()];
             const unsigned int base = cell->active_cell_index() * n_q_points;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
-                const Tensor<2, 3> R = geometry::material_frame(
-                  parameters.geometry, ply, values.quadrature_point(q));
+                const Tensor<2, 3> R =
+                  geometry::material_frame(parameters.geometry,
+                                           ply,
+                                           values.quadrature_point(q));
                 point_frame[base + q] = R;
                 point_stiffness[base + q] =
                   to_tensor<dim>(material::rotate_stiffness_to_global(
@@ -167,7 +170,7 @@ namespace plyfrac
     SolidModel<dim>::setup_mass()
     {
       initialize_vector(mass);
-      hp::FEValues<dim> hp_values(space->mapping,
+      hp::FEValues<dim>                    hp_values(space->mapping,
                                   space->fe,
                                   space->lumping_quadrature,
                                   update_values | update_JxW_values);
@@ -177,14 +180,13 @@ namespace plyfrac
         if (cell->is_locally_owned())
           {
             hp_values.reinit(cell);
-            const auto &       values = hp_values.get_present_fe_values();
+            const auto        &values = hp_values.get_present_fe_values();
             const unsigned int n      = values.dofs_per_cell;
-            const double       rho =
-              parameters
-                .materials[parameters.geometry.laminate
-                             .plies[cell->material_id()]
-                             .material]
-                .density;
+            const double       rho    = parameters
+                                 .materials[parameters.geometry.laminate
+                                              .plies[cell->material_id()]
+                                              .material]
+                                 .density;
             local_mass.reinit(n);
             // Gauss-Lobatto points coincide with the nodes: the mass matrix
             // integrated with them is diagonal.
@@ -217,18 +219,18 @@ namespace plyfrac
     {
       dirichlet_dofs.clear();
       reaction_dofs.clear();
-      const auto &      loading = parameters.loading;
-      auto mark = [&](const types::boundary_id id,
-                      const ComponentMask &    mask,
+      const auto &loading = parameters.loading;
+      auto        mark    = [&](const types::boundary_id id,
+                      const ComponentMask     &mask,
                       const int                prescribed_index) {
         std::map<types::global_dof_index, double> values;
-        VectorTools::interpolate_boundary_values(
-          space->mapping,
-          space->dof_handler,
-          id,
-          Functions::ZeroFunction<dim>(dim),
-          values,
-          mask);
+        VectorTools::interpolate_boundary_values(space->mapping,
+                                                 space->dof_handler,
+                                                 id,
+                                                 Functions::ZeroFunction<dim>(
+                                                   dim),
+                                                 values,
+                                                 mask);
         for (const auto &v : values)
           dirichlet_dofs[v.first] = prescribed_index;
         reaction_dofs[id]; // a reaction entry for every Dirichlet boundary
@@ -336,7 +338,7 @@ namespace plyfrac
     SolidModel<dim>::internal_force(const VectorType &u, VectorType &f) const
     {
       f = 0.;
-      hp::FEValues<dim> hp_values(space->mapping,
+      hp::FEValues<dim>                    hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
                                   update_gradients | update_JxW_values);
@@ -348,7 +350,7 @@ namespace plyfrac
         if (cell->is_locally_owned())
           {
             hp_values.reinit(cell);
-            const auto &       values = hp_values.get_present_fe_values();
+            const auto        &values = hp_values.get_present_fe_values();
             const unsigned int n      = values.dofs_per_cell;
             dofs.resize(n);
             cell->get_dof_indices(dofs);
@@ -371,8 +373,7 @@ namespace plyfrac
                 const double JxW = values.JxW(q) * thickness_scale();
                 for (unsigned int i = 0; i < n; ++i)
                   local_f(i) +=
-                    (stress *
-                     values[displacement].symmetric_gradient(i, q)) *
+                    (stress * values[displacement].symmetric_gradient(i, q)) *
                     JxW;
               }
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
@@ -386,7 +387,7 @@ namespace plyfrac
     void
     SolidModel<dim>::assemble_stiffness(
       const AffineConstraints<double> &constraints,
-      TrilinosWrappers::SparseMatrix & K) const
+      TrilinosWrappers::SparseMatrix  &K) const
     {
       if (K.m() == 0)
         {
@@ -404,7 +405,7 @@ namespace plyfrac
         }
       K = 0.;
 
-      hp::FEValues<dim> hp_values(space->mapping,
+      hp::FEValues<dim>                    hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
                                   update_gradients | update_JxW_values);
@@ -416,7 +417,7 @@ namespace plyfrac
         if (cell->is_locally_owned())
           {
             hp_values.reinit(cell);
-            const auto &       values = hp_values.get_present_fe_values();
+            const auto        &values = hp_values.get_present_fe_values();
             const unsigned int n      = values.dofs_per_cell;
             local_K.reinit(n, n);
             sym_grad.resize(n);
@@ -457,9 +458,9 @@ namespace plyfrac
       // lowest rank).
       if (loading.point_force.norm() > 0.)
         {
-          double                                          best = 1e300;
+          double                                         best = 1e300;
           typename DoFHandler<dim>::active_cell_iterator best_cell;
-          unsigned int                                    best_vertex = 0;
+          unsigned int                                   best_vertex = 0;
           for (const auto &cell : space->dof_handler.active_cell_iterators())
             if (cell->is_locally_owned())
               for (const unsigned int v : cell->vertex_indices())
@@ -473,36 +474,39 @@ namespace plyfrac
                       best_vertex = v;
                     }
                 }
-          const double global_best = Utilities::MPI::min(best, comm);
+          const double       global_best = Utilities::MPI::min(best, comm);
           const unsigned int my_rank = Utilities::MPI::this_mpi_process(comm);
           const unsigned int candidate =
-            (best <= global_best * (1. + 1e-12) + 1e-14 ? my_rank :
-                                                           numbers::invalid_unsigned_int);
+            (best <= global_best * (1. + 1e-12) + 1e-14
+               ? my_rank
+               : numbers::invalid_unsigned_int);
           const unsigned int winner = Utilities::MPI::min(candidate, comm);
           if (winner == my_rank)
             for (unsigned int d = 0; d < dim; ++d)
               {
-                const auto dof = best_cell->vertex_dof_index(
-                  best_vertex, d, best_cell->active_fe_index());
+                const auto dof =
+                  best_cell->vertex_dof_index(best_vertex,
+                                              d,
+                                              best_cell->active_fe_index());
                 point_load_vector(dof) += loading.point_force[d];
               }
           point_load_vector.compress(VectorOperation::add);
         }
 
       // Patch and body loads by quadrature.
-      hp::FEFaceValues<dim> hp_face(space->mapping,
+      hp::FEFaceValues<dim>                hp_face(space->mapping,
                                     space->fe,
                                     space->face_quadrature,
                                     update_values | update_JxW_values |
                                       update_quadrature_points);
-      hp::FEValues<dim>     hp_values(space->mapping,
+      hp::FEValues<dim>                    hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
                                   update_values | update_JxW_values);
       const FEValuesExtractors::Vector     displacement(0);
       std::vector<types::global_dof_index> dofs;
       Vector<double>                       local;
-      auto in_patch = [&](const Point<dim> &c) {
+      auto                                 in_patch = [&](const Point<dim> &c) {
         for (unsigned int d = 0; d < dim; ++d)
           if (std::abs(c[d] - loading.patch_center[d]) >
               0.5 * loading.patch_size[d] * (1. + 1e-12))
@@ -566,8 +570,9 @@ namespace plyfrac
                 local.reinit(n);
                 for (unsigned int q = 0; q < v.n_quadrature_points; ++q)
                   for (unsigned int i = 0; i < n; ++i)
-                    local(i) += loading.body_force * v[displacement].value(i, q) *
-                                v.JxW(q) * thickness_scale();
+                    local(i) += loading.body_force *
+                                v[displacement].value(i, q) * v.JxW(q) *
+                                thickness_scale();
                 hanging_constraints.distribute_local_to_global(
                   local, dofs, body_load_vector);
               }
@@ -583,8 +588,10 @@ namespace plyfrac
           ProbeLocation location;
           try
             {
-              const auto found = GridTools::find_active_cell_around_point(
-                space->mapping, space->dof_handler, p);
+              const auto found =
+                GridTools::find_active_cell_around_point(space->mapping,
+                                                         space->dof_handler,
+                                                         p);
               if (found.first.state() == IteratorState::valid &&
                   found.first->is_locally_owned())
                 {
@@ -627,9 +634,10 @@ namespace plyfrac
     Tensor<1, dim>
     SolidModel<dim>::applied_load(const double t) const
     {
-      const auto &loading = parameters.loading;
-      Tensor<1, dim> total = loading.point_history.value(t) * loading.point_force +
-                             loading.patch_history.value(t) * loading.patch_force;
+      const auto    &loading = parameters.loading;
+      Tensor<1, dim> total =
+        loading.point_history.value(t) * loading.point_force +
+        loading.patch_history.value(t) * loading.patch_force;
       total += loading.body_history.value(t) * body_total;
       return total;
     }
@@ -665,7 +673,7 @@ namespace plyfrac
           Tensor<1, dim> value;
           if (probe_locations[p].found)
             {
-              const auto &cell = probe_locations[p].cell;
+              const auto           &cell = probe_locations[p].cell;
               const Quadrature<dim> point(probe_locations[p].unit_point);
               FEValues<dim>         fv(space->mapping[0],
                                cell->get_fe(),
@@ -689,12 +697,12 @@ namespace plyfrac
     CellFields
     SolidModel<dim>::cell_fields(const VectorType &u) const
     {
-      CellFields fields;
+      CellFields         fields;
       const unsigned int n_cells = triangulation.n_active_cells();
       fields.stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.ply_stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.fibre.assign(n_cells, {{0, 0, 0}});
-      hp::FEValues<dim> hp_values(space->mapping,
+      hp::FEValues<dim>                hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
                                   update_gradients | update_JxW_values);
@@ -709,8 +717,8 @@ namespace plyfrac
             values[displacement].get_function_gradients(u, gradients);
             const geometry::Ply &ply =
               parameters.geometry.laminate.plies[cell->material_id()];
-            const unsigned int base  = cell->active_cell_index() * n_q_points;
-            const unsigned int index = cell->active_cell_index();
+            const unsigned int base   = cell->active_cell_index() * n_q_points;
+            const unsigned int index  = cell->active_cell_index();
             double             volume = 0.;
             material::Vector6  sigma_avg = material::Vector6::Zero();
             material::Vector6  ply_avg   = material::Vector6::Zero();
@@ -718,8 +726,9 @@ namespace plyfrac
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 const Eigen::Matrix3d   R = to_eigen(point_frame[base + q]);
-                const material::Matrix6 C = material::rotate_stiffness_to_global(
-                  ply_stiffness[ply.material], R);
+                const material::Matrix6 C =
+                  material::rotate_stiffness_to_global(
+                    ply_stiffness[ply.material], R);
                 const SymmetricTensor<2, dim> e = symmetrize(gradients[q]);
                 material::Vector6             eps;
                 if (dim == 2)

@@ -25,22 +25,28 @@ namespace plyfrac
                         "the last load step, at which the load histories are "
                         "evaluated.");
       prm.enter_subsection("Static");
-      prm.declare_entry("Load steps", "1", Patterns::Integer(1),
+      prm.declare_entry("Load steps",
+                        "1",
+                        Patterns::Integer(1),
                         "Number of equal load steps.");
       prm.declare_entry("Linear solver tolerance",
                         "1e-12",
                         Patterns::Double(0., 1.),
                         "CG stops when the residual falls below this "
                         "fraction of the Newton residual (dimensionless).");
-      prm.declare_entry("Max linear iterations", "2000",
-                        Patterns::Integer(1), "CG iteration limit.");
+      prm.declare_entry("Max linear iterations",
+                        "2000",
+                        Patterns::Integer(1),
+                        "CG iteration limit.");
       prm.declare_entry("Newton tolerance",
                         "1e-9",
                         Patterns::Double(0., 1.),
                         "Newton stops when |f_ext - f_int| on free DoFs falls "
                         "below this fraction of the largest force norm "
                         "(dimensionless).");
-      prm.declare_entry("Max Newton iterations", "10", Patterns::Integer(1),
+      prm.declare_entry("Max Newton iterations",
+                        "10",
+                        Patterns::Integer(1),
                         "Newton iteration limit per load step.");
       prm.leave_subsection();
       prm.enter_subsection("Explicit");
@@ -55,12 +61,18 @@ namespace plyfrac
                         Patterns::Double(0., 2.),
                         "Fraction of the estimated stable time step used "
                         "(dimensionless).");
-      prm.declare_entry("Power iterations", "60", Patterns::Integer(5),
+      prm.declare_entry("Power iterations",
+                        "60",
+                        Patterns::Integer(5),
                         "Power iterations for the largest eigenvalue of "
                         "M^-1 K.");
-      prm.declare_entry("Rayleigh alpha", "0", Patterns::Double(0.),
+      prm.declare_entry("Rayleigh alpha",
+                        "0",
+                        Patterns::Double(0.),
                         "Mass-proportional damping (1/s).");
-      prm.declare_entry("Rayleigh beta", "0", Patterns::Double(0.),
+      prm.declare_entry("Rayleigh beta",
+                        "0",
+                        Patterns::Double(0.),
                         "Stiffness-proportional damping (s).");
       prm.declare_entry("Rotation warning",
                         "5",
@@ -83,8 +95,8 @@ namespace plyfrac
     SolverParameters::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Solver");
-      type     = prm.get("Type") == "static" ? SolverType::static_implicit :
-                                               SolverType::explicit_dynamics;
+      type     = prm.get("Type") == "static" ? SolverType::static_implicit
+                                             : SolverType::explicit_dynamics;
       end_time = prm.get_double("End time");
       if (!(end_time > 0.))
         throw InputError("Solver", "End time", "must be positive (s)");

@@ -8,7 +8,6 @@
 #include <deal.II/lac/trilinos_precondition.h>
 
 #include <Teuchos_ParameterList.hpp>
-
 #include <cmath>
 #include <sstream>
 
@@ -29,13 +28,13 @@ namespace plyfrac
       std::vector<double>
       rigid_body_modes(const SolidModel<dim> &model)
       {
-        const auto &space = *model.space;
+        const auto                                   &space = *model.space;
         std::map<types::global_dof_index, Point<dim>> support_points;
         DoFTools::map_dofs_to_support_points(space.mapping,
                                              space.dof_handler,
                                              support_points);
-        const unsigned int n_modes = (dim == 2 ? 3 : 6);
-        const unsigned int n_local = space.locally_owned_dofs.n_elements();
+        const unsigned int  n_modes = (dim == 2 ? 3 : 6);
+        const unsigned int  n_local = space.locally_owned_dofs.n_elements();
         std::vector<double> modes(n_modes * n_local, 0.);
         std::vector<unsigned int> component(space.dof_handler.n_dofs(), 0);
         // Component of each owned DoF from the cells.
@@ -53,17 +52,17 @@ namespace plyfrac
         unsigned int local = 0;
         for (const auto i : space.locally_owned_dofs)
           {
-            const Point<dim> &x = support_points[i];
-            const unsigned int c = component[i];
+            const Point<dim>  &x       = support_points[i];
+            const unsigned int c       = component[i];
             modes[c * n_local + local] = 1.;
             if (dim == 2)
               modes[2 * n_local + local] = (c == 0 ? -x[1] : x[0]);
             else
               {
                 // Rotations about z, x, y.
-                const double rz[3] = {-x[1], x[0], 0.};
-                const double rx[3] = {0., -x[2], x[1]};
-                const double ry[3] = {x[2], 0., -x[0]};
+                const double rz[3]         = {-x[1], x[0], 0.};
+                const double rx[3]         = {0., -x[2], x[1]};
+                const double ry[3]         = {x[2], 0., -x[0]};
                 modes[3 * n_local + local] = rz[c];
                 modes[4 * n_local + local] = rx[c];
                 modes[5 * n_local + local] = ry[c];
@@ -93,7 +92,7 @@ namespace plyfrac
       TrilinosWrappers::SparseMatrix K;
       std::vector<double>            modes = rigid_body_modes(model);
 
-      double W_ext = 0.;
+      double     W_ext = 0.;
       VectorType f_ext_old;
       model.initialize_vector(f_ext_old);
       VectorType u_old;
@@ -132,8 +131,8 @@ namespace plyfrac
           for (;; ++iteration)
             {
               residual_of(t);
-              reference = std::max({reference, f_int.l2_norm(),
-                                    f_ext.l2_norm(), 1e-300});
+              reference =
+                std::max({reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
               // Only free DoFs carry a residual to be removed.
               VectorType rhs(residual);
               for (const auto i : model.space->locally_owned_dofs)
@@ -143,16 +142,16 @@ namespace plyfrac
               const double norm = rhs.l2_norm();
               if (!std::isfinite(norm))
                 throw RunError("the static solver's residual is not a number "
-                               "at load step " + std::to_string(step));
+                               "at load step " +
+                               std::to_string(step));
               if (norm <= prm.newton_tolerance * reference)
                 break;
               if (iteration >= prm.max_newton_iterations)
                 {
                   std::ostringstream s;
                   s << "Newton-Raphson did not converge at load step " << step
-                    << " (t = " << t << " s): residual " << norm
-                    << " N after " << iteration
-                    << " iterations, tolerance "
+                    << " (t = " << t << " s): residual " << norm << " N after "
+                    << iteration << " iterations, tolerance "
                     << prm.newton_tolerance * reference
                     << " N; use more Solver/Static/Load steps";
                   throw RunError(s.str());
@@ -169,7 +168,7 @@ namespace plyfrac
               data.higher_order_elements = (model.parameters.degree > 1);
               data.smoother_sweeps       = 2;
               data.aggregation_threshold = 0.02;
-              Teuchos::ParameterList           ml;
+              Teuchos::ParameterList              ml;
               std::unique_ptr<Epetra_MultiVector> constant_modes;
               data.set_parameters(ml, constant_modes, K);
               ml.set("null space: type", "pre-computed");
@@ -177,7 +176,7 @@ namespace plyfrac
               ml.set("null space: vectors", modes.data());
               amg.initialize(K, ml);
 
-              SolverControl control(prm.max_linear_iterations,
+              SolverControl        control(prm.max_linear_iterations,
                                     prm.linear_tolerance * norm);
               SolverCG<VectorType> cg(control);
               du = 0.;

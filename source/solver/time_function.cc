@@ -14,8 +14,8 @@ namespace plyfrac
     {
       /// The numbers inside "name(a, b)", or false if @p text is not that.
       bool
-      match_call(const std::string &  text,
-                 const std::string &  name,
+      match_call(const std::string   &text,
+                 const std::string   &name,
                  std::vector<double> &arguments)
       {
         const std::string t = dealii::Utilities::trim(text);
@@ -100,9 +100,9 @@ namespace plyfrac
           case Kind::ramp:
             return std::min(std::max(t / t1, 0.), 1.);
           case Kind::smoothstep:
-            return t <= 0. ? 0. :
-                   t >= t1 ? 1. :
-                             0.5 * (1. - std::cos(M_PI * t / t1));
+            return t <= 0.   ? 0.
+                   : t >= t1 ? 1.
+                             : 0.5 * (1. - std::cos(M_PI * t / t1));
           case Kind::triangle:
             if (t <= 0. || t >= t2)
               return 0.;

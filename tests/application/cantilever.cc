@@ -27,17 +27,17 @@ namespace
   std::pair<double, double>
   beam_deflection(const double E0, const double E90)
   {
-    const double b = 10., L = 100., P = 10., G0 = 6184., G90 = 4380.;
-    const int    n = 30000;
-    const double dy = 3. / n;
+    const double        b = 10., L = 100., P = 10., G0 = 6184., G90 = 4380.;
+    const int           n  = 30000;
+    const double        dy = 3. / n;
     std::vector<double> y(n), E(n), G(n);
     double              EI = 0.;
     for (int i = 0; i < n; ++i)
       {
-        y[i] = (i + 0.5) * dy;
+        y[i]                = (i + 0.5) * dy;
         const bool zero_ply = (y[i] < 1. || y[i] > 2.);
-        E[i] = zero_ply ? E0 : E90;
-        G[i] = zero_ply ? G0 : G90;
+        E[i]                = zero_ply ? E0 : E90;
+        G[i]                = zero_ply ? G0 : G90;
         EI += b * E[i] * (y[i] - 1.5) * (y[i] - 1.5) * dy;
       }
     double first_moment = 0., shear = 0.;
@@ -56,18 +56,21 @@ namespace
   {
     return "set Dimension = " + std::to_string(dim) +
            "\n"
-           "set Plane assumption = " + assumption +
+           "set Plane assumption = " +
+           assumption +
            "\n"
            "subsection Geometry\n"
            "  set Stacking sequence = 0/90/0\n"
            "  set Ply thicknesses = 1\n"
-           "  set Cells per ply = " + (dim == 2 ? "2" : "1") +
+           "  set Cells per ply = " +
+           (dim == 2 ? "2" : "1") +
            "\n"
            "  set Width = 10\n"
            "  set Cells along width = 4\n"
            "  subsection Laminate\n"
            "    set Length = 100\n"
-           "    set Cells along length = " + (dim == 2 ? "100" : "50") +
+           "    set Cells along length = " +
+           (dim == 2 ? "100" : "50") +
            "\n"
            "  end\n"
            "end\n"
@@ -80,12 +83,14 @@ namespace
            "subsection Loads\n"
            "  subsection Patch load\n"
            "    set Boundary id = 1\n"
-           "    set Total force = 0, " + (dim == 2 ? "-10" : "0, -10") +
+           "    set Total force = 0, " +
+           (dim == 2 ? "-10" : "0, -10") +
            "\n"
            "  end\n"
            "end\n"
            "subsection Output\n"
-           "  set Probe points = " + (dim == 2 ? "100, 1.5" : "100, 5, 1.5") +
+           "  set Probe points = " +
+           (dim == 2 ? "100, 1.5" : "100, 5, 1.5") +
            "\n"
            "end\n";
   }
@@ -94,9 +99,8 @@ namespace
   double
   tip_deflection(const std::string &assumption)
   {
-    solver::SolidModel<dim> model(model_from_text<dim>(case_text(dim,
-                                                                 assumption)),
-                                  MPI_COMM_WORLD);
+    solver::SolidModel<dim> model(
+      model_from_text<dim>(case_text(dim, assumption)), MPI_COMM_WORLD);
     model.setup();
     Recorder<dim> recorder;
     solver::run_static(model, recorder);
@@ -108,9 +112,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const double nu21 = 0.3 * 11400. / 146800.;
-  const auto   stress = beam_deflection(146800., 11400.);
-  const auto   strain =
+  const double                             nu21 = 0.3 * 11400. / 146800.;
+  const auto stress = beam_deflection(146800., 11400.);
+  const auto strain =
     beam_deflection(146800. / (1. - 0.3 * nu21), 11400. / (1. - 0.3 * nu21));
   if (root())
     std::cout << std::setprecision(5) << "plane stress: bending "

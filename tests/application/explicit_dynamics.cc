@@ -15,9 +15,9 @@
 //     stable; 1.1 x critical is detected and reported as unstable.
 #include <plyfrac/base/input_error.h>
 
-#include "../tests.h"
-
 #include <sstream>
+
+#include "../tests.h"
 
 using namespace plyfrac_tests;
 
@@ -68,16 +68,15 @@ namespace
   void
   wave_speed(const std::string &assumption, const double reference)
   {
-    solver::SolidModel<dim> model(model_from_text<dim>(bar_text(dim,
-                                                                assumption)),
-                                  MPI_COMM_WORLD);
+    solver::SolidModel<dim> model(
+      model_from_text<dim>(bar_text(dim, assumption)), MPI_COMM_WORLD);
     model.setup();
     Recorder<dim> recorder(true);
     solver::run_explicit(model, recorder);
     const double speed = 100. / (arrival(recorder, 1) - arrival(recorder, 0));
     check_relative(std::to_string(dim) + "-D " +
-                     (dim == 3 ? std::string("laterally constrained") :
-                                 assumption) +
+                     (dim == 3 ? std::string("laterally constrained")
+                               : assumption) +
                      " wave speed (mm/s)",
                    speed,
                    reference,
@@ -123,8 +122,8 @@ main(int argc, char **argv)
 
   // Energy balance over > 1000 steps.
   {
-    solver::SolidModel<2> model(model_from_text<2>(cantilever_text(
-                                  "  set End time = 2e-4\n")),
+    solver::SolidModel<2> model(model_from_text<2>(
+                                  cantilever_text("  set End time = 2e-4\n")),
                                 MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder(true);
@@ -133,25 +132,24 @@ main(int argc, char **argv)
     double max_energy = 0., max_error = 0.;
     for (const auto &r : recorder.reports)
       {
-        max_energy = std::max({max_energy, r.kinetic_energy,
-                               r.internal_energy, r.external_work});
-        max_error  = std::max(max_error, r.energy_error());
+        max_energy = std::max(
+          {max_energy, r.kinetic_energy, r.internal_energy, r.external_work});
+        max_error = std::max(max_error, r.energy_error());
       }
-    check_range("energy balance: relative error", max_error / max_energy, 0.,
-                0.005, 2);
+    check_range(
+      "energy balance: relative error", max_error / max_energy, 0., 0.005, 2);
   }
 
   // Time-step estimate and stability.
   {
-    solver::SolidModel<2> model(model_from_text<2>(cantilever_text(
-                                  "  set End time = 1e-5\n")),
+    solver::SolidModel<2> model(model_from_text<2>(
+                                  cantilever_text("  set End time = 1e-5\n")),
                                 MPI_COMM_WORLD);
     model.setup();
-    const double critical =
-      2. / std::sqrt(model.max_eigenvalue_estimate(3000));
+    const double critical = 2. / std::sqrt(model.max_eigenvalue_estimate(3000));
     const double estimate = solver::estimate_critical_time_step(model, 60);
-    check_range("time-step estimate / critical step", estimate / critical,
-                0.8, 1.0, 3);
+    check_range(
+      "time-step estimate / critical step", estimate / critical, 0.8, 1.0, 3);
 
     for (const double factor : {0.9, 1.1})
       {

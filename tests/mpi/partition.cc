@@ -3,9 +3,9 @@
 // (one rank, every rank solving alone); the displacements at 12 probe
 // points and the reactions must agree to 1e-8 relative (static: CG to
 // 1e-12; explicit: the same arithmetic up to summation order).
-#include "../tests.h"
-
 #include <sstream>
+
+#include "../tests.h"
 
 using namespace plyfrac_tests;
 
@@ -28,7 +28,8 @@ namespace
            "  set Ply thicknesses = 1\n  set Cells per ply = 2\n"
            "  set Width = 4\n  set Cells along width = 3\n"
            "  subsection Laminate\n    set Length = 100\n"
-           "    set Cells along length = " + (dim == 2 ? "60" : "30") +
+           "    set Cells along length = " +
+           (dim == 2 ? "60" : "30") +
            "\n  end\nend\n"
            "subsection Finite elements\n  set Degree = 2\nend\n"
            "subsection Boundary conditions\n  set Clamped = 0\nend\n"
@@ -37,8 +38,7 @@ namespace
            (dim == 2 ? "1, -10" : "1, 2, -10") +
            "\n    set History = ramp(1e-5)\n  end\nend\n"
            "subsection Solver\n  set Type = " +
-           (explicit_run ? "explicit\n  set End time = 2e-6\n" :
-                           "static\n") +
+           (explicit_run ? "explicit\n  set End time = 2e-6\n" : "static\n") +
            "end\nsubsection Output\n  set Probe points = " + probes.str() +
            "\nend\n";
   }
@@ -76,20 +76,19 @@ namespace
     std::string text = case_text(dim, explicit_run);
     if (dim == 2)
       text.replace(text.find("0/90/45"), 7, "0/90/0");
-    const auto   parallel = solve<dim>(text, MPI_COMM_WORLD);
-    const auto   serial   = solve<dim>(text, MPI_COMM_SELF);
-    double       diff = 0., norm = 0.;
+    const auto parallel = solve<dim>(text, MPI_COMM_WORLD);
+    const auto serial   = solve<dim>(text, MPI_COMM_SELF);
+    double     diff = 0., norm = 0.;
     for (unsigned int i = 0; i < serial.size(); ++i)
       {
         diff += std::pow(parallel[i] - serial[i], 2);
         norm += std::pow(serial[i], 2);
       }
-    const double relative = std::sqrt(diff / norm);
+    const double       relative = std::sqrt(diff / norm);
     const unsigned int n_ranks =
       dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-    check(std::to_string(dim) + "-D " +
-            (explicit_run ? "explicit" : "static") + ": " +
-            std::to_string(n_ranks) +
+    check(std::to_string(dim) + "-D " + (explicit_run ? "explicit" : "static") +
+            ": " + std::to_string(n_ranks) +
             " ranks and 1 rank agree to 1e-8 (relative norm)",
           relative < 1e-8 && norm > 0.);
   }

@@ -4,31 +4,30 @@
 // noticed; the check is that it names the entry.
 #include <plyfrac/io/application.h>
 
-#include "../tests.h"
-
 #include <filesystem>
 #include <sstream>
+
+#include "../tests.h"
 
 using namespace plyfrac_tests;
 
 namespace
 {
-  const std::string good =
-    "set Dimension = 2\n"
-    "subsection Geometry\n"
-    "  set Stacking sequence = 0/90/0\n"
-    "  subsection Laminate\n"
-    "    set Length = 20\n"
-    "    set Cells along length = 10\n"
-    "  end\n"
-    "end\n"
-    "subsection Boundary conditions\n"
-    "  set Clamped = 0\n"
-    "end\n"
-    "subsection Output\n"
-    "  set Directory = bad_input_output\n"
-    "  set Print timing = false\n"
-    "end\n";
+  const std::string good = "set Dimension = 2\n"
+                           "subsection Geometry\n"
+                           "  set Stacking sequence = 0/90/0\n"
+                           "  subsection Laminate\n"
+                           "    set Length = 20\n"
+                           "    set Cells along length = 10\n"
+                           "  end\n"
+                           "end\n"
+                           "subsection Boundary conditions\n"
+                           "  set Clamped = 0\n"
+                           "end\n"
+                           "subsection Output\n"
+                           "  set Directory = bad_input_output\n"
+                           "  set Print timing = false\n"
+                           "end\n";
 
   void
   expect_error(const std::string &description,
@@ -37,8 +36,8 @@ namespace
   {
     std::filesystem::remove_all("bad_input_output");
     std::ostringstream out, err;
-    const int code = io::run_case_text(text, "case.prm", MPI_COMM_WORLD, out,
-                                       err);
+    const int          code =
+      io::run_case_text(text, "case.prm", MPI_COMM_WORLD, out, err);
     std::string message = err.str();
     if (!message.empty() && message.back() == '\n')
       message.pop_back();
@@ -65,11 +64,12 @@ main(int argc, char **argv)
   {
     std::filesystem::remove_all("bad_input_output");
     std::ostringstream out, err;
-    const int code = io::run_case_text(good, "case.prm", MPI_COMM_WORLD, out,
-                                       err);
+    const int          code =
+      io::run_case_text(good, "case.prm", MPI_COMM_WORLD, out, err);
     check("the good case runs and writes its folder",
-          code == 0 && std::filesystem::exists("bad_input_output/"
-                                               "parameters.prm") &&
+          code == 0 &&
+            std::filesystem::exists("bad_input_output/"
+                                    "parameters.prm") &&
             std::filesystem::exists("bad_input_output/original.prm") &&
             std::filesystem::exists("bad_input_output/solution.pvd"));
   }
@@ -81,12 +81,14 @@ main(int argc, char **argv)
                replace(good, "set Length = 20", "set Length = twenty"),
                "Length");
   expect_error("value out of range",
-               replace(good, "set Dimension = 2",
+               replace(good,
+                       "set Dimension = 2",
                        "set Dimension = 2\nsubsection Finite elements\n"
                        "  set Degree = 5\nend"),
                "Degree");
   expect_error("missing mesh file",
-               replace(good, "set Stacking sequence = 0/90/0",
+               replace(good,
+                       "set Stacking sequence = 0/90/0",
                        "set Stacking sequence = 0/90/0\n  set Type = gmsh\n"
                        "  subsection Gmsh\n    set Mesh file = nowhere.msh\n"
                        "    set Ply physical groups = 1, 2, 3\n  end"),
@@ -99,17 +101,20 @@ main(int argc, char **argv)
                replace(good, "0/90/0", "0/45/0"),
                "Stacking sequence");
   expect_error("ply list of the wrong length",
-               replace(good, "set Stacking sequence = 0/90/0",
+               replace(good,
+                       "set Stacking sequence = 0/90/0",
                        "set Stacking sequence = 0/90/0\n"
                        "  set Ply thicknesses = 1, 2"),
                "Ply thicknesses");
   expect_error("bad time history",
-               replace(good, "set Clamped = 0",
+               replace(good,
+                       "set Clamped = 0",
                        "set Clamped = 0\n"
                        "  set Prescribed displacement = 1:y:0.1:ramp(-1)"),
                "Prescribed displacement");
   expect_error("unknown material",
-               replace(good, "set Stacking sequence = 0/90/0",
+               replace(good,
+                       "set Stacking sequence = 0/90/0",
                        "set Stacking sequence = 0/90/0\n"
                        "  set Ply materials = IM7"),
                "Ply materials");

@@ -62,16 +62,16 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   {
-    const auto a = geometry::Laminate::parse_stacking_sequence("[0_4/90_4/0_4]");
+    const auto a =
+      geometry::Laminate::parse_stacking_sequence("[0_4/90_4/0_4]");
     check("[0_4/90_4/0_4] has 12 plies with 90 in the middle four",
           a.size() == 12 && a[4] == 90. && a[7] == 90. && a[8] == 0.);
     const auto b = geometry::Laminate::parse_stacking_sequence("[0/90]s");
-    check("[0/90]s = 0/90/90/0",
-          b == std::vector<double>({0., 90., 90., 0.}));
+    check("[0/90]s = 0/90/90/0", b == std::vector<double>({0., 90., 90., 0.}));
   }
 
   {
-    auto p = parameters("0/90/0", 1.);
+    auto p               = parameters("0/90/0", 1.);
     p.length             = 20.;
     p.cells_along_length = 8;
     p.width              = 4.;
@@ -82,14 +82,14 @@ main(int argc, char **argv)
     check("flat 3-D laminate: 3 plies of 80 mm^3",
           v.size() == 3 && std::abs(v.at(0) - 80.) < 1e-10 &&
             std::abs(v.at(1) - 80.) < 1e-10 && std::abs(v.at(2) - 80.) < 1e-10);
-    const auto R = geometry::material_frame(p, p.laminate.plies[1],
-                                            Point<3>(1, 1, 1.5));
+    const auto R =
+      geometry::material_frame(p, p.laminate.plies[1], Point<3>(1, 1, 1.5));
     check("90 degree ply in 3-D: fibre along y, normal along z",
           std::abs(R[1][0] - 1.) < 1e-12 && std::abs(R[2][2] - 1.) < 1e-12);
   }
 
   {
-    auto p = parameters("[0_4/90_4/0_4]", 0.25);
+    auto p            = parameters("[0_4/90_4/0_4]", 0.25);
     p.type            = geometry::GeometryType::bend;
     p.inner_radius    = 10.;
     p.arc_angle       = 120.;
@@ -100,8 +100,8 @@ main(int argc, char **argv)
     for (const auto &v : tria.get_vertices())
       {
         const double r = v.norm(), th = std::atan2(v[1], v[0]) * 180. / M_PI;
-        inside = inside && r > 10. - 1e-10 && r < 13. + 1e-10 &&
-                 th > -1e-10 && th < 120. + 1e-10;
+        inside = inside && r > 10. - 1e-10 && r < 13. + 1e-10 && th > -1e-10 &&
+                 th < 120. + 1e-10;
       }
     check("bend: vertices within 10 <= r <= 13, 0 <= theta <= 120", inside);
     double area = 0.;
@@ -112,8 +112,8 @@ main(int argc, char **argv)
     for (const auto &cell : tria.active_cell_iterators())
       {
         const Point<2> c = cell->center();
-        const auto     R = geometry::material_frame(
-          p, p.laminate.plies[cell->material_id()], c);
+        const auto     R =
+          geometry::material_frame(p, p.laminate.plies[cell->material_id()], c);
         const double th = std::atan2(c[1], c[0]);
         const double a  = p.laminate.plies[cell->material_id()].angle;
         if (a == 0.)
@@ -131,8 +131,7 @@ main(int argc, char **argv)
         const double r = cell->center().norm();
         if (r > 11. && r < 12.)
           mid_plies_90 =
-            mid_plies_90 &&
-            p.laminate.plies[cell->material_id()].angle == 90.;
+            mid_plies_90 && p.laminate.plies[cell->material_id()].angle == 90.;
       }
     check("bend: the plies between r = 11 and 12 mm are the 90 degree ones",
           mid_plies_90);
@@ -140,13 +139,13 @@ main(int argc, char **argv)
     for (const auto &cell : tria.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 2)
-          inner_id = inner_id &&
-                     std::abs(cell->face(f)->center().norm() - 10.) < 1e-3;
+          inner_id =
+            inner_id && std::abs(cell->face(f)->center().norm() - 10.) < 1e-3;
     check("bend: boundary id 2 is the inner surface", inner_id);
   }
 
   {
-    auto p = parameters("0/90", 1.);
+    auto p                = parameters("0/90", 1.);
     p.type                = geometry::GeometryType::gmsh;
     p.mesh_file           = std::string(SOURCE_DIR) + "/two_plies.msh";
     p.ply_physical_groups = {1, 2};

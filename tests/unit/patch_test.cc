@@ -6,10 +6,9 @@
 // eps0 everywhere, free lateral contraction, sigma_xx = eps0 / S_xx of each
 // ply, every other stress zero. Q1 and Q2 must reproduce it to round-off:
 // tolerance 1e-10 relative to sigma_xx.
+#include <plyfrac/geometry/mesh_builder.h>
 #include <plyfrac/material/frame_rotation.h>
 #include <plyfrac/material/plane_reduction.h>
-
-#include <plyfrac/geometry/mesh_builder.h>
 
 #include "../tests.h"
 
@@ -58,8 +57,8 @@ patch(const std::string &assumption, const unsigned int degree)
     void
     report(const solver::SolidModel<dim> &m,
            const solver::StepReport<dim> &r,
-           const solver::VectorType &     u,
-           const solver::VectorType &     v) override
+           const solver::VectorType      &u,
+           const solver::VectorType      &v) override
     {
       Recorder<dim>::report(m, r, u, v);
       fields = m.cell_fields(u);
@@ -72,12 +71,12 @@ patch(const std::string &assumption, const unsigned int degree)
   for (const auto &cell : model.triangulation.active_cell_iterators())
     if (cell->is_locally_owned())
       {
-        const unsigned int i   = cell->active_cell_index();
-        const auto &       ply = parameters.geometry.laminate.plies[cell->material_id()];
+        const unsigned int i = cell->active_cell_index();
+        const auto        &ply =
+          parameters.geometry.laminate.plies[cell->material_id()];
         const material::Matrix6 C = material::rotate_stiffness_to_global(
-          parameters.materials[ply.material].elastic.stiffness(),
-          [&]() {
-            const auto     R = geometry::material_frame(parameters.geometry,
+          parameters.materials[ply.material].elastic.stiffness(), [&]() {
+            const auto      R = geometry::material_frame(parameters.geometry,
                                                     ply,
                                                     cell->center());
             Eigen::Matrix3d m;
@@ -92,8 +91,8 @@ patch(const std::string &assumption, const unsigned int degree)
         double sigma_exact;
         if (parameters.assumption == material::PlaneAssumption::plane_strain)
           sigma_exact =
-            eps0 / material::reduce_to_plane(C, parameters.assumption)
-                     .inverse()(0, 0);
+            eps0 /
+            material::reduce_to_plane(C, parameters.assumption).inverse()(0, 0);
         else
           sigma_exact = eps0 / C.inverse()(0, 0);
         const auto &s = recorder.fields.stress[i];

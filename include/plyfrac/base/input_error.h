@@ -21,9 +21,9 @@ namespace plyfrac
     InputError(const std::string &subsection,
                const std::string &entry,
                const std::string &message)
-      : std::runtime_error(message)
-      , subsection(subsection)
-      , entry(entry)
+        : std::runtime_error(message)
+        , subsection(subsection)
+        , entry(entry)
     {}
 
     /// The entry's path, "Subsection/Subsubsection/Entry".

@@ -32,18 +32,18 @@ namespace plyfrac
        *   geometry); otherwise a bilinear/trilinear one.
        */
       FESpace(const dealii::parallel::distributed::Triangulation<dim> &tria,
-              const unsigned int                                        degree,
-              const bool                                                curved);
+              const unsigned int                                       degree,
+              const bool                                               curved);
 
       /// Distribute DoFs and set the owned and relevant index sets.
       void
       distribute_dofs();
 
-      unsigned int                     degree;
-      dealii::hp::FECollection<dim>    fe;
-      dealii::hp::QCollection<dim>     quadrature;
-      dealii::hp::QCollection<dim - 1> face_quadrature;
-      dealii::hp::QCollection<dim>     lumping_quadrature;
+      unsigned int                       degree;
+      dealii::hp::FECollection<dim>      fe;
+      dealii::hp::QCollection<dim>       quadrature;
+      dealii::hp::QCollection<dim - 1>   face_quadrature;
+      dealii::hp::QCollection<dim>       lumping_quadrature;
       dealii::hp::MappingCollection<dim> mapping;
       dealii::DoFHandler<dim>            dof_handler;
       dealii::IndexSet                   locally_owned_dofs;

@@ -1,9 +1,9 @@
 #ifndef plyfrac_geometry_geometry_parameters_h
 #define plyfrac_geometry_geometry_parameters_h
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <plyfrac/geometry/laminate.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <string>
 #include <vector>
@@ -68,10 +68,10 @@ namespace plyfrac
        * (2-D: 0 and 90 only). Throws InputError naming the entry.
        */
       void
-      parse_parameters(dealii::ParameterHandler &      prm,
+      parse_parameters(dealii::ParameterHandler       &prm,
                        const std::vector<std::string> &known_materials,
                        const unsigned int              dim,
-                       const std::string &             input_directory);
+                       const std::string              &input_directory);
     };
   } // namespace geometry
 } // namespace plyfrac

@@ -1,11 +1,11 @@
 #ifndef plyfrac_geometry_mesh_builder_h
 #define plyfrac_geometry_mesh_builder_h
 
+#include <plyfrac/geometry/geometry_parameters.h>
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/grid/tria.h>
-
-#include <plyfrac/geometry/geometry_parameters.h>
 
 namespace plyfrac
 {
@@ -20,7 +20,7 @@ namespace plyfrac
      */
     template <int dim>
     void
-    create_mesh(const GeometryParameters &parameters,
+    create_mesh(const GeometryParameters   &parameters,
                 dealii::Triangulation<dim> &tria);
 
     /**
@@ -34,7 +34,7 @@ namespace plyfrac
     template <int dim>
     dealii::Tensor<2, 3>
     material_frame(const GeometryParameters &parameters,
-                   const Ply &               ply,
+                   const Ply                &ply,
                    const dealii::Point<dim> &p);
 
     /// True when the mesh is curved (a bend) and wants a higher-order mapping.

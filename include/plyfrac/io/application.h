@@ -24,8 +24,8 @@ namespace plyfrac
     run_case_text(const std::string &text,
                   const std::string &name,
                   MPI_Comm           comm,
-                  std::ostream &     out,
-                  std::ostream &     err);
+                  std::ostream      &out,
+                  std::ostream      &err);
   } // namespace io
 } // namespace plyfrac
 

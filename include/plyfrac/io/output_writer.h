@@ -1,11 +1,11 @@
 #ifndef plyfrac_io_output_writer_h
 #define plyfrac_io_output_writer_h
 
-#include <deal.II/base/conditional_ostream.h>
-#include <deal.II/base/timer.h>
-
 #include <plyfrac/io/parameter_reader.h>
 #include <plyfrac/solver/step_observer.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
 
 #include <fstream>
 #include <memory>
@@ -29,7 +29,7 @@ namespace plyfrac
     public:
       OutputWriter(const OutputParameters &parameters,
                    MPI_Comm                comm,
-                   std::ostream &          terminal);
+                   std::ostream           &terminal);
 
       bool
       wants_report(const unsigned int step,
@@ -37,10 +37,10 @@ namespace plyfrac
                    const bool         last) override;
 
       void
-      report(const solver::SolidModel<dim> & model,
-             const solver::StepReport<dim> & report,
-             const solver::VectorType &      displacement,
-             const solver::VectorType &      velocity) override;
+      report(const solver::SolidModel<dim> &model,
+             const solver::StepReport<dim> &report,
+             const solver::VectorType      &displacement,
+             const solver::VectorType      &velocity) override;
 
       void
       after_step(const solver::StepReport<dim> &report) override;
@@ -59,21 +59,21 @@ namespace plyfrac
       void
       write_fields(const solver::SolidModel<dim> &model,
                    const solver::StepReport<dim> &report,
-                   const solver::VectorType &     displacement,
-                   const solver::VectorType &     velocity);
+                   const solver::VectorType      &displacement,
+                   const solver::VectorType      &velocity);
       void
       write_statistics(const solver::StepReport<dim> &report);
 
-      OutputParameters                          parameters;
-      MPI_Comm                                  comm;
-      dealii::ConditionalOStream                out;
-      bool                                      fields_due     = false;
-      bool                                      statistics_due = false;
+      OutputParameters                            parameters;
+      MPI_Comm                                    comm;
+      dealii::ConditionalOStream                  out;
+      bool                                        fields_due     = false;
+      bool                                        statistics_due = false;
       std::vector<std::pair<double, std::string>> pvd_records;
-      std::unique_ptr<std::ofstream>            statistics;
-      dealii::Timer                             wall;
-      double                                    last_progress = 0.;
-      solver::StepReport<dim>                   last;
+      std::unique_ptr<std::ofstream>              statistics;
+      dealii::Timer                               wall;
+      double                                      last_progress = 0.;
+      solver::StepReport<dim>                     last;
     };
   } // namespace io
 } // namespace plyfrac

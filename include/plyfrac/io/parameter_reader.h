@@ -13,8 +13,8 @@ namespace plyfrac
     /// Parameters of subsection "Output".
     struct OutputParameters
     {
-      std::string  directory = "output";
-      std::string  base_name = "solution";
+      std::string directory = "output";
+      std::string base_name = "solution";
       /// Write fields every this many steps (0: only first and last).
       unsigned int field_interval = 0;
       /// Append a statistics line every this many steps.
@@ -30,14 +30,14 @@ namespace plyfrac
     /// A complete run: dimension, model and output, as read from a file.
     struct RunParameters
     {
-      unsigned int                dimension = 2;
-      std::string                 input_file;
-      std::string                 input_text;
+      unsigned int dimension = 2;
+      std::string  input_file;
+      std::string  input_text;
       /// The complete parameter set (every entry) in .prm format.
-      std::string                 full_parameters;
-      OutputParameters            output;
-      solver::ModelParameters<2>  model_2d;
-      solver::ModelParameters<3>  model_3d;
+      std::string                full_parameters;
+      OutputParameters           output;
+      solver::ModelParameters<2> model_2d;
+      solver::ModelParameters<3> model_3d;
     };
 
     /**

@@ -68,8 +68,8 @@ namespace plyfrac
     {
       InvalidElasticConstants(const std::string &entry,
                               const std::string &message)
-        : std::invalid_argument(message)
-        , entry(entry)
+          : std::invalid_argument(message)
+          , entry(entry)
       {}
       /// Name of the offending constant, as in the parameter file.
       std::string entry;

@@ -1,9 +1,9 @@
 #ifndef plyfrac_material_material_parameters_h
 #define plyfrac_material_material_parameters_h
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <plyfrac/material/elastic_constants.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <string>
 #include <vector>
@@ -26,7 +26,7 @@ namespace plyfrac
 
       /// Declare "Materials/Names" and one subsection per name in @p names.
       static void
-      declare_parameters(dealii::ParameterHandler &      prm,
+      declare_parameters(dealii::ParameterHandler       &prm,
                          const std::vector<std::string> &names);
 
       /// The names of "Materials/Names" (also used by a first reading pass).

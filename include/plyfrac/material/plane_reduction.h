@@ -35,7 +35,7 @@ namespace plyfrac
      * out-of-plane stresses vanish in plane stress.
      */
     Vector6
-    expand_in_plane_strain(const Matrix6 &        C,
+    expand_in_plane_strain(const Matrix6         &C,
                            const PlaneAssumption  assumption,
                            const Eigen::Vector3d &in_plane_strain);
   } // namespace material

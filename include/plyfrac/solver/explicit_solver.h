@@ -10,7 +10,7 @@ namespace plyfrac
     /// Figures of an explicit run.
     struct ExplicitSummary
     {
-      unsigned int steps = 0;
+      unsigned int steps     = 0;
       double       time_step = 0.;
       /// Stable step estimated by power iteration (s), before the safety
       /// factor.

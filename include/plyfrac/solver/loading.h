@@ -1,12 +1,12 @@
 #ifndef plyfrac_solver_loading_h
 #define plyfrac_solver_loading_h
 
+#include <plyfrac/solver/time_function.h>
+
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
-
-#include <plyfrac/solver/time_function.h>
 
 #include <vector>
 
@@ -17,7 +17,7 @@ namespace plyfrac
     /// A displacement component prescribed on a boundary: u_c = a f(t).
     struct PrescribedDisplacement
     {
-      dealii::types::boundary_id boundary = 0;
+      dealii::types::boundary_id boundary  = 0;
       unsigned int               component = 0;
       /// Amplitude a (mm).
       double       amplitude = 0.;
@@ -34,8 +34,7 @@ namespace plyfrac
       std::vector<dealii::types::boundary_id> clamped;
       /// Symmetry (roller) planes: boundary id and the normal component
       /// that is held at zero.
-      std::vector<std::pair<dealii::types::boundary_id, unsigned int>>
-                                          symmetry;
+      std::vector<std::pair<dealii::types::boundary_id, unsigned int>> symmetry;
       std::vector<PrescribedDisplacement> prescribed;
 
       // Point load (N) at the mesh vertex nearest to the position (mm).

@@ -1,12 +1,12 @@
 #ifndef plyfrac_solver_model_parameters_h
 #define plyfrac_solver_model_parameters_h
 
-#include <deal.II/base/point.h>
-
 #include <plyfrac/geometry/geometry_parameters.h>
 #include <plyfrac/material/material_parameters.h>
 #include <plyfrac/material/plane_reduction.h>
 #include <plyfrac/solver/loading.h>
+
+#include <deal.II/base/point.h>
 
 #include <string>
 #include <vector>
@@ -61,15 +61,15 @@ namespace plyfrac
     struct ModelParameters
     {
       material::PlaneAssumption assumption =
-        (dim == 3 ? material::PlaneAssumption::three_dimensional :
-                    material::PlaneAssumption::plane_stress);
-      geometry::GeometryParameters               geometry;
-      std::vector<material::MaterialParameters>  materials;
-      LoadingParameters<dim>                     loading;
-      SolverParameters                           solver;
-      unsigned int                               degree             = 1;
-      unsigned int                               global_refinements = 0;
-      std::vector<dealii::Point<dim>>            probes;
+        (dim == 3 ? material::PlaneAssumption::three_dimensional
+                  : material::PlaneAssumption::plane_stress);
+      geometry::GeometryParameters              geometry;
+      std::vector<material::MaterialParameters> materials;
+      LoadingParameters<dim>                    loading;
+      SolverParameters                          solver;
+      unsigned int                              degree             = 1;
+      unsigned int                              global_refinements = 0;
+      std::vector<dealii::Point<dim>>           probes;
     };
   } // namespace solver
 } // namespace plyfrac

@@ -1,16 +1,16 @@
 #ifndef plyfrac_solver_solid_model_h
 #define plyfrac_solver_solid_model_h
 
+#include <plyfrac/discretization/fe_space.h>
+#include <plyfrac/material/elastic_constants.h>
+#include <plyfrac/solver/model_parameters.h>
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
-
-#include <plyfrac/discretization/fe_space.h>
-#include <plyfrac/material/elastic_constants.h>
-#include <plyfrac/solver/model_parameters.h>
 
 #include <map>
 #include <memory>
@@ -76,7 +76,7 @@ namespace plyfrac
        */
       void
       assemble_stiffness(const dealii::AffineConstraints<double> &constraints,
-                         dealii::TrilinosWrappers::SparseMatrix &  K) const;
+                         dealii::TrilinosWrappers::SparseMatrix  &K) const;
 
       /// True if DoF i carries a Dirichlet condition.
       bool
@@ -87,9 +87,9 @@ namespace plyfrac
 
       /// Hanging-node constraints plus Dirichlet values of time t.
       void
-      make_constraints(const double                 t,
+      make_constraints(const double                       t,
                        dealii::AffineConstraints<double> &constraints,
-                       const bool                   homogeneous) const;
+                       const bool                         homogeneous) const;
 
       /// Set the Dirichlet DoFs of @p u (owned entries) to their values at t.
       void
@@ -128,11 +128,11 @@ namespace plyfrac
       double
       max_eigenvalue_estimate(const unsigned int n) const;
 
-      MPI_Comm                                        comm;
-      ModelParameters<dim>                            parameters;
+      MPI_Comm                                          comm;
+      ModelParameters<dim>                              parameters;
       dealii::parallel::distributed::Triangulation<dim> triangulation;
-      std::unique_ptr<discretization::FESpace<dim>>   space;
-      dealii::AffineConstraints<double>               hanging_constraints;
+      std::unique_ptr<discretization::FESpace<dim>>     space;
+      dealii::AffineConstraints<double>                 hanging_constraints;
 
     private:
       void
@@ -148,7 +148,7 @@ namespace plyfrac
       double
       thickness_scale() const;
 
-      std::vector<material::Matrix6>            ply_stiffness;
+      std::vector<material::Matrix6>               ply_stiffness;
       std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;
       std::vector<dealii::Tensor<2, 3>>            point_frame;
       unsigned int                                 n_q_points = 0;
@@ -157,9 +157,9 @@ namespace plyfrac
       /// Dirichlet DoFs (locally relevant) and the index of the prescribed
       /// condition that sets them (-1: zero).
       std::map<dealii::types::global_dof_index, int> dirichlet_dofs;
-      std::map<dealii::types::boundary_id,
-               std::vector<std::pair<dealii::types::global_dof_index,
-                                     unsigned int>>>
+      std::map<
+        dealii::types::boundary_id,
+        std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>>
         reaction_dofs;
 
       VectorType point_load_vector, patch_load_vector, body_load_vector;
@@ -168,9 +168,9 @@ namespace plyfrac
 
       struct ProbeLocation
       {
-        bool                     found = false;
+        bool                                                   found = false;
         typename dealii::DoFHandler<dim>::active_cell_iterator cell;
-        dealii::Point<dim>       unit_point;
+        dealii::Point<dim>                                     unit_point;
       };
       std::vector<ProbeLocation> probe_locations;
     };

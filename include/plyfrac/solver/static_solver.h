@@ -10,12 +10,12 @@ namespace plyfrac
     /// Figures of a static run.
     struct StaticSummary
     {
-      unsigned int steps                  = 0;
-      unsigned int newton_iterations      = 0;
-      unsigned int linear_iterations      = 0;
-      unsigned int n_dofs                 = 0;
-      double       wall_seconds_linear    = 0.;
-      double       wall_seconds_assembly  = 0.;
+      unsigned int steps                 = 0;
+      unsigned int newton_iterations     = 0;
+      unsigned int linear_iterations     = 0;
+      unsigned int n_dofs                = 0;
+      double       wall_seconds_linear   = 0.;
+      double       wall_seconds_assembly = 0.;
     };
 
     /**

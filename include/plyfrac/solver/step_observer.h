@@ -1,10 +1,10 @@
 #ifndef plyfrac_solver_step_observer_h
 #define plyfrac_solver_step_observer_h
 
+#include <plyfrac/solver/solid_model.h>
+
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
-
-#include <plyfrac/solver/solid_model.h>
 
 #include <map>
 #include <string>
@@ -18,16 +18,16 @@ namespace plyfrac
     template <int dim>
     struct StepReport
     {
-      unsigned int step      = 0;
-      double       time      = 0.;
-      double       time_step = 0.;
-      double       kinetic_energy  = 0.;
-      double       internal_energy = 0.;
-      double       external_work   = 0.;
-      double       damping_work    = 0.;
-      dealii::Tensor<1, dim>                                 applied_load;
+      unsigned int           step            = 0;
+      double                 time            = 0.;
+      double                 time_step       = 0.;
+      double                 kinetic_energy  = 0.;
+      double                 internal_energy = 0.;
+      double                 external_work   = 0.;
+      double                 damping_work    = 0.;
+      dealii::Tensor<1, dim> applied_load;
       std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> reactions;
-      std::vector<dealii::Tensor<1, dim>>                    probes;
+      std::vector<dealii::Tensor<1, dim>>                          probes;
       unsigned int newton_iterations = 0;
       unsigned int linear_iterations = 0;
       /// Fraction of the run done (0..1), for progress reports.
@@ -54,14 +54,16 @@ namespace plyfrac
 
       /// Whether step @p step at time @p t wants a full report.
       virtual bool
-      wants_report(const unsigned int step, const double t, const bool last) = 0;
+      wants_report(const unsigned int step,
+                   const double       t,
+                   const bool         last) = 0;
 
       /// A full report, with the displacement and velocity (ghosted).
       virtual void
-      report(const SolidModel<dim> & model,
-             const StepReport<dim> & report,
-             const VectorType &      displacement,
-             const VectorType &      velocity) = 0;
+      report(const SolidModel<dim> &model,
+             const StepReport<dim> &report,
+             const VectorType      &displacement,
+             const VectorType      &velocity) = 0;
 
       /// Called after every step (cheap; e.g. a progress line).
       virtual void
