@@ -59,9 +59,7 @@ namespace plyfrac
 
       template <int dim>
       void
-      print_summary(const solver::SolidModel<dim> &model,
-                    const solver::StepReport<dim> &last,
-                    std::ostream                  &out)
+      print_summary(const solver::StepReport<dim> &last, std::ostream &out)
       {
         out << "Final time " << last.time << " s";
         if (last.probes.size() > 0)
@@ -74,7 +72,6 @@ namespace plyfrac
         for (const auto &r : last.reactions)
           out << "Reaction on boundary " << int(r.first) << " (N): " << r.second
               << "\n";
-        (void)model;
       }
 
 
@@ -119,7 +116,7 @@ namespace plyfrac
             out << "Explicit: " << s.steps << " steps of " << s.time_step
                 << " s (estimated stable step "
                 << s.estimated_critical_time_step << " s)" << std::endl;
-            print_summary(model, writer.last_report(), terminal);
+            print_summary(writer.last_report(), terminal);
             if (run.output.print_timing)
               {
                 const double core_seconds = s.wall_seconds_stepping * n_ranks;
@@ -143,7 +140,7 @@ namespace plyfrac
             out << "Static: " << s.steps << " load step(s), "
                 << s.newton_iterations << " Newton iteration(s), "
                 << s.linear_iterations << " CG iteration(s)" << std::endl;
-            print_summary(model, writer.last_report(), terminal);
+            print_summary(writer.last_report(), terminal);
             if (run.output.print_timing && s.linear_iterations > 0)
               out << std::setprecision(4) << "Linear solver: "
                   << 1e6 * s.wall_seconds_linear * n_ranks /

@@ -64,8 +64,9 @@ namespace plyfrac
                                     const solver::VectorType      &u,
                                     const solver::VectorType      &v)
     {
-      const auto &space  = *model.space;
-      const auto  fields = model.cell_fields(u);
+      const auto              &space = *model.space;
+      const solver::CellFields fields =
+        r.fields ? *r.fields : model.cell_fields(u);
 
       DataOut<dim> data_out;
       data_out.attach_dof_handler(space.dof_handler);

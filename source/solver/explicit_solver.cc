@@ -12,41 +12,6 @@ namespace plyfrac
   {
     using namespace dealii;
 
-    namespace
-    {
-      /// Sum of a_i b_i w_i over owned DoFs that are not hanging-node
-      /// constrained, over all ranks.
-      template <int dim>
-      double
-      free_dot(const SolidModel<dim> &model,
-               const VectorType      &a,
-               const VectorType      &b,
-               const VectorType      *weight = nullptr)
-      {
-        double sum = 0.;
-        for (const auto i : model.space->locally_owned_dofs)
-          if (!model.hanging_constraints.is_constrained(i))
-            sum += a(i) * b(i) * (weight ? (*weight)(i) : 1.);
-        return Utilities::MPI::sum(sum, model.comm);
-      }
-
-      /// Same, only over Dirichlet DoFs.
-      template <int dim>
-      double
-      dirichlet_dot(const SolidModel<dim> &model,
-                    const VectorType      &a,
-                    const VectorType      &b)
-      {
-        double sum = 0.;
-        for (const auto i : model.space->locally_owned_dofs)
-          if (model.is_dirichlet(i))
-            sum += a(i) * b(i);
-        return Utilities::MPI::sum(sum, model.comm);
-      }
-    } // namespace
-
-
-
     template <int dim>
     double
     estimate_critical_time_step(const SolidModel<dim> &model,
@@ -117,14 +82,19 @@ namespace plyfrac
         model.internal_force(u, f_int);
         model.external_force(time, f_ext);
       };
+      const unsigned int n_local = u.locally_owned_size();
+      const auto        &weight  = model.energy_weights();
       // Acceleration on free DoFs; Dirichlet DoFs follow their prescribed
-      // motion (a from the second difference is not needed for the balance,
-      // their reaction enters through the residual).
+      // motion (their reaction enters the energy through the residual).
       auto compute_acceleration = [&]() {
-        for (const auto i : model.space->locally_owned_dofs)
-          residual(i) = f_int(i) + f_damp(i) - f_ext(i);
-        for (const auto i : model.space->locally_owned_dofs)
-          a(i) = model.is_dirichlet(i) ? 0. : -residual(i) / M(i);
+        for (unsigned int k = 0; k < n_local; ++k)
+          {
+            const double r = f_int.local_element(k) + f_damp.local_element(k) -
+                             f_ext.local_element(k);
+            residual.local_element(k) = r;
+            a.local_element(k) =
+              model.is_dirichlet_local(k) ? 0. : -r / M.local_element(k);
+          }
         model.hanging_constraints.distribute(a);
       };
 
@@ -132,21 +102,45 @@ namespace plyfrac
       f_damp = 0.;
       compute_acceleration();
 
-      double E_int = 0., W_ext = 0., W_damp = 0.;
-      double max_energy = 0., max_energy_seen = 0.;
+      // Energies (mJ), integrated with the trapezoidal rule.
+      double E_int = 0., W_ext = 0., W_damp = 0., E_kin = 0.;
+      // One pass over the owned DoFs and one reduction per step: the
+      // increments of E_int, W_ext (loads and supports), W_damp, and the
+      // kinetic energy with the full-step velocity v_n = v_{n-1/2} + dt/2 a_n
+      // (on Dirichlet DoFs the prescribed v_{n-1/2}).
+      auto update_energies = [&]() {
+        double local[4] = {0., 0., 0., 0.}, global[4];
+        for (unsigned int k = 0; k < n_local; ++k)
+          {
+            const double w  = weight[k];
+            const double du = u.local_element(k) - u_old.local_element(k);
+            local[0] += 0.5 * w * du *
+                        (f_int.local_element(k) + f_int_old.local_element(k));
+            local[1] += 0.5 * w * du *
+                        (f_ext.local_element(k) + f_ext_old.local_element(k));
+            if (model.is_dirichlet_local(k))
+              local[1] += du * residual.local_element(k);
+            local[2] += w * du * f_damp.local_element(k);
+            const double v_n =
+              model.is_dirichlet_local(k)
+                ? v.local_element(k)
+                : v.local_element(k) + 0.5 * dt * a.local_element(k);
+            local[3] += 0.5 * w * M.local_element(k) * v_n * v_n;
+          }
+        dealii::Utilities::MPI::sum(local, model.comm, global);
+        E_int += global[0];
+        W_ext += global[1];
+        W_damp += global[2];
+        E_kin = global[3];
+      };
+
+      double max_work = 0., max_energy = 0.;
       auto   make_report = [&](const unsigned int step, const bool last) {
         StepReport<dim> r;
-        r.step      = step;
-        r.time      = t;
-        r.time_step = dt;
-        // Full-step velocity v_n = v_{n-1/2} + dt/2 a_n.
-        v_full = v;
-        v_full.add(0.5 * dt, a);
-        model.zero_dirichlet(v_full);
-        for (const auto i : model.space->locally_owned_dofs)
-          if (model.is_dirichlet(i))
-            v_full(i) = v(i);
-        r.kinetic_energy  = 0.5 * free_dot(model, v_full, v_full, &M);
+        r.step            = step;
+        r.time            = t;
+        r.time_step       = dt;
+        r.kinetic_energy  = E_kin;
         r.internal_energy = E_int;
         r.external_work   = W_ext;
         r.damping_work    = W_damp;
@@ -158,8 +152,23 @@ namespace plyfrac
       auto full_report = [&](StepReport<dim> &r) {
         r.applied_load = model.applied_load(t);
         r.reactions    = model.reactions(residual);
+        if (observer.wants_fields() || r.last)
+          {
+            u.update_ghost_values();
+            r.fields = std::make_shared<const CellFields>(model.cell_fields(u));
+            if (r.fields->max_rotation > prm.rotation_warning)
+              observer.message("Warning: a cell rotates by " +
+                               std::to_string(r.fields->max_rotation) +
+                               " degrees at t = " + std::to_string(t) +
+                               " s; plyfrac's kinematics are small-strain");
+          }
         u.update_ghost_values();
         r.probes = model.probe_values(u);
+        // Full-step velocity for output.
+        v_full = v;
+        v_full.add(0.5 * dt, a);
+        for (const auto &d : model.owned_dirichlet_dofs())
+          v_full.local_element(d.first) = v.local_element(d.first);
         v_full.update_ghost_values();
         observer.report(model, r, u, v_full);
         v_full.zero_out_ghost_values();
@@ -184,9 +193,9 @@ namespace plyfrac
           v.add(dt, a);
           u.add(dt, v);
           model.apply_dirichlet_values(t_new, u);
-          for (const auto i : model.space->locally_owned_dofs)
-            if (model.is_dirichlet(i))
-              v(i) = (u(i) - u_old(i)) / dt;
+          for (const auto &d : model.owned_dirichlet_dofs())
+            v.local_element(d.first) =
+              (u.local_element(d.first) - u_old.local_element(d.first)) / dt;
           model.hanging_constraints.distribute(u);
           model.hanging_constraints.distribute(v);
           t = t_new;
@@ -196,8 +205,9 @@ namespace plyfrac
           f_damp = 0.;
           if (prm.rayleigh_alpha > 0. || prm.rayleigh_beta > 0.)
             {
-              for (const auto i : model.space->locally_owned_dofs)
-                f_damp(i) = prm.rayleigh_alpha * M(i) * v(i);
+              for (unsigned int k = 0; k < n_local; ++k)
+                f_damp.local_element(k) =
+                  prm.rayleigh_alpha * M.local_element(k) * v.local_element(k);
               if (prm.rayleigh_beta > 0.)
                 {
                   v.update_ghost_values();
@@ -207,25 +217,14 @@ namespace plyfrac
                 }
             }
           compute_acceleration();
-
-          // Energy increments (trapezoidal); the supports' work enters
-          // through the residual on Dirichlet DoFs.
-          du = u;
-          du -= u_old;
-          E_int +=
-            0.5 * (free_dot(model, du, f_int) + free_dot(model, du, f_int_old));
-          W_ext +=
-            0.5 * (free_dot(model, du, f_ext) + free_dot(model, du, f_ext_old));
-          W_ext += dirichlet_dot(model, du, residual);
-          W_damp += free_dot(model, du, f_damp);
+          update_energies();
 
           const bool      last       = (step == n_steps);
           StepReport<dim> r          = make_report(step, last);
           const double    mechanical = r.kinetic_energy + r.internal_energy;
-          max_energy = std::max(max_energy, std::abs(W_ext) + 1e-300);
+          max_work                   = std::max(max_work, std::abs(W_ext));
           if (!std::isfinite(mechanical) ||
-              (step > 10 &&
-               mechanical > prm.energy_growth_limit * max_energy + 1e-300 &&
+              (step > 10 && mechanical > prm.energy_growth_limit * max_work &&
                mechanical > 1e-12))
             {
               std::ostringstream s;
@@ -233,7 +232,7 @@ namespace plyfrac
                 << " (t = " << t << " s): the kinetic plus internal "
                 << "energy " << mechanical << " mJ exceeds "
                 << prm.energy_growth_limit << " times the work put in ("
-                << max_energy << " mJ). The time step " << dt
+                << max_work << " mJ). The time step " << dt
                 << " s is larger than the stable step (estimated "
                 << summary.estimated_critical_time_step
                 << " s by power iteration): lower Solver/Explicit/Safety "
@@ -241,26 +240,15 @@ namespace plyfrac
                    "step was written.";
               throw RunError(s.str());
             }
-          max_energy_seen    = std::max({max_energy_seen,
-                                         r.kinetic_energy,
-                                         r.internal_energy,
-                                         std::abs(W_ext),
-                                         1e-300});
-          const double scale = max_energy_seen;
-          summary.max_relative_energy_error =
-            std::max(summary.max_relative_energy_error,
-                     r.energy_error() / scale);
+          max_energy = std::max(
+            {max_energy, r.kinetic_energy, r.internal_energy, max_work});
+          if (max_energy > 0.)
+            summary.max_relative_energy_error =
+              std::max(summary.max_relative_energy_error,
+                       r.energy_error() / max_energy);
           observer.after_step(r);
           if (observer.wants_report(step, t, last))
-            {
-              const CellFields fields = model.cell_fields(u);
-              if (fields.max_rotation > prm.rotation_warning)
-                observer.message("Warning: a cell rotates by " +
-                                 std::to_string(fields.max_rotation) +
-                                 " degrees at t = " + std::to_string(t) +
-                                 " s; plyfrac's kinematics are small-strain");
-              full_report(r);
-            }
+            full_report(r);
         }
       timer.stop();
       summary.steps                 = n_steps;

@@ -111,6 +111,7 @@ namespace plyfrac
       setup_material_data();
       setup_mass();
       setup_dirichlet_dofs();
+      setup_dof_lists();
       setup_loads();
     }
 
@@ -278,25 +279,55 @@ namespace plyfrac
 
 
     template <int dim>
+    std::vector<double>
+    SolidModel<dim>::prescribed_values(const double t) const
+    {
+      std::vector<double> values;
+      for (const auto &p : parameters.loading.prescribed)
+        values.push_back(p.amplitude * p.history.value(t));
+      return values;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_dof_lists()
+    {
+      const IndexSet &owned = space->locally_owned_dofs;
+      owned_dirichlet.clear();
+      for (const auto &d : dirichlet_dofs)
+        if (owned.is_element(d.first))
+          owned_dirichlet.emplace_back(owned.index_within_set(d.first),
+                                       d.second);
+      dirichlet_flag.assign(owned.n_elements(), false);
+      for (const auto &d : owned_dirichlet)
+        dirichlet_flag[d.first] = true;
+      // Hanging (dependent) DoFs carry no energy of their own.
+      energy_weight.assign(owned.n_elements(), 1.);
+      for (const auto &line : hanging_constraints.get_lines())
+        if (owned.is_element(line.index))
+          energy_weight[owned.index_within_set(line.index)] = 0.;
+    }
+
+
+
+    template <int dim>
     void
     SolidModel<dim>::make_constraints(const double               t,
                                       AffineConstraints<double> &constraints,
                                       const bool homogeneous) const
     {
+      const std::vector<double> values = prescribed_values(t);
       constraints.clear();
       constraints.reinit(space->locally_relevant_dofs);
       DoFTools::make_hanging_node_constraints(space->dof_handler, constraints);
       for (const auto &d : dirichlet_dofs)
         if (!constraints.is_constrained(d.first))
           {
-            double value = 0.;
-            if (d.second >= 0 && !homogeneous)
-              {
-                const auto &p = parameters.loading.prescribed[d.second];
-                value         = p.amplitude * p.history.value(t);
-              }
             constraints.add_line(d.first);
-            constraints.set_inhomogeneity(d.first, value);
+            constraints.set_inhomogeneity(
+              d.first, (d.second >= 0 && !homogeneous) ? values[d.second] : 0.);
           }
       constraints.close();
     }
@@ -307,17 +338,9 @@ namespace plyfrac
     void
     SolidModel<dim>::apply_dirichlet_values(const double t, VectorType &u) const
     {
-      for (const auto &d : dirichlet_dofs)
-        if (space->locally_owned_dofs.is_element(d.first))
-          {
-            double value = 0.;
-            if (d.second >= 0)
-              {
-                const auto &p = parameters.loading.prescribed[d.second];
-                value         = p.amplitude * p.history.value(t);
-              }
-            u(d.first) = value;
-          }
+      const std::vector<double> values = prescribed_values(t);
+      for (const auto &d : owned_dirichlet)
+        u.local_element(d.first) = d.second >= 0 ? values[d.second] : 0.;
     }
 
 
@@ -326,9 +349,8 @@ namespace plyfrac
     void
     SolidModel<dim>::zero_dirichlet(VectorType &v) const
     {
-      for (const auto &d : dirichlet_dofs)
-        if (space->locally_owned_dofs.is_element(d.first))
-          v(d.first) = 0.;
+      for (const auto &d : owned_dirichlet)
+        v.local_element(d.first) = 0.;
     }
 
 
@@ -345,7 +367,7 @@ namespace plyfrac
       const FEValuesExtractors::Vector     displacement(0);
       Vector<double>                       local_u, local_f;
       std::vector<types::global_dof_index> dofs;
-      std::vector<SymmetricTensor<2, dim>> strains(n_q_points);
+      std::vector<SymmetricTensor<2, dim>> sym_grad;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -356,25 +378,22 @@ namespace plyfrac
             cell->get_dof_indices(dofs);
             local_u.reinit(n);
             local_f.reinit(n);
-            for (unsigned int i = 0; i < n; ++i)
-              local_u(i) = u(dofs[i]);
-            for (unsigned int q = 0; q < n_q_points; ++q)
-              {
-                strains[q] = 0.;
-                for (unsigned int i = 0; i < n; ++i)
-                  strains[q] +=
-                    local_u(i) * values[displacement].symmetric_gradient(i, q);
-              }
+            cell->get_dof_values(u, local_u);
+            sym_grad.resize(n);
             const unsigned int base = cell->active_cell_index() * n_q_points;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
+                SymmetricTensor<2, dim> strain;
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
+                    strain += local_u(i) * sym_grad[i];
+                  }
                 const SymmetricTensor<2, dim> stress =
-                  point_stiffness[base + q] * strains[q];
+                  point_stiffness[base + q] * strain;
                 const double JxW = values.JxW(q) * thickness_scale();
                 for (unsigned int i = 0; i < n; ++i)
-                  local_f(i) +=
-                    (stress * values[displacement].symmetric_gradient(i, q)) *
-                    JxW;
+                  local_f(i) += (stress * sym_grad[i]) * JxW;
               }
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           }
@@ -784,24 +803,24 @@ namespace plyfrac
       zero_dirichlet(x);
       hanging_constraints.distribute(x);
       double lambda = 0.;
-      for (unsigned int k = 0; k < n; ++k)
+      for (unsigned int iteration = 0; iteration < n; ++iteration)
         {
           x.update_ghost_values();
           internal_force(x, y);
           zero_dirichlet(y);
-          double xKx = 0., xMx = 0.;
-          for (const auto i : space->locally_owned_dofs)
-            if (!hanging_constraints.is_constrained(i))
-              {
-                xKx += x(i) * y(i);
-                xMx += x(i) * x(i) * mass(i);
-              }
-          xKx    = Utilities::MPI::sum(xKx, comm);
-          xMx    = Utilities::MPI::sum(xMx, comm);
-          lambda = xKx / xMx;
+          // Local x^T K x and x^T M x, reduced together.
+          double local[2] = {0., 0.}, global[2];
+          for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
+            {
+              const double xk = x.local_element(k) * energy_weight[k];
+              local[0] += xk * y.local_element(k);
+              local[1] += xk * x.local_element(k) * mass.local_element(k);
+            }
+          Utilities::MPI::sum(local, comm, global);
+          lambda = global[0] / global[1];
           x.zero_out_ghost_values();
-          for (const auto i : space->locally_owned_dofs)
-            x(i) = y(i) / mass(i);
+          for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
+            x.local_element(k) = y.local_element(k) / mass.local_element(k);
           hanging_constraints.distribute(x);
           const double norm = x.l2_norm();
           if (!(norm > 0.))

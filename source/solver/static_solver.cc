@@ -36,8 +36,8 @@ namespace plyfrac
         const unsigned int  n_modes = (dim == 2 ? 3 : 6);
         const unsigned int  n_local = space.locally_owned_dofs.n_elements();
         std::vector<double> modes(n_modes * n_local, 0.);
-        std::vector<unsigned int> component(space.dof_handler.n_dofs(), 0);
-        // Component of each owned DoF from the cells.
+        // Component of each owned DoF (by local index), from the cells.
+        std::vector<unsigned int>            component(n_local, 0);
         std::vector<types::global_dof_index> dofs;
         for (const auto &cell : space.dof_handler.active_cell_iterators())
           if (cell->is_locally_owned() || cell->is_ghost())
@@ -46,14 +46,15 @@ namespace plyfrac
               cell->get_dof_indices(dofs);
               for (unsigned int i = 0; i < dofs.size(); ++i)
                 if (space.locally_owned_dofs.is_element(dofs[i]))
-                  component[dofs[i]] =
+                  component[space.locally_owned_dofs.index_within_set(
+                    dofs[i])] =
                     cell->get_fe().system_to_component_index(i).first;
             }
         unsigned int local = 0;
         for (const auto i : space.locally_owned_dofs)
           {
             const Point<dim>  &x       = support_points[i];
-            const unsigned int c       = component[i];
+            const unsigned int c       = component[local];
             modes[c * n_local + local] = 1.;
             if (dim == 2)
               modes[2 * n_local + local] = (c == 0 ? -x[1] : x[0]);

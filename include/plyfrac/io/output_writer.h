@@ -36,6 +36,13 @@ namespace plyfrac
                    const double       t,
                    const bool         last) override;
 
+      /// Fields are wanted on the steps that write VTU files.
+      bool
+      wants_fields() const override
+      {
+        return fields_due;
+      }
+
       void
       report(const solver::SolidModel<dim> &model,
              const solver::StepReport<dim> &report,

@@ -78,11 +78,27 @@ namespace plyfrac
       assemble_stiffness(const dealii::AffineConstraints<double> &constraints,
                          dealii::TrilinosWrappers::SparseMatrix  &K) const;
 
-      /// True if DoF i carries a Dirichlet condition.
+      /// True if the locally owned DoF with local index k (0 <= k <
+      /// locally owned size) carries a Dirichlet condition.
       bool
-      is_dirichlet(const dealii::types::global_dof_index i) const
+      is_dirichlet_local(const unsigned int k) const
       {
-        return dirichlet_dofs.count(i) > 0;
+        return dirichlet_flag[k];
+      }
+
+      /// Local indices of the owned Dirichlet DoFs.
+      const std::vector<std::pair<unsigned int, int>> &
+      owned_dirichlet_dofs() const
+      {
+        return owned_dirichlet;
+      }
+
+      /// Weight of each owned DoF (local index) in energy sums: 0 on
+      /// hanging-node DoFs, whose motion their masters carry, else 1.
+      const std::vector<double> &
+      energy_weights() const
+      {
+        return energy_weight;
       }
 
       /// Hanging-node constraints plus Dirichlet values of time t.
@@ -142,7 +158,13 @@ namespace plyfrac
       void
       setup_dirichlet_dofs();
       void
+      setup_dof_lists();
+      void
       setup_loads();
+
+      /// Value (mm) of each prescribed displacement at time t.
+      std::vector<double>
+      prescribed_values(const double t) const;
 
       /// Out-of-plane scale of every integral: the width in 2-D, else 1.
       double
@@ -157,6 +179,10 @@ namespace plyfrac
       /// Dirichlet DoFs (locally relevant) and the index of the prescribed
       /// condition that sets them (-1: zero).
       std::map<dealii::types::global_dof_index, int> dirichlet_dofs;
+      /// The owned ones by local index, with their condition (-1: zero).
+      std::vector<std::pair<unsigned int, int>> owned_dirichlet;
+      std::vector<bool>                         dirichlet_flag;
+      std::vector<double>                       energy_weight;
       std::map<
         dealii::types::boundary_id,
         std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>>

@@ -7,6 +7,7 @@
 #include <deal.II/base/types.h>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ namespace plyfrac
       std::vector<dealii::Tensor<1, dim>>                          probes;
       unsigned int newton_iterations = 0;
       unsigned int linear_iterations = 0;
+      /// Cell-averaged fields, when the observer asked for them
+      /// (wants_fields()) or at the last step; else null.
+      std::shared_ptr<const CellFields> fields;
       /// Fraction of the run done (0..1), for progress reports.
       double progress = 0.;
       bool   last     = false;
@@ -57,6 +61,17 @@ namespace plyfrac
       wants_report(const unsigned int step,
                    const double       t,
                    const bool         last) = 0;
+
+      /**
+       * Called after wants_report() returned true: whether that report
+       * should carry the cell fields (stresses, rotations), which cost one
+       * pass over the cells.
+       */
+      virtual bool
+      wants_fields() const
+      {
+        return false;
+      }
 
       /// A full report, with the displacement and velocity (ghosted).
       virtual void
