@@ -254,8 +254,7 @@ namespace plyfrac
             throw InputError("Geometry/Gmsh",
                              "Mesh file",
                              "Geometry/Type is gmsh but no mesh file is given");
-          if (!file_exists(mesh_file) && !mesh_file.empty() &&
-              mesh_file[0] != '/' &&
+          if (!file_exists(mesh_file) && mesh_file[0] != '/' &&
               file_exists(input_directory + "/" + mesh_file))
             mesh_file = input_directory + "/" + mesh_file;
           if (!file_exists(mesh_file))
