@@ -28,6 +28,13 @@ option(PLYFRAC_NATIVE "Compile plyfrac's own code with -march=native" OFF)
 
 file(GLOB_RECURSE PLYFRAC_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+# Developers working on several features in one tree can leave files of
+# unfinished work out of their build, e.g. -DPLYFRAC_EXCLUDE_REGEX=contact_.
+set(PLYFRAC_EXCLUDE_REGEX "" CACHE STRING
+  "Regular expression of library sources to leave out (development only)")
+if(PLYFRAC_EXCLUDE_REGEX)
+  list(FILTER PLYFRAC_LIBRARY_SOURCES EXCLUDE REGEX "${PLYFRAC_EXCLUDE_REGEX}")
+endif()
 
 add_library(plyfrac_lib SHARED ${PLYFRAC_LIBRARY_SOURCES})
 set_target_properties(plyfrac_lib PROPERTIES OUTPUT_NAME plyfrac)

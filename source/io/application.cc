@@ -72,6 +72,10 @@ namespace plyfrac
         for (const auto &r : last.reactions)
           out << "Reaction on boundary " << int(r.first) << " (N): " << r.second
               << "\n";
+        if (last.dissipated_energy > 0.)
+          out << "Energy dissipated by the ply material: "
+              << last.dissipated_energy << " mJ of " << last.internal_energy
+              << " mJ internal work\n";
       }
 
 
@@ -108,6 +112,8 @@ namespace plyfrac
         out << "plyfrac " << dim << "-D: " << n_cells << " cells, " << n_dofs
             << " DoFs, degree " << parameters.degree << ", " << n_ranks
             << " MPI rank(s)" << std::endl;
+        for (const std::string &warning : model.setup_warnings())
+          out << warning << std::endl;
 
         OutputWriter<dim> writer(run.output, comm, terminal);
         if (parameters.solver.type == solver::SolverType::explicit_dynamics)

@@ -97,7 +97,8 @@ namespace plyfrac
                                                     "stress_12",
                                                     "stress_23",
                                                     "stress_31"};
-      std::vector<Vector<float>> cell_data(6 + 6 + 3 + 2,
+      const bool                 history         = model.has_material_history();
+      std::vector<Vector<float>> cell_data(6 + 6 + 3 + 2 + (history ? 7 : 0),
                                            Vector<float>(n_cells));
       for (const auto &cell : model.triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -112,6 +113,15 @@ namespace plyfrac
               cell_data[12 + k](i) = fields.fibre[i][k];
             cell_data[15](i) = cell->material_id();
             cell_data[16](i) = cell->subdomain_id();
+            if (history)
+              {
+                cell_data[17](i) = fields.kappa[i];
+                cell_data[18](i) = fields.plastic_strain[i];
+                cell_data[19](i) = fields.failure_index[i];
+                cell_data[20](i) = fields.fracture_indicator[i];
+                for (unsigned int k = 0; k < 3; ++k)
+                  cell_data[21 + k](i) = fields.crack_normal[i][k];
+              }
           }
       for (unsigned int k = 0; k < 6; ++k)
         {
@@ -123,6 +133,16 @@ namespace plyfrac
       data_out.add_data_vector(cell_data[14], "fibre_z");
       data_out.add_data_vector(cell_data[15], "ply");
       data_out.add_data_vector(cell_data[16], "mpi_rank");
+      if (history)
+        {
+          data_out.add_data_vector(cell_data[17], "kappa");
+          data_out.add_data_vector(cell_data[18], "equivalent_plastic_strain");
+          data_out.add_data_vector(cell_data[19], "failure_index");
+          data_out.add_data_vector(cell_data[20], "fracture_indicator");
+          data_out.add_data_vector(cell_data[21], "crack_normal_x");
+          data_out.add_data_vector(cell_data[22], "crack_normal_y");
+          data_out.add_data_vector(cell_data[23], "crack_normal_z");
+        }
       data_out.build_patches(space.mapping[0], space.degree);
 
       const std::string pvtu =
@@ -155,7 +175,8 @@ namespace plyfrac
                                                        "/statistics.csv");
           std::ostream &s = *statistics;
           s << "step,time_s,time_step_s,kinetic_energy_mJ,internal_energy_mJ,"
-               "external_work_mJ,damping_work_mJ,energy_error_mJ";
+               "external_work_mJ,damping_work_mJ,energy_error_mJ,"
+               "dissipated_energy_mJ,plastic_points";
           for (unsigned int d = 0; d < dim; ++d)
             s << ",load_" << axes[d] << "_N";
           for (const auto &reaction : r.reactions)
@@ -171,7 +192,8 @@ namespace plyfrac
       s << std::setprecision(10) << r.step << ',' << r.time << ','
         << r.time_step << ',' << r.kinetic_energy << ',' << r.internal_energy
         << ',' << r.external_work << ',' << r.damping_work << ','
-        << r.energy_error();
+        << r.energy_error() << ',' << r.dissipated_energy << ','
+        << r.plastic_points;
       for (unsigned int d = 0; d < dim; ++d)
         s << ',' << r.applied_load[d];
       for (const auto &reaction : r.reactions)

@@ -8,9 +8,217 @@ namespace plyfrac
   namespace material
   {
     using dealii::Patterns::Anything;
+    using dealii::Patterns::Bool;
     using dealii::Patterns::Double;
     using dealii::Patterns::List;
     using dealii::Patterns::Selection;
+
+    namespace
+    {
+      /// Entries of the constitutive model (inside Materials/<name>).
+      void
+      declare_model_parameters(dealii::ParameterHandler &prm)
+      {
+        prm.declare_entry(
+          "Model",
+          "linear elastic",
+          Selection("linear elastic|Hoffman|Rankine"),
+          "Constitutive model: 'linear elastic', 'Hoffman' (anisotropic "
+          "plasticity with homothetic softening, seed eqs. 1-5 and 16-17) "
+          "or 'Rankine' (maximum principal stress with linear softening).");
+        prm.declare_entry(
+          "Crack direction",
+          "fibre",
+          Selection("fibre|acoustic tensor"),
+          "Crack normal chosen at the onset of softening: 'fibre' (across "
+          "the fibres when a fibre mode governs, else in the plane that "
+          "contains them) or 'acoustic tensor' (the n minimising "
+          "det(n.D_ct.n)).");
+        prm.declare_entry("Softening",
+                          "true",
+                          Bool(),
+                          "Hoffman: false = perfect plasticity, no "
+                          "softening after the peak.");
+        prm.declare_entry("Residual softening factor",
+                          "1e-3",
+                          Double(1e-12, 1.),
+                          "Hoffman: softening factor s_res at which the "
+                          "strengths stop falling (dimensionless, 0 < s_res "
+                          "< 1).");
+        prm.declare_entry("Crack limit",
+                          "1",
+                          Double(0., 1.),
+                          "Fracture indicator (0 at the peak, 1 fully "
+                          "softened) at which a point counts as cracked "
+                          "(dimensionless).");
+
+        const HoffmanParameters defaults;
+        const PlyStrengths     &f = defaults.strengths;
+        prm.enter_subsection("Strengths");
+        const std::pair<const char *, std::pair<double, const char *>>
+          strengths[] = {
+            {"Xt", {f.Xt, "fibre tensile strength"}},
+            {"Xc", {f.Xc, "fibre compressive strength (positive)"}},
+            {"Yt", {f.Yt, "in-plane transverse tensile strength"}},
+            {"Yc",
+             {f.Yc,
+              "in-plane transverse compressive strength (positive; "
+              "26.8 is the seed's value)"}},
+            {"Zt", {f.Zt, "through-thickness tensile strength"}},
+            {"Zc", {f.Zc, "through-thickness compressive strength"}},
+            {"S12", {f.S12, "in-plane shear strength"}},
+            {"S23", {f.S23, "transverse shear strength 2-3"}},
+            {"S31", {f.S31, "transverse shear strength 3-1"}}};
+        for (const auto &e : strengths)
+          prm.declare_entry(e.first,
+                            dealii::Utilities::to_string(e.second.first),
+                            Double(),
+                            std::string("Hoffman: ") + e.second.second +
+                              " (MPa).");
+        prm.leave_subsection();
+
+        const FractureEnergies &g = defaults.fracture_energies;
+        prm.enter_subsection("Fracture energies");
+        const std::pair<const char *, double> energies[] = {
+          {"Fibre tension", g.fibre_tension},
+          {"Fibre compression", g.fibre_compression},
+          {"Matrix tension", g.matrix_tension},
+          {"Matrix compression", g.matrix_compression},
+          {"Shear", g.shear}};
+        for (const auto &e : energies)
+          prm.declare_entry(e.first,
+                            dealii::Utilities::to_string(e.second),
+                            Double(),
+                            std::string("Hoffman: fracture energy of the ") +
+                              e.first +
+                              " mode (N/mm), regularised by the cell size "
+                              "(crack band). Default: IM7/8552 (Camanho et "
+                              "al., Compos. Sci. Technol. 67 (2007) 2715); "
+                              "the seed gives none.");
+        prm.leave_subsection();
+
+        const RankineParameters rankine;
+        prm.enter_subsection("Rankine");
+        prm.declare_entry("Tensile strength",
+                          dealii::Utilities::to_string(
+                            rankine.tensile_strength),
+                          Double(),
+                          "Rankine: tensile strength f_t (MPa).");
+        prm.declare_entry("Fracture energy",
+                          dealii::Utilities::to_string(rankine.fracture_energy),
+                          Double(),
+                          "Rankine: fracture energy G_f (N/mm).");
+        prm.leave_subsection();
+      }
+
+
+
+      /// Read the entries of declare_model_parameters() into @p m.
+      void
+      parse_model_parameters(dealii::ParameterHandler &prm,
+                             MaterialParameters       &m)
+      {
+        const std::string section = "Materials/" + m.name;
+        const std::string model   = prm.get("Model");
+        m.model                   = model == "Hoffman"
+                                      ? ModelType::hoffman
+                                      : (model == "Rankine" ? ModelType::rankine
+                                                            : ModelType::linear_elastic);
+        m.crack_direction = prm.get("Crack direction") == "acoustic tensor"
+                              ? CrackDirectionMethod::acoustic_tensor
+                              : CrackDirectionMethod::fibre;
+
+        HoffmanParameters &h = m.hoffman;
+        h.elastic            = m.elastic;
+        h.softening          = prm.get_bool("Softening");
+        h.residual_softening = prm.get_double("Residual softening factor");
+        h.crack_limit        = prm.get_double("Crack limit");
+        prm.enter_subsection("Strengths");
+        PlyStrengths &f        = h.strengths;
+        double *const values[] = {
+          &f.Xt, &f.Xc, &f.Yt, &f.Yc, &f.Zt, &f.Zc, &f.S12, &f.S23, &f.S31};
+        const char *const names[] = {
+          "Xt", "Xc", "Yt", "Yc", "Zt", "Zc", "S12", "S23", "S31"};
+        for (unsigned int i = 0; i < 9; ++i)
+          {
+            *values[i] = prm.get_double(names[i]);
+            if (!(*values[i] > 0.))
+              throw InputError(section + "/Strengths",
+                               names[i],
+                               "must be a positive strength (MPa; "
+                               "compressive strengths are given as positive "
+                               "numbers)");
+          }
+        prm.leave_subsection();
+
+        prm.enter_subsection("Fracture energies");
+        FractureEnergies &g              = h.fracture_energies;
+        double *const     energies[]     = {&g.fibre_tension,
+                                            &g.fibre_compression,
+                                            &g.matrix_tension,
+                                            &g.matrix_compression,
+                                            &g.shear};
+        const char *const energy_names[] = {"Fibre tension",
+                                            "Fibre compression",
+                                            "Matrix tension",
+                                            "Matrix compression",
+                                            "Shear"};
+        for (unsigned int i = 0; i < 5; ++i)
+          {
+            *energies[i] = prm.get_double(energy_names[i]);
+            if (!(*energies[i] > 0.))
+              throw InputError(section + "/Fracture energies",
+                               energy_names[i],
+                               "must be a positive energy (N/mm)");
+          }
+        prm.leave_subsection();
+
+        prm.enter_subsection("Rankine");
+        RankineParameters &r = m.rankine;
+        r.elastic            = m.elastic;
+        r.crack_limit        = h.crack_limit;
+        r.tensile_strength   = prm.get_double("Tensile strength");
+        r.fracture_energy    = prm.get_double("Fracture energy");
+        if (!(r.tensile_strength > 0.))
+          throw InputError(section + "/Rankine",
+                           "Tensile strength",
+                           "must be positive (MPa)");
+        if (!(r.fracture_energy > 0.))
+          throw InputError(section + "/Rankine",
+                           "Fracture energy",
+                           "must be positive (N/mm)");
+        prm.leave_subsection();
+
+        // Convexity and the other checks of the model itself.
+        if (m.model == ModelType::hoffman)
+          try
+            {
+              HoffmanMaterial check(h);
+            }
+          catch (const std::exception &e)
+            {
+              throw InputError(section, "Strengths", e.what());
+            }
+      }
+    } // namespace
+
+
+
+    std::shared_ptr<const MaterialModel>
+    MaterialParameters::create_model() const
+    {
+      switch (model)
+        {
+          case ModelType::hoffman:
+            return std::make_shared<const HoffmanMaterial>(hoffman);
+          case ModelType::rankine:
+            return std::make_shared<const RankineMaterial>(rankine);
+          default:
+            return std::make_shared<const LinearElasticMaterial>(elastic);
+        }
+    }
+
+
 
     void
     MaterialParameters::declare_parameters(
@@ -74,6 +282,7 @@ namespace plyfrac
                             Double(0.),
                             "Mass density (t/mm^3; 1.55e-9 t/mm^3 = 1550 "
                             "kg/m^3).");
+          declare_model_parameters(prm);
           prm.leave_subsection();
         }
       prm.leave_subsection();
@@ -137,6 +346,7 @@ namespace plyfrac
             throw InputError("Materials/" + name,
                              "Density",
                              "must be positive (t/mm^3)");
+          parse_model_parameters(prm, m);
           prm.leave_subsection();
           materials.push_back(m);
         }

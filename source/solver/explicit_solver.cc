@@ -49,7 +49,7 @@ namespace plyfrac
           observer.message(s.str());
         }
       summary.time_step = dt;
-      const unsigned int n_steps =
+      unsigned int n_steps =
         std::max<unsigned int>(1, std::ceil(prm.end_time / dt - 1e-9));
       dt                = prm.end_time / n_steps;
       summary.time_step = dt;
@@ -77,13 +77,29 @@ namespace plyfrac
       model.apply_dirichlet_values(t, u);
       model.hanging_constraints.distribute(u);
 
-      auto compute_forces = [&](const double time) {
+      // Internal forces with the return map at every material point; the
+      // history is committed every step (explicit: no iterations).
+      unsigned int plastic_points = 0;
+      auto compute_forces = [&](const double time, const unsigned int step) {
         u.update_ghost_values();
-        model.internal_force(u, f_int);
+        const MaterialUpdateStatistics statistics =
+          model.internal_force(u, f_int);
+        if (statistics.n_failed > 0)
+          {
+            std::ostringstream s;
+            s << "explicit step " << step << " (t = " << time
+              << " s): " << statistics.n_failed
+              << " material point(s) failed; the first: " << statistics.failure
+              << ". Lower Solver/Explicit/Safety factor or Time step. "
+                 "Nothing of this step was written.";
+            throw RunError(s.str());
+          }
+        model.commit_material_state();
+        plastic_points = statistics.n_plastic;
         model.external_force(time, f_ext);
       };
-      const unsigned int n_local = u.locally_owned_size();
-      const auto        &weight  = model.energy_weights();
+      unsigned int n_local = u.locally_owned_size();
+      const auto  &weight  = model.energy_weights();
       // Acceleration on free DoFs; Dirichlet DoFs follow their prescribed
       // motion (their reaction enters the energy through the residual).
       auto compute_acceleration = [&]() {
@@ -98,7 +114,7 @@ namespace plyfrac
         model.hanging_constraints.distribute(a);
       };
 
-      compute_forces(t);
+      compute_forces(t, 0);
       f_damp = 0.;
       compute_acceleration();
 
@@ -150,8 +166,10 @@ namespace plyfrac
       };
 
       auto full_report = [&](StepReport<dim> &r) {
-        r.applied_load = model.applied_load(t);
-        r.reactions    = model.reactions(residual);
+        r.applied_load      = model.applied_load(t);
+        r.dissipated_energy = model.dissipated_energy();
+        r.plastic_points    = plastic_points;
+        r.reactions         = model.reactions(residual);
         if (observer.wants_fields() || r.last)
           {
             u.update_ghost_values();
@@ -184,7 +202,7 @@ namespace plyfrac
       timer.start();
       for (unsigned int step = 1; step <= n_steps; ++step)
         {
-          const double t_new = step * dt;
+          const double t_new = (step == n_steps) ? prm.end_time : t + dt;
           u.zero_out_ghost_values();
           u_old     = u;
           f_int_old = f_int;
@@ -200,7 +218,7 @@ namespace plyfrac
           model.hanging_constraints.distribute(v);
           t = t_new;
 
-          compute_forces(t);
+          compute_forces(t, step);
           // Damping force from the half-step velocity.
           f_damp = 0.;
           if (prm.rayleigh_alpha > 0. || prm.rayleigh_beta > 0.)
@@ -211,7 +229,7 @@ namespace plyfrac
               if (prm.rayleigh_beta > 0.)
                 {
                   v.update_ghost_values();
-                  model.internal_force(v, kv);
+                  model.elastic_force(v, kv);
                   v.zero_out_ghost_values();
                   f_damp.add(prm.rayleigh_beta, kv);
                 }
@@ -249,6 +267,47 @@ namespace plyfrac
           observer.after_step(r);
           if (observer.wants_report(step, t, last))
             full_report(r);
+
+          // Split cells ahead of cracks: u and v move to the new mesh, the
+          // forces and the stable step are computed again.
+          if (!last && model.refine_ahead_of_cracks(step, {&u, &v}))
+            {
+              u.zero_out_ghost_values();
+              v.zero_out_ghost_values();
+              for (VectorType *x : {&u_old,
+                                    &a,
+                                    &f_int,
+                                    &f_int_old,
+                                    &f_ext,
+                                    &f_ext_old,
+                                    &f_damp,
+                                    &residual,
+                                    &du,
+                                    &v_full,
+                                    &kv})
+                model.initialize_vector(*x);
+              n_local = u.locally_owned_size();
+              compute_forces(t, step);
+              compute_acceleration();
+              const double critical =
+                estimate_critical_time_step(model, prm.power_iterations);
+              summary.estimated_critical_time_step =
+                std::min(summary.estimated_critical_time_step, critical);
+              const double       dt_new = prm.time_step > 0.
+                                            ? prm.time_step
+                                            : prm.safety_factor * critical;
+              const unsigned int left   = std::max<unsigned int>(
+                1, std::ceil((prm.end_time - t) / std::min(dt, dt_new) - 1e-9));
+              n_steps           = step + left;
+              dt                = (prm.end_time - t) / left;
+              summary.time_step = std::min(summary.time_step, dt);
+              ++summary.refinements;
+              observer.message(
+                "Refined ahead of cracks after step " + std::to_string(step) +
+                ": " +
+                std::to_string(model.triangulation.n_global_active_cells()) +
+                " cells, time step " + std::to_string(dt) + " s");
+            }
         }
       timer.stop();
       summary.steps                 = n_steps;

@@ -4,7 +4,9 @@
 #include <plyfrac/material/plane_reduction.h>
 #include <plyfrac/solver/solid_model.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_tools.h>
@@ -13,7 +15,9 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace plyfrac
 {
@@ -23,37 +27,26 @@ namespace plyfrac
 
     namespace
     {
-      /// Voigt index of the symmetric pair (i, j) in dim dimensions.
-      template <int dim>
-      unsigned int
-      voigt(const unsigned int i, const unsigned int j)
-      {
-        if (i == j)
-          return i;
-        if (dim == 2)
-          return 2;
-        const unsigned int s = i + j; // 01 -> 3, 12 -> 4, 02 -> 5
-        return s == 1 ? 3 : (s == 3 ? 4 : 5);
-      }
-
       /// Global 3-D stiffness reduced to the model's dimension as a tensor.
       template <int dim>
       SymmetricTensor<4, dim>
       to_tensor(const material::Matrix6        &C,
                 const material::PlaneAssumption assumption)
       {
-        Eigen::MatrixXd reduced;
         if (dim == 2)
-          reduced = material::reduce_to_plane(C, assumption);
-        else
-          reduced = C;
-        SymmetricTensor<4, dim> T;
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = i; j < dim; ++j)
-            for (unsigned int k = 0; k < dim; ++k)
-              for (unsigned int l = k; l < dim; ++l)
-                T[i][j][k][l] = reduced(voigt<dim>(i, j), voigt<dim>(k, l));
-        return T;
+          return tensor_from_voigt<dim>(
+            material::reduce_to_plane(C, assumption));
+        return tensor_from_voigt<dim>(C);
+      }
+
+      /// sqrt(2/3 e:e) of a Voigt strain with engineering shear.
+      double
+      equivalent_strain(const material::Vector6 &e)
+      {
+        double s = 0.;
+        for (unsigned int k = 0; k < 3; ++k)
+          s += e[k] * e[k] + 0.5 * e[k + 3] * e[k + 3];
+        return std::sqrt(2. / 3. * s);
       }
 
       Eigen::Matrix3d
@@ -100,19 +93,82 @@ namespace plyfrac
                                                        parameters.degree,
                                                        geometry::is_curved(
                                                          parameters.geometry));
-      space->distribute_dofs();
+      setup_dofs();
 
+      models.clear();
+      inelastic.clear();
+      for (const auto &m : parameters.materials)
+        {
+          models.push_back(m.create_model());
+          inelastic.push_back(m.model != material::ModelType::linear_elastic);
+        }
+      const bool any_history =
+        std::find(inelastic.begin(), inelastic.end(), true) != inelastic.end();
+      if (any_history)
+        history.reinit(triangulation.n_active_cells(), space->quadrature[0]);
+
+      setup_material_data();
+      setup_cell_sizes();
+      setup_mass();
+      setup_dirichlet_dofs();
+      setup_dof_lists();
+      setup_loads();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_dofs()
+    {
+      space->distribute_dofs();
       hanging_constraints.clear();
       hanging_constraints.reinit(space->locally_relevant_dofs);
       DoFTools::make_hanging_node_constraints(space->dof_handler,
                                               hanging_constraints);
       hanging_constraints.close();
+    }
 
-      setup_material_data();
-      setup_mass();
-      setup_dirichlet_dofs();
-      setup_dof_lists();
-      setup_loads();
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_cell_sizes()
+    {
+      // Crack band (Bazant-Oh): the cell's size, measure^(1/dim), shared by
+      // the degree's points along each direction.
+      cell_size.assign(triangulation.n_active_cells(), 0.);
+      std::vector<bool> too_large(parameters.materials.size() * 8, false);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const double h =
+              std::pow(cell->measure(), 1. / dim) / parameters.degree;
+            cell_size[cell->active_cell_index()] = h;
+            const unsigned int material =
+              parameters.geometry.laminate.plies[cell->material_id()].material;
+            if (inelastic[material])
+              for (unsigned int mode = 1; mode <= 6; ++mode)
+                if (models[material]->cell_too_large(
+                      h, static_cast<material::FailureMode>(mode)))
+                  too_large[material * 8 + mode] = true;
+          }
+      warnings.clear();
+      for (unsigned int m = 0; m < parameters.materials.size(); ++m)
+        for (unsigned int mode = 1; mode <= 6; ++mode)
+          {
+            const auto f = static_cast<material::FailureMode>(mode);
+            if (Utilities::MPI::logical_or(
+                  static_cast<bool>(too_large[m * 8 + mode]), comm))
+              warnings.push_back(
+                "Warning: cells of material '" + parameters.materials[m].name +
+                "' are larger than " +
+                std::to_string(models[m]->max_characteristic_length(f)) +
+                " mm, the largest crack band that " +
+                material::failure_mode_name(f) +
+                " softening can regularise (2 E Gf / f^2): it snaps back at "
+                "the material point; refine the mesh there");
+          }
     }
 
 
@@ -137,6 +193,10 @@ namespace plyfrac
       n_q_points = space->quadrature[0].size();
       point_stiffness.resize(triangulation.n_active_cells() * n_q_points);
       point_frame.resize(triangulation.n_active_cells() * n_q_points);
+      point_rotation.assign(has_material_history()
+                              ? triangulation.n_active_cells() * n_q_points
+                              : 0,
+                            PointFrame());
       hp::FEValues<dim> hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
@@ -156,6 +216,8 @@ namespace plyfrac
                                            ply,
                                            values.quadrature_point(q));
                 point_frame[base + q] = R;
+                if (has_material_history())
+                  point_rotation[base + q] = PointFrame(to_eigen(R));
                 point_stiffness[base + q] =
                   to_tensor<dim>(material::rotate_stiffness_to_global(
                                    ply_stiffness[ply.material], to_eigen(R)),
@@ -356,8 +418,148 @@ namespace plyfrac
 
 
     template <int dim>
+    material::MaterialResponse
+    SolidModel<dim>::point_stress(const unsigned int             cell_index,
+                                  const unsigned int             material_index,
+                                  const unsigned int             q,
+                                  const SymmetricTensor<2, dim> &strain,
+                                  material::MaterialState       &new_state,
+                                  SymmetricTensor<2, dim>       &stress,
+                                  SymmetricTensor<4, dim>       *tangent) const
+    {
+      const unsigned int k = cell_index * n_q_points + q;
+      if (!inelastic[material_index])
+        {
+          stress = point_stiffness[k] * strain;
+          if (tangent)
+            *tangent = point_stiffness[k];
+          return material::MaterialResponse();
+        }
+      const PointResponse<dim> r = evaluate_material_point<dim>(
+        *models[material_index],
+        parameters.materials[material_index].crack_direction,
+        point_rotation[k],
+        parameters.assumption,
+        strain,
+        history.committed_state(cell_index, q),
+        new_state,
+        cell_size[cell_index],
+        tangent != nullptr);
+      stress = r.stress;
+      if (tangent)
+        *tangent = r.tangent;
+      return r.material;
+    }
+
+
+
+    template <int dim>
+    MaterialUpdateStatistics
+    SolidModel<dim>::internal_force(const VectorType &u, VectorType &f)
+    {
+      MaterialUpdateStatistics statistics;
+      f = 0.;
+      hp::FEValues<dim>                    hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_gradients | update_JxW_values);
+      const FEValuesExtractors::Vector     displacement(0);
+      Vector<double>                       local_u, local_f;
+      std::vector<types::global_dof_index> dofs;
+      std::vector<SymmetricTensor<2, dim>> sym_grad;
+      material::MaterialState              scratch;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            hp_values.reinit(cell);
+            const auto        &values = hp_values.get_present_fe_values();
+            const unsigned int n      = values.dofs_per_cell;
+            dofs.resize(n);
+            cell->get_dof_indices(dofs);
+            local_u.reinit(n);
+            local_f.reinit(n);
+            cell->get_dof_values(u, local_u);
+            sym_grad.resize(n);
+            const unsigned int c = cell->active_cell_index();
+            const unsigned int material =
+              parameters.geometry.laminate.plies[cell->material_id()].material;
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                SymmetricTensor<2, dim> strain, stress;
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
+                    strain += local_u(i) * sym_grad[i];
+                  }
+                material::MaterialState &state =
+                  inelastic[material] ? history.trial_state(c, q) : scratch;
+                const material::MaterialResponse r =
+                  point_stress(c, material, q, strain, state, stress, nullptr);
+                if (inelastic[material])
+                  {
+                    if (!r.converged)
+                      {
+                        if (statistics.n_failed == 0)
+                          {
+                            std::ostringstream where;
+                            where << "the return map of the "
+                                  << models[material]->name()
+                                  << " material did not converge at the "
+                                     "quadrature point "
+                                  << values.get_quadrature().point(q)
+                                  << " of the cell centred at "
+                                  << cell->center()
+                                  << " mm: " << r.failure_reason;
+                            statistics.failure = where.str();
+                          }
+                        ++statistics.n_failed;
+                      }
+                    if (r.substeps > 1)
+                      ++statistics.n_substepped;
+                    if (state.kappa > history.committed_state(c, q).kappa)
+                      ++statistics.n_plastic;
+                    statistics.local_iterations += r.iterations;
+                  }
+                const double JxW = values.JxW(q) * thickness_scale();
+                for (unsigned int i = 0; i < n; ++i)
+                  local_f(i) += (stress * sym_grad[i]) * JxW;
+              }
+            hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+          }
+      f.compress(VectorOperation::add);
+
+      if (has_material_history())
+        {
+          double local[4] = {double(statistics.n_failed),
+                             double(statistics.n_substepped),
+                             double(statistics.n_plastic),
+                             statistics.local_iterations},
+                 global[4];
+          Utilities::MPI::sum(local, comm, global);
+          if (global[0] > 0.)
+            {
+              // The description of the lowest rank with a failure.
+              const unsigned int rank =
+                Utilities::MPI::min(statistics.n_failed > 0
+                                      ? Utilities::MPI::this_mpi_process(comm)
+                                      : numbers::invalid_unsigned_int,
+                                    comm);
+              statistics.failure =
+                Utilities::MPI::broadcast(comm, statistics.failure, rank);
+            }
+          statistics.n_failed         = global[0];
+          statistics.n_substepped     = global[1];
+          statistics.n_plastic        = global[2];
+          statistics.local_iterations = global[3];
+        }
+      return statistics;
+    }
+
+
+
+    template <int dim>
     void
-    SolidModel<dim>::internal_force(const VectorType &u, VectorType &f) const
+    SolidModel<dim>::elastic_force(const VectorType &u, VectorType &f) const
     {
       f = 0.;
       hp::FEValues<dim>                    hp_values(space->mapping,
@@ -404,7 +606,144 @@ namespace plyfrac
 
     template <int dim>
     void
+    SolidModel<dim>::commit_material_state()
+    {
+      if (has_material_history())
+        history.commit();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::reset_material_state()
+    {
+      if (has_material_history())
+        history.reset_trial();
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::dissipated_energy() const
+    {
+      if (!has_material_history())
+        return 0.;
+      hp::FEValues<dim> hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_JxW_values);
+      double            sum = 0.;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            inelastic[parameters.geometry.laminate.plies[cell->material_id()]
+                        .material])
+          {
+            hp_values.reinit(cell);
+            const auto &values = hp_values.get_present_fe_values();
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              sum += history.committed_state(cell->active_cell_index(), q)
+                       .dissipated_energy *
+                     values.JxW(q) * thickness_scale();
+          }
+      return Utilities::MPI::sum(sum, comm);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::refine_and_transfer(
+      const std::vector<VectorType *> &vectors)
+    {
+      std::vector<VectorType *>       out(vectors);
+      std::vector<VectorType>         ghosted(vectors.size());
+      std::vector<const VectorType *> in;
+      for (unsigned int i = 0; i < vectors.size(); ++i)
+        {
+          initialize_vector(ghosted[i]);
+          ghosted[i] = *vectors[i];
+          ghosted[i].update_ghost_values();
+          in.push_back(&ghosted[i]);
+        }
+      parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+        space->dof_handler);
+      triangulation.prepare_coarsening_and_refinement();
+      transfer.prepare_for_coarsening_and_refinement(in);
+      if (has_material_history())
+        history.prepare_for_refinement(triangulation);
+      triangulation.execute_coarsening_and_refinement();
+
+      setup_dofs();
+      for (VectorType *v : vectors)
+        initialize_vector(*v);
+      transfer.interpolate(out);
+      for (VectorType *v : vectors)
+        {
+          hanging_constraints.distribute(*v);
+          v->update_ghost_values();
+        }
+      if (has_material_history())
+        history.unpack_after_refinement(triangulation);
+      setup_material_data();
+      setup_cell_sizes();
+      setup_mass();
+      setup_dirichlet_dofs();
+      setup_dof_lists();
+      setup_loads();
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    SolidModel<dim>::flag_cells_at_failure(const double       threshold,
+                                           const unsigned int levels)
+    {
+      unsigned int flagged = 0;
+      if (has_material_history())
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (cell->is_locally_owned() &&
+              cell->level() < int(parameters.global_refinements + levels) &&
+              inelastic[parameters.geometry.laminate.plies[cell->material_id()]
+                          .material])
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              if (history.committed_state(cell->active_cell_index(), q)
+                    .failure_index >= threshold)
+                {
+                  cell->set_refine_flag();
+                  ++flagged;
+                  break;
+                }
+      return Utilities::MPI::sum(flagged, comm);
+    }
+
+
+
+    template <int dim>
+    bool
+    SolidModel<dim>::refine_ahead_of_cracks(
+      const unsigned int               step,
+      const std::vector<VectorType *> &vectors)
+    {
+      const SolverParameters &prm = parameters.solver;
+      if (!(prm.refinement_threshold > 0.) ||
+          step % prm.refinement_interval != 0)
+        return false;
+      if (flag_cells_at_failure(prm.refinement_threshold,
+                                prm.refinement_levels) == 0)
+        return false;
+      refine_and_transfer(vectors);
+      return true;
+    }
+
+
+
+    template <int dim>
+    void
     SolidModel<dim>::assemble_stiffness(
+      const VectorType                &u,
       const AffineConstraints<double> &constraints,
       TrilinosWrappers::SparseMatrix  &K) const
     {
@@ -430,8 +769,10 @@ namespace plyfrac
                                   update_gradients | update_JxW_values);
       const FEValuesExtractors::Vector     displacement(0);
       FullMatrix<double>                   local_K;
+      Vector<double>                       local_u;
       std::vector<types::global_dof_index> dofs;
-      std::vector<SymmetricTensor<2, dim>> sym_grad;
+      std::vector<SymmetricTensor<2, dim>> sym_grad, D_grad;
+      material::MaterialState              scratch;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -439,20 +780,30 @@ namespace plyfrac
             const auto        &values = hp_values.get_present_fe_values();
             const unsigned int n      = values.dofs_per_cell;
             local_K.reinit(n, n);
+            local_u.reinit(n);
+            cell->get_dof_values(u, local_u);
             sym_grad.resize(n);
-            const unsigned int base = cell->active_cell_index() * n_q_points;
+            D_grad.resize(n);
+            const unsigned int c = cell->active_cell_index();
+            const unsigned int material =
+              parameters.geometry.laminate.plies[cell->material_id()].material;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
-                for (unsigned int i = 0; i < n; ++i)
-                  sym_grad[i] = values[displacement].symmetric_gradient(i, q);
-                const double JxW = values.JxW(q) * thickness_scale();
+                SymmetricTensor<2, dim> strain, stress;
                 for (unsigned int i = 0; i < n; ++i)
                   {
-                    const SymmetricTensor<2, dim> Ci =
-                      point_stiffness[base + q] * sym_grad[i];
-                    for (unsigned int j = 0; j < n; ++j)
-                      local_K(i, j) += (Ci * sym_grad[j]) * JxW;
+                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
+                    strain += local_u(i) * sym_grad[i];
                   }
+                SymmetricTensor<4, dim> D;
+                point_stress(c, material, q, strain, scratch, stress, &D);
+                const double JxW = values.JxW(q) * thickness_scale();
+                // K_ij = eps(phi_i) : D : eps(phi_j), row i the test function.
+                for (unsigned int j = 0; j < n; ++j)
+                  D_grad[j] = D * sym_grad[j];
+                for (unsigned int i = 0; i < n; ++i)
+                  for (unsigned int j = 0; j < n; ++j)
+                    local_K(i, j) += (sym_grad[i] * D_grad[j]) * JxW;
               }
             dofs.resize(n);
             cell->get_dof_indices(dofs);
@@ -721,6 +1072,11 @@ namespace plyfrac
       fields.stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.ply_stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.fibre.assign(n_cells, {{0, 0, 0}});
+      fields.kappa.assign(n_cells, 0.);
+      fields.plastic_strain.assign(n_cells, 0.);
+      fields.failure_index.assign(n_cells, 0.);
+      fields.fracture_indicator.assign(n_cells, 0.);
+      fields.crack_normal.assign(n_cells, {{0, 0, 0}});
       hp::FEValues<dim>                hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
@@ -742,9 +1098,41 @@ namespace plyfrac
             material::Vector6  sigma_avg = material::Vector6::Zero();
             material::Vector6  ply_avg   = material::Vector6::Zero();
             Tensor<2, dim>     grad_avg;
+            const bool         with_history = inelastic[ply.material];
+            double             kappa = 0., plastic = 0.;
+            double             largest_indicator = -1.;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
-                const Eigen::Matrix3d   R = to_eigen(point_frame[base + q]);
+                const Eigen::Matrix3d R = to_eigen(point_frame[base + q]);
+                if (with_history)
+                  {
+                    // The converged state: stresses of the return map.
+                    const material::MaterialState &state =
+                      history.committed_state(index, q);
+                    const material::Vector6 sigma =
+                      point_rotation[base + q].T * state.stress;
+                    sigma_avg += values.JxW(q) * sigma;
+                    ply_avg += values.JxW(q) * state.stress;
+                    grad_avg += values.JxW(q) * gradients[q];
+                    volume += values.JxW(q);
+                    kappa += values.JxW(q) * state.kappa;
+                    plastic +=
+                      values.JxW(q) * equivalent_strain(state.plastic_strain);
+                    fields.failure_index[index] =
+                      std::max(fields.failure_index[index],
+                               state.failure_index);
+                    if (state.failure_mode != 0 &&
+                        state.fracture_indicator > largest_indicator)
+                      {
+                        largest_indicator = state.fracture_indicator;
+                        fields.fracture_indicator[index] =
+                          state.fracture_indicator;
+                        const Eigen::Vector3d n = R * state.crack_normal;
+                        for (unsigned int d = 0; d < 3; ++d)
+                          fields.crack_normal[index][d] = n[d];
+                      }
+                    continue;
+                  }
                 const material::Matrix6 C =
                   material::rotate_stiffness_to_global(
                     ply_stiffness[ply.material], R);
@@ -756,9 +1144,7 @@ namespace plyfrac
                     parameters.assumption,
                     Eigen::Vector3d(e[0][0], e[1][1], 2. * e[0][1]));
                 else
-                  for (unsigned int i = 0; i < dim; ++i)
-                    for (unsigned int j = i; j < dim; ++j)
-                      eps(voigt<3>(i, j)) = (i == j ? 1. : 2.) * e[i][j];
+                  eps = voigt_strain<dim>(e);
                 const material::Vector6 sigma = C * eps;
                 const material::Vector6 sigma_ply =
                   material::stress_to_global(R.transpose()) * sigma;
@@ -772,7 +1158,9 @@ namespace plyfrac
                 fields.stress[index][k]     = sigma_avg(k) / volume;
                 fields.ply_stress[index][k] = ply_avg(k) / volume;
               }
-            const Tensor<2, 3> &R = point_frame[base];
+            fields.kappa[index]          = kappa / volume;
+            fields.plastic_strain[index] = plastic / volume;
+            const Tensor<2, 3> &R        = point_frame[base];
             for (unsigned int d = 0; d < 3; ++d)
               fields.fibre[index][d] = R[d][0];
             grad_avg /= volume;
@@ -806,7 +1194,7 @@ namespace plyfrac
       for (unsigned int iteration = 0; iteration < n; ++iteration)
         {
           x.update_ghost_values();
-          internal_force(x, y);
+          elastic_force(x, y);
           zero_dirichlet(y);
           // Local x^T K x and x^T M x, reduced together.
           double local[2] = {0., 0.}, global[2];

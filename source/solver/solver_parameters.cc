@@ -32,12 +32,22 @@ namespace plyfrac
       prm.declare_entry("Linear solver tolerance",
                         "1e-12",
                         Patterns::Double(0., 1.),
-                        "CG stops when the residual falls below this "
-                        "fraction of the Newton residual (dimensionless).");
+                        "The Krylov solver stops when the residual falls "
+                        "below this fraction of the Newton residual "
+                        "(dimensionless).");
+      prm.declare_entry("Linear solver",
+                        "auto",
+                        Patterns::Selection("auto|CG|GMRES"),
+                        "Krylov method of the Newton steps, AMG-"
+                        "preconditioned: 'CG' (symmetric tangent only), "
+                        "'GMRES' (right-preconditioned, accepts the "
+                        "unsymmetric tangent of softening materials), or "
+                        "'auto' (GMRES if some ply material has history, "
+                        "else CG).");
       prm.declare_entry("Max linear iterations",
                         "2000",
                         Patterns::Integer(1),
-                        "CG iteration limit.");
+                        "Krylov iteration limit per Newton step.");
       prm.declare_entry("Newton tolerance",
                         "1e-9",
                         Patterns::Double(0., 1.),
@@ -86,6 +96,27 @@ namespace plyfrac
                         "exceeds this factor times the work put in "
                         "(dimensionless).");
       prm.leave_subsection();
+      prm.enter_subsection("Refinement");
+      prm.declare_entry("Failure index threshold",
+                        "0",
+                        Patterns::Double(0.),
+                        "Cells in which a ply material point reaches this "
+                        "pre-peak failure index (dimensionless, 1 = first "
+                        "yield) are split by refinement, so the mesh is "
+                        "fine where a crack arrives; 0 = never refine. "
+                        "Solution and material history move to the new "
+                        "cells; cells are never coarsened.");
+      prm.declare_entry("Interval",
+                        "10",
+                        Patterns::Integer(1),
+                        "Load or time steps between two refinement "
+                        "batches.");
+      prm.declare_entry("Levels",
+                        "2",
+                        Patterns::Integer(0, 10),
+                        "How many times a cell of the initial mesh may be "
+                        "split.");
+      prm.leave_subsection();
       prm.leave_subsection();
     }
 
@@ -103,9 +134,15 @@ namespace plyfrac
       prm.enter_subsection("Static");
       load_steps            = prm.get_integer("Load steps");
       linear_tolerance      = prm.get_double("Linear solver tolerance");
+      linear_solver         = prm.get("Linear solver");
       max_linear_iterations = prm.get_integer("Max linear iterations");
       newton_tolerance      = prm.get_double("Newton tolerance");
       max_newton_iterations = prm.get_integer("Max Newton iterations");
+      prm.leave_subsection();
+      prm.enter_subsection("Refinement");
+      refinement_threshold = prm.get_double("Failure index threshold");
+      refinement_interval  = prm.get_integer("Interval");
+      refinement_levels    = prm.get_integer("Levels");
       prm.leave_subsection();
       prm.enter_subsection("Explicit");
       time_step           = prm.get_double("Time step");

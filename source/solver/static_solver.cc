@@ -5,6 +5,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
 
 #include <Teuchos_ParameterList.hpp>
@@ -93,15 +94,21 @@ namespace plyfrac
       TrilinosWrappers::SparseMatrix K;
       std::vector<double>            modes = rigid_body_modes(model);
 
-      double     W_ext = 0.;
-      VectorType f_ext_old;
+      double     W_ext = 0., W_int = 0.;
+      VectorType f_ext_old, f_int_old;
       model.initialize_vector(f_ext_old);
+      model.initialize_vector(f_int_old);
       VectorType u_old;
       model.initialize_vector(u_old);
 
-      auto residual_of = [&](const double t) {
+      const bool use_gmres =
+        prm.linear_solver == "GMRES" ||
+        (prm.linear_solver == "auto" && model.tangent_may_be_unsymmetric());
+
+      MaterialUpdateStatistics material_statistics;
+      auto                     residual_of = [&](const double t) {
         u.update_ghost_values();
-        model.internal_force(u, f_int);
+        material_statistics = model.internal_force(u, f_int);
         model.external_force(t, f_ext);
         u.zero_out_ghost_values();
         for (const auto i : model.space->locally_owned_dofs)
@@ -127,11 +134,23 @@ namespace plyfrac
           model.apply_dirichlet_values(t, u);
           model.hanging_constraints.distribute(u);
 
-          unsigned int iteration = 0, linear_iterations = 0;
-          double       reference = 0.;
+          unsigned int        iteration = 0, linear_iterations = 0;
+          double              reference = 0.;
+          std::vector<double> residual_norms;
           for (;; ++iteration)
             {
               residual_of(t);
+              if (material_statistics.n_failed > 0)
+                {
+                  std::ostringstream s;
+                  s << "load step " << step << " (t = " << t
+                    << " s), Newton iteration " << iteration << ": "
+                    << material_statistics.n_failed
+                    << " material point(s) failed; the first: "
+                    << material_statistics.failure
+                    << ". Use more Solver/Static/Load steps";
+                  throw RunError(s.str());
+                }
               reference =
                 std::max({reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
               // Only free DoFs carry a residual to be removed.
@@ -141,6 +160,7 @@ namespace plyfrac
                   rhs(i) = 0.;
               rhs *= -1.;
               const double norm = rhs.l2_norm();
+              residual_norms.push_back(norm);
               if (!std::isfinite(norm))
                 throw RunError("the static solver's residual is not a number "
                                "at load step " +
@@ -159,7 +179,9 @@ namespace plyfrac
                 }
 
               assembly_timer.start();
-              model.assemble_stiffness(homogeneous, K);
+              u.update_ghost_values();
+              model.assemble_stiffness(u, homogeneous, K);
+              u.zero_out_ghost_values();
               assembly_timer.stop();
 
               linear_timer.start();
@@ -177,20 +199,35 @@ namespace plyfrac
               ml.set("null space: vectors", modes.data());
               amg.initialize(K, ml);
 
-              SolverControl        control(prm.max_linear_iterations,
+              SolverControl control(prm.max_linear_iterations,
                                     prm.linear_tolerance * norm);
-              SolverCG<VectorType> cg(control);
               du = 0.;
               try
                 {
-                  cg.solve(K, du, rhs, amg);
+                  if (use_gmres)
+                    {
+                      // Right preconditioning: GMRES measures the true
+                      // residual.
+                      SolverGMRES<VectorType> gmres(
+                        control,
+                        typename SolverGMRES<VectorType>::AdditionalData(100,
+                                                                         true));
+                      gmres.solve(K, du, rhs, amg);
+                    }
+                  else
+                    {
+                      SolverCG<VectorType> cg(control);
+                      cg.solve(K, du, rhs, amg);
+                    }
                 }
               catch (const SolverControl::NoConvergence &e)
                 {
                   std::ostringstream s;
-                  s << "CG did not converge at load step " << step << ": "
-                    << e.last_step << " iterations, residual "
-                    << e.last_residual << " N";
+                  s << (use_gmres ? "GMRES" : "CG")
+                    << " did not converge at load step " << step
+                    << ", Newton iteration " << iteration << ": " << e.last_step
+                    << " iterations, residual " << e.last_residual
+                    << " N (tolerance " << prm.linear_tolerance * norm << " N)";
                   throw RunError(s.str());
                 }
               linear_timer.stop();
@@ -198,15 +235,19 @@ namespace plyfrac
               homogeneous.distribute(du);
               u += du;
             }
+          model.commit_material_state();
           summary.newton_iterations += iteration;
           summary.linear_iterations += linear_iterations;
           summary.steps = step;
 
-          // Work of the loads and supports (trapezoidal in the load).
+          // Work of the loads and supports, and of the internal forces
+          // (trapezoidal in the load).
           VectorType increment(u);
           increment -= u_old;
           W_ext += 0.5 * (increment * f_ext + increment * f_ext_old);
+          W_int += 0.5 * (increment * f_int + increment * f_int_old);
           f_ext_old = f_ext;
+          f_int_old = f_int;
 
           const bool last = (step == prm.load_steps);
           if (observer.wants_report(step, t, last))
@@ -214,7 +255,10 @@ namespace plyfrac
               StepReport<dim> r;
               r.step              = step;
               r.time              = t;
-              r.internal_energy   = 0.5 * (u * f_int);
+              r.internal_energy   = W_int;
+              r.dissipated_energy = model.dissipated_energy();
+              r.plastic_points    = material_statistics.n_plastic;
+              r.newton_residuals  = residual_norms;
               r.external_work     = W_ext;
               r.applied_load      = model.applied_load(t);
               r.reactions         = model.reactions(residual);
@@ -226,6 +270,30 @@ namespace plyfrac
               r.probes = model.probe_values(u);
               observer.report(model, r, u, v);
               u.zero_out_ghost_values();
+            }
+
+          // Split cells ahead of cracks; the history and u move along.
+          if (!last && model.refine_ahead_of_cracks(step, {&u}))
+            {
+              u.zero_out_ghost_values();
+              for (VectorType *x :
+                   {&du, &f_int, &f_ext, &residual, &v, &f_ext_old, &u_old})
+                model.initialize_vector(*x);
+              model.initialize_vector(f_int_old);
+              model.make_constraints(0., homogeneous, true);
+              K.clear();
+              modes = rigid_body_modes(model);
+              residual_of(t);
+              model.commit_material_state();
+              f_int_old = f_int;
+              f_ext_old = f_ext;
+              ++summary.refinements;
+              summary.n_dofs = model.space->dof_handler.n_dofs();
+              observer.message(
+                "Refined ahead of cracks after load step " +
+                std::to_string(step) + ": " +
+                std::to_string(model.triangulation.n_global_active_cells()) +
+                " cells");
             }
         }
       summary.wall_seconds_assembly = assembly_timer.wall_time();

@@ -2,9 +2,12 @@
 #define plyfrac_material_material_parameters_h
 
 #include <plyfrac/material/elastic_constants.h>
+#include <plyfrac/material/hoffman_material.h>
+#include <plyfrac/material/rankine_material.h>
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,17 +15,46 @@ namespace plyfrac
 {
   namespace material
   {
+    /// Constitutive model of a ply material.
+    enum class ModelType
+    {
+      linear_elastic,
+      hoffman,
+      rankine
+    };
+
+    /// How the crack normal of a softening point is chosen (design.md 3).
+    enum class CrackDirectionMethod
+    {
+      /// Along or across the fibres, by failure mode.
+      fibre,
+      /// Minimum of det(n.D_ct.n) over directions n.
+      acoustic_tensor
+    };
+
     /**
      * One named ply material of subsection "Materials": orthotropic elastic
-     * constants in the ply frame (MPa) and the density (t/mm^3). The default
-     * is T300/1034-C of the seed's Table 1.
+     * constants in the ply frame (MPa), the density (t/mm^3) and the
+     * constitutive model with its strengths (MPa) and fracture energies
+     * (N/mm). The default is T300/1034-C of the seed's Table 1, linear
+     * elastic.
      */
     struct MaterialParameters
     {
       std::string                 name = "T300-1034C";
       OrthotropicElasticConstants elastic;
       /// Density (t/mm^3): 1.55e-9 t/mm^3 = 1550 kg/m^3.
-      double density = 1.55e-9;
+      double    density = 1.55e-9;
+      ModelType model   = ModelType::linear_elastic;
+      /// Hoffman strengths, fracture energies and softening (MPa, N/mm).
+      HoffmanParameters hoffman;
+      /// Rankine strength and fracture energy (MPa, N/mm).
+      RankineParameters    rankine;
+      CrackDirectionMethod crack_direction = CrackDirectionMethod::fibre;
+
+      /// The material point model these parameters describe.
+      std::shared_ptr<const MaterialModel>
+      create_model() const;
 
       /// Declare "Materials/Names" and one subsection per name in @p names.
       static void

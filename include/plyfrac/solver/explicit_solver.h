@@ -18,6 +18,8 @@ namespace plyfrac
       double wall_seconds_stepping        = 0.;
       double max_relative_energy_error    = 0.;
       double final_time                   = 0.;
+      /// Refinement batches done (Solver/Refinement).
+      unsigned int refinements = 0;
     };
 
     /**

@@ -30,8 +30,10 @@ namespace plyfrac
       double end_time = 1.;
 
       // Static.
-      unsigned int load_steps            = 1;
-      double       linear_tolerance      = 1e-12;
+      unsigned int load_steps       = 1;
+      double       linear_tolerance = 1e-12;
+      /// "auto", "CG" or "GMRES".
+      std::string  linear_solver         = "auto";
       unsigned int max_linear_iterations = 2000;
       double       newton_tolerance      = 1e-9;
       unsigned int max_newton_iterations = 10;
@@ -49,6 +51,15 @@ namespace plyfrac
       /// Stop as unstable when the mechanical energy exceeds this factor
       /// times the energy put in (plus the initial energy).
       double energy_growth_limit = 10.;
+
+      // Refinement ahead of cracks (subsection Solver/Refinement).
+      /// Cells whose largest pre-peak failure index reaches this are split
+      /// (dimensionless, 1 = first yield); 0 = no refinement.
+      double refinement_threshold = 0.;
+      /// Steps between two refinement batches.
+      unsigned int refinement_interval = 10;
+      /// Levels a cell may be split beyond the initial mesh.
+      unsigned int refinement_levels = 2;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

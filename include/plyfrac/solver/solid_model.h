@@ -3,7 +3,10 @@
 
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/material/elastic_constants.h>
+#include <plyfrac/material/material_model.h>
+#include <plyfrac/solver/material_history.h>
 #include <plyfrac/solver/model_parameters.h>
+#include <plyfrac/solver/point_material.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
@@ -14,6 +17,7 @@
 
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace plyfrac
@@ -33,6 +37,36 @@ namespace plyfrac
       std::vector<std::array<double, 3>> fibre;
       /// Largest rotation of a cell (degrees).
       double max_rotation = 0.;
+      /// Internal variable kappa (cell average; dimensionless).
+      std::vector<double> kappa;
+      /// Equivalent plastic strain sqrt(2/3 eps_p : eps_p) (cell average).
+      std::vector<double> plastic_strain;
+      /// Pre-peak failure index (largest of the cell; 1 at first yield).
+      std::vector<double> failure_index;
+      /// Fracture indicator (largest of the cell; 0 at the peak, 1 fully
+      /// softened).
+      std::vector<double> fracture_indicator;
+      /// Crack normal (global, unit) of the point with the largest fracture
+      /// indicator; zero where nothing softens.
+      std::vector<std::array<double, 3>> crack_normal;
+    };
+
+    /**
+     * What one pass of material updates over the cells did (summed over all
+     * ranks).
+     */
+    struct MaterialUpdateStatistics
+    {
+      /// Points whose return map failed even after sub-stepping.
+      unsigned int n_failed = 0;
+      /// Points that needed sub-steps.
+      unsigned int n_substepped = 0;
+      /// Points on the plastic or softening branch in this update.
+      unsigned int n_plastic = 0;
+      /// Local Newton iterations, summed.
+      double local_iterations = 0.;
+      /// Where and why the first failure happened (empty if none).
+      std::string failure;
     };
 
     /**
@@ -62,21 +96,112 @@ namespace plyfrac
        * Internal force f_int(u) (N). @p u must have ghost values. The result
        * is not condensed: entries on Dirichlet DoFs hold the reaction side.
        * Hanging-node constraints are applied (f condensed onto masters).
+       * Material points with history are updated from their committed
+       * state to the strain of @p u; the new states are trial states until
+       * commit_material_state(). A failed return map never produces NaN:
+       * its point keeps the old stress and the failure is counted and
+       * described in the result (the caller decides).
+       */
+      MaterialUpdateStatistics
+      internal_force(const VectorType &u, VectorType &f);
+
+      /// K_elastic x (N) with the elastic stiffness of every point, for the
+      /// power iteration and stiffness-proportional damping.
+      void
+      elastic_force(const VectorType &x, VectorType &f) const;
+
+      /// Accept the trial material states of the last internal_force().
+      void
+      commit_material_state();
+
+      /// Go back to the committed material states.
+      void
+      reset_material_state();
+
+      /// True if some ply material has history (plasticity, softening).
+      bool
+      has_material_history() const
+      {
+        return !history.empty();
+      }
+
+      /// Energy dissipated by the ply material, committed states (mJ).
+      double
+      dissipated_energy() const;
+
+      /**
+       * Refine and coarsen the cells flagged on the triangulation (and
+       * repartition), moving the material history and the vectors in
+       * @p vectors (owned values; ghosts are updated) to the new mesh, then
+       * rebuild DoFs, mass, constraints and loads.
        */
       void
-      internal_force(const VectorType &u, VectorType &f) const;
+      refine_and_transfer(const std::vector<VectorType *> &vectors);
+
+      /**
+       * Flag the locally owned cells in which a committed material point
+       * reaches the failure index @p threshold, unless they are already
+       * @p levels refinements finer than the initial mesh. Returns the
+       * number of flagged cells on all ranks.
+       */
+      unsigned int
+      flag_cells_at_failure(const double threshold, const unsigned int levels);
+
+      /**
+       * The refinement batch of the drivers: every
+       * Solver/Refinement/Interval steps (if a threshold is set) flag
+       * (flag_cells_at_failure()) and, if any cell was flagged, refine with
+       * refine_and_transfer(). Returns true if the mesh changed.
+       */
+      bool
+      refine_ahead_of_cracks(const unsigned int               step,
+                             const std::vector<VectorType *> &vectors);
+
+      /// Committed material state of point @p q of a locally owned cell.
+      const material::MaterialState &
+      material_state(
+        const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+        const unsigned int q) const
+      {
+        return history.committed_state(cell->active_cell_index(), q);
+      }
+
+      /// Crack-band width h (mm) of a cell: measure^(1/dim) / degree.
+      double
+      characteristic_length(const unsigned int active_cell_index) const
+      {
+        return cell_size[active_cell_index];
+      }
+
+      /// Warnings found at setup (cells too large for a softening mode).
+      const std::vector<std::string> &
+      setup_warnings() const
+      {
+        return warnings;
+      }
 
       /// External force vector at time t (N), condensed like internal_force.
       void
       external_force(const double t, VectorType &f) const;
 
       /**
-       * Assemble the stiffness K (N/mm) with the (homogeneous) constraints
-       * eliminated; the sparsity pattern is built on the first call.
+       * Assemble the tangent stiffness K (N/mm) at @p u (ghosted) with the
+       * (homogeneous) constraints eliminated: the elastic stiffness, or the
+       * algorithmic tangent D_ct of the points with history, evaluated from
+       * their committed states (not symmetric while softening). The
+       * sparsity pattern is built on the first call.
        */
       void
-      assemble_stiffness(const dealii::AffineConstraints<double> &constraints,
+      assemble_stiffness(const VectorType                        &u,
+                         const dealii::AffineConstraints<double> &constraints,
                          dealii::TrilinosWrappers::SparseMatrix  &K) const;
+
+      /// True if the tangent may be unsymmetric (some material softens).
+      bool
+      tangent_may_be_unsymmetric() const
+      {
+        return has_material_history();
+      }
 
       /// True if the locally owned DoF with local index k (0 <= k <
       /// locally owned size) carries a Dirichlet condition.
@@ -152,7 +277,26 @@ namespace plyfrac
 
     private:
       void
+      setup_dofs();
+      void
       setup_material_data();
+      void
+      setup_cell_sizes();
+
+      /**
+       * Stress (MPa) at point @p q of @p cell for the strain @p strain, and
+       * the tangent if @p tangent is not null: elastic points use the
+       * precomputed stiffness, points with history are updated from the
+       * committed state into @p new_state.
+       */
+      material::MaterialResponse
+      point_stress(const unsigned int                     cell_index,
+                   const unsigned int                     material_index,
+                   const unsigned int                     q,
+                   const dealii::SymmetricTensor<2, dim> &strain,
+                   material::MaterialState               &new_state,
+                   dealii::SymmetricTensor<2, dim>       &stress,
+                   dealii::SymmetricTensor<4, dim>       *tangent) const;
       void
       setup_mass();
       void
@@ -170,7 +314,15 @@ namespace plyfrac
       double
       thickness_scale() const;
 
-      std::vector<material::Matrix6>               ply_stiffness;
+      std::vector<material::Matrix6> ply_stiffness;
+      /// One model per ply material, and whether it has history.
+      std::vector<std::shared_ptr<const material::MaterialModel>> models;
+      std::vector<bool>                                           inelastic;
+      MaterialHistory<dim>                                        history;
+      /// Ply frames of the points of cells with history.
+      std::vector<PointFrame>                      point_rotation;
+      std::vector<double>                          cell_size;
+      std::vector<std::string>                     warnings;
       std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;
       std::vector<dealii::Tensor<2, 3>>            point_frame;
       unsigned int                                 n_q_points = 0;

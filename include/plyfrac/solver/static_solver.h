@@ -10,10 +10,12 @@ namespace plyfrac
     /// Figures of a static run.
     struct StaticSummary
     {
-      unsigned int steps                 = 0;
-      unsigned int newton_iterations     = 0;
-      unsigned int linear_iterations     = 0;
-      unsigned int n_dofs                = 0;
+      unsigned int steps             = 0;
+      unsigned int newton_iterations = 0;
+      unsigned int linear_iterations = 0;
+      unsigned int n_dofs            = 0;
+      /// Refinement batches done (Solver/Refinement).
+      unsigned int refinements           = 0;
       double       wall_seconds_linear   = 0.;
       double       wall_seconds_assembly = 0.;
     };
@@ -21,9 +23,15 @@ namespace plyfrac
     /**
      * Quasi-static load stepping: at each step t_k = k T / N the Dirichlet
      * values and loads of t_k are applied and Newton-Raphson iterates
-     * K du = f_ext - f_int(u) until the residual falls below the tolerance,
-     * with CG preconditioned by Trilinos ML AMG whose near null space is the
-     * rigid-body modes. Throws RunError when Newton or CG does not converge.
+     * K_t du = f_ext - f_int(u) until the residual falls below the
+     * tolerance. K_t is the consistent tangent (D_ct of the ply material at
+     * the current iterate, from the converged history of the last step), so
+     * Newton converges quadratically; the Krylov solve is CG, or
+     * right-preconditioned GMRES when the tangent may be unsymmetric, with
+     * Trilinos ML AMG whose near null space is the rigid-body modes. The
+     * material history is committed once a step converges. Throws RunError
+     * when Newton, the Krylov solver or a return map does not converge,
+     * naming the step, the iteration and the cause.
      */
     template <int dim>
     StaticSummary

@@ -19,18 +19,27 @@ namespace plyfrac
     template <int dim>
     struct StepReport
     {
-      unsigned int           step            = 0;
-      double                 time            = 0.;
-      double                 time_step       = 0.;
-      double                 kinetic_energy  = 0.;
+      unsigned int step           = 0;
+      double       time           = 0.;
+      double       time_step      = 0.;
+      double       kinetic_energy = 0.;
+      /// Work of the internal forces (mJ): stored elastic energy plus the
+      /// ply material's dissipation.
       double                 internal_energy = 0.;
       double                 external_work   = 0.;
       double                 damping_work    = 0.;
       dealii::Tensor<1, dim> applied_load;
       std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> reactions;
       std::vector<dealii::Tensor<1, dim>>                          probes;
+      /// Energy dissipated by the ply material (mJ), part of the internal
+      /// work internal_energy.
+      double dissipated_energy = 0.;
+      /// Material points on the plastic or softening branch in the step.
+      unsigned int plastic_points    = 0;
       unsigned int newton_iterations = 0;
       unsigned int linear_iterations = 0;
+      /// Static: norm of the free residual (N) before each Newton iteration.
+      std::vector<double> newton_residuals;
       /// Cell-averaged fields, when the observer asked for them
       /// (wants_fields()) or at the last step; else null.
       std::shared_ptr<const CellFields> fields;

@@ -1,0 +1,82 @@
+#ifndef plyfrac_solver_point_material_h
+#define plyfrac_solver_point_material_h
+
+#include <plyfrac/material/material_model.h>
+#include <plyfrac/material/material_parameters.h>
+#include <plyfrac/material/plane_reduction.h>
+
+#include <deal.II/base/symmetric_tensor.h>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /**
+     * Orientation of the ply at a quadrature point: R has the ply axes
+     * (fibre, in-plane transverse, normal) as columns in global
+     * coordinates, T = material::stress_to_global(R) rotates Voigt stresses
+     * (sigma_global = T sigma_ply, eps_ply = T^T eps_global).
+     */
+    struct PointFrame
+    {
+      Eigen::Matrix3d   R = Eigen::Matrix3d::Identity();
+      material::Matrix6 T = material::Matrix6::Identity();
+
+      PointFrame() = default;
+      explicit PointFrame(const Eigen::Matrix3d &R);
+    };
+
+    /// Result of evaluate_material_point() in global coordinates.
+    template <int dim>
+    struct PointResponse
+    {
+      /// Stress (MPa), the in-plane part in 2-D.
+      dealii::SymmetricTensor<2, dim> stress;
+      /// Algorithmic tangent d stress / d strain (MPa), minor symmetries
+      /// only (not major-symmetric while softening); set on request.
+      dealii::SymmetricTensor<4, dim> tangent;
+      /// Ply-frame response: convergence, iterations, failure reason.
+      material::MaterialResponse material;
+    };
+
+    /**
+     * Stiffness tensor of the model's dimension from a Voigt matrix with
+     * engineering shear: @p reduced is 6x6 (xx, yy, zz, xy, yz, zx) in 3-D
+     * and 3x3 (xx, yy, xy) in 2-D.
+     */
+    template <int dim>
+    dealii::SymmetricTensor<4, dim>
+    tensor_from_voigt(const Eigen::MatrixXd &reduced);
+
+    /// Global Voigt strain (engineering shear) of a strain tensor: the
+    /// out-of-plane entries are zero in 2-D.
+    template <int dim>
+    material::Vector6
+    voigt_strain(const dealii::SymmetricTensor<2, dim> &strain);
+
+    /**
+     * One material point update in global coordinates: rotates the strain
+     * into the ply frame, calls the model from the converged @p old_state
+     * (writing @p new_state), rotates stress and tangent back, and reduces
+     * them to the plane in 2-D. Plane strain imposes eps_zz = gamma_yz =
+     * gamma_zx = 0; plane stress solves the out-of-plane strains so that
+     * sigma_zz = sigma_yz = sigma_zx = 0 (material::solve_mixed_control,
+     * condensed tangent). At the onset of softening the crack normal is
+     * fixed by @p crack_method (ply frame, stored in new_state). @p h is the
+     * crack-band width (mm).
+     */
+    template <int dim>
+    PointResponse<dim>
+    evaluate_material_point(const material::MaterialModel         &model,
+                            const material::CrackDirectionMethod   crack_method,
+                            const PointFrame                      &frame,
+                            const material::PlaneAssumption        assumption,
+                            const dealii::SymmetricTensor<2, dim> &strain,
+                            const material::MaterialState         &old_state,
+                            material::MaterialState               &new_state,
+                            const double                           h,
+                            const bool want_tangent);
+  } // namespace solver
+} // namespace plyfrac
+
+#endif
