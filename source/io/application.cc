@@ -145,13 +145,15 @@ namespace plyfrac
             const auto s = solver::run_static(model, writer);
             out << "Static: " << s.steps << " load step(s), "
                 << s.newton_iterations << " Newton iteration(s), "
-                << s.linear_iterations << " CG iteration(s)" << std::endl;
+                << s.linear_iterations << " " << s.linear_solver
+                << " iteration(s)" << std::endl;
             print_summary(writer.last_report(), terminal);
             if (run.output.print_timing && s.linear_iterations > 0)
               out << std::setprecision(4) << "Linear solver: "
                   << 1e6 * s.wall_seconds_linear * n_ranks /
                        (double(n_dofs) * s.linear_iterations)
-                  << " us per DoF per CG iteration (AMG setup included), "
+                  << " us per DoF per " << s.linear_solver
+                  << " iteration (AMG setup included), "
                   << "assembly " << s.wall_seconds_assembly << " s"
                   << std::endl;
           }

@@ -52,6 +52,7 @@ namespace plyfrac
       data[k++] = damage;
       for (unsigned int i = 0; i < 3; ++i)
         data[k++] = crack_normal[i];
+      data[k++] = band_width;
     }
 
 
@@ -74,6 +75,7 @@ namespace plyfrac
       damage             = data[k++];
       for (unsigned int i = 0; i < 3; ++i)
         crack_normal[i] = data[k++];
+      band_width = data[k++];
     }
 
 

@@ -419,15 +419,17 @@ namespace plyfrac
 
     template <int dim>
     material::MaterialResponse
-    SolidModel<dim>::point_stress(const unsigned int             cell_index,
-                                  const unsigned int             material_index,
-                                  const unsigned int             q,
-                                  const SymmetricTensor<2, dim> &strain,
-                                  material::MaterialState       &new_state,
-                                  SymmetricTensor<2, dim>       &stress,
-                                  SymmetricTensor<4, dim>       *tangent) const
+    SolidModel<dim>::point_stress(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const unsigned int                                    material_index,
+      const unsigned int                                    q,
+      const SymmetricTensor<2, dim>                        &strain,
+      material::MaterialState                              &new_state,
+      SymmetricTensor<2, dim>                              &stress,
+      SymmetricTensor<4, dim>                              *tangent) const
     {
-      const unsigned int k = cell_index * n_q_points + q;
+      const unsigned int cell_index = cell->active_cell_index();
+      const unsigned int k          = cell_index * n_q_points + q;
       if (!inelastic[material_index])
         {
           stress = point_stiffness[k] * strain;
@@ -435,16 +437,58 @@ namespace plyfrac
             *tangent = point_stiffness[k];
           return material::MaterialResponse();
         }
-      const PointResponse<dim> r = evaluate_material_point<dim>(
-        *models[material_index],
-        parameters.materials[material_index].crack_direction,
-        point_rotation[k],
-        parameters.assumption,
-        strain,
-        history.committed_state(cell_index, q),
-        new_state,
-        cell_size[cell_index],
-        tangent != nullptr);
+      const material::MaterialState &old_state =
+        history.committed_state(cell_index, q);
+      const auto evaluate = [&](const double h) {
+        return evaluate_material_point<dim>(
+          *models[material_index],
+          parameters.materials[material_index].crack_direction,
+          point_rotation[k],
+          parameters.assumption,
+          strain,
+          old_state,
+          new_state,
+          h,
+          tangent != nullptr);
+      };
+      // The band width of the last iterate, if softening began there: kept
+      // for the following iterates of the step so that h does not depend
+      // on the strain and D_ct stays the exact derivative.
+      const double       frozen = history.trial_state(cell_index, q).band_width;
+      const double       h = old_state.band_width > 0. ? old_state.band_width
+                             : frozen > 0.             ? frozen
+                                                       : cell_size[cell_index];
+      PointResponse<dim> r = evaluate(h);
+      if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
+          frozen > 0.)
+        new_state.band_width = frozen;
+      else if (old_state.failure_mode == 0 && new_state.failure_mode != 0)
+        {
+          // Onset of softening: the band is as wide as the cell along the
+          // crack normal (in 2-D its in-plane part; a normal out of the
+          // plane keeps measure^(1/dim)).
+          const Eigen::Vector3d n =
+            point_rotation[k].R * new_state.crack_normal;
+          Tensor<1, dim> n_model;
+          for (unsigned int d = 0; d < dim; ++d)
+            n_model[d] = n[d];
+          double width = h;
+          if (n_model.norm() > 0.5)
+            {
+              n_model /= n_model.norm();
+              double lo = 1e300, hi = -1e300;
+              for (const unsigned int v : cell->vertex_indices())
+                {
+                  const double x = cell->vertex(v) * n_model;
+                  lo             = std::min(lo, x);
+                  hi             = std::max(hi, x);
+                }
+              width = (hi - lo) / parameters.degree;
+            }
+          if (std::abs(width - h) > 1e-12 * h)
+            r = evaluate(width);
+          new_state.band_width = width;
+        }
       stress = r.stress;
       if (tangent)
         *tangent = r.tangent;
@@ -493,8 +537,8 @@ namespace plyfrac
                   }
                 material::MaterialState &state =
                   inelastic[material] ? history.trial_state(c, q) : scratch;
-                const material::MaterialResponse r =
-                  point_stress(c, material, q, strain, state, stress, nullptr);
+                const material::MaterialResponse r = point_stress(
+                  cell, material, q, strain, state, stress, nullptr);
                 if (inelastic[material])
                   {
                     if (!r.converged)
@@ -697,6 +741,75 @@ namespace plyfrac
 
 
     template <int dim>
+    bool
+    SolidModel<dim>::softening_started(
+      const typename Triangulation<dim>::active_cell_iterator &cell) const
+    {
+      for (unsigned int q = 0; q < n_q_points; ++q)
+        if (history.committed_state(cell->active_cell_index(), q)
+              .failure_mode != 0)
+          return true;
+      return false;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::tangent_action(const VectorType &u,
+                                    const VectorType &du,
+                                    VectorType       &f) const
+    {
+      f = 0.;
+      hp::FEValues<dim>                    hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_gradients | update_JxW_values);
+      const FEValuesExtractors::Vector     displacement(0);
+      Vector<double>                       local_u, local_du, local_f;
+      std::vector<types::global_dof_index> dofs;
+      std::vector<SymmetricTensor<2, dim>> sym_grad;
+      material::MaterialState              scratch;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            hp_values.reinit(cell);
+            const auto        &values = hp_values.get_present_fe_values();
+            const unsigned int n      = values.dofs_per_cell;
+            local_u.reinit(n);
+            local_du.reinit(n);
+            local_f.reinit(n);
+            cell->get_dof_values(u, local_u);
+            cell->get_dof_values(du, local_du);
+            sym_grad.resize(n);
+            const unsigned int material =
+              parameters.geometry.laminate.plies[cell->material_id()].material;
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                SymmetricTensor<2, dim> strain, dstrain, stress;
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
+                    strain += local_u(i) * sym_grad[i];
+                    dstrain += local_du(i) * sym_grad[i];
+                  }
+                SymmetricTensor<4, dim> D;
+                point_stress(cell, material, q, strain, scratch, stress, &D);
+                const SymmetricTensor<2, dim> dstress = D * dstrain;
+                const double JxW = values.JxW(q) * thickness_scale();
+                for (unsigned int i = 0; i < n; ++i)
+                  local_f(i) += (sym_grad[i] * dstress) * JxW;
+              }
+            dofs.resize(n);
+            cell->get_dof_indices(dofs);
+            hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+          }
+      f.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
     unsigned int
     SolidModel<dim>::flag_cells_at_failure(const double       threshold,
                                            const unsigned int levels)
@@ -710,7 +823,8 @@ namespace plyfrac
                           .material])
             for (unsigned int q = 0; q < n_q_points; ++q)
               if (history.committed_state(cell->active_cell_index(), q)
-                    .failure_index >= threshold)
+                      .failure_index >= threshold &&
+                  !softening_started(cell))
                 {
                   cell->set_refine_flag();
                   ++flagged;
@@ -796,7 +910,7 @@ namespace plyfrac
                     strain += local_u(i) * sym_grad[i];
                   }
                 SymmetricTensor<4, dim> D;
-                point_stress(c, material, q, strain, scratch, stress, &D);
+                point_stress(cell, material, q, strain, scratch, stress, &D);
                 const double JxW = values.JxW(q) * thickness_scale();
                 // K_ij = eps(phi_i) : D : eps(phi_j), row i the test function.
                 for (unsigned int j = 0; j < n; ++j)

@@ -85,8 +85,9 @@ namespace plyfrac
       StaticSummary           summary;
       summary.n_dofs = model.space->dof_handler.n_dofs();
 
-      VectorType u, du, f_int, f_ext, residual, v;
-      for (VectorType *x : {&u, &du, &f_int, &f_ext, &residual, &v})
+      VectorType u, du, f_int, f_ext, residual, v, lift, f_lift;
+      for (VectorType *x :
+           {&u, &du, &f_int, &f_ext, &residual, &v, &lift, &f_lift})
         model.initialize_vector(*x);
 
       AffineConstraints<double> homogeneous, inhomogeneous;
@@ -104,6 +105,7 @@ namespace plyfrac
       const bool use_gmres =
         prm.linear_solver == "GMRES" ||
         (prm.linear_solver == "auto" && model.tangent_may_be_unsymmetric());
+      summary.linear_solver = use_gmres ? "GMRES" : "CG";
 
       MaterialUpdateStatistics material_statistics;
       auto                     residual_of = [&](const double t) {
@@ -131,8 +133,14 @@ namespace plyfrac
         {
           const double t = prm.end_time * step / prm.load_steps;
           u_old          = u;
-          model.apply_dirichlet_values(t, u);
-          model.hanging_constraints.distribute(u);
+          // The step's Dirichlet increment enters through the first Newton
+          // iteration (lifting with the tangent of the converged state), so
+          // no iterate carries the whole increment in the boundary cells.
+          lift = u;
+          model.apply_dirichlet_values(t, lift);
+          lift -= u;
+          model.hanging_constraints.distribute(lift);
+          const bool lifting = lift.linfty_norm() > 0.;
 
           unsigned int        iteration = 0, linear_iterations = 0;
           double              reference = 0.;
@@ -159,13 +167,25 @@ namespace plyfrac
                 if (homogeneous.is_constrained(i))
                   rhs(i) = 0.;
               rhs *= -1.;
+              const bool predictor = (iteration == 0 && lifting);
+              if (predictor)
+                {
+                  u.update_ghost_values();
+                  lift.update_ghost_values();
+                  model.tangent_action(u, lift, f_lift);
+                  u.zero_out_ghost_values();
+                  lift.zero_out_ghost_values();
+                  for (const auto i : model.space->locally_owned_dofs)
+                    if (!homogeneous.is_constrained(i))
+                      rhs(i) -= f_lift(i);
+                }
               const double norm = rhs.l2_norm();
               residual_norms.push_back(norm);
               if (!std::isfinite(norm))
                 throw RunError("the static solver's residual is not a number "
                                "at load step " +
                                std::to_string(step));
-              if (norm <= prm.newton_tolerance * reference)
+              if (!predictor && norm <= prm.newton_tolerance * reference)
                 break;
               if (iteration >= prm.max_newton_iterations)
                 {
@@ -234,6 +254,8 @@ namespace plyfrac
               linear_iterations += control.last_step();
               homogeneous.distribute(du);
               u += du;
+              if (predictor)
+                u += lift;
             }
           model.commit_material_state();
           summary.newton_iterations += iteration;
@@ -276,8 +298,15 @@ namespace plyfrac
           if (!last && model.refine_ahead_of_cracks(step, {&u}))
             {
               u.zero_out_ghost_values();
-              for (VectorType *x :
-                   {&du, &f_int, &f_ext, &residual, &v, &f_ext_old, &u_old})
+              for (VectorType *x : {&du,
+                                    &f_int,
+                                    &f_ext,
+                                    &residual,
+                                    &v,
+                                    &f_ext_old,
+                                    &u_old,
+                                    &lift,
+                                    &f_lift})
                 model.initialize_vector(*x);
               model.initialize_vector(f_int_old);
               model.make_constraints(0., homogeneous, true);

@@ -450,6 +450,7 @@ main()
     a.dissipated_energy  = 1.5;
     a.damage             = 0.3;
     a.crack_normal       = Eigen::Vector3d(0., 0.6, 0.8);
+    a.band_width         = 0.4;
     double buffer[MaterialState::n_doubles];
     a.pack(buffer);
     MaterialState b;

@@ -67,10 +67,16 @@ namespace plyfrac
       double damage = 0.;
       /// Crack normal fixed at the onset of softening (ply frame, unit).
       Eigen::Vector3d crack_normal = Eigen::Vector3d::Zero();
+      /**
+       * Crack-band width h (mm) fixed by the mesh layer at the onset of
+       * softening (the cell's extent along the crack normal); 0 before.
+       * The material models take h as an argument and never change it.
+       */
+      double band_width = 0.;
 
       /// Number of doubles written by pack().
       static constexpr unsigned int n_doubles =
-        6 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 3;
+        6 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 3 + 1;
 
       /// Write the state into data[0 .. n_doubles).
       void

@@ -138,11 +138,20 @@ namespace plyfrac
       void
       refine_and_transfer(const std::vector<VectorType *> &vectors);
 
+      /// True if a point of @p cell (locally owned) has begun to soften or
+      /// to yield (its failure mode is set).
+      bool
+      softening_started(
+        const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+        const;
+
       /**
        * Flag the locally owned cells in which a committed material point
        * reaches the failure index @p threshold, unless they are already
-       * @p levels refinements finer than the initial mesh. Returns the
-       * number of flagged cells on all ranks.
+       * @p levels refinements finer than the initial mesh or have begun to
+       * soften (splitting them would change the crack band that
+       * regularises their dissipation). Returns the number of flagged
+       * cells on all ranks.
        */
       unsigned int
       flag_cells_at_failure(const double threshold, const unsigned int levels);
@@ -195,6 +204,16 @@ namespace plyfrac
       assemble_stiffness(const VectorType                        &u,
                          const dealii::AffineConstraints<double> &constraints,
                          dealii::TrilinosWrappers::SparseMatrix  &K) const;
+
+      /**
+       * f = K_t(u) du (N): the tangent of assemble_stiffness() applied to
+       * @p du (both ghosted), without eliminating any constraint; used to
+       * lift prescribed displacement increments into a Newton step.
+       */
+      void
+      tangent_action(const VectorType &u,
+                     const VectorType &du,
+                     VectorType       &f) const;
 
       /// True if the tangent may be unsymmetric (some material softens).
       bool
@@ -287,16 +306,19 @@ namespace plyfrac
        * Stress (MPa) at point @p q of @p cell for the strain @p strain, and
        * the tangent if @p tangent is not null: elastic points use the
        * precomputed stiffness, points with history are updated from the
-       * committed state into @p new_state.
+       * committed state into @p new_state. At the onset of softening the
+       * crack-band width becomes the cell's extent along the crack normal
+       * (the update is repeated with it), stored in the state.
        */
       material::MaterialResponse
-      point_stress(const unsigned int                     cell_index,
-                   const unsigned int                     material_index,
-                   const unsigned int                     q,
-                   const dealii::SymmetricTensor<2, dim> &strain,
-                   material::MaterialState               &new_state,
-                   dealii::SymmetricTensor<2, dim>       &stress,
-                   dealii::SymmetricTensor<4, dim>       *tangent) const;
+      point_stress(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const unsigned int                     material_index,
+        const unsigned int                     q,
+        const dealii::SymmetricTensor<2, dim> &strain,
+        material::MaterialState               &new_state,
+        dealii::SymmetricTensor<2, dim>       &stress,
+        dealii::SymmetricTensor<4, dim>       *tangent) const;
       void
       setup_mass();
       void

@@ -3,6 +3,8 @@
 
 #include <plyfrac/solver/step_observer.h>
 
+#include <string>
+
 namespace plyfrac
 {
   namespace solver
@@ -15,9 +17,11 @@ namespace plyfrac
       unsigned int linear_iterations = 0;
       unsigned int n_dofs            = 0;
       /// Refinement batches done (Solver/Refinement).
-      unsigned int refinements           = 0;
-      double       wall_seconds_linear   = 0.;
-      double       wall_seconds_assembly = 0.;
+      unsigned int refinements = 0;
+      /// The Krylov method used: "CG" or "GMRES".
+      std::string linear_solver;
+      double      wall_seconds_linear   = 0.;
+      double      wall_seconds_assembly = 0.;
     };
 
     /**
