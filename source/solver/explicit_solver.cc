@@ -122,8 +122,8 @@ namespace plyfrac
       double E_int = 0., W_ext = 0., W_damp = 0., E_kin = 0.;
       // One pass over the owned DoFs and one reduction per step: the
       // increments of E_int, W_ext (loads and supports), W_damp, and the
-      // kinetic energy with the full-step velocity v_n = v_{n-1/2} + dt/2 a_n
-      // (on Dirichlet DoFs the prescribed v_{n-1/2}).
+      // kinetic energy of the free DoFs with the full-step velocity
+      // v_n = v_{n-1/2} + dt/2 a_n.
       auto update_energies = [&]() {
         double local[4] = {0., 0., 0., 0.}, global[4];
         for (unsigned int k = 0; k < n_local; ++k)
@@ -134,14 +134,21 @@ namespace plyfrac
                         (f_int.local_element(k) + f_int_old.local_element(k));
             local[1] += 0.5 * w * du *
                         (f_ext.local_element(k) + f_ext_old.local_element(k));
-            if (model.is_dirichlet_local(k))
-              local[1] += du * residual.local_element(k);
+            if (model.is_dirichlet_local(k)) // reaction work, trapezoidal
+              local[1] +=
+                0.5 * du *
+                (residual.local_element(k) + f_int_old.local_element(k) +
+                 f_damp.local_element(k) - f_ext_old.local_element(k));
             local[2] += w * du * f_damp.local_element(k);
-            const double v_n =
-              model.is_dirichlet_local(k)
-                ? v.local_element(k)
-                : v.local_element(k) + 0.5 * dt * a.local_element(k);
-            local[3] += 0.5 * w * M.local_element(k) * v_n * v_n;
+            // Prescribed DoFs move as they are told: their kinetic energy
+            // is supplied from outside, not by the reactions' work (an
+            // impulsive start would otherwise break the balance).
+            if (!model.is_dirichlet_local(k))
+              {
+                const double v_n =
+                  v.local_element(k) + 0.5 * dt * a.local_element(k);
+                local[3] += 0.5 * w * M.local_element(k) * v_n * v_n;
+              }
           }
         dealii::Utilities::MPI::sum(local, model.comm, global);
         E_int += global[0];
