@@ -118,6 +118,16 @@ main(int argc, char **argv)
                        "set Stacking sequence = 0/90/0\n"
                        "  set Ply materials = IM7"),
                "Ply materials");
+  expect_error("negative ply strength",
+               good + "subsection Materials\n  subsection T300-1034C\n"
+                      "    set Model = Hoffman\n"
+                      "    subsection Strengths\n      set Yc = -26.8\n"
+                      "    end\n  end\nend\n",
+               "Yc");
+  expect_error("unknown constitutive model",
+               good + "subsection Materials\n  subsection T300-1034C\n"
+                      "    set Model = Tsai-Wu\n  end\nend\n",
+               "Model");
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }
