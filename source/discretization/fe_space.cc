@@ -2,6 +2,7 @@
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_dgq.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q.h>
@@ -20,10 +21,14 @@ namespace plyfrac
         , dof_handler(tria)
     {
       fe.push_back(FESystem<dim>(FE_Q<dim>(degree), dim));
-      quadrature.push_back(QGauss<dim>(degree + 1));
-      face_quadrature.push_back(QGauss<dim - 1>(degree + 1));
-      lumping_quadrature.push_back(QGaussLobatto<dim>(degree + 1));
-      mapping.push_back(MappingQ<dim>(curved ? degree : 1));
+      fe.push_back(FESystem<dim>(FE_DGQ<dim>(degree), dim));
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          quadrature.push_back(QGauss<dim>(degree + 1));
+          face_quadrature.push_back(QGauss<dim - 1>(degree + 1));
+          lumping_quadrature.push_back(QGaussLobatto<dim>(degree + 1));
+          mapping.push_back(MappingQ<dim>(curved ? degree : 1));
+        }
     }
 
 
@@ -34,7 +39,9 @@ namespace plyfrac
     {
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
-          cell->set_active_fe_index(continuous_index);
+          cell->set_active_fe_index(is_discrete && is_discrete(cell)
+                                      ? discontinuous_index
+                                      : continuous_index);
       dof_handler.distribute_dofs(fe);
       locally_owned_dofs = dof_handler.locally_owned_dofs();
       DoFTools::extract_locally_relevant_dofs(dof_handler,

@@ -98,6 +98,7 @@ namespace plyfrac
         material::MaterialParameters::declare_parameters(prm, names);
         solver::LoadingParameters<3>::declare_parameters(prm);
         solver::SolverParameters::declare_parameters(prm);
+        discretization::DiscreteRegionParameters::declare_parameters(prm);
       }
 
 
@@ -227,6 +228,9 @@ namespace plyfrac
         model.geometry.parse_parameters(prm, names, dim, input_directory);
         model.loading.parse_parameters(prm);
         model.solver.parse_parameters(prm);
+        model.discrete.parse_parameters(prm,
+                                        dim,
+                                        model.geometry.laminate.plies.size());
         model.probes.clear();
         for (const Point<3> &p : probes)
           {

@@ -93,6 +93,11 @@ namespace plyfrac
                                                        parameters.degree,
                                                        geometry::is_curved(
                                                          parameters.geometry));
+      if (has_discrete_region())
+        space->is_discrete =
+          [this](const typename Triangulation<dim>::active_cell_iterator &c) {
+            return parameters.discrete.contains(c->center(), c->material_id());
+          };
       setup_dofs();
 
       models.clear();
@@ -224,6 +229,58 @@ namespace plyfrac
                                  parameters.assumption);
               }
           }
+
+      // Stiffness at the cell centres (owned and ghost cells), for the
+      // interior-penalty face terms.
+      cell_stiffness.assign(has_discrete_region()
+                              ? triangulation.n_active_cells()
+                              : 0,
+                            SymmetricTensor<4, dim>());
+      if (has_discrete_region())
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (cell->is_locally_owned() || cell->is_ghost())
+            {
+              const geometry::Ply &ply =
+                parameters.geometry.laminate.plies[cell->material_id()];
+              const Tensor<2, 3> R =
+                geometry::material_frame(parameters.geometry,
+                                         ply,
+                                         cell->center());
+              cell_stiffness[cell->active_cell_index()] =
+                to_tensor<dim>(material::rotate_stiffness_to_global(
+                                 ply_stiffness[ply.material], to_eigen(R)),
+                               parameters.assumption);
+            }
+    }
+
+
+
+    template <int dim>
+    std::vector<std::pair<types::global_dof_index, unsigned int>>
+    SolidModel<dim>::boundary_dofs(const types::boundary_id id) const
+    {
+      std::vector<std::pair<types::global_dof_index, unsigned int>> result;
+      std::vector<types::global_dof_index>                          dofs;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                cell->face(f)->boundary_id() == id)
+              {
+                const auto &fe = cell->get_fe();
+                dofs.resize(fe.n_dofs_per_cell());
+                cell->get_dof_indices(dofs);
+                const auto        &points = fe.get_unit_support_points();
+                const unsigned int axis   = f / 2;
+                const double       side   = f % 2;
+                for (unsigned int i = 0; i < dofs.size(); ++i)
+                  if (std::abs(points[i][axis] - side) < 1e-12)
+                    result.emplace_back(dofs[i],
+                                        fe.system_to_component_index(i).first);
+              }
+      std::sort(result.begin(), result.end());
+      result.erase(std::unique(result.begin(), result.end()), result.end());
+      return result;
     }
 
 
@@ -286,16 +343,9 @@ namespace plyfrac
       auto        mark    = [&](const types::boundary_id id,
                       const ComponentMask     &mask,
                       const int                prescribed_index) {
-        std::map<types::global_dof_index, double> values;
-        VectorTools::interpolate_boundary_values(space->mapping,
-                                                 space->dof_handler,
-                                                 id,
-                                                 Functions::ZeroFunction<dim>(
-                                                   dim),
-                                                 values,
-                                                 mask);
-        for (const auto &v : values)
-          dirichlet_dofs[v.first] = prescribed_index;
+        for (const auto &dof : boundary_dofs(id))
+          if (mask[dof.second])
+            dirichlet_dofs[dof.first] = prescribed_index;
         reaction_dofs[id]; // a reaction entry for every Dirichlet boundary
       };
       for (unsigned int p = 0; p < loading.prescribed.size(); ++p)
@@ -316,26 +366,10 @@ namespace plyfrac
       // DoFs (owned, with component) on each boundary id with a Dirichlet
       // condition, for the reactions.
       for (auto &entry : reaction_dofs)
-        {
-          std::map<types::global_dof_index, double> values;
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              values.clear();
-              ComponentMask mask(dim, false);
-              mask.set(d, true);
-              VectorTools::interpolate_boundary_values(
-                space->mapping,
-                space->dof_handler,
-                entry.first,
-                Functions::ZeroFunction<dim>(dim),
-                values,
-                mask);
-              for (const auto &v : values)
-                if (space->locally_owned_dofs.is_element(v.first) &&
-                    dirichlet_dofs.count(v.first))
-                  entry.second.emplace_back(v.first, d);
-            }
-        }
+        for (const auto &dof : boundary_dofs(entry.first))
+          if (space->locally_owned_dofs.is_element(dof.first) &&
+              dirichlet_dofs.count(dof.first))
+            entry.second.push_back(dof);
     }
 
 
@@ -570,6 +604,7 @@ namespace plyfrac
               }
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           }
+      interior_penalty(u, &f, nullptr, nullptr);
       f.compress(VectorOperation::add);
 
       if (has_material_history())
@@ -643,6 +678,7 @@ namespace plyfrac
               }
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           }
+      interior_penalty(u, &f, nullptr, nullptr);
       f.compress(VectorOperation::add);
     }
 
@@ -804,6 +840,7 @@ namespace plyfrac
             cell->get_dof_indices(dofs);
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           }
+      interior_penalty(du, &f, nullptr, nullptr);
       f.compress(VectorOperation::add);
     }
 
@@ -864,10 +901,16 @@ namespace plyfrac
       if (K.m() == 0)
         {
           DynamicSparsityPattern dsp(space->locally_relevant_dofs);
-          DoFTools::make_sparsity_pattern(space->dof_handler,
-                                          dsp,
-                                          constraints,
-                                          false);
+          if (has_discrete_region())
+            DoFTools::make_flux_sparsity_pattern(space->dof_handler,
+                                                 dsp,
+                                                 constraints,
+                                                 false);
+          else
+            DoFTools::make_sparsity_pattern(space->dof_handler,
+                                            dsp,
+                                            constraints,
+                                            false);
           SparsityTools::distribute_sparsity_pattern(
             dsp, space->locally_owned_dofs, comm, space->locally_relevant_dofs);
           K.reinit(space->locally_owned_dofs,
@@ -923,6 +966,7 @@ namespace plyfrac
             cell->get_dof_indices(dofs);
             constraints.distribute_local_to_global(local_K, dofs, K);
           }
+      interior_penalty(u, nullptr, &constraints, &K);
       K.compress(VectorOperation::add);
     }
 
@@ -966,14 +1010,19 @@ namespace plyfrac
                : numbers::invalid_unsigned_int);
           const unsigned int winner = Utilities::MPI::min(candidate, comm);
           if (winner == my_rank)
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                const auto dof =
-                  best_cell->vertex_dof_index(best_vertex,
-                                              d,
-                                              best_cell->active_fe_index());
-                point_load_vector(dof) += loading.point_force[d];
-              }
+            {
+              // The node of that cell at the vertex (FE_Q and FE_DGQ).
+              const auto                          &fe = best_cell->get_fe();
+              std::vector<types::global_dof_index> cell_dofs(
+                fe.n_dofs_per_cell());
+              best_cell->get_dof_indices(cell_dofs);
+              const Point<dim> vertex =
+                GeometryInfo<dim>::unit_cell_vertex(best_vertex);
+              for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+                if (fe.get_unit_support_points()[i].distance(vertex) < 1e-12)
+                  point_load_vector(cell_dofs[i]) +=
+                    loading.point_force[fe.system_to_component_index(i).first];
+            }
           point_load_vector.compress(VectorOperation::add);
         }
 

@@ -8,14 +8,17 @@
 #include <deal.II/hp/mapping_collection.h>
 #include <deal.II/hp/q_collection.h>
 
+#include <functional>
+
 namespace plyfrac
 {
   namespace discretization
   {
     /**
      * The finite element space of a model: an hp::FECollection whose member
-     * 0 is the continuous FE_Q^dim of the FE region (the discontinuous
-     * FE_DGQ^dim member of the DE region is appended by the DE layer), the
+     * 0 is the continuous FE_Q^dim of the FE region and member 1 the
+     * discontinuous FE_DGQ^dim of the DE region (its nodes, equidistant for
+     * degree 1 and 2, coincide with the Gauss-Lobatto points), the
      * matching quadratures (Gauss for stiffness and forces, Gauss-Lobatto
      * for the lumped mass), the mapping and the DoFHandler.
      */
@@ -25,6 +28,8 @@ namespace plyfrac
     public:
       /// Index of the continuous (FE region) element in the collection.
       static constexpr unsigned int continuous_index = 0;
+      /// Index of the discontinuous (DE region) element.
+      static constexpr unsigned int discontinuous_index = 1;
 
       /**
        * @param degree Polynomial degree (1 or 2).
@@ -35,9 +40,23 @@ namespace plyfrac
               const unsigned int                                       degree,
               const bool                                               curved);
 
-      /// Distribute DoFs and set the owned and relevant index sets.
+      /// Distribute DoFs and set the owned and relevant index sets; cells
+      /// for which is_discrete() holds get the FE_DGQ element.
       void
       distribute_dofs();
+
+      /// True if @p cell is a discontinuous (DE) cell.
+      bool
+      discrete(const typename dealii::DoFHandler<dim>::active_cell_iterator
+                 &cell) const
+      {
+        return cell->active_fe_index() == discontinuous_index;
+      }
+
+      /// Which (locally owned) cells belong to the DE region; none if empty.
+      std::function<bool(
+        const typename dealii::Triangulation<dim>::active_cell_iterator &)>
+        is_discrete;
 
       unsigned int                       degree;
       dealii::hp::FECollection<dim>      fe;

@@ -1,6 +1,7 @@
 #ifndef plyfrac_solver_model_parameters_h
 #define plyfrac_solver_model_parameters_h
 
+#include <plyfrac/discretization/discrete_region.h>
 #include <plyfrac/geometry/geometry_parameters.h>
 #include <plyfrac/material/material_parameters.h>
 #include <plyfrac/material/plane_reduction.h>
@@ -78,6 +79,7 @@ namespace plyfrac
       std::vector<material::MaterialParameters> materials;
       LoadingParameters<dim>                    loading;
       SolverParameters                          solver;
+      discretization::DiscreteRegionParameters  discrete;
       unsigned int                              degree             = 1;
       unsigned int                              global_refinements = 0;
       std::vector<dealii::Point<dim>>           probes;

@@ -294,7 +294,34 @@ namespace plyfrac
       std::unique_ptr<discretization::FESpace<dim>>     space;
       dealii::AffineConstraints<double>                 hanging_constraints;
 
+      /// True if some cells carry FE_DGQ (a DE region exists).
+      bool
+      has_discrete_region() const
+      {
+        return parameters.discrete.region != discretization::RegionType::none;
+      }
+
     private:
+      /**
+       * Symmetric interior-penalty coupling of the faces with a DE side
+       * (design.md section 4; intact interfaces, elastic stiffness): adds
+       * the face forces of @p u (ghosted) to @p f and, if @p K is given,
+       * the face stiffness, distributed with @p constraints.
+       */
+      void
+      interior_penalty(const VectorType                        &u,
+                       VectorType                              *f,
+                       const dealii::AffineConstraints<double> *constraints,
+                       dealii::TrilinosWrappers::SparseMatrix  *K) const;
+
+      /**
+       * DoFs whose support point lies on a face of boundary @p id, with
+       * their vector component (FE_Q and FE_DGQ cells alike; DG nodes on
+       * the face carry the trace there).
+       */
+      std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>
+      boundary_dofs(const dealii::types::boundary_id id) const;
+
       void
       setup_dofs();
       void
@@ -342,7 +369,10 @@ namespace plyfrac
       std::vector<bool>                                           inelastic;
       MaterialHistory<dim>                                        history;
       /// Ply frames of the points of cells with history.
-      std::vector<PointFrame>                      point_rotation;
+      std::vector<PointFrame> point_rotation;
+      /// Elastic stiffness at the centre of every owned and ghost cell, for
+      /// the face terms.
+      std::vector<dealii::SymmetricTensor<4, dim>> cell_stiffness;
       std::vector<double>                          cell_size;
       std::vector<std::string>                     warnings;
       std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;

@@ -1,0 +1,229 @@
+// Intact coupling of the discrete-element region reproduces the continuum
+// (issue 4, item 2): FE_DGQ cells coupled by symmetric interior penalty
+// with the elastic stiffness (design.md section 4).
+//
+//  1. Patch test, distorted [0/90/0] mesh (that of tests/unit/patch_test,
+//     whose FE solution is exact): with the DE region a box over the middle
+//     of the strip (transition faces FE|DE inside the patch) and with the
+//     whole strip as DE, every cell's stress equals the exact (FE) one to
+//     1e-10 of sigma_xx, 2-D plane stress Q1 and Q2 and 3-D Q1.
+//  2. Cantilever of the default case (2-D plane stress, Q2): the tip
+//     deflection with the whole structure as DE, and with a DE box, equals
+//     the FE one within 1e-4 and the beam + shear reference 1.0527 mm within
+//     0.5 % (the FE tolerance of tests/application/cantilever).
+//  3. Wave speed along the fibres (2-D plane stress Q1 bar, all DE, lumped
+//     DG mass): sqrt(E11/rho) = 9.7319e6 mm/s within 0.3 %; the stable time
+//     step (power iteration) is at least 1/3 of the FE one on the same mesh.
+#include <iomanip>
+#include <sstream>
+
+#include "../tests.h"
+
+using namespace plyfrac_tests;
+
+namespace
+{
+  std::string
+  region(const std::string &type)
+  {
+    return "subsection Discrete elements\n  set Region = " + type +
+           "\n  set Box min = 1.2, -1, -1\n  set Box max = 2.9, 5, 5\nend\n";
+  }
+
+  std::string
+  box_2d(const std::string &text)
+  {
+    // 2-D boxes need two coordinates.
+    std::string t = text;
+    t.replace(t.find("1.2, -1, -1"), 11, "1.2, -1");
+    t.replace(t.find("2.9, 5, 5"), 9, "2.9, 5");
+    return t;
+  }
+
+  std::string
+  patch_text(const unsigned int dim, const unsigned int degree)
+  {
+    return "set Dimension = " + std::to_string(dim) +
+           "\nsubsection Geometry\n  set Stacking sequence = " +
+           (dim == 2 ? "0/90/0" : "0/0/0") +
+           "\n  set Ply thicknesses = 0.5, 1, 0.7\n  set Cells per ply = 3\n"
+           "  set Width = 2\n  set Cells along width = 3\n"
+           "  subsection Laminate\n    set Length = 4\n"
+           "    set Cells along length = 6\n    set Distortion = 0.3\n"
+           "  end\nend\nsubsection Finite elements\n  set Degree = " +
+           std::to_string(degree) +
+           "\nend\nsubsection Boundary conditions\n  set Symmetry = 0:x, " +
+           (dim == 2 ? std::string("2:y") : std::string("2:y, 4:z")) +
+           "\n  set Prescribed displacement = 1:x:0.004:constant\nend\n";
+  }
+
+  template <int dim>
+  struct Solution
+  {
+    solver::CellFields                  fields;
+    std::vector<dealii::Tensor<1, dim>> probes;
+    unsigned int                        n_dofs = 0;
+  };
+
+  template <int dim>
+  Solution<dim>
+  solve_static(const std::string &text)
+  {
+    solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
+    model.setup();
+    struct FieldRecorder : public Recorder<dim>
+    {
+      void
+      report(const solver::SolidModel<dim> &m,
+             const solver::StepReport<dim> &r,
+             const solver::VectorType      &u,
+             const solver::VectorType      &v) override
+      {
+        Recorder<dim>::report(m, r, u, v);
+        fields = m.cell_fields(u);
+      }
+      solver::CellFields fields;
+    } recorder;
+    solver::run_static(model, recorder);
+    return {recorder.fields,
+            recorder.reports.back().probes,
+            static_cast<unsigned int>(model.space->dof_handler.n_dofs())};
+  }
+
+  template <int dim>
+  void
+  patch(const unsigned int degree)
+  {
+    const std::string fe_text = patch_text(dim, degree);
+    const auto        fe      = solve_static<dim>(fe_text);
+    for (const std::string type : {"box", "all"})
+      {
+        std::string text = fe_text + region(type);
+        if (dim == 2)
+          text = box_2d(text);
+        const auto de    = solve_static<dim>(text);
+        double     error = 0., scale = 0.;
+        for (unsigned int c = 0; c < fe.fields.stress.size(); ++c)
+          for (unsigned int k = 0; k < 6; ++k)
+            {
+              error = std::max(error,
+                               std::abs(de.fields.stress[c][k] -
+                                        fe.fields.stress[c][k]));
+              scale = std::max(scale, std::abs(fe.fields.stress[c][k]));
+            }
+        check(std::to_string(dim) + "-D Q" + std::to_string(degree) +
+                " patch test, DE region " + type + " (" +
+                std::to_string(de.n_dofs) + " DoFs, FE " +
+                std::to_string(fe.n_dofs) +
+                "): stress error below 1e-10 of sigma_xx",
+              error < 1e-10 * scale && de.n_dofs > fe.n_dofs);
+      }
+  }
+
+  void
+  cantilever()
+  {
+    const std::string fe_text =
+      "set Dimension = 2\nset Plane assumption = plane stress\n"
+      "subsection Geometry\n  set Stacking sequence = 0/90/0\n"
+      "  set Ply thicknesses = 1\n  set Cells per ply = 2\n"
+      "  set Width = 10\n  subsection Laminate\n    set Length = 100\n"
+      "    set Cells along length = 100\n  end\nend\n"
+      "subsection Finite elements\n  set Degree = 2\nend\n"
+      "subsection Boundary conditions\n  set Clamped = 0\nend\n"
+      "subsection Loads\n  subsection Patch load\n    set Boundary id = 1\n"
+      "    set Total force = 0, -10\n  end\nend\n"
+      "subsection Output\n  set Probe points = 100, 1.5\nend\n";
+    const double fe_tip = -solve_static<2>(fe_text).probes[0][1];
+    for (const std::string type : {"all", "box"})
+      {
+        std::string text = fe_text + region(type);
+        text.replace(text.find("1.2, -1, -1"), 11, "30, -1");
+        text.replace(text.find("2.9, 5, 5"), 9, "70, 5");
+        const double tip = -solve_static<2>(text).probes[0][1];
+        check_relative("cantilever tip, DE region " + type +
+                         ", against the FE tip (mm)",
+                       tip,
+                       fe_tip,
+                       1e-4);
+        check_relative("cantilever tip, DE region " + type +
+                         ", against beam + shear theory (mm)",
+                       tip,
+                       1.0527,
+                       0.005);
+      }
+  }
+
+  std::string
+  bar_text()
+  {
+    return "set Dimension = 2\nset Plane assumption = plane stress\n"
+           "subsection Geometry\n  set Stacking sequence = 0\n"
+           "  set Ply thicknesses = 1\n  set Cells per ply = 1\n"
+           "  set Width = 1\n  subsection Laminate\n    set Length = 200\n"
+           "    set Cells along length = 800\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = 1\nend\n"
+           "subsection Boundary conditions\n"
+           "  set Prescribed displacement = 0:x:0.01:smoothstep(2e-6)\nend\n"
+           "subsection Solver\n  set Type = explicit\n"
+           "  set End time = 1.8e-5\nend\n"
+           "subsection Output\n  set Probe points = 50, 0.5; 150, 0.5\nend\n" +
+           region("all");
+  }
+
+  double
+  arrival(const Recorder<2> &recorder, const unsigned int p)
+  {
+    const double half = 0.005;
+    for (unsigned int k = 1; k < recorder.reports.size(); ++k)
+      {
+        const double u0 = recorder.reports[k - 1].probes[p][0];
+        const double u1 = recorder.reports[k].probes[p][0];
+        if (u0 < half && u1 >= half)
+          {
+            const double t0 = recorder.reports[k - 1].time;
+            const double t1 = recorder.reports[k].time;
+            return t0 + (half - u0) / (u1 - u0) * (t1 - t0);
+          }
+      }
+    return 0.;
+  }
+
+  void
+  waves()
+  {
+    std::string           text = box_2d(bar_text());
+    solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
+    model.setup();
+    Recorder<2> recorder(true);
+    solver::run_explicit(model, recorder);
+    const double speed = 100. / (arrival(recorder, 1) - arrival(recorder, 0));
+    check_relative("wave speed along the fibres, all DE (mm/s)",
+                   speed,
+                   std::sqrt(146800. / 1.55e-9),
+                   0.003);
+
+    const double dt_de = solver::estimate_critical_time_step(model, 200);
+    text.replace(text.find("Region = all"), 12, "Region = none");
+    solver::SolidModel<2> fe(model_from_text<2>(text), MPI_COMM_WORLD);
+    fe.setup();
+    const double dt_fe = solver::estimate_critical_time_step(fe, 200);
+    check_range("stable time step DE / FE on the same mesh",
+                dt_de / dt_fe,
+                1. / 3.,
+                1.,
+                2);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  patch<2>(1);
+  patch<2>(2);
+  patch<3>(1);
+  cantilever();
+  waves();
+  return failures();
+}
