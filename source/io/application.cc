@@ -122,7 +122,8 @@ namespace plyfrac
             out << "Explicit: " << s.steps << " steps of " << s.time_step
                 << " s (estimated stable step "
                 << s.estimated_critical_time_step << " s)" << std::endl;
-            print_summary(writer.last_report(), terminal);
+            if (root)
+              print_summary(writer.last_report(), terminal);
             if (run.output.print_timing)
               {
                 const double core_seconds = s.wall_seconds_stepping * n_ranks;
@@ -147,7 +148,8 @@ namespace plyfrac
                 << s.newton_iterations << " Newton iteration(s), "
                 << s.linear_iterations << " " << s.linear_solver
                 << " iteration(s)" << std::endl;
-            print_summary(writer.last_report(), terminal);
+            if (root)
+              print_summary(writer.last_report(), terminal);
             if (run.output.print_timing && s.linear_iterations > 0)
               out << std::setprecision(4) << "Linear solver: "
                   << 1e6 * s.wall_seconds_linear * n_ranks /

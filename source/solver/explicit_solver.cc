@@ -309,11 +309,11 @@ namespace plyfrac
               dt                = (prm.end_time - t) / left;
               summary.time_step = std::min(summary.time_step, dt);
               ++summary.refinements;
-              observer.message(
-                "Refined ahead of cracks after step " + std::to_string(step) +
-                ": " +
-                std::to_string(model.triangulation.n_global_active_cells()) +
-                " cells, time step " + std::to_string(dt) + " s");
+              std::ostringstream m;
+              m << "Refined ahead of cracks after step " << step << ": "
+                << model.triangulation.n_global_active_cells()
+                << " cells, time step " << dt << " s";
+              observer.message(m.str());
             }
         }
       timer.stop();

@@ -582,12 +582,11 @@ namespace plyfrac
                             std::ostringstream where;
                             where << "the return map of the "
                                   << models[material]->name()
-                                  << " material did not converge at the "
+                                  << " material did not converge at "
                                      "quadrature point "
-                                  << values.get_quadrature().point(q)
-                                  << " of the cell centred at "
+                                  << q << " of the cell centred at ("
                                   << cell->center()
-                                  << " mm: " << r.failure_reason;
+                                  << ") mm: " << r.failure_reason;
                             statistics.failure = where.str();
                           }
                         ++statistics.n_failed;
@@ -1349,8 +1348,35 @@ namespace plyfrac
       VectorType x, y;
       initialize_vector(x);
       initialize_vector(y);
+      // The start vector is a function of the DoFs' positions and
+      // components, not of their numbers, so that any partition gives the
+      // same estimate (to round-off) and hence the same time step.
+      std::map<types::global_dof_index, Point<dim>> support;
+      DoFTools::map_dofs_to_support_points(space->mapping,
+                                           space->dof_handler,
+                                           support);
+      std::vector<unsigned int>            component(x.locally_owned_size());
+      std::vector<types::global_dof_index> cell_dofs;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell_dofs.resize(cell->get_fe().n_dofs_per_cell());
+            cell->get_dof_indices(cell_dofs);
+            for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+              if (space->locally_owned_dofs.is_element(cell_dofs[i]))
+                component[space->locally_owned_dofs.index_within_set(
+                  cell_dofs[i])] =
+                  cell->get_fe().system_to_component_index(i).first;
+          }
+      unsigned int k = 0;
       for (const auto i : space->locally_owned_dofs)
-        x(i) = 0.5 + 0.5 * std::sin(1.618 * i + 0.7 * (i % 7));
+        {
+          const Point<dim> &p     = support[i];
+          double            phase = 0.7 * component[k++];
+          for (unsigned int d = 0; d < dim; ++d)
+            phase += (1.618 + 0.57 * d) * p[d];
+          x(i) = 0.5 + 0.5 * std::sin(7.3 * phase);
+        }
       zero_dirichlet(x);
       hanging_constraints.distribute(x);
       double lambda = 0.;

@@ -267,6 +267,16 @@ namespace plyfrac
           VectorType increment(u);
           increment -= u_old;
           W_ext += 0.5 * (increment * f_ext + increment * f_ext_old);
+          // Work of the reactions on prescribed displacements (trapezoidal).
+          {
+            double work = 0.;
+            for (const auto &d : model.owned_dirichlet_dofs())
+              work += 0.5 * increment.local_element(d.first) *
+                      (residual.local_element(d.first) +
+                       f_int_old.local_element(d.first) -
+                       f_ext_old.local_element(d.first));
+            W_ext += Utilities::MPI::sum(work, model.comm);
+          }
           W_int += 0.5 * (increment * f_int + increment * f_int_old);
           f_ext_old = f_ext;
           f_int_old = f_int;
