@@ -75,6 +75,38 @@ namespace plyfrac
                         "eta (n.C.n)/h (dimensionless; 0 = 2 p (p+1) for "
                         "degree p). Larger values stiffen the coupling and "
                         "shorten the stable explicit time step.");
+      prm.enter_subsection("Interlaminar");
+      prm.declare_entry("Law",
+                        "intact",
+                        Patterns::Selection(
+                          "intact|bilinear|brittle|penalty bond"),
+                        "Law of the faces between DE cells of different "
+                        "plies: 'intact' (never delaminate), 'bilinear' "
+                        "(quadratic-stress onset, then bilinear mixed-mode "
+                        "softening with the Benzeggagh-Kenane energy), "
+                        "'brittle' (onset, then release) or 'penalty bond' "
+                        "(the seed's law: penalty springs Kn, Ks up to onset). "
+                        "After failure: penalty contact and Coulomb "
+                        "friction, never re-bonding.");
+      const material::InterfaceParameters                            d;
+      const std::pair<const char *, std::pair<double, const char *>> entries[] =
+        {{"Normal strength", {d.normal_strength, "MPa"}},
+         {"Shear strength", {d.shear_strength, "MPa"}},
+         {"Mode I energy", {d.mode_I_energy, "N/mm"}},
+         {"Mode II energy", {d.mode_II_energy, "N/mm"}},
+         {"BK exponent", {d.bk_exponent, "dimensionless"}},
+         {"Normal stiffness", {d.normal_stiffness, "N/mm^3; contact penalty"}},
+         {"Shear stiffness", {d.shear_stiffness, "N/mm^3; stick penalty"}},
+         {"Friction coefficient", {d.friction_coefficient, "dimensionless"}}};
+      for (const auto &e : entries)
+        prm.declare_entry(e.first,
+                          Utilities::to_string(e.second.first),
+                          Patterns::Double(0.),
+                          std::string("Interlaminar ") + e.first + " (" +
+                            e.second.second +
+                            "). Defaults: IM7/8552 (benchmarks of NASA "
+                            "CompDam); friction 0.3 has no source.");
+      prm.leave_subsection();
       prm.leave_subsection();
     }
 
@@ -119,6 +151,25 @@ namespace plyfrac
                                "Box max",
                                "must exceed Box min in every coordinate (mm)");
         }
+      prm.enter_subsection("Interlaminar");
+      interlaminar_law               = prm.get("Law");
+      interface.normal_strength      = prm.get_double("Normal strength");
+      interface.shear_strength       = prm.get_double("Shear strength");
+      interface.mode_I_energy        = prm.get_double("Mode I energy");
+      interface.mode_II_energy       = prm.get_double("Mode II energy");
+      interface.bk_exponent          = prm.get_double("BK exponent");
+      interface.normal_stiffness     = prm.get_double("Normal stiffness");
+      interface.shear_stiffness      = prm.get_double("Shear stiffness");
+      interface.friction_coefficient = prm.get_double("Friction coefficient");
+      try
+        {
+          interface.check();
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError("Discrete elements/Interlaminar", "Law", e.what());
+        }
+      prm.leave_subsection();
       prm.leave_subsection();
     }
 

@@ -1,3 +1,4 @@
+#include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/interface_values.h>
 #include <plyfrac/solver/solid_model.h>
 
@@ -41,9 +42,11 @@ namespace plyfrac
     void
     SolidModel<dim>::interior_penalty(
       const VectorType                &u,
+      const VectorType                *du,
       VectorType                      *f,
       const AffineConstraints<double> *constraints,
-      TrilinosWrappers::SparseMatrix  *K) const
+      TrilinosWrappers::SparseMatrix  *K,
+      const bool                       update_states) const
     {
       if (!has_discrete_region())
         return;
@@ -53,11 +56,13 @@ namespace plyfrac
                                                   update_JxW_values |
                                                   update_normal_vectors);
       const double eta = parameters.discrete.penalty_factor(parameters.degree);
-      Vector<double>                       local_u, local_f, side_u;
-      FullMatrix<double>                   local_K;
-      std::vector<Tensor<1, dim>>          jumps;
-      std::vector<SymmetricTensor<2, dim>> tractions; // {C eps(phi_i)} n part
-      std::vector<Tensor<1, dim>>          mean_traction;
+      // A matrix is needed for K and for the linearised action K du.
+      const bool                  want_matrix = (K || du);
+      Vector<double>              local_u, local_du, local_f, side_u;
+      FullMatrix<double>          local_K;
+      std::vector<Tensor<1, dim>> jumps;
+      std::vector<Tensor<1, dim>> mean_traction;
+      material::InterfaceState    scratch;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f_no : cell->face_indices())
@@ -76,18 +81,24 @@ namespace plyfrac
                 continue;
 
               face.reinit(cell, f_no);
-              const auto        &s0 = face.side(0);
-              const unsigned int n  = face.n_joint_dofs();
-              const unsigned int n0 = face.n_dofs_side0();
-              local_u.reinit(n);
-              side_u.reinit(n0);
-              cell->get_dof_values(u, side_u);
-              for (unsigned int i = 0; i < n0; ++i)
-                local_u(i) = side_u(i);
-              side_u.reinit(n - n0);
-              neighbor->get_dof_values(u, side_u);
-              for (unsigned int i = n0; i < n; ++i)
-                local_u(i) = side_u(i - n0);
+              const auto        &s0     = face.side(0);
+              const unsigned int n      = face.n_joint_dofs();
+              const unsigned int n0     = face.n_dofs_side0();
+              const auto         gather = [&](const VectorType &v,
+                                      Vector<double>   &local) {
+                local.reinit(n);
+                side_u.reinit(n0);
+                cell->get_dof_values(v, side_u);
+                for (unsigned int i = 0; i < n0; ++i)
+                  local(i) = side_u(i);
+                side_u.reinit(n - n0);
+                neighbor->get_dof_values(v, side_u);
+                for (unsigned int i = n0; i < n; ++i)
+                  local(i) = side_u(i - n0);
+              };
+              gather(u, local_u);
+              if (du)
+                gather(*du, local_du);
 
               const SymmetricTensor<4, dim> *C[2] = {
                 &cell_stiffness[cell->active_cell_index()],
@@ -99,9 +110,30 @@ namespace plyfrac
               const double h = std::min(width_across(cell, f_no),
                                         width_across(neighbor, neighbor_face));
 
+              // Interlaminar faces with a law carry a history per point.
+              const bool interlaminar =
+                interlaminar_law && space->discrete(cell) &&
+                space->discrete(neighbor) &&
+                cell->material_id() != neighbor->material_id();
+              FaceHistory *record = nullptr;
+              if (interlaminar)
+                {
+                  record = &face_history[{cell->active_cell_index(), f_no}];
+                  if (record->committed.empty())
+                    {
+                      record->committed.assign(
+                        s0.n_quadrature_points,
+                        interlaminar_law->initial_state());
+                      record->trial = record->committed;
+                      record->area.resize(s0.n_quadrature_points);
+                      for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
+                        record->area[q] = s0.JxW(q) * thickness_scale();
+                    }
+                }
+
               if (f)
                 local_f.reinit(n);
-              if (K)
+              if (want_matrix)
                 local_K.reinit(n, n);
               jumps.resize(n);
               mean_traction.resize(n);
@@ -121,7 +153,57 @@ namespace plyfrac
                       jump_u += local_u(i) * jumps[i];
                       traction_u += local_u(i) * mean_traction[i];
                     }
-                  if (f)
+
+                  if (interlaminar)
+                    {
+                      // The law's frame: opening [[u]] = u_1 - u_0 = -jump,
+                      // traction on side 0 positive in tension; the intact
+                      // coupling carries {sigma} n + (eta/h) A [[u]].
+                      Eigen::Vector3d n3 = Eigen::Vector3d::Zero(), j3, t3;
+                      j3.setZero();
+                      t3.setZero();
+                      const Tensor<1, dim> intact =
+                        traction_u - (eta / h) * (A * jump_u);
+                      for (unsigned int d = 0; d < dim; ++d)
+                        {
+                          n3[d] = normal[d];
+                          j3[d] = -jump_u[d];
+                          t3[d] = intact[d];
+                        }
+                      const Eigen::Matrix3d R =
+                        material::interface_frame(n3, dim);
+                      material::InterfaceState &state =
+                        update_states ? record->trial[q] : scratch;
+                      const material::InterfaceResponse r =
+                        interlaminar_law->update_with_onset_check(
+                          R * j3, R * t3, record->committed[q], state);
+                      if (r.active)
+                        {
+                          const Eigen::Vector3d t = R.transpose() * r.traction;
+                          const Eigen::Matrix3d Dg =
+                            R.transpose() * r.tangent * R;
+                          Tensor<1, dim> traction;
+                          Tensor<2, dim> D;
+                          for (unsigned int a = 0; a < dim; ++a)
+                            {
+                              traction[a] = t[a];
+                              for (unsigned int b = 0; b < dim; ++b)
+                                D[a][b] = Dg(a, b);
+                            }
+                          // Virtual work t . [[phi]], [[phi]] = -jump.
+                          if (f && !du)
+                            for (unsigned int i = 0; i < n; ++i)
+                              local_f(i) -= (traction * jumps[i]) * JxW;
+                          if (want_matrix)
+                            for (unsigned int i = 0; i < n; ++i)
+                              for (unsigned int j = 0; j < n; ++j)
+                                local_K(i, j) +=
+                                  (jumps[i] * (D * jumps[j])) * JxW;
+                          continue;
+                        }
+                    }
+
+                  if (f && !du)
                     {
                       const Tensor<1, dim> penalty = (eta / h) * (A * jump_u);
                       for (unsigned int i = 0; i < n; ++i)
@@ -130,7 +212,7 @@ namespace plyfrac
                            penalty * jumps[i]) *
                           JxW;
                     }
-                  if (K)
+                  if (want_matrix)
                     for (unsigned int i = 0; i < n; ++i)
                       for (unsigned int j = 0; j < n; ++j)
                         local_K(i, j) +=
@@ -139,6 +221,8 @@ namespace plyfrac
                            (eta / h) * ((A * jumps[j]) * jumps[i])) *
                           JxW;
                 }
+              if (f && du)
+                local_K.vmult(local_f, local_du);
               if (f)
                 hanging_constraints.distribute_local_to_global(
                   local_f, face.joint_dof_indices(), *f);
@@ -150,15 +234,50 @@ namespace plyfrac
 
 
 
+    template <int dim>
+    std::array<double, 3>
+    SolidModel<dim>::interface_statistics() const
+    {
+      double local[3] = {0., 0., 0.}, global[3];
+      for (const auto &face : face_history)
+        for (unsigned int q = 0; q < face.second.committed.size(); ++q)
+          {
+            const auto &state = face.second.committed[q];
+            local[0] += 1.;
+            if (state.status != material::InterfaceStatus::bonded)
+              local[1] += face.second.area[q];
+            // Extrinsic laws book the energy of a fictitious penalty spring
+            // at onset (onset_energy) that the intact coupling never
+            // stored: the model's dissipation is the work from onset.
+            const double fictitious =
+              interlaminar_law->extrinsic() ? state.onset_energy : 0.;
+            local[2] +=
+              (state.dissipated_energy - fictitious + state.friction_work) *
+              face.second.area[q];
+          }
+      Utilities::MPI::sum(local, comm, global);
+      return {{global[0], global[1], global[2]}};
+    }
+
+
+
     template void
     SolidModel<2>::interior_penalty(const VectorType &,
+                                    const VectorType *,
                                     VectorType *,
                                     const AffineConstraints<double> *,
-                                    TrilinosWrappers::SparseMatrix *) const;
+                                    TrilinosWrappers::SparseMatrix *,
+                                    const bool) const;
     template void
     SolidModel<3>::interior_penalty(const VectorType &,
+                                    const VectorType *,
                                     VectorType *,
                                     const AffineConstraints<double> *,
-                                    TrilinosWrappers::SparseMatrix *) const;
+                                    TrilinosWrappers::SparseMatrix *,
+                                    const bool) const;
+    template std::array<double, 3>
+    SolidModel<2>::interface_statistics() const;
+    template std::array<double, 3>
+    SolidModel<3>::interface_statistics() const;
   } // namespace solver
 } // namespace plyfrac

@@ -93,6 +93,14 @@ namespace plyfrac
                                                        parameters.degree,
                                                        geometry::is_curved(
                                                          parameters.geometry));
+      face_history.clear();
+      interlaminar_law.reset();
+      if (has_discrete_region() &&
+          parameters.discrete.interlaminar_law != "intact")
+        interlaminar_law = material::create_interface_law(
+          material::interface_law_type_from_name(
+            parameters.discrete.interlaminar_law),
+          parameters.discrete.interface);
       if (has_discrete_region())
         space->is_discrete =
           [this](const typename Triangulation<dim>::active_cell_iterator &c) {
@@ -603,7 +611,7 @@ namespace plyfrac
               }
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           }
-      interior_penalty(u, &f, nullptr, nullptr);
+      interior_penalty(u, nullptr, &f, nullptr, nullptr, true);
       f.compress(VectorOperation::add);
 
       if (has_material_history())
@@ -677,7 +685,7 @@ namespace plyfrac
               }
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           }
-      interior_penalty(u, &f, nullptr, nullptr);
+      interior_penalty(u, nullptr, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
 
@@ -687,6 +695,8 @@ namespace plyfrac
     void
     SolidModel<dim>::commit_material_state()
     {
+      for (auto &face : face_history)
+        face.second.committed = face.second.trial;
       if (has_material_history())
         history.commit();
     }
@@ -697,6 +707,8 @@ namespace plyfrac
     void
     SolidModel<dim>::reset_material_state()
     {
+      for (auto &face : face_history)
+        face.second.trial = face.second.committed;
       if (has_material_history())
         history.reset_trial();
     }
@@ -707,8 +719,9 @@ namespace plyfrac
     double
     SolidModel<dim>::dissipated_energy() const
     {
+      const double interfaces = interface_statistics()[2];
       if (!has_material_history())
-        return 0.;
+        return interfaces;
       hp::FEValues<dim> hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
@@ -726,7 +739,7 @@ namespace plyfrac
                        .dissipated_energy *
                      values.JxW(q) * thickness_scale();
           }
-      return Utilities::MPI::sum(sum, comm);
+      return Utilities::MPI::sum(sum, comm) + interfaces;
     }
 
 
@@ -736,6 +749,11 @@ namespace plyfrac
     SolidModel<dim>::refine_and_transfer(
       const std::vector<VectorType *> &vectors)
     {
+      if (!face_history.empty())
+        throw RunError("refining a mesh whose interlaminar faces carry a "
+                       "history is not supported yet: set "
+                       "Solver/Refinement/Failure index threshold = 0 with "
+                       "an interlaminar law");
       std::vector<VectorType *>       out(vectors);
       std::vector<VectorType>         ghosted(vectors.size());
       std::vector<const VectorType *> in;
@@ -839,7 +857,7 @@ namespace plyfrac
             cell->get_dof_indices(dofs);
             hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           }
-      interior_penalty(du, &f, nullptr, nullptr);
+      interior_penalty(u, &du, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
 
@@ -965,7 +983,7 @@ namespace plyfrac
             cell->get_dof_indices(dofs);
             constraints.distribute_local_to_global(local_K, dofs, K);
           }
-      interior_penalty(u, nullptr, &constraints, &K);
+      interior_penalty(u, nullptr, nullptr, &constraints, &K, false);
       K.compress(VectorOperation::add);
     }
 

@@ -128,7 +128,10 @@ namespace plyfrac
           u.zero_out_ghost_values();
         }
 
-      Timer assembly_timer, linear_timer;
+      // Force scale of the Newton tolerance: the largest force norm of the
+      // run so far (a fully separated body carries almost no force).
+      double reference = 0.;
+      Timer  assembly_timer, linear_timer;
       for (unsigned int step = 1; step <= prm.load_steps; ++step)
         {
           const double t = prm.end_time * step / prm.load_steps;
@@ -143,7 +146,6 @@ namespace plyfrac
           const bool lifting = lift.linfty_norm() > 0.;
 
           unsigned int        iteration = 0, linear_iterations = 0;
-          double              reference = 0.;
           std::vector<double> residual_norms;
           for (;; ++iteration)
             {

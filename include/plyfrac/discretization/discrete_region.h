@@ -1,6 +1,8 @@
 #ifndef plyfrac_discretization_discrete_region_h
 #define plyfrac_discretization_discrete_region_h
 
+#include <plyfrac/material/interface_law.h>
+
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 
@@ -40,6 +42,16 @@ namespace plyfrac
        * eta (n.C.n) / h; 0 = automatic, 2 p (p + 1) for degree p.
        */
       double penalty = 0.;
+      /**
+       * Law of the interlaminar faces (DE cells of different plies):
+       * "intact" (the interior-penalty coupling forever), "bilinear"
+       * (quadratic-stress onset, then extrinsic Benzeggagh-Kenane
+       * softening), "brittle" (onset, then release) or "penalty bond" (the
+       * seed's intrinsic law); after failure contact and Coulomb friction.
+       */
+      std::string interlaminar_law = "intact";
+      /// Strengths (MPa), energies (N/mm), penalties (N/mm^3), friction.
+      material::InterfaceParameters interface;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -219,7 +219,7 @@ namespace plyfrac
       bool
       tangent_may_be_unsymmetric() const
       {
-        return has_material_history();
+        return has_material_history() || interlaminar_law != nullptr;
       }
 
       /// True if the locally owned DoF with local index k (0 <= k <
@@ -294,6 +294,11 @@ namespace plyfrac
       std::unique_ptr<discretization::FESpace<dim>>     space;
       dealii::AffineConstraints<double>                 hanging_constraints;
 
+      /// Interlaminar faces: (number of points, delaminated area in mm^2,
+      /// energy dissipated by the interface law in mJ), all ranks.
+      std::array<double, 3>
+      interface_statistics() const;
+
       /// True if some cells carry FE_DGQ (a DE region exists).
       bool
       has_discrete_region() const
@@ -310,9 +315,24 @@ namespace plyfrac
        */
       void
       interior_penalty(const VectorType                        &u,
+                       const VectorType                        *du,
                        VectorType                              *f,
                        const dealii::AffineConstraints<double> *constraints,
-                       dealii::TrilinosWrappers::SparseMatrix  *K) const;
+                       dealii::TrilinosWrappers::SparseMatrix  *K,
+                       const bool update_states) const;
+
+      /// History of one interlaminar face (canonical side) per quadrature
+      /// point: converged and trial states, and the area (mm^2) the point
+      /// stands for.
+      struct FaceHistory
+      {
+        std::vector<material::InterfaceState> committed, trial;
+        std::vector<double>                   area;
+      };
+      /// Keyed by (active cell index, face number) of the canonical side.
+      mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>
+                                                    face_history;
+      std::unique_ptr<const material::InterfaceLaw> interlaminar_law;
 
       /**
        * DoFs whose support point lies on a face of boundary @p id, with
