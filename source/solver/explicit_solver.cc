@@ -57,19 +57,22 @@ namespace plyfrac
       const VectorType &M = model.lumped_mass();
       VectorType u, u_old, v, a, f_int, f_int_old, f_ext, f_ext_old, f_damp,
         residual, du, v_full, kv;
-      for (VectorType *x : {&u,
-                            &u_old,
-                            &v,
-                            &a,
-                            &f_int,
-                            &f_int_old,
-                            &f_ext,
-                            &f_ext_old,
-                            &f_damp,
-                            &residual,
-                            &du,
-                            &v_full,
-                            &kv})
+      // Work vectors, re-created on every mesh change; u and v carry the
+      // state and are transferred instead.
+      const std::vector<VectorType *> work = {&u_old,
+                                              &a,
+                                              &f_int,
+                                              &f_int_old,
+                                              &f_ext,
+                                              &f_ext_old,
+                                              &f_damp,
+                                              &residual,
+                                              &du,
+                                              &v_full,
+                                              &kv};
+      model.initialize_vector(u);
+      model.initialize_vector(v);
+      for (VectorType *x : work)
         model.initialize_vector(*x);
 
       // Initial state: at rest, Dirichlet values of t = 0.
@@ -281,17 +284,7 @@ namespace plyfrac
             {
               u.zero_out_ghost_values();
               v.zero_out_ghost_values();
-              for (VectorType *x : {&u_old,
-                                    &a,
-                                    &f_int,
-                                    &f_int_old,
-                                    &f_ext,
-                                    &f_ext_old,
-                                    &f_damp,
-                                    &residual,
-                                    &du,
-                                    &v_full,
-                                    &kv})
+              for (VectorType *x : work)
                 model.initialize_vector(*x);
               n_local = u.locally_owned_size();
               compute_forces(t, step);
