@@ -359,8 +359,14 @@ namespace plyfrac
       // from lambda0 to lambda_f; along a proportional path the energy is
       // phi lambda0 lambda_f with phi = Y0 / lambda0^2, so lambda_f =
       // G_c lambda0 / Y0 gives G_c.
+      // An extrinsic law starts at the traction the intact coupling
+      // carried, which stored no spring energy: the work from onset must be
+      // G_c, so the triangle (onset energy Y0 included) holds G_c + Y0; the
+      // energy Y0 of the fictitious spring is booked in onset_energy.
+      const double triangle =
+        extrinsic() ? state.critical_energy + Y0 : state.critical_energy;
       const bool cannot_soften =
-        brittle || !(lambda0 > 1e-12) || !(state.critical_energy > Y0);
+        brittle || !(lambda0 > 1e-12) || !(triangle > Y0);
       if (cannot_soften)
         {
           state.status        = InterfaceStatus::failed;
@@ -372,7 +378,7 @@ namespace plyfrac
         }
       state.status        = InterfaceStatus::softening;
       state.damage        = 0.;
-      state.final_opening = state.critical_energy * lambda0 / Y0 * length;
+      state.final_opening = triangle * lambda0 / Y0 * length;
       return false;
     }
 

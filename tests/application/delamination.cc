@@ -10,10 +10,7 @@
 // the peak overshoots N by up to one load increment); the interface
 // separates completely (reaction below 1e-8 N) and does not re-bond on
 // reloading; the energy dissipated by the interface equals the work of the
-// support within 0.5 %. That work is G_c - psi0 with psi0 = t0^2 / (2 Kn)
-// (within 0.5 %): the law books the energy of a penalty spring at onset,
-// which the intact coupling never stored, so the structure supplies
-// 3.5 % less than G_c; this deviation from the benchmark's G_c is known.
+// support, and both equal G_c * area (benchmarks.md, 0.5 %).
 #include "../tests.h"
 
 using namespace plyfrac_tests;
@@ -53,7 +50,7 @@ main(int argc, char **argv)
         after_reload = std::max(after_reload, std::abs(R));
     }
   const auto  &last = recorder.reports.back();
-  const double N = 62.3, Gc = 0.277, Kn = 2e5;
+  const double N = 62.3, Gc = 0.277;
   std::cout << "# Mode I, one interlaminar interface: " << summary.steps
             << " load steps, " << summary.linear_solver << std::endl;
   check_relative("peak reaction = N * area (N)", peak, N, 0.01, 4);
@@ -65,9 +62,9 @@ main(int argc, char **argv)
                  last.external_work,
                  0.005,
                  4);
-  check_relative("work of the support = G_c - t0^2/(2 Kn) (mJ)",
-                 last.external_work,
-                 Gc - peak * peak / (2. * Kn),
+  check_relative("dissipated energy = G_c * area (mJ)",
+                 last.dissipated_energy,
+                 Gc,
                  0.005,
                  4);
   return failures();

@@ -9,6 +9,12 @@
 //   measured from the law's origin, is 1/2 sigma_c delta_f = G_c: the
 //   opening at zero traction is delta_f = 2 G_c / sigma_c, the peak is
 //   sigma_c (= N in mode I, S in mode II) and the dissipated energy G_c.
+//   That holds for the penalty-bond law, whose springs exist from the
+//   start. The extrinsic bilinear law starts at the traction t0 the intact
+//   coupling carried, which stored no spring energy: its work from onset
+//   is G_c (opening 2 G_c / t0 from onset to zero traction), and its
+//   dissipated energy minus the energy of the fictitious onset spring
+//   (onset_energy = t0^2 / (2 K)) is G_c.
 // - Benzeggagh-Kenane: G_c = G_Ic + (G_IIc - G_Ic) B^eta with B = G_II /
 //   (G_I + G_II), here taken from the work split measured along the path.
 // - Brittle release: the traction drops at a fixed jump, so the energy
@@ -311,24 +317,21 @@ main(int argc, char **argv)
       check_relative(ext + "peak traction (MPa)", q.peak, m.strength, 1e-3);
       check_relative(ext + "opening at zero traction from the origin (mm)",
                      q.zero_opening,
-                     2. * m.Gc / m.strength,
+                     2. * m.Gc / m.strength + m.strength / m.K,
                      5e-3);
       check_relative(ext + "opening at zero traction from onset (mm)",
                      q.zero_opening - s_onset,
-                     2. * m.Gc / m.strength - m.strength / m.K,
+                     2. * m.Gc / m.strength,
                      5e-3);
-      check_relative(ext + "dissipated energy (N/mm)",
-                     q.state.dissipated_energy,
+      check_relative(ext + "dissipated energy - onset energy (N/mm)",
+                     q.state.dissipated_energy - started.onset_energy,
                      m.Gc,
                      5e-3);
       check_relative(ext + "onset energy 1/2 sigma^2/K (N/mm)",
                      started.onset_energy,
                      0.5 * m.strength * m.strength / m.K,
                      1e-12);
-      check_relative(ext + "work since the switch + onset energy (N/mm)",
-                     q.work + started.onset_energy,
-                     m.Gc,
-                     5e-3);
+      check_relative(ext + "work since the switch (N/mm)", q.work, m.Gc, 5e-3);
     }
 
   // -------------------------------------------------------------------
@@ -379,10 +382,10 @@ main(int argc, char **argv)
     const Vec3       o = bilinear.origin(started);
     const PathResult q =
       drive(bilinear, started, o, d0.normalized(), d0.norm(), d0.norm() / 100.);
-    // Work split from the origin: the onset energy's split + the work since
-    // the switch.
-    const double GI  = q.work_I + 0.5 * t0[0] * d0[0];
-    const double GII = q.work_II + 0.5 * t0.tail<2>().dot(d0.tail<2>());
+    // Work split since the switch (the path is proportional, so it has the
+    // mixity of the onset point).
+    const double GI  = q.work_I;
+    const double GII = q.work_II;
     const double Bq  = GII / (GI + GII);
     std::cout << "bilinear: G_I = " << fmt(GI) << " N/mm, G_II = " << fmt(GII)
               << " N/mm, B = " << fmt(Bq) << std::endl;
@@ -390,12 +393,12 @@ main(int argc, char **argv)
                    q.peak,
                    t0.dot(d0.normalized()),
                    1e-3);
-    check_relative("bilinear: dissipated energy vs B-K G_c(B) (N/mm)",
-                   q.state.dissipated_energy,
+    check_relative("bilinear: dissipated - onset energy vs B-K G_c(B) (N/mm)",
+                   q.state.dissipated_energy - started.onset_energy,
                    prm.critical_energy(Bq),
                    5e-3);
-    check_relative("bilinear: work + onset energy vs B-K G_c(B) (N/mm)",
-                   q.work + started.onset_energy,
+    check_relative("bilinear: work since the switch vs B-K G_c(B) (N/mm)",
+                   q.work,
                    prm.critical_energy(Bq),
                    5e-3);
     check("bilinear: no tension after failure on further opening",

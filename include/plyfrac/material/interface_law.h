@@ -483,16 +483,17 @@ namespace plyfrac
      * continuous (= t0) at the switch; it is then the penalty-bond law's
      * bilinear triangle from that origin, with softening starting at
      * lambda0 = sqrt(onset_index(t0)) and the critical energy G_c(B) of
-     * Benzeggagh-Kenane, B fixed at onset. Hence: the peak traction is t0
+     * Benzeggagh-Kenane, B fixed at onset. The intact coupling stored no
+     * spring energy, so the triangle is sized for the work from onset to
+     * be G_c(B): it holds G_c + onset_energy, where onset_energy = 1/2 t0 .
+     * K^-1 t0 is the energy of the fictitious spring up to the origin (3.5 %
+     * of G_c with the default penalties). Hence: the peak traction is t0
      * (N in pure mode I, S in pure mode II when onset is met exactly), the
-     * opening at zero traction, from the origin, is 2 G_c / sigma_c (sigma_c
-     * = the effective onset traction), and the dissipated energy is G_c(B)
-     * (exactly for proportional openings). The law holds 1/2 t0 . K^-1 t0
-     * at the switch (InterfaceState::onset_energy, 3.5 % of G_c with the
-     * default penalties at onset), which the work done on the point after
-     * the switch does not include: the separation work from onset is G_c -
-     * onset_energy. K only sets this offset, the unloading secant and the
-     * contact/stick stiffness.
+     * opening at zero traction from onset is 2 G_c / sigma_c (sigma_c = the
+     * effective onset traction), and dissipated_energy - onset_energy =
+     * G_c(B), the energy the structure supplies (exactly for proportional
+     * openings). K only sets the origin's offset, the unloading secant and
+     * the contact/stick stiffness.
      */
     class ExtrinsicBilinearLaw : public InterfaceLaw
     {
