@@ -144,7 +144,8 @@ namespace plyfrac
         else
           {
             const auto s = solver::run_static(model, writer);
-            out << "Static: " << s.steps << " load step(s), "
+            out << "Static: " << s.steps << " load step(s) in " << s.increments
+                << " increment(s), " << s.cutbacks << " cut-back(s), "
                 << s.newton_iterations << " Newton iteration(s), "
                 << s.linear_iterations << " " << s.linear_solver
                 << " iteration(s)" << std::endl;

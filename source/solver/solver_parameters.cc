@@ -58,6 +58,13 @@ namespace plyfrac
                         "10",
                         Patterns::Integer(1),
                         "Newton iteration limit per load step.");
+      prm.declare_entry("Max cut-backs",
+                        "8",
+                        Patterns::Integer(0),
+                        "A load increment whose Newton, Krylov or return-map "
+                        "solve fails is undone and halved, at most this "
+                        "many times in a row; increments grow back to the "
+                        "nominal step after quick convergence.");
       prm.leave_subsection();
       prm.enter_subsection("Explicit");
       prm.declare_entry("Time step",
@@ -138,6 +145,7 @@ namespace plyfrac
       max_linear_iterations = prm.get_integer("Max linear iterations");
       newton_tolerance      = prm.get_double("Newton tolerance");
       max_newton_iterations = prm.get_integer("Max Newton iterations");
+      max_cutbacks          = prm.get_integer("Max cut-backs");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       refinement_threshold = prm.get_double("Failure index threshold");

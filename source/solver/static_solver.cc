@@ -132,156 +132,203 @@ namespace plyfrac
       // run so far (a fully separated body carries almost no force).
       double reference = 0.;
       Timer  assembly_timer, linear_timer;
+      // Each nominal load step is reached by one or more increments: an
+      // increment whose Newton, Krylov or return-map solve fails is undone
+      // and halved (at most Max cut-backs times in a row); after a quick
+      // convergence the increment grows again, up to the nominal step.
+      const double nominal        = prm.end_time / prm.load_steps;
+      double       increment_size = nominal, t_done = 0.;
       for (unsigned int step = 1; step <= prm.load_steps; ++step)
         {
-          const double t = prm.end_time * step / prm.load_steps;
-          u_old          = u;
-          // The step's Dirichlet increment enters through the first Newton
-          // iteration (lifting with the tangent of the converged state), so
-          // no iterate carries the whole increment in the boundary cells.
-          lift = u;
-          model.apply_dirichlet_values(t, lift);
-          lift -= u;
-          model.hanging_constraints.distribute(lift);
-          const bool lifting = lift.linfty_norm() > 0.;
-
+          const double        t_step    = prm.end_time * step / prm.load_steps;
+          double              t         = t_done;
           unsigned int        iteration = 0, linear_iterations = 0;
+          unsigned int        cuts = 0;
           std::vector<double> residual_norms;
-          for (;; ++iteration)
+          while (t_done < t_step - 1e-12 * prm.end_time)
             {
-              residual_of(t);
-              if (material_statistics.n_failed > 0)
-                {
-                  std::ostringstream s;
-                  s << "load step " << step << " (t = " << t
-                    << " s), Newton iteration " << iteration << ": "
-                    << material_statistics.n_failed
-                    << " material point(s) failed; the first: "
-                    << material_statistics.failure
-                    << ". Use more Solver/Static/Load steps";
-                  throw RunError(s.str());
-                }
-              reference =
-                std::max({reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
-              // Only free DoFs carry a residual to be removed.
-              VectorType rhs(residual);
-              for (const auto i : model.space->locally_owned_dofs)
-                if (homogeneous.is_constrained(i))
-                  rhs(i) = 0.;
-              rhs *= -1.;
-              const bool predictor = (iteration == 0 && lifting);
-              if (predictor)
-                {
-                  u.update_ghost_values();
-                  lift.update_ghost_values();
-                  model.tangent_action(u, lift, f_lift);
-                  u.zero_out_ghost_values();
-                  lift.zero_out_ghost_values();
-                  for (const auto i : model.space->locally_owned_dofs)
-                    if (!homogeneous.is_constrained(i))
-                      rhs(i) -= f_lift(i);
-                }
-              const double norm = rhs.l2_norm();
-              residual_norms.push_back(norm);
-              if (!std::isfinite(norm))
-                throw RunError("the static solver's residual is not a number "
-                               "at load step " +
-                               std::to_string(step));
-              if (!predictor && norm <= prm.newton_tolerance * reference)
-                break;
-              if (iteration >= prm.max_newton_iterations)
-                {
-                  std::ostringstream s;
-                  s << "Newton-Raphson did not converge at load step " << step
-                    << " (t = " << t << " s): residual " << norm << " N after "
-                    << iteration << " iterations, tolerance "
-                    << prm.newton_tolerance * reference
-                    << " N; use more Solver/Static/Load steps";
-                  throw RunError(s.str());
-                }
+              t = std::min(t_done + increment_size, t_step);
+              if (t_step - t < 1e-9 * nominal)
+                t = t_step;
+              u_old = u;
+              // The step's Dirichlet increment enters through the first Newton
+              // iteration (lifting with the tangent of the converged state), so
+              // no iterate carries the whole increment in the boundary cells.
+              lift = u;
+              model.apply_dirichlet_values(t, lift);
+              lift -= u;
+              model.hanging_constraints.distribute(lift);
+              const bool lifting = lift.linfty_norm() > 0.;
 
-              assembly_timer.start();
-              u.update_ghost_values();
-              model.assemble_stiffness(u, homogeneous, K);
-              u.zero_out_ghost_values();
-              assembly_timer.stop();
 
-              linear_timer.start();
-              TrilinosWrappers::PreconditionAMG                 amg;
-              TrilinosWrappers::PreconditionAMG::AdditionalData data;
-              data.elliptic              = true;
-              data.higher_order_elements = (model.parameters.degree > 1);
-              data.smoother_sweeps       = 2;
-              data.aggregation_threshold = 0.02;
-              Teuchos::ParameterList              ml;
-              std::unique_ptr<Epetra_MultiVector> constant_modes;
-              data.set_parameters(ml, constant_modes, K);
-              ml.set("null space: type", "pre-computed");
-              ml.set("null space: dimension", dim == 2 ? 3 : 6);
-              ml.set("null space: vectors", modes.data());
-              amg.initialize(K, ml);
-
-              SolverControl control(prm.max_linear_iterations,
-                                    prm.linear_tolerance * norm);
-              du = 0.;
+              iteration         = 0;
+              linear_iterations = 0;
+              residual_norms.clear();
               try
                 {
-                  if (use_gmres)
+                  for (;; ++iteration)
                     {
-                      // Right preconditioning: GMRES measures the true
-                      // residual.
-                      SolverGMRES<VectorType> gmres(
-                        control,
-                        typename SolverGMRES<VectorType>::AdditionalData(100,
-                                                                         true));
-                      gmres.solve(K, du, rhs, amg);
-                    }
-                  else
-                    {
-                      SolverCG<VectorType> cg(control);
-                      cg.solve(K, du, rhs, amg);
-                    }
-                }
-              catch (const SolverControl::NoConvergence &e)
-                {
-                  std::ostringstream s;
-                  s << (use_gmres ? "GMRES" : "CG")
-                    << " did not converge at load step " << step
-                    << ", Newton iteration " << iteration << ": " << e.last_step
-                    << " iterations, residual " << e.last_residual
-                    << " N (tolerance " << prm.linear_tolerance * norm << " N)";
-                  throw RunError(s.str());
-                }
-              linear_timer.stop();
-              linear_iterations += control.last_step();
-              homogeneous.distribute(du);
-              u += du;
-              if (predictor)
-                u += lift;
-            }
-          model.commit_material_state();
-          summary.newton_iterations += iteration;
-          summary.linear_iterations += linear_iterations;
-          summary.steps = step;
+                      residual_of(t);
+                      if (material_statistics.n_failed > 0)
+                        {
+                          std::ostringstream s;
+                          s << "load step " << step << " (t = " << t
+                            << " s), Newton iteration " << iteration << ": "
+                            << material_statistics.n_failed
+                            << " material point(s) failed; the first: "
+                            << material_statistics.failure
+                            << ". Use more Solver/Static/Load steps";
+                          throw RunError(s.str());
+                        }
+                      reference = std::max(
+                        {reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
+                      // Only free DoFs carry a residual to be removed.
+                      VectorType rhs(residual);
+                      for (const auto i : model.space->locally_owned_dofs)
+                        if (homogeneous.is_constrained(i))
+                          rhs(i) = 0.;
+                      rhs *= -1.;
+                      const bool predictor = (iteration == 0 && lifting);
+                      if (predictor)
+                        {
+                          u.update_ghost_values();
+                          lift.update_ghost_values();
+                          model.tangent_action(u, lift, f_lift);
+                          u.zero_out_ghost_values();
+                          lift.zero_out_ghost_values();
+                          for (const auto i : model.space->locally_owned_dofs)
+                            if (!homogeneous.is_constrained(i))
+                              rhs(i) -= f_lift(i);
+                        }
+                      const double norm = rhs.l2_norm();
+                      residual_norms.push_back(norm);
+                      if (!std::isfinite(norm))
+                        throw RunError(
+                          "the static solver's residual is not a number "
+                          "at load step " +
+                          std::to_string(step));
+                      if (!predictor &&
+                          norm <= prm.newton_tolerance * reference)
+                        break;
+                      if (iteration >= prm.max_newton_iterations)
+                        {
+                          std::ostringstream s;
+                          s << "Newton-Raphson did not converge at load step "
+                            << step << " (t = " << t << " s): residual " << norm
+                            << " N after " << iteration
+                            << " iterations, tolerance "
+                            << prm.newton_tolerance * reference
+                            << " N; use more Solver/Static/Load steps";
+                          throw RunError(s.str());
+                        }
 
-          // Work of the loads and supports, and of the internal forces
-          // (trapezoidal in the load).
-          VectorType increment(u);
-          increment -= u_old;
-          W_ext += 0.5 * (increment * f_ext + increment * f_ext_old);
-          // Work of the reactions on prescribed displacements (trapezoidal).
-          {
-            double work = 0.;
-            for (const auto &d : model.owned_dirichlet_dofs())
-              work += 0.5 * increment.local_element(d.first) *
-                      (residual.local_element(d.first) +
-                       f_int_old.local_element(d.first) -
-                       f_ext_old.local_element(d.first));
-            W_ext += Utilities::MPI::sum(work, model.comm);
-          }
-          W_int += 0.5 * (increment * f_int + increment * f_int_old);
-          f_ext_old = f_ext;
-          f_int_old = f_int;
+                      assembly_timer.start();
+                      u.update_ghost_values();
+                      model.assemble_stiffness(u, homogeneous, K);
+                      u.zero_out_ghost_values();
+                      assembly_timer.stop();
+
+                      linear_timer.start();
+                      TrilinosWrappers::PreconditionAMG                 amg;
+                      TrilinosWrappers::PreconditionAMG::AdditionalData data;
+                      data.elliptic = true;
+                      data.higher_order_elements =
+                        (model.parameters.degree > 1);
+                      data.smoother_sweeps       = 2;
+                      data.aggregation_threshold = 0.02;
+                      Teuchos::ParameterList              ml;
+                      std::unique_ptr<Epetra_MultiVector> constant_modes;
+                      data.set_parameters(ml, constant_modes, K);
+                      ml.set("null space: type", "pre-computed");
+                      ml.set("null space: dimension", dim == 2 ? 3 : 6);
+                      ml.set("null space: vectors", modes.data());
+                      amg.initialize(K, ml);
+
+                      SolverControl control(prm.max_linear_iterations,
+                                            prm.linear_tolerance * norm);
+                      du = 0.;
+                      try
+                        {
+                          if (use_gmres)
+                            {
+                              // Right preconditioning: GMRES measures the true
+                              // residual.
+                              SolverGMRES<VectorType> gmres(
+                                control,
+                                typename SolverGMRES<
+                                  VectorType>::AdditionalData(100, true));
+                              gmres.solve(K, du, rhs, amg);
+                            }
+                          else
+                            {
+                              SolverCG<VectorType> cg(control);
+                              cg.solve(K, du, rhs, amg);
+                            }
+                        }
+                      catch (const SolverControl::NoConvergence &e)
+                        {
+                          std::ostringstream s;
+                          s << (use_gmres ? "GMRES" : "CG")
+                            << " did not converge at load step " << step
+                            << ", Newton iteration " << iteration << ": "
+                            << e.last_step << " iterations, residual "
+                            << e.last_residual << " N (tolerance "
+                            << prm.linear_tolerance * norm << " N)";
+                          throw RunError(s.str());
+                        }
+                      linear_timer.stop();
+                      linear_iterations += control.last_step();
+                      homogeneous.distribute(du);
+                      u += du;
+                      if (predictor)
+                        u += lift;
+                    }
+                }
+              catch (const RunError &e)
+                {
+                  assembly_timer.stop();
+                  linear_timer.stop();
+                  if (cuts >= prm.max_cutbacks)
+                    throw RunError(std::string(e.what()) + " (after " +
+                                   std::to_string(cuts) +
+                                   " cut-backs of the load increment)");
+                  u.zero_out_ghost_values();
+                  u = u_old;
+                  model.reset_material_state();
+                  increment_size *= 0.5;
+                  ++cuts;
+                  ++summary.cutbacks;
+                  continue;
+                }
+              model.commit_material_state();
+              summary.newton_iterations += iteration;
+              summary.linear_iterations += linear_iterations;
+              ++summary.increments;
+              t_done = t;
+              if (iteration <= 4)
+                increment_size = std::min(2. * increment_size, nominal);
+
+              // Work of the loads and supports, and of the internal forces
+              // (trapezoidal in the load).
+              VectorType increment(u);
+              increment -= u_old;
+              W_ext += 0.5 * (increment * f_ext + increment * f_ext_old);
+              // Work of the reactions on prescribed displacements
+              // (trapezoidal).
+              {
+                double work = 0.;
+                for (const auto &d : model.owned_dirichlet_dofs())
+                  work += 0.5 * increment.local_element(d.first) *
+                          (residual.local_element(d.first) +
+                           f_int_old.local_element(d.first) -
+                           f_ext_old.local_element(d.first));
+                W_ext += Utilities::MPI::sum(work, model.comm);
+              }
+              W_int += 0.5 * (increment * f_int + increment * f_int_old);
+              f_ext_old = f_ext;
+              f_int_old = f_int;
+            }
+          summary.steps = step;
 
           const bool last = (step == prm.load_steps);
           if (observer.wants_report(step, t, last))

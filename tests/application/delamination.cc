@@ -67,5 +67,43 @@ main(int argc, char **argv)
                  Gc,
                  0.005,
                  4);
+
+  // Closing the separated faces into contact and opening them again: the
+  // step that first closes the gap fails (contact switches on) and is cut
+  // back, then the run recovers; contact pushes back (compressive
+  // reaction), the faces never pull, and the contact work is given back
+  // on reopening, so the work of the support returns to G_c * area.
+  std::string closing = text;
+  closing.replace(closing.find("0.1+(t-0.75)*3.6"), 16, "-0.5+(t-0.75)*3");
+  closing.replace(closing.find("1-(t-0.5)*3.6"), 13, "1-(t-0.5)*6");
+  solver::SolidModel<2> model2(model_from_text<2>(closing), MPI_COMM_WORLD);
+  model2.setup();
+  Recorder<2> recorder2(true);
+  const auto  summary2         = solver::run_static(model2, recorder2);
+  double      most_compressive = 0., most_tensile_after = 0.;
+  for (const auto &r : recorder2.reports)
+    {
+      const double R = r.reactions.at(3)[1];
+      if (r.time > 0.3)
+        {
+          most_compressive   = std::min(most_compressive, R);
+          most_tensile_after = std::max(most_tensile_after, R);
+        }
+    }
+  std::cout << "# Closing into contact and reopening" << std::endl;
+  check("load increments cut back and recovered (run completed)",
+        summary2.cutbacks > 0 && summary2.steps == 400);
+  check("contact pushes back while closed (compressive reaction)",
+        most_compressive < -1.);
+  check_range("no tension across the failed interface (N)",
+              most_tensile_after,
+              0.,
+              1e-8,
+              1);
+  check_relative("work of the support after reopening = G_c * area (mJ)",
+                 recorder2.reports.back().external_work,
+                 Gc,
+                 0.005,
+                 4);
   return failures();
 }

@@ -38,6 +38,8 @@ namespace plyfrac
       unsigned int max_linear_iterations = 2000;
       double       newton_tolerance      = 1e-9;
       unsigned int max_newton_iterations = 10;
+      /// Halvings of a failed load increment before the run stops.
+      unsigned int max_cutbacks = 8;
 
       // Explicit.
       /// Fixed time step (s); 0 = safety factor x estimated stable step.

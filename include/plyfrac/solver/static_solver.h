@@ -16,6 +16,10 @@ namespace plyfrac
       unsigned int newton_iterations = 0;
       unsigned int linear_iterations = 0;
       unsigned int n_dofs            = 0;
+      /// Load increments solved (more than steps after cut-backs).
+      unsigned int increments = 0;
+      /// Increments undone and halved after a failed solve.
+      unsigned int cutbacks = 0;
       /// Refinement batches done (Solver/Refinement).
       unsigned int refinements = 0;
       /// The Krylov method used: "CG" or "GMRES".
