@@ -72,8 +72,10 @@ namespace plyfrac
         for (const auto &r : last.reactions)
           out << "Reaction on boundary " << int(r.first) << " (N): " << r.second
               << "\n";
+        if (last.delaminated_area > 0.)
+          out << "Delaminated area: " << last.delaminated_area << " mm^2\n";
         if (last.dissipated_energy > 0.)
-          out << "Energy dissipated by the ply material: "
+          out << "Energy dissipated by the ply material and the interfaces: "
               << last.dissipated_energy << " mJ of " << last.internal_energy
               << " mJ internal work\n";
       }

@@ -178,6 +178,7 @@ namespace plyfrac
       auto full_report = [&](StepReport<dim> &r) {
         r.applied_load      = model.applied_load(t);
         r.dissipated_energy = model.dissipated_energy();
+        r.delaminated_area  = model.interface_statistics()[1];
         r.plastic_points    = plastic_points;
         r.reactions         = model.reactions(residual);
         if (observer.wants_fields() || r.last)

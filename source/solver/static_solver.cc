@@ -338,6 +338,7 @@ namespace plyfrac
               r.time              = t;
               r.internal_energy   = W_int;
               r.dissipated_energy = model.dissipated_energy();
+              r.delaminated_area  = model.interface_statistics()[1];
               r.plastic_points    = material_statistics.n_plastic;
               r.newton_residuals  = residual_norms;
               r.external_work     = W_ext;

@@ -34,6 +34,8 @@ namespace plyfrac
       /// Energy dissipated by the ply material (mJ), part of the internal
       /// work internal_energy.
       double dissipated_energy = 0.;
+      /// Area of interlaminar faces past onset (mm^2; x width in 2-D).
+      double delaminated_area = 0.;
       /// Material points on the plastic or softening branch in the step.
       unsigned int plastic_points    = 0;
       unsigned int newton_iterations = 0;
