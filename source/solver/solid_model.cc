@@ -1070,7 +1070,8 @@ namespace plyfrac
           if (cell->is_locally_owned())
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
-                  cell->face(f)->boundary_id() == loading.patch_boundary &&
+                  static_cast<int>(cell->face(f)->boundary_id()) ==
+                    loading.patch_boundary &&
                   in_patch(cell->face(f)->center()))
                 {
                   hp_face.reinit(cell, f);
@@ -1096,7 +1097,8 @@ namespace plyfrac
             if (patch_area > 0.)
               for (const unsigned int f : cell->face_indices())
                 if (cell->face(f)->at_boundary() &&
-                    cell->face(f)->boundary_id() == loading.patch_boundary &&
+                    static_cast<int>(cell->face(f)->boundary_id()) ==
+                      loading.patch_boundary &&
                     in_patch(cell->face(f)->center()))
                   {
                     hp_face.reinit(cell, f);
