@@ -540,20 +540,22 @@ namespace plyfrac
 
 
     template <int dim>
-    MaterialUpdateStatistics
-    SolidModel<dim>::internal_force(const VectorType &u, VectorType &f)
+    template <typename StartCell, typename Point, typename FinishCell>
+    void
+    SolidModel<dim>::for_each_point(const VectorType &u,
+                                    const VectorType *du,
+                                    const StartCell  &start_cell,
+                                    const Point      &point,
+                                    const FinishCell &finish_cell) const
     {
-      MaterialUpdateStatistics statistics;
-      f = 0.;
       hp::FEValues<dim>                    hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
                                   update_gradients | update_JxW_values);
       const FEValuesExtractors::Vector     displacement(0);
-      Vector<double>                       local_u, local_f;
+      Vector<double>                       local_u, local_du;
       std::vector<types::global_dof_index> dofs;
       std::vector<SymmetricTensor<2, dim>> sym_grad;
-      material::MaterialState              scratch;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -563,54 +565,86 @@ namespace plyfrac
             dofs.resize(n);
             cell->get_dof_indices(dofs);
             local_u.reinit(n);
-            local_f.reinit(n);
             cell->get_dof_values(u, local_u);
+            if (du)
+              {
+                local_du.reinit(n);
+                cell->get_dof_values(*du, local_du);
+              }
             sym_grad.resize(n);
-            const unsigned int c = cell->active_cell_index();
+            start_cell(n);
             const unsigned int material =
               parameters.geometry.laminate.plies[cell->material_id()].material;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
-                SymmetricTensor<2, dim> strain, stress;
+                PointData data{cell,
+                               material,
+                               q,
+                               values.JxW(q) * thickness_scale(),
+                               sym_grad,
+                               {},
+                               {}};
                 for (unsigned int i = 0; i < n; ++i)
                   {
                     sym_grad[i] = values[displacement].symmetric_gradient(i, q);
-                    strain += local_u(i) * sym_grad[i];
+                    data.strain += local_u(i) * sym_grad[i];
+                    if (du)
+                      data.dstrain += local_du(i) * sym_grad[i];
                   }
-                material::MaterialState &state =
-                  inelastic[material] ? history.trial_state(c, q) : scratch;
-                const material::MaterialResponse r = point_stress(
-                  cell, material, q, strain, state, stress, nullptr);
-                if (inelastic[material])
-                  {
-                    if (!r.converged)
-                      {
-                        if (statistics.n_failed == 0)
-                          {
-                            std::ostringstream where;
-                            where << "the return map of the "
-                                  << models[material]->name()
-                                  << " material did not converge at "
-                                     "quadrature point "
-                                  << q << " of the cell centred at ("
-                                  << cell->center()
-                                  << ") mm: " << r.failure_reason;
-                            statistics.failure = where.str();
-                          }
-                        ++statistics.n_failed;
-                      }
-                    if (r.substeps > 1)
-                      ++statistics.n_substepped;
-                    if (state.kappa > history.committed_state(c, q).kappa)
-                      ++statistics.n_plastic;
-                    statistics.local_iterations += r.iterations;
-                  }
-                const double JxW = values.JxW(q) * thickness_scale();
-                for (unsigned int i = 0; i < n; ++i)
-                  local_f(i) += (stress * sym_grad[i]) * JxW;
+                point(data);
               }
-            hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+            finish_cell(dofs);
           }
+    }
+
+
+
+    template <int dim>
+    MaterialUpdateStatistics
+    SolidModel<dim>::internal_force(const VectorType &u, VectorType &f)
+    {
+      MaterialUpdateStatistics statistics;
+      f = 0.;
+      Vector<double>          local_f;
+      material::MaterialState scratch;
+      const auto start = [&](const unsigned int n) { local_f.reinit(n); };
+      const auto point = [&](const PointData &p) {
+        const unsigned int       c = p.cell->active_cell_index();
+        SymmetricTensor<2, dim>  stress;
+        material::MaterialState &state =
+          inelastic[p.material] ? history.trial_state(c, p.q) : scratch;
+        const material::MaterialResponse r = point_stress(
+          p.cell, p.material, p.q, p.strain, state, stress, nullptr);
+        if (inelastic[p.material])
+          {
+            if (!r.converged)
+              {
+                if (statistics.n_failed == 0)
+                  {
+                    std::ostringstream where;
+                    where << "the return map of the "
+                          << models[p.material]->name()
+                          << " material did not converge at quadrature point "
+                          << p.q << " of the cell centred at ("
+                          << p.cell->center() << ") mm: " << r.failure_reason;
+                    statistics.failure = where.str();
+                  }
+                ++statistics.n_failed;
+              }
+            if (r.substeps > 1)
+              ++statistics.n_substepped;
+            if (state.kappa > history.committed_state(c, p.q).kappa)
+              ++statistics.n_plastic;
+            statistics.local_iterations += r.iterations;
+          }
+        for (unsigned int i = 0; i < local_f.size(); ++i)
+          local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
+      };
+      const auto finish =
+        [&](const std::vector<types::global_dof_index> &dofs) {
+          hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+        };
+      for_each_point(u, nullptr, start, point, finish);
       interior_penalty(u, nullptr, &f, nullptr, nullptr, true);
       f.compress(VectorOperation::add);
 
@@ -648,43 +682,21 @@ namespace plyfrac
     SolidModel<dim>::elastic_force(const VectorType &u, VectorType &f) const
     {
       f = 0.;
-      hp::FEValues<dim>                    hp_values(space->mapping,
-                                  space->fe,
-                                  space->quadrature,
-                                  update_gradients | update_JxW_values);
-      const FEValuesExtractors::Vector     displacement(0);
-      Vector<double>                       local_u, local_f;
-      std::vector<types::global_dof_index> dofs;
-      std::vector<SymmetricTensor<2, dim>> sym_grad;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            hp_values.reinit(cell);
-            const auto        &values = hp_values.get_present_fe_values();
-            const unsigned int n      = values.dofs_per_cell;
-            dofs.resize(n);
-            cell->get_dof_indices(dofs);
-            local_u.reinit(n);
-            local_f.reinit(n);
-            cell->get_dof_values(u, local_u);
-            sym_grad.resize(n);
-            const unsigned int base = cell->active_cell_index() * n_q_points;
-            for (unsigned int q = 0; q < n_q_points; ++q)
-              {
-                SymmetricTensor<2, dim> strain;
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
-                    strain += local_u(i) * sym_grad[i];
-                  }
-                const SymmetricTensor<2, dim> stress =
-                  point_stiffness[base + q] * strain;
-                const double JxW = values.JxW(q) * thickness_scale();
-                for (unsigned int i = 0; i < n; ++i)
-                  local_f(i) += (stress * sym_grad[i]) * JxW;
-              }
-            hanging_constraints.distribute_local_to_global(local_f, dofs, f);
-          }
+      Vector<double> local_f;
+      for_each_point(
+        u,
+        nullptr,
+        [&](const unsigned int n) { local_f.reinit(n); },
+        [&](const PointData &p) {
+          const SymmetricTensor<2, dim> stress =
+            point_stiffness[p.cell->active_cell_index() * n_q_points + p.q] *
+            p.strain;
+          for (unsigned int i = 0; i < local_f.size(); ++i)
+            local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
+        },
+        [&](const std::vector<types::global_dof_index> &dofs) {
+          hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+        });
       interior_penalty(u, nullptr, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
@@ -814,49 +826,23 @@ namespace plyfrac
                                     VectorType       &f) const
     {
       f = 0.;
-      hp::FEValues<dim>                    hp_values(space->mapping,
-                                  space->fe,
-                                  space->quadrature,
-                                  update_gradients | update_JxW_values);
-      const FEValuesExtractors::Vector     displacement(0);
-      Vector<double>                       local_u, local_du, local_f;
-      std::vector<types::global_dof_index> dofs;
-      std::vector<SymmetricTensor<2, dim>> sym_grad;
-      material::MaterialState              scratch;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            hp_values.reinit(cell);
-            const auto        &values = hp_values.get_present_fe_values();
-            const unsigned int n      = values.dofs_per_cell;
-            local_u.reinit(n);
-            local_du.reinit(n);
-            local_f.reinit(n);
-            cell->get_dof_values(u, local_u);
-            cell->get_dof_values(du, local_du);
-            sym_grad.resize(n);
-            const unsigned int material =
-              parameters.geometry.laminate.plies[cell->material_id()].material;
-            for (unsigned int q = 0; q < n_q_points; ++q)
-              {
-                SymmetricTensor<2, dim> strain, dstrain, stress;
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
-                    strain += local_u(i) * sym_grad[i];
-                    dstrain += local_du(i) * sym_grad[i];
-                  }
-                SymmetricTensor<4, dim> D;
-                point_stress(cell, material, q, strain, scratch, stress, &D);
-                const SymmetricTensor<2, dim> dstress = D * dstrain;
-                const double JxW = values.JxW(q) * thickness_scale();
-                for (unsigned int i = 0; i < n; ++i)
-                  local_f(i) += (sym_grad[i] * dstress) * JxW;
-              }
-            dofs.resize(n);
-            cell->get_dof_indices(dofs);
-            hanging_constraints.distribute_local_to_global(local_f, dofs, f);
-          }
+      Vector<double>          local_f;
+      material::MaterialState scratch;
+      for_each_point(
+        u,
+        &du,
+        [&](const unsigned int n) { local_f.reinit(n); },
+        [&](const PointData &p) {
+          SymmetricTensor<2, dim> stress;
+          SymmetricTensor<4, dim> D;
+          point_stress(p.cell, p.material, p.q, p.strain, scratch, stress, &D);
+          const SymmetricTensor<2, dim> dstress = D * p.dstrain;
+          for (unsigned int i = 0; i < local_f.size(); ++i)
+            local_f(i) += (p.sym_grad[i] * dstress) * p.JxW;
+        },
+        [&](const std::vector<types::global_dof_index> &dofs) {
+          hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+        });
       interior_penalty(u, &du, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
@@ -937,52 +923,31 @@ namespace plyfrac
         }
       K = 0.;
 
-      hp::FEValues<dim>                    hp_values(space->mapping,
-                                  space->fe,
-                                  space->quadrature,
-                                  update_gradients | update_JxW_values);
-      const FEValuesExtractors::Vector     displacement(0);
       FullMatrix<double>                   local_K;
-      Vector<double>                       local_u;
-      std::vector<types::global_dof_index> dofs;
-      std::vector<SymmetricTensor<2, dim>> sym_grad, D_grad;
+      std::vector<SymmetricTensor<2, dim>> D_grad;
       material::MaterialState              scratch;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            hp_values.reinit(cell);
-            const auto        &values = hp_values.get_present_fe_values();
-            const unsigned int n      = values.dofs_per_cell;
-            local_K.reinit(n, n);
-            local_u.reinit(n);
-            cell->get_dof_values(u, local_u);
-            sym_grad.resize(n);
-            D_grad.resize(n);
-            const unsigned int c = cell->active_cell_index();
-            const unsigned int material =
-              parameters.geometry.laminate.plies[cell->material_id()].material;
-            for (unsigned int q = 0; q < n_q_points; ++q)
-              {
-                SymmetricTensor<2, dim> strain, stress;
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
-                    strain += local_u(i) * sym_grad[i];
-                  }
-                SymmetricTensor<4, dim> D;
-                point_stress(cell, material, q, strain, scratch, stress, &D);
-                const double JxW = values.JxW(q) * thickness_scale();
-                // K_ij = eps(phi_i) : D : eps(phi_j), row i the test function.
-                for (unsigned int j = 0; j < n; ++j)
-                  D_grad[j] = D * sym_grad[j];
-                for (unsigned int i = 0; i < n; ++i)
-                  for (unsigned int j = 0; j < n; ++j)
-                    local_K(i, j) += (sym_grad[i] * D_grad[j]) * JxW;
-              }
-            dofs.resize(n);
-            cell->get_dof_indices(dofs);
-            constraints.distribute_local_to_global(local_K, dofs, K);
-          }
+      for_each_point(
+        u,
+        nullptr,
+        [&](const unsigned int n) {
+          local_K.reinit(n, n);
+          D_grad.resize(n);
+        },
+        [&](const PointData &p) {
+          SymmetricTensor<2, dim> stress;
+          SymmetricTensor<4, dim> D;
+          point_stress(p.cell, p.material, p.q, p.strain, scratch, stress, &D);
+          // K_ij = eps(phi_i) : D : eps(phi_j), row i the test function.
+          const unsigned int n = D_grad.size();
+          for (unsigned int j = 0; j < n; ++j)
+            D_grad[j] = D * p.sym_grad[j];
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              local_K(i, j) += (p.sym_grad[i] * D_grad[j]) * p.JxW;
+        },
+        [&](const std::vector<types::global_dof_index> &dofs) {
+          constraints.distribute_local_to_global(local_K, dofs, K);
+        });
       interior_penalty(u, nullptr, nullptr, &constraints, &K, false);
       K.compress(VectorOperation::add);
     }

@@ -307,6 +307,36 @@ namespace plyfrac
       }
 
     private:
+      /// What the cell loop of for_each_point() hands to a kernel at one
+      /// quadrature point of a locally owned cell.
+      struct PointData
+      {
+        typename dealii::DoFHandler<dim>::active_cell_iterator cell;
+        /// Index of the cell's ply material.
+        unsigned int material;
+        unsigned int q;
+        /// JxW (mm^dim) times the out-of-plane scale (mm^3 in all cases).
+        double JxW;
+        /// Symmetric gradients of the cell's shape functions at q.
+        const std::vector<dealii::SymmetricTensor<2, dim>> &sym_grad;
+        /// Strain of u, and of du if one was given (else zero).
+        dealii::SymmetricTensor<2, dim> strain, dstrain;
+      };
+
+      /**
+       * The one loop over the locally owned cells and their quadrature
+       * points behind the force, tangent and stiffness evaluations:
+       * start_cell(n) before the points of a cell with n shape functions,
+       * point(PointData) at each point, finish_cell(dofs) after them.
+       */
+      template <typename StartCell, typename Point, typename FinishCell>
+      void
+      for_each_point(const VectorType &u,
+                     const VectorType *du,
+                     const StartCell  &start_cell,
+                     const Point      &point,
+                     const FinishCell &finish_cell) const;
+
       /**
        * Symmetric interior-penalty coupling of the faces with a DE side
        * (design.md section 4; intact interfaces, elastic stiffness): adds
