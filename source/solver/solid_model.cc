@@ -145,6 +145,26 @@ namespace plyfrac
 
 
     template <int dim>
+    std::vector<unsigned int>
+    SolidModel<dim>::failure_modes(const unsigned int material) const
+    {
+      // Rankine has one mode (principal stress), Hoffman the five ply modes
+      // (material::FailureMode 1..5), a linear elastic material none.
+      switch (parameters.materials[material].model)
+        {
+          case material::ModelType::rankine:
+            return {static_cast<unsigned int>(
+              material::FailureMode::principal_stress)};
+          case material::ModelType::hoffman:
+            return {1, 2, 3, 4, 5};
+          default:
+            return {};
+        }
+    }
+
+
+
+    template <int dim>
     void
     SolidModel<dim>::setup_cell_sizes()
     {
@@ -161,14 +181,14 @@ namespace plyfrac
             const unsigned int material =
               parameters.geometry.laminate.plies[cell->material_id()].material;
             if (inelastic[material])
-              for (unsigned int mode = 1; mode <= 6; ++mode)
+              for (const unsigned int mode : failure_modes(material))
                 if (models[material]->cell_too_large(
                       h, static_cast<material::FailureMode>(mode)))
                   too_large[material * 8 + mode] = true;
           }
       warnings.clear();
       for (unsigned int m = 0; m < parameters.materials.size(); ++m)
-        for (unsigned int mode = 1; mode <= 6; ++mode)
+        for (const unsigned int mode : failure_modes(m))
           {
             const auto f = static_cast<material::FailureMode>(mode);
             if (Utilities::MPI::logical_or(

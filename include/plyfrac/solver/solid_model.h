@@ -378,6 +378,10 @@ namespace plyfrac
       setup_material_data();
       void
       setup_cell_sizes();
+      /// The failure modes (material::FailureMode values) of a material's
+      /// model, for the crack-band size warning.
+      std::vector<unsigned int>
+      failure_modes(const unsigned int material) const;
 
       /**
        * Stress (MPa) at point @p q of @p cell for the strain @p strain, and
