@@ -98,6 +98,20 @@ namespace plyfrac
          {"Normal stiffness", {d.normal_stiffness, "N/mm^3; contact penalty"}},
          {"Shear stiffness", {d.shear_stiffness, "N/mm^3; stick penalty"}},
          {"Friction coefficient", {d.friction_coefficient, "dimensionless"}}};
+      prm.declare_entry("Initial crack min",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 2, 3),
+                        "Lower corner (mm) of a box of pre-existing "
+                        "delamination: interlaminar faces whose centre lies "
+                        "in the box start failed (contact and friction only), "
+                        "e.g. the starter crack of a DCB. No initial crack "
+                        "unless Initial crack max exceeds it in every "
+                        "coordinate.");
+      prm.declare_entry("Initial crack max",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 2, 3),
+                        "Upper corner (mm) of the box of pre-existing "
+                        "delamination (see Initial crack min).");
       for (const auto &e : entries)
         prm.declare_entry(e.first,
                           Utilities::to_string(e.second.first),
@@ -161,6 +175,18 @@ namespace plyfrac
       interface.normal_stiffness     = prm.get_double("Normal stiffness");
       interface.shear_stiffness      = prm.get_double("Shear stiffness");
       interface.friction_coefficient = prm.get_double("Friction coefficient");
+      initial_crack_min =
+        parse_point(prm.get("Initial crack min"), "Initial crack min", dim);
+      initial_crack_max =
+        parse_point(prm.get("Initial crack max"), "Initial crack max", dim);
+      has_initial_crack = true;
+      for (unsigned int d = 0; d < dim; ++d)
+        if (!(initial_crack_max[d] > initial_crack_min[d]))
+          has_initial_crack = false;
+      if (has_initial_crack && interlaminar_law == "intact")
+        throw InputError("Discrete elements/Interlaminar",
+                         "Initial crack max",
+                         "an initial crack needs a Law other than intact");
       try
         {
           interface.check();
@@ -198,6 +224,25 @@ namespace plyfrac
 
 
 
+    template <int dim>
+    bool
+    DiscreteRegionParameters::in_initial_crack(const Point<dim> &center) const
+    {
+      if (!has_initial_crack)
+        return false;
+      for (unsigned int d = 0; d < dim; ++d)
+        if (center[d] < initial_crack_min[d] ||
+            center[d] > initial_crack_max[d])
+          return false;
+      return true;
+    }
+
+
+
+    template bool
+    DiscreteRegionParameters::in_initial_crack<2>(const Point<2> &) const;
+    template bool
+    DiscreteRegionParameters::in_initial_crack<3>(const Point<3> &) const;
     template bool
     DiscreteRegionParameters::contains<2>(const Point<2> &,
                                           const unsigned int) const;

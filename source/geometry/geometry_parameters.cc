@@ -63,6 +63,14 @@ namespace plyfrac
                         Integer(1),
                         "Cells across the width (3-D only).");
 
+      prm.declare_entry("End faces by ply",
+                        "false",
+                        dealii::Patterns::Bool(),
+                        "Laminate and bend: give the end faces of each ply k "
+                        "their own boundary id, 10 + 2k on end 0 (x = 0, or "
+                        "the base of the bend) and 11 + 2k on end 1, instead "
+                        "of 0 and 1, so that a load or support can act on one "
+                        "ply's end (e.g. the arms of a DCB).");
       prm.enter_subsection("Laminate");
       prm.declare_entry("Length", "100", Double(0.), "Length along x (mm).");
       prm.declare_entry("Cells along length",
@@ -186,6 +194,7 @@ namespace plyfrac
                         "Cells per ply");
       width             = prm.get_double("Width");
       cells_along_width = prm.get_integer("Cells along width");
+      end_faces_by_ply  = prm.get_bool("End faces by ply");
 
       material_names = known_materials;
       laminate.plies.clear();

@@ -227,6 +227,14 @@ namespace plyfrac
             read_gmsh_mesh(parameters, tria);
             break;
         }
+      if (parameters.end_faces_by_ply &&
+          parameters.type != GeometryType::gmsh)
+        for (const auto &cell : tria.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                cell->face(f)->boundary_id() <= 1)
+              cell->face(f)->set_boundary_id(10 + 2 * cell->material_id() +
+                                             cell->face(f)->boundary_id());
     }
 
 

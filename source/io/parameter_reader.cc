@@ -42,6 +42,14 @@ namespace plyfrac
                           Patterns::Integer(0, 8),
                           "Uniform refinements of the built mesh (each "
                           "halves the cell size).");
+        prm.declare_entry("Refined plies",
+                          "",
+                          Patterns::List(Patterns::Integer(0)),
+                          "Plies (0 = first of the stacking sequence) whose "
+                          "cells are refined once more after the global "
+                          "refinements, e.g. to mesh the arms of a DCB one "
+                          "level apart (neighbouring cells may differ by one "
+                          "level only).");
         prm.leave_subsection();
 
         prm.enter_subsection("Output");
@@ -223,6 +231,10 @@ namespace plyfrac
         prm.enter_subsection("Finite elements");
         model.degree             = prm.get_integer("Degree");
         model.global_refinements = prm.get_integer("Global refinements");
+        model.refined_plies.clear();
+        for (const std::string &p :
+             Utilities::split_string_list(prm.get("Refined plies")))
+          model.refined_plies.push_back(Utilities::string_to_int(p));
         prm.leave_subsection();
         model.materials = material::MaterialParameters::parse_parameters(prm);
         model.geometry.parse_parameters(prm, names, dim, input_directory);
@@ -231,6 +243,15 @@ namespace plyfrac
         model.discrete.parse_parameters(prm,
                                         dim,
                                         model.geometry.laminate.plies.size());
+        for (const unsigned int ply : model.refined_plies)
+          if (ply >= model.geometry.laminate.plies.size())
+            throw InputError("Finite elements",
+                             "Refined plies",
+                             "ply " + std::to_string(ply) +
+                               " does not exist: the laminate has " +
+                               std::to_string(
+                                 model.geometry.laminate.plies.size()) +
+                               " plies");
         model.probes.clear();
         for (const Point<3> &p : probes)
           {

@@ -236,10 +236,23 @@ namespace plyfrac
       const Eigen::Vector3d &jump,
       const Eigen::Vector3d &intact_traction,
       const InterfaceState  &old_state,
-      InterfaceState        &new_state) const
+      InterfaceState        &new_state,
+      const InterfaceState  *earlier_trial) const
     {
       if (!extrinsic() || old_state.status != InterfaceStatus::bonded)
         return update(jump, old_state, new_state);
+      if (earlier_trial != nullptr &&
+          earlier_trial->status != InterfaceStatus::bonded)
+        {
+          InterfaceState started = old_state;
+          initiate(earlier_trial->onset_jump,
+                   earlier_trial->onset_traction,
+                   started);
+          InterfaceResponse response = update(jump, started, new_state);
+          response.onset             = true;
+          response.failed            = new_state.failed();
+          return response;
+        }
       if (!onset_reached(intact_traction))
         {
           InterfaceResponse response;

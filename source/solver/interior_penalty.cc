@@ -121,9 +121,13 @@ namespace plyfrac
                   record = &face_history[{cell->active_cell_index(), f_no}];
                   if (record->committed.empty())
                     {
+                      const bool precracked =
+                        parameters.discrete.in_initial_crack(
+                          cell->face(f_no)->center());
                       record->committed.assign(
                         s0.n_quadrature_points,
-                        interlaminar_law->initial_state());
+                        precracked ? interlaminar_law->failed_state() :
+                                     interlaminar_law->initial_state());
                       record->trial = record->committed;
                       record->area.resize(s0.n_quadrature_points);
                       for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
@@ -172,11 +176,14 @@ namespace plyfrac
                         }
                       const Eigen::Matrix3d R =
                         material::interface_frame(n3, dim);
+                      // The trial of the previous iteration latches onset.
+                      const material::InterfaceState earlier =
+                        record->trial[q];
                       material::InterfaceState &state =
                         update_states ? record->trial[q] : scratch;
                       const material::InterfaceResponse r =
                         interlaminar_law->update_with_onset_check(
-                          R * j3, R * t3, record->committed[q], state);
+                          R * j3, R * t3, record->committed[q], state, &earlier);
                       if (r.active)
                         {
                           const Eigen::Vector3d t = R.transpose() * r.traction;

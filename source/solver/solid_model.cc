@@ -87,6 +87,17 @@ namespace plyfrac
     {
       geometry::create_mesh(parameters.geometry, triangulation);
       triangulation.refine_global(parameters.global_refinements);
+      if (!parameters.refined_plies.empty())
+        {
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (cell->is_locally_owned() &&
+                std::find(parameters.refined_plies.begin(),
+                          parameters.refined_plies.end(),
+                          cell->material_id()) !=
+                  parameters.refined_plies.end())
+              cell->set_refine_flag();
+          triangulation.execute_coarsening_and_refinement();
+        }
 
       space =
         std::make_unique<discretization::FESpace<dim>>(triangulation,

@@ -10,6 +10,8 @@
 
 #include <Teuchos_ParameterList.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <sstream>
 
 namespace plyfrac
@@ -202,6 +204,10 @@ namespace plyfrac
                         }
                       const double norm = rhs.l2_norm();
                       residual_norms.push_back(norm);
+                      if (std::getenv("PLYFRAC_DEBUG_NEWTON"))
+                        std::cerr << "step " << step << " t " << t << " it "
+                                  << iteration << " |r| " << norm << " plastic "
+                                  << material_statistics.n_plastic << std::endl;
                       if (!std::isfinite(norm))
                         throw RunError(
                           "the static solver's residual is not a number "

@@ -50,6 +50,21 @@ namespace plyfrac
        * seed's intrinsic law); after failure contact and Coulomb friction.
        */
       std::string interlaminar_law = "intact";
+      /**
+       * Pre-existing delamination (mm): interlaminar faces whose centre
+       * lies in the box [initial_crack_min, initial_crack_max] start as
+       * failed (contact and friction only), e.g. the starter crack a0 of a
+       * DCB. Empty unless max exceeds min in every coordinate.
+       */
+      dealii::Point<3> initial_crack_min, initial_crack_max;
+      bool             has_initial_crack = false;
+
+      /// True if an interlaminar face with centre @p center (mm) starts
+      /// failed.
+      template <int dim>
+      bool
+      in_initial_crack(const dealii::Point<dim> &center) const;
+
       /// Strengths (MPa), energies (N/mm), penalties (N/mm^3), friction.
       material::InterfaceParameters interface;
 

@@ -48,6 +48,12 @@ namespace plyfrac
       double       length             = 100.;
       unsigned int cells_along_length = 50;
       unsigned int cells_along_width  = 4;
+      /**
+       * Give the end faces of each ply their own boundary id (laminate and
+       * bend): ply k's faces on end 0 get 10 + 2k, on end 1 11 + 2k, so a
+       * load or support can act on one ply's end (e.g. the arms of a DCB).
+       */
+      bool end_faces_by_ply = false;
       double       distortion         = 0.;
 
       // Bend.

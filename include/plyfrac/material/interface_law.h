@@ -347,12 +347,21 @@ namespace plyfrac
        * @p intact_traction (MPa) at this jump; below onset return an
        * inactive response (new state = old state with the jump recorded),
        * at onset initiate() and update(). Every other case is update().
+       *
+       * Onset is latched within a step: if @p earlier_trial (the trial
+       * state of an earlier Newton iteration of the same step, or nullptr)
+       * has already left the bonded state, its onset jump and traction are
+       * reused and the criterion is not tested again. Without the latch,
+       * points whose onset depends on the iterate switch on and off from
+       * one iteration to the next and Newton cycles (seen in mode II).
        */
       InterfaceResponse
-      update_with_onset_check(const Eigen::Vector3d &jump,
-                              const Eigen::Vector3d &intact_traction,
-                              const InterfaceState  &old_state,
-                              InterfaceState        &new_state) const;
+      update_with_onset_check(
+        const Eigen::Vector3d &jump,
+        const Eigen::Vector3d &intact_traction,
+        const InterfaceState  &old_state,
+        InterfaceState        &new_state,
+        const InterfaceState  *earlier_trial = nullptr) const;
 
       /**
        * Quadratic stress criterion (<t_n>/N)^2 + (|t_s|/S)^2 of a local

@@ -84,6 +84,8 @@ namespace plyfrac
       discretization::DiscreteRegionParameters  discrete;
       unsigned int                              degree             = 1;
       unsigned int                              global_refinements = 0;
+      /// Plies refined once more after the global refinements.
+      std::vector<unsigned int> refined_plies;
       std::vector<dealii::Point<dim>>           probes;
     };
   } // namespace solver
