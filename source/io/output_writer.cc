@@ -18,6 +18,7 @@ namespace plyfrac
         : parameters(parameters)
         , comm(comm)
         , out(terminal, Utilities::MPI::this_mpi_process(comm) == 0)
+        , interface_output(parameters.directory, parameters.base_name, comm)
     {
       wall.start();
     }
@@ -145,13 +146,19 @@ namespace plyfrac
         }
       data_out.build_patches(space.mapping[0], space.degree);
 
-      const std::string pvtu =
-        data_out.write_vtu_with_pvtu_record(parameters.directory + "/",
-                                            parameters.base_name,
-                                            pvd_records.size(),
-                                            comm,
-                                            4);
+      const unsigned int counter = pvd_records.size();
+      const std::string  pvtu    = data_out.write_vtu_with_pvtu_record(
+        parameters.directory + "/", parameters.base_name, counter, comm, 4);
       pvd_records.emplace_back(r.time, pvtu);
+
+      // The interface faces, once some rank has interface points.
+      const auto interface_points = model.interface_points();
+      if (Utilities::MPI::sum<unsigned long long>(interface_points.size(),
+                                                  comm) > 0)
+        interface_output.write(model.triangulation,
+                               interface_points,
+                               r.time,
+                               counter);
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         {
           std::ofstream pvd(parameters.directory + "/" + parameters.base_name +

@@ -1,6 +1,7 @@
 #ifndef plyfrac_io_output_writer_h
 #define plyfrac_io_output_writer_h
 
+#include <plyfrac/io/interface_output.h>
 #include <plyfrac/io/parameter_reader.h>
 #include <plyfrac/solver/step_observer.h>
 
@@ -21,7 +22,10 @@ namespace plyfrac
      * (displacement, velocity, global and ply-frame stress, ply, fibre
      * direction, MPI rank), statistics.csv (time, energies, loads,
      * reactions per boundary id, probe displacements, iterations) and a
-     * progress line on the terminal.
+     * progress line on the terminal. On the field steps at which the model
+     * has interface points (on some rank), the interface faces are written
+     * too (InterfaceOutput: `<base name>_interfaces.pvd`), with the same
+     * step number as the field files.
      */
     template <int dim>
     class OutputWriter : public solver::StepObserver<dim>
@@ -77,6 +81,7 @@ namespace plyfrac
       bool                                        fields_due     = false;
       bool                                        statistics_due = false;
       std::vector<std::pair<double, std::string>> pvd_records;
+      InterfaceOutput<dim>                        interface_output;
       std::unique_ptr<std::ofstream>              statistics;
       dealii::Timer                               wall;
       double                                      last_progress = 0.;
