@@ -17,11 +17,12 @@ namespace plyfrac
       Point<3>
       parse_point(const std::string &text,
                   const std::string &entry,
-                  const unsigned int dim)
+                  const unsigned int dim,
+                  const std::string &section = "Discrete elements")
       {
         const auto parts = Utilities::split_string_list(text);
         if (parts.size() != dim)
-          throw InputError("Discrete elements",
+          throw InputError(section,
                            entry,
                            "'" + text + "' must have " + std::to_string(dim) +
                              " coordinates (mm)");
@@ -33,7 +34,7 @@ namespace plyfrac
             }
           catch (...)
             {
-              throw InputError("Discrete elements",
+              throw InputError(section,
                                entry,
                                "'" + parts[d] + "' is not a number");
             }
@@ -99,17 +100,17 @@ namespace plyfrac
          {"Shear stiffness", {d.shear_stiffness, "N/mm^3; stick penalty"}},
          {"Friction coefficient", {d.friction_coefficient, "dimensionless"}}};
       prm.declare_entry("Initial crack min",
-                        "0, 0, 0",
-                        Patterns::List(Patterns::Double(), 2, 3),
+                        "",
+                        Patterns::List(Patterns::Double(), 0, 3),
                         "Lower corner (mm) of a box of pre-existing "
                         "delamination: interlaminar faces whose centre lies "
                         "in the box start failed (contact and friction only), "
-                        "e.g. the starter crack of a DCB. No initial crack "
-                        "unless Initial crack max exceeds it in every "
+                        "e.g. the starter crack of a DCB; empty = none. "
+                        "Initial crack max must exceed it in every "
                         "coordinate.");
       prm.declare_entry("Initial crack max",
-                        "0, 0, 0",
-                        Patterns::List(Patterns::Double(), 2, 3),
+                        "",
+                        Patterns::List(Patterns::Double(), 0, 3),
                         "Upper corner (mm) of the box of pre-existing "
                         "delamination (see Initial crack min).");
       for (const auto &e : entries)
@@ -175,14 +176,26 @@ namespace plyfrac
       interface.normal_stiffness     = prm.get_double("Normal stiffness");
       interface.shear_stiffness      = prm.get_double("Shear stiffness");
       interface.friction_coefficient = prm.get_double("Friction coefficient");
-      initial_crack_min =
-        parse_point(prm.get("Initial crack min"), "Initial crack min", dim);
-      initial_crack_max =
-        parse_point(prm.get("Initial crack max"), "Initial crack max", dim);
-      has_initial_crack = true;
-      for (unsigned int d = 0; d < dim; ++d)
+      has_initial_crack              = !prm.get("Initial crack min").empty() ||
+                          !prm.get("Initial crack max").empty();
+      if (has_initial_crack)
+        {
+          const std::string section = "Discrete elements/Interlaminar";
+          initial_crack_min         = parse_point(prm.get("Initial crack min"),
+                                          "Initial crack min",
+                                          dim,
+                                          section);
+          initial_crack_max         = parse_point(prm.get("Initial crack max"),
+                                          "Initial crack max",
+                                          dim,
+                                          section);
+        }
+      for (unsigned int d = 0; has_initial_crack && d < dim; ++d)
         if (!(initial_crack_max[d] > initial_crack_min[d]))
-          has_initial_crack = false;
+          throw InputError("Discrete elements/Interlaminar",
+                           "Initial crack max",
+                           "must exceed Initial crack min in every "
+                           "coordinate (mm)");
       if (has_initial_crack && interlaminar_law == "intact")
         throw InputError("Discrete elements/Interlaminar",
                          "Initial crack max",

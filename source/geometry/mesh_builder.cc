@@ -227,8 +227,7 @@ namespace plyfrac
             read_gmsh_mesh(parameters, tria);
             break;
         }
-      if (parameters.end_faces_by_ply &&
-          parameters.type != GeometryType::gmsh)
+      if (parameters.end_faces_by_ply && parameters.type != GeometryType::gmsh)
         for (const auto &cell : tria.active_cell_iterators())
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary() &&

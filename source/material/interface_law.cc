@@ -237,20 +237,23 @@ namespace plyfrac
       const Eigen::Vector3d &intact_traction,
       const InterfaceState  &old_state,
       InterfaceState        &new_state,
-      const InterfaceState  *earlier_trial) const
+      const bool             defer_onset) const
     {
       if (!extrinsic() || old_state.status != InterfaceStatus::bonded)
         return update(jump, old_state, new_state);
-      if (earlier_trial != nullptr &&
-          earlier_trial->status != InterfaceStatus::bonded)
+      if (defer_onset)
         {
-          InterfaceState started = old_state;
-          initiate(earlier_trial->onset_jump,
-                   earlier_trial->onset_traction,
-                   started);
-          InterfaceResponse response = update(jump, started, new_state);
-          response.onset             = true;
-          response.failed            = new_state.failed();
+          InterfaceResponse response;
+          new_state               = old_state;
+          new_state.jump          = jump;
+          new_state.onset_pending = onset_reached(intact_traction);
+          if (new_state.onset_pending)
+            {
+              new_state.onset_jump     = jump;
+              new_state.onset_traction = intact_traction;
+            }
+          response.active    = false;
+          response.converged = jump.allFinite();
           return response;
         }
       if (!onset_reached(intact_traction))
@@ -268,6 +271,22 @@ namespace plyfrac
       response.onset             = true;
       response.failed            = new_state.failed();
       return response;
+    }
+
+
+
+    bool
+    InterfaceLaw::initiate_pending(InterfaceState &state) const
+    {
+      if (!state.onset_pending || state.status != InterfaceStatus::bonded)
+        return false;
+      state.onset_pending            = false;
+      const Eigen::Vector3d jump     = state.onset_jump,
+                            traction = state.onset_traction;
+      initiate(jump, traction, state);
+      if (!state.failed())
+        state.traction = traction;
+      return true;
     }
 
 
@@ -435,7 +454,7 @@ namespace plyfrac
             {
               response.failed           = true;
               InterfaceState at_failure = new_state;
-              at_failure.plastic_slip   = delta.tail<2>();
+              at_failure.plastic_slip   = delta0.tail<2>();
               InterfaceResponse r =
                 contact_update(delta, at_failure, new_state);
               r.onset  = true;
@@ -473,12 +492,20 @@ namespace plyfrac
           // Full damage: contact and friction from here on, with the
           // frictional spring unstressed at the failure instant (the
           // cohesive shear traction is zero there).
+          // The frictional spring is anchored at the slip of the start
+          // of the step (fixed within the Newton iterations, so the stick
+          // tangent Ks is the derivative of the traction; anchoring at the
+          // current iterate would give zero traction with tangent Ks, and
+          // Newton would creep).
           InterfaceState at_failure        = new_state;
           at_failure.status                = InterfaceStatus::failed;
           at_failure.damage                = 1.;
           at_failure.max_effective_opening = lambdaf * length;
-          at_failure.plastic_slip          = delta.tail<2>();
-          InterfaceResponse r = contact_update(delta, at_failure, new_state);
+          at_failure.plastic_slip =
+            (old_state.jump - origin(old_state)).tail<2>();
+          InterfaceResponse r = contact_update(contact_jump(delta, old_state),
+                                               at_failure,
+                                               new_state);
           r.onset             = response.onset;
           r.failed            = true;
           return r;
@@ -496,6 +523,7 @@ namespace plyfrac
                                           (1. - d) * Ks * delta[1],
                                           (1. - d) * Ks * delta[2]);
       response.tangent.diagonal() << kn, (1. - d) * Ks, (1. - d) * Ks;
+      response.secant = response.tangent;
       if (loading)
         {
           // Loading: d depends on lambda.
@@ -511,6 +539,34 @@ namespace plyfrac
       response.stored_energy =
         (1. - d) * Y_plus + 0.5 * Kn * std::min(dn, 0.) * std::min(dn, 0.);
       return response;
+    }
+
+
+
+    Eigen::Vector3d
+    InterfaceLaw::contact_jump(const Eigen::Vector3d &delta,
+                               const InterfaceState  &state) const
+    {
+      // An extrinsic law's origin lies t0_n / Kn below the onset jump:
+      // measured from it, faces that failed in tension would interpenetrate
+      // by t0_n / Kn (0.3 um for IM7/8552) before touching. The contact gap
+      // is measured from the onset jump instead, shifted by the onset
+      // traction only if that was compressive (so the compressive traction
+      // stays continuous through a shear failure).
+      Eigen::Vector3d d = delta;
+      d[0] += origin(state)[0] - contact_origin(state)[0];
+      return d;
+    }
+
+
+
+    Eigen::Vector3d
+    InterfaceLaw::contact_origin(const InterfaceState &state) const
+    {
+      Eigen::Vector3d o = origin(state);
+      if (extrinsic() && state.status != InterfaceStatus::bonded)
+        o[0] = state.onset_jump[0] - std::min(state.onset_traction[0], 0.) / Kn;
+      return o;
     }
 
 
@@ -594,8 +650,12 @@ namespace plyfrac
       const Eigen::Vector3d delta = jump - origin(old_state);
       InterfaceResponse     response =
         (old_state.status == InterfaceStatus::failed
-           ? contact_update(delta, old_state, new_state)
+           ? contact_update(contact_jump(delta, old_state),
+                            old_state,
+                            new_state)
            : damage_update(delta, old_state, new_state));
+      if (response.status != InterfaceStatus::softening)
+        response.secant = response.tangent;
       new_state.jump          = jump;
       new_state.traction      = response.traction;
       new_state.stored_energy = response.stored_energy;

@@ -54,7 +54,8 @@ namespace plyfrac
                                                 update_values |
                                                   update_gradients |
                                                   update_JxW_values |
-                                                  update_normal_vectors);
+                                                  update_normal_vectors |
+                                                  update_quadrature_points);
       const double eta = parameters.discrete.penalty_factor(parameters.degree);
       // A matrix is needed for K and for the linearised action K du.
       const bool                  want_matrix = (K || du);
@@ -126,12 +127,18 @@ namespace plyfrac
                           cell->face(f_no)->center());
                       record->committed.assign(
                         s0.n_quadrature_points,
-                        precracked ? interlaminar_law->failed_state() :
-                                     interlaminar_law->initial_state());
+                        precracked ? interlaminar_law->failed_state()
+                                   : interlaminar_law->initial_state());
                       record->trial = record->committed;
                       record->area.resize(s0.n_quadrature_points);
+                      record->location.resize(s0.n_quadrature_points);
+                      record->normal.resize(s0.n_quadrature_points);
                       for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
-                        record->area[q] = s0.JxW(q) * thickness_scale();
+                        {
+                          record->area[q]     = s0.JxW(q) * thickness_scale();
+                          record->location[q] = s0.quadrature_point(q);
+                          record->normal[q]   = s0.normal_vector(q);
+                        }
                     }
                 }
 
@@ -176,19 +183,21 @@ namespace plyfrac
                         }
                       const Eigen::Matrix3d R =
                         material::interface_frame(n3, dim);
-                      // The trial of the previous iteration latches onset.
-                      const material::InterfaceState earlier =
-                        record->trial[q];
+                      // Onset is deferred to the converged state
+                      // (commit_material_state()).
                       material::InterfaceState &state =
                         update_states ? record->trial[q] : scratch;
                       const material::InterfaceResponse r =
                         interlaminar_law->update_with_onset_check(
-                          R * j3, R * t3, record->committed[q], state, &earlier);
+                          R * j3, R * t3, record->committed[q], state, true);
                       if (r.active)
                         {
                           const Eigen::Vector3d t = R.transpose() * r.traction;
                           const Eigen::Matrix3d Dg =
-                            R.transpose() * r.tangent * R;
+                            R.transpose() *
+                            (secant_interface_stiffness ? r.secant
+                                                        : r.tangent) *
+                            R;
                           Tensor<1, dim> traction;
                           Tensor<2, dim> D;
                           for (unsigned int a = 0; a < dim; ++a)
@@ -242,6 +251,24 @@ namespace plyfrac
 
 
     template <int dim>
+    std::vector<typename SolidModel<dim>::InterfacePoint>
+    SolidModel<dim>::interface_points() const
+    {
+      std::vector<InterfacePoint> points;
+      for (const auto &face : face_history)
+        for (unsigned int q = 0; q < face.second.committed.size(); ++q)
+          points.push_back({face.second.location[q],
+                            face.second.normal[q],
+                            face.second.area[q],
+                            face.first.first,
+                            face.first.second,
+                            face.second.committed[q]});
+      return points;
+    }
+
+
+
+    template <int dim>
     std::array<double, 3>
     SolidModel<dim>::interface_statistics() const
     {
@@ -258,9 +285,9 @@ namespace plyfrac
             // stored: the model's dissipation is the work from onset.
             const double fictitious =
               interlaminar_law->extrinsic() ? state.onset_energy : 0.;
-            local[2] +=
-              (state.dissipated_energy - fictitious + state.friction_work) *
-              face.second.area[q];
+            local[2] += (std::max(state.dissipated_energy - fictitious, 0.) +
+                         state.friction_work) *
+                        face.second.area[q];
           }
       Utilities::MPI::sum(local, comm, global);
       return {{global[0], global[1], global[2]}};
@@ -282,6 +309,10 @@ namespace plyfrac
                                     const AffineConstraints<double> *,
                                     TrilinosWrappers::SparseMatrix *,
                                     const bool) const;
+    template std::vector<SolidModel<2>::InterfacePoint>
+    SolidModel<2>::interface_points() const;
+    template std::vector<SolidModel<3>::InterfacePoint>
+    SolidModel<3>::interface_points() const;
     template std::array<double, 3>
     SolidModel<2>::interface_statistics() const;
     template std::array<double, 3>

@@ -738,8 +738,14 @@ namespace plyfrac
     void
     SolidModel<dim>::commit_material_state()
     {
+      // Interface points that reached onset in the converged state start
+      // their law now (deferred onset, InterfaceLaw::initiate_pending()).
       for (auto &face : face_history)
-        face.second.committed = face.second.trial;
+        {
+          for (auto &state : face.second.trial)
+            interlaminar_law->initiate_pending(state);
+          face.second.committed = face.second.trial;
+        }
       if (has_material_history())
         history.commit();
     }

@@ -37,13 +37,16 @@ namespace plyfrac
                         "(dimensionless).");
       prm.declare_entry("Linear solver",
                         "auto",
-                        Patterns::Selection("auto|CG|GMRES"),
-                        "Krylov method of the Newton steps, AMG-"
-                        "preconditioned: 'CG' (symmetric tangent only), "
-                        "'GMRES' (right-preconditioned, accepts the "
-                        "unsymmetric tangent of softening materials), or "
-                        "'auto' (GMRES if some ply material has history, "
-                        "else CG).");
+                        Patterns::Selection("auto|CG|GMRES|direct"),
+                        "Linear solver of the Newton steps: 'CG' (AMG-"
+                        "preconditioned, symmetric tangent only), 'GMRES' "
+                        "(AMG, right-preconditioned, accepts the unsymmetric "
+                        "tangent of softening materials and interface laws), "
+                        "'direct' (sparse LU, Trilinos Amesos KLU on one "
+                        "process: robust for 2-D models of up to some 1e5 "
+                        "DoFs whose slender cells defeat AMG, e.g. a DCB), "
+                        "or 'auto' (GMRES if some ply material has history "
+                        "or an interlaminar law is set, else CG).");
       prm.declare_entry("Max linear iterations",
                         "2000",
                         Patterns::Integer(1),
@@ -58,6 +61,24 @@ namespace plyfrac
                         "10",
                         Patterns::Integer(1),
                         "Newton iteration limit per load step.");
+      prm.declare_entry("Line search",
+                        "4",
+                        Patterns::Integer(0, 20),
+                        "Backtracking line search of the Newton update: the "
+                        "step length is halved, at most this many times, "
+                        "while the residual norm does not decrease (0 = full "
+                        "Newton steps). Damps the cycling of Newton where "
+                        "interface points switch between loading, unloading "
+                        "and contact.");
+      prm.declare_entry("Secant interface stiffness after",
+                        "8",
+                        Patterns::Integer(1),
+                        "Newton iterations of a load increment after which "
+                        "softening interface points contribute their secant "
+                        "stiffness (damaged penalties) instead of the "
+                        "consistent tangent, for the rest of the increment: "
+                        "slower but robust where loading/unloading switches "
+                        "at a crack front make Newton cycle.");
       prm.declare_entry("Max cut-backs",
                         "8",
                         Patterns::Integer(0),
@@ -146,6 +167,8 @@ namespace plyfrac
       newton_tolerance      = prm.get_double("Newton tolerance");
       max_newton_iterations = prm.get_integer("Max Newton iterations");
       max_cutbacks          = prm.get_integer("Max cut-backs");
+      line_search_halvings  = prm.get_integer("Line search");
+      secant_after = prm.get_integer("Secant interface stiffness after");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       refinement_threshold = prm.get_double("Failure index threshold");

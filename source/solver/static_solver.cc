@@ -7,11 +7,13 @@
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 
 #include <Teuchos_ParameterList.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace plyfrac
@@ -104,12 +106,16 @@ namespace plyfrac
       VectorType u_old;
       model.initialize_vector(u_old);
 
+      const bool use_direct = prm.linear_solver == "direct";
       const bool use_gmres =
         prm.linear_solver == "GMRES" ||
         (prm.linear_solver == "auto" && model.tangent_may_be_unsymmetric());
-      summary.linear_solver = use_gmres ? "GMRES" : "CG";
+      summary.linear_solver = use_direct  ? "direct (KLU)"
+                              : use_gmres ? "GMRES"
+                                          : "CG";
 
       MaterialUpdateStatistics material_statistics;
+      double                   t_current   = 0.;
       auto                     residual_of = [&](const double t) {
         u.update_ghost_values();
         material_statistics = model.internal_force(u, f_int);
@@ -117,6 +123,52 @@ namespace plyfrac
         u.zero_out_ghost_values();
         for (const auto i : model.space->locally_owned_dofs)
           residual(i) = f_int(i) - f_ext(i);
+      };
+
+      // Norm of the residual on the free DoFs.
+      auto free_residual_norm = [&]() {
+        double sum = 0.;
+        for (const auto i : model.space->locally_owned_dofs)
+          if (!homogeneous.is_constrained(i))
+            sum += residual(i) * residual(i);
+        return std::sqrt(Utilities::MPI::sum(sum, model.comm));
+      };
+
+      // u += alpha du with alpha = 1, 1/2, ... (at most Line search
+      // halvings) until the residual norm falls below (1 - 1e-4 alpha) times
+      // @p norm; if none does, the alpha of the smallest residual. The
+      // residual (and the trial material states) are left at the accepted u.
+      VectorType u_base;
+      model.initialize_vector(u_base);
+      auto trial_norm = [&](const double alpha) {
+        u = u_base;
+        u.add(alpha, du);
+        residual_of(t_current);
+        const double r = free_residual_norm();
+        return (material_statistics.n_failed > 0 || !std::isfinite(r))
+                 ? std::numeric_limits<double>::infinity()
+                 : r;
+      };
+      auto line_search = [&](const double norm) {
+        u_base            = u;
+        double best_alpha = 1., best = trial_norm(1.), alpha = 1.;
+        if (!(best > (1. - 1e-4) * norm))
+          return;
+        for (unsigned int halving = 0; halving < prm.line_search_halvings;
+             ++halving)
+          {
+            alpha *= 0.5;
+            const double r = trial_norm(alpha);
+            if (!(r > (1. - 1e-4 * alpha) * norm))
+              return;
+            if (r < best)
+              {
+                best       = r;
+                best_alpha = alpha;
+              }
+          }
+        if (best_alpha != alpha)
+          trial_norm(best_alpha);
       };
 
       if (observer.wants_report(0, 0., false))
@@ -152,7 +204,8 @@ namespace plyfrac
               t = std::min(t_done + increment_size, t_step);
               if (t_step - t < 1e-9 * nominal)
                 t = t_step;
-              u_old = u;
+              t_current = t;
+              u_old     = u;
               // The step's Dirichlet increment enters through the first Newton
               // iteration (lifting with the tangent of the converged state), so
               // no iterate carries the whole increment in the boundary cells.
@@ -163,14 +216,18 @@ namespace plyfrac
               const bool lifting = lift.linfty_norm() > 0.;
 
 
-              iteration         = 0;
-              linear_iterations = 0;
+              iteration                        = 0;
+              linear_iterations                = 0;
+              model.secant_interface_stiffness = false;
               residual_norms.clear();
               try
                 {
+                  bool residual_current = false;
                   for (;; ++iteration)
                     {
-                      residual_of(t);
+                      if (!residual_current)
+                        residual_of(t);
+                      residual_current = false;
                       if (material_statistics.n_failed > 0)
                         {
                           std::ostringstream s;
@@ -229,12 +286,33 @@ namespace plyfrac
                         }
 
                       assembly_timer.start();
+                      model.secant_interface_stiffness =
+                        (iteration >= prm.secant_after);
                       u.update_ghost_values();
                       model.assemble_stiffness(u, homogeneous, K);
                       u.zero_out_ghost_values();
                       assembly_timer.stop();
 
                       linear_timer.start();
+                      if (use_direct)
+                        {
+                          SolverControl                  control_direct;
+                          TrilinosWrappers::SolverDirect direct(control_direct);
+                          du = 0.;
+                          direct.solve(K, du, rhs);
+                          linear_timer.stop();
+                          ++linear_iterations;
+                          homogeneous.distribute(du);
+                          if (predictor)
+                            {
+                              u += du;
+                              u += lift;
+                              continue;
+                            }
+                          line_search(norm);
+                          residual_current = true;
+                          continue;
+                        }
                       TrilinosWrappers::PreconditionAMG                 amg;
                       TrilinosWrappers::PreconditionAMG::AdditionalData data;
                       data.elliptic = true;
@@ -285,15 +363,22 @@ namespace plyfrac
                       linear_timer.stop();
                       linear_iterations += control.last_step();
                       homogeneous.distribute(du);
-                      u += du;
                       if (predictor)
-                        u += lift;
+                        {
+                          u += du;
+                          u += lift;
+                          continue;
+                        }
+                      line_search(norm);
+                      residual_current = true;
                     }
                 }
               catch (const RunError &e)
                 {
                   assembly_timer.stop();
                   linear_timer.stop();
+                  if (std::getenv("PLYFRAC_DEBUG_NEWTON"))
+                    std::cerr << "cut-back: " << e.what() << std::endl;
                   if (cuts >= prm.max_cutbacks)
                     throw RunError(std::string(e.what()) + " (after " +
                                    std::to_string(cuts) +

@@ -1,19 +1,98 @@
-// One interlaminar interface in the FE/DE model (issue 4, items 4 and 5,
-// partial): two 0.25 mm plies, both DE (FE_DGQ, interior penalty), the
-// interface between them with the extrinsic bilinear law (IM7/8552: N =
-// 62.3 MPa, G_Ic = 0.277 N/mm), pulled apart in mode I under displacement
-// control, unloaded to a small opening and reloaded (2-D plane strain,
-// static Newton with GMRES).
+// One interlaminar interface in the FE/DE model (issue 4, items 4, 5 and
+// 10): two 0.25 mm plies, both DE (FE_DGQ, interior penalty), the interface
+// between them with the extrinsic bilinear law (IM7/8552: N = 62.3 MPa,
+// S = 92.3 MPa, G_Ic = 0.277, G_IIc = 0.788 N/mm, friction 0.3), under
+// displacement control (2-D plane strain, static Newton with GMRES):
+//  - mode I: pulled apart, unloaded to a small opening and reloaded;
+//  - mode II: sheared off;
+//  - friction: opened in mode I, closed into compression, then slid.
 //
-// Checks: the peak reaction is N * area within 1 % (the law starts from
-// the traction of the load step at which the quadratic criterion holds, so
-// the peak overshoots N by up to one load increment); the interface
-// separates completely (reaction below 1e-8 N) and does not re-bond on
-// reloading; the energy dissipated by the interface equals the work of the
-// support, and both equal G_c * area (benchmarks.md, 0.5 %).
+// Checks: the peak reaction is N * area (mode I) or S * area (mode II)
+// within 1 % (the law starts from the traction of the load step at which
+// the quadratic criterion holds, so the peak may overshoot by up to one
+// load increment); the opening from onset to zero traction is 2 G_c / t0
+// for the onset traction t0 (linear softening, extrapolated from the last
+// two softening steps, 1 %); the interface separates completely and does
+// not re-bond on reloading; the energy dissipated by the interface equals
+// the work of the support, and both equal G_c * area (benchmarks.md,
+// 0.5 %); once failed and closed, the sliding face carries mu |sigma_n|
+// (1e-6).
 #include "../tests.h"
 
 using namespace plyfrac_tests;
+
+namespace
+{
+  /// Area-weighted mean local jump and traction of the interface points,
+  /// and whether all of them soften, at every step.
+  struct InterfaceRecorder : public Recorder<2>
+  {
+    InterfaceRecorder()
+        : Recorder<2>(true)
+    {}
+    void
+    report(const solver::SolidModel<2> &model,
+           const solver::StepReport<2> &r,
+           const solver::VectorType    &u,
+           const solver::VectorType    &v) override
+    {
+      Recorder<2>::report(model, r, u, v);
+      Eigen::Vector3d jump           = Eigen::Vector3d::Zero(),
+                      traction       = Eigen::Vector3d::Zero(),
+                      onset_jump     = Eigen::Vector3d::Zero(),
+                      onset_traction = Eigen::Vector3d::Zero();
+      double area                    = 0.;
+      bool   softening               = true;
+      for (const auto &p : model.interface_points())
+        {
+          jump += p.area * p.state.jump;
+          traction += p.area * p.state.traction;
+          onset_jump += p.area * p.state.onset_jump;
+          onset_traction += p.area * p.state.onset_traction;
+          area += p.area;
+          softening =
+            softening && p.state.status == material::InterfaceStatus::softening;
+        }
+      if (area > 0.)
+        for (Eigen::Vector3d *x :
+             {&jump, &traction, &onset_jump, &onset_traction})
+          *x /= area;
+      jumps.push_back(jump);
+      tractions.push_back(traction);
+      onset_jumps.push_back(onset_jump);
+      onset_tractions.push_back(onset_traction);
+      all_softening.push_back(softening);
+    }
+    std::vector<Eigen::Vector3d> jumps, tractions, onset_jumps, onset_tractions;
+    std::vector<bool>            all_softening;
+  };
+
+  /**
+   * Opening (mm, component @p c of the local jump) from onset to zero
+   * traction, extrapolated linearly from the last two steps on which
+   * every point softens with at least a tenth of the onset traction;
+   * also returns |t0| (MPa).
+   */
+  std::pair<double, double>
+  softening_opening(const InterfaceRecorder &rec, const unsigned int c)
+  {
+    int last = -1, before = -1;
+    for (unsigned int i = 0; i < rec.jumps.size(); ++i)
+      if (rec.all_softening[i] && std::abs(rec.tractions[i][c]) >
+                                    0.1 * std::abs(rec.onset_tractions[i][c]))
+        {
+          before = last;
+          last   = i;
+        }
+    if (before < 0)
+      return {0., 0.};
+    const double j0 = rec.jumps[before][c], j1 = rec.jumps[last][c];
+    const double t0 = rec.tractions[before][c], t1 = rec.tractions[last][c];
+    const double zero = j1 - t1 * (j1 - j0) / (t1 - t0);
+    return {std::abs(zero - rec.onset_jumps[last][c]),
+            std::abs(rec.onset_tractions[last][c])};
+  }
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -36,8 +115,8 @@ main(int argc, char **argv)
     "    set Max Newton iterations = 30\n  end\nend\n";
   solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
   model.setup();
-  Recorder<2> recorder(true);
-  const auto  summary = solver::run_static(model, recorder);
+  InterfaceRecorder recorder;
+  const auto        summary = solver::run_static(model, recorder);
 
   double peak = 0., after_failure = 0., after_reload = 0.;
   for (const auto &r : recorder.reports)
@@ -54,6 +133,12 @@ main(int argc, char **argv)
   std::cout << "# Mode I, one interlaminar interface: " << summary.steps
             << " load steps, " << summary.linear_solver << std::endl;
   check_relative("peak reaction = N * area (N)", peak, N, 0.01, 4);
+  const auto opening_I = softening_opening(recorder, 0);
+  check_relative("opening from onset to zero traction = 2 G_c / t0 (mm)",
+                 opening_I.first,
+                 2. * Gc / opening_I.second,
+                 0.01,
+                 4);
   check_range("reaction after separation (N)", after_failure, 0., 1e-8, 1);
   check_range(
     "reaction on reloading: no re-bonding (N)", after_reload, 0., 1e-8, 1);
@@ -104,6 +189,79 @@ main(int argc, char **argv)
                  recorder2.reports.back().external_work,
                  Gc,
                  0.005,
+                 4);
+
+  // Mode II: the top sheared along x, held in y.
+  std::string shear = text;
+  shear.replace(shear.find("3:y:0.02:"),
+                shear.find("\nend\n", shear.find("3:y:0.02:")) -
+                  shear.find("3:y:0.02:"),
+                "3:x:0.04:t; 3:y:0:constant");
+  shear.replace(shear.find("Load steps = 400"), 16, "Load steps = 200");
+  solver::SolidModel<2> model3(model_from_text<2>(shear), MPI_COMM_WORLD);
+  model3.setup();
+  InterfaceRecorder recorder3;
+  const auto        summary3 = solver::run_static(model3, recorder3);
+  double            peak_II  = 0.;
+  for (const auto &r : recorder3.reports)
+    peak_II = std::max(peak_II, r.reactions.at(3)[0]);
+  const double S = 92.3, GIIc = 0.788;
+  std::cout << "# Mode II, one interlaminar interface: " << summary3.steps
+            << " load steps, " << summary3.cutbacks << " cut-backs"
+            << std::endl;
+  check_relative("peak reaction = S * area (N)", peak_II, S, 0.01, 4);
+  const auto opening_II = softening_opening(recorder3, 1);
+  check_relative("slip from onset to zero traction = 2 G_IIc / t0 (mm)",
+                 opening_II.first,
+                 2. * GIIc / opening_II.second,
+                 0.01,
+                 4);
+  check_range("reaction after separation (N)",
+              std::abs(recorder3.reports.back().reactions.at(3)[0]),
+              0.,
+              1e-8,
+              1);
+  check_relative("dissipated energy = G_IIc * area (mJ)",
+                 recorder3.reports.back().dissipated_energy,
+                 GIIc,
+                 0.005,
+                 4);
+
+  // Residual friction: opened in mode I, closed by 1 um into compression,
+  // then slid by 10 um along x. (Opening increments of 0.11 um, as in mode
+  // I: with 0.33 um increments Newton at onset sometimes creeps, depending
+  // on round-off, and the run fails; see issue 4's note.)
+  std::string slide = text;
+  slide.replace(slide.find("3:y:0.02:"),
+                slide.find("\nend\n", slide.find("3:y:0.02:")) -
+                  slide.find("3:y:0.02:"),
+                "3:x:0.01:if(t<0.4, 0, (t-0.4)/0.6); 3:y:1:if(t<0.3, "
+                "0.02*t/0.3, if(t<0.4, 0.02-0.021*(t-0.3)/0.1, -0.001))");
+  slide.replace(slide.find("Load steps = 400"), 16, "Load steps = 600");
+  solver::SolidModel<2> model4(model_from_text<2>(slide), MPI_COMM_WORLD);
+  model4.setup();
+  Recorder<2> recorder4(true);
+  solver::run_static(model4, recorder4);
+  const auto  &end                   = recorder4.reports.back();
+  const double pressure              = -end.reactions.at(3)[1];
+  const double tangent               = std::abs(end.reactions.at(3)[0]);
+  const double mu                    = 0.3;
+  double       dissipated_at_closing = 0.;
+  for (const auto &r : recorder4.reports)
+    if (r.time <= 0.4 + 1e-12)
+      dissipated_at_closing = r.dissipated_energy;
+  std::cout << "# Friction on the failed interface" << std::endl;
+  check("the closed face is compressed (N > 1)", pressure > 1.);
+  check_relative(
+    "sliding force = mu |normal force| (N)", tangent, mu * pressure, 1e-6, 4);
+  // Friction work = mu |N| times the sliding: the 10 um of the support
+  // less the elastic shear of the plies (2 * 0.25 mm / G12) and of the
+  // stick spring (1 / Ks) under mu |N| (1 mm^2 face), within 1 %.
+  const double compliance = 0.5 / 5290. + 1. / 1.54e5;
+  check_relative("friction work = mu |N| (10 um - mu |N| c) (mJ)",
+                 end.dissipated_energy - dissipated_at_closing,
+                 mu * pressure * (0.01 - mu * pressure * compliance),
+                 0.01,
                  4);
   return failures();
 }

@@ -705,7 +705,7 @@ main(int argc, char **argv)
               }
             f.plastic_slip =
               Eigen::Vector2d(1e-3 * (U(rng) - 0.5), 1e-3 * (U(rng) - 0.5));
-            const Vec3            o     = law->origin(f);
+            const Vec3            o     = law->contact_origin(f);
             const double          p     = 10. + 90. * U(rng);
             const double          g     = -p / Kn;
             const double          r_lim = mu * p / Ks;

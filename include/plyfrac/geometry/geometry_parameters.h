@@ -53,8 +53,8 @@ namespace plyfrac
        * bend): ply k's faces on end 0 get 10 + 2k, on end 1 11 + 2k, so a
        * load or support can act on one ply's end (e.g. the arms of a DCB).
        */
-      bool end_faces_by_ply = false;
-      double       distortion         = 0.;
+      bool   end_faces_by_ply = false;
+      double distortion       = 0.;
 
       // Bend.
       double       inner_radius    = 10.;

@@ -220,6 +220,14 @@ namespace plyfrac
       double stored_energy = 0.;
       /// Jump of the last update (mm), local frame.
       Eigen::Vector3d jump = Eigen::Vector3d::Zero();
+      /**
+       * Extrinsic laws with deferred onset: the last update found the
+       * bonded point on the onset surface; onset_jump and onset_traction
+       * hold that jump and the intact traction, and initiate_pending()
+       * starts the law once the step has converged. Not packed (it lives
+       * between an update and the commit of the step).
+       */
+      bool onset_pending = false;
       /// Traction of the last update (MPa), local frame.
       Eigen::Vector3d traction = Eigen::Vector3d::Zero();
       /// Contact status of the last update.
@@ -254,6 +262,14 @@ namespace plyfrac
       Eigen::Vector3d traction = Eigen::Vector3d::Zero();
       /// Algorithmic tangent d traction / d jump (N/mm^3), unsymmetric.
       Eigen::Matrix3d tangent = Eigen::Matrix3d::Zero();
+      /**
+       * Secant stiffness (N/mm^3) of a softening point: the damaged
+       * penalties diag((1 - d) Kn, (1 - d) Ks, (1 - d) Ks) (Kn in
+       * compression) without the loading term; equal to the tangent in
+       * every other state. Positive definite, for a fallback iteration
+       * where the loading/unloading switches make Newton cycle.
+       */
+      Eigen::Matrix3d secant = Eigen::Matrix3d::Zero();
       /**
        * False only for an extrinsic law whose point is still bonded: the law
        * carries nothing (traction and tangent zero) and the caller keeps the
@@ -348,20 +364,28 @@ namespace plyfrac
        * inactive response (new state = old state with the jump recorded),
        * at onset initiate() and update(). Every other case is update().
        *
-       * Onset is latched within a step: if @p earlier_trial (the trial
-       * state of an earlier Newton iteration of the same step, or nullptr)
-       * has already left the bonded state, its onset jump and traction are
-       * reused and the criterion is not tested again. Without the latch,
-       * points whose onset depends on the iterate switch on and off from
-       * one iteration to the next and Newton cycles (seen in mode II).
+       * With @p defer_onset the law is not started inside the update: a
+       * point on the onset surface stays bonded (inactive response) with
+       * onset_pending set, and initiate_pending() starts it after the step
+       * has converged. The onset then depends only on converged states, not
+       * on the Newton iterates (which made Newton cycle in mode II, and made
+       * 1 and 2 ranks differ through the linear-solver round-off); the
+       * price is an onset up to one load increment late.
        */
       InterfaceResponse
-      update_with_onset_check(
-        const Eigen::Vector3d &jump,
-        const Eigen::Vector3d &intact_traction,
-        const InterfaceState  &old_state,
-        InterfaceState        &new_state,
-        const InterfaceState  *earlier_trial = nullptr) const;
+      update_with_onset_check(const Eigen::Vector3d &jump,
+                              const Eigen::Vector3d &intact_traction,
+                              const InterfaceState  &old_state,
+                              InterfaceState        &new_state,
+                              const bool             defer_onset = false) const;
+
+      /**
+       * Start the law at a point whose deferred onset is pending (see
+       * InterfaceState::onset_pending): initiate() with the recorded onset
+       * jump and traction. Returns true if it did.
+       */
+      bool
+      initiate_pending(InterfaceState &state) const;
 
       /**
        * Quadratic stress criterion (<t_n>/N)^2 + (|t_s|/S)^2 of a local
@@ -382,6 +406,17 @@ namespace plyfrac
        */
       Eigen::Vector3d
       origin(const InterfaceState &state) const;
+
+      /**
+       * The jump (mm) at which a failed point's contact and friction are
+       * measured: the slip from origin(), the normal gap from the onset
+       * jump (extrinsic laws; shifted by t0_n / Kn if the onset traction
+       * was compressive, so that compression stays continuous), not from
+       * origin(), which would let faces that failed in tension
+       * interpenetrate by t0_n / Kn before touching.
+       */
+      Eigen::Vector3d
+      contact_origin(const InterfaceState &state) const;
 
       /// Effective opening (mm) of @p jump for @p state (see
       /// InterfaceState::max_effective_opening).
@@ -430,6 +465,13 @@ namespace plyfrac
 
       /// Contact and friction of a failed point for @p delta from the
       /// origin; friction work is added to @p new_state.
+
+      /// @p delta (jump from the origin, mm) with its normal component
+      /// replaced by the geometric gap (jump), for contact after failure.
+      Eigen::Vector3d
+      contact_jump(const Eigen::Vector3d &delta,
+                   const InterfaceState  &state) const;
+
       InterfaceResponse
       contact_update(const Eigen::Vector3d &delta,
                      const InterfaceState  &old_state,

@@ -40,6 +40,10 @@ namespace plyfrac
       unsigned int max_newton_iterations = 10;
       /// Halvings of a failed load increment before the run stops.
       unsigned int max_cutbacks = 8;
+      /// Largest number of step halvings of the Newton line search.
+      unsigned int line_search_halvings = 4;
+      /// Newton iterations after which interfaces use secant stiffness.
+      unsigned int secant_after = 8;
 
       // Explicit.
       /// Fixed time step (s); 0 = safety factor x estimated stable step.
@@ -85,8 +89,8 @@ namespace plyfrac
       unsigned int                              degree             = 1;
       unsigned int                              global_refinements = 0;
       /// Plies refined once more after the global refinements.
-      std::vector<unsigned int> refined_plies;
-      std::vector<dealii::Point<dim>>           probes;
+      std::vector<unsigned int>       refined_plies;
+      std::vector<dealii::Point<dim>> probes;
     };
   } // namespace solver
 } // namespace plyfrac

@@ -299,6 +299,34 @@ namespace plyfrac
       std::array<double, 3>
       interface_statistics() const;
 
+      /**
+       * If true, the stiffness of softening interface points is their
+       * secant (InterfaceResponse::secant) instead of the consistent
+       * tangent: set by the static solver when Newton cycles.
+       */
+      mutable bool secant_interface_stiffness = false;
+
+      /// One quadrature point of an interface face with a history.
+      struct InterfacePoint
+      {
+        /// Location (mm) and unit normal (from the canonical side).
+        dealii::Point<dim>     location;
+        dealii::Tensor<1, dim> normal;
+        /// Area (mm^2, the 2-D width included) the point stands for.
+        double area;
+        /// Active cell index and face number of the canonical side.
+        unsigned int cell, face;
+        /// Converged state: status, damage, contact, local jump (mm; normal
+        /// gap first, then slip), traction (MPa), energies (mJ/mm^2).
+        material::InterfaceState state;
+      };
+
+      /// The committed state of every locally owned interface point
+      /// (interlaminar faces with a law); empty before the first force
+      /// evaluation.
+      std::vector<InterfacePoint>
+      interface_points() const;
+
       /// True if some cells carry FE_DGQ (a DE region exists).
       bool
       has_discrete_region() const
@@ -358,6 +386,8 @@ namespace plyfrac
       {
         std::vector<material::InterfaceState> committed, trial;
         std::vector<double>                   area;
+        std::vector<dealii::Point<dim>>       location;
+        std::vector<dealii::Tensor<1, dim>>   normal;
       };
       /// Keyed by (active cell index, face number) of the canonical side.
       mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>
