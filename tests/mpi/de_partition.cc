@@ -7,7 +7,15 @@
 //  2. 3-D plate strip with a DE box, explicit: the same to 1e-8;
 //  3. a [0/0] strip, all DE, bilinear interlaminar law, pulled apart in
 //     mode I past complete separation: reactions at every step, the
-//     delaminated area and the dissipated energy agree to 1e-8.
+//     delaminated area and the dissipated energy agree to 1e-8;
+//  4. an asymmetric peel, explicit: the top ply of a [0/0] strip with a
+//     1 mm starter crack at one end is pulled up at that end, and the
+//     crack runs 2.6 mm along the strip; the interface points that have
+//     failed (sorted locations) are the same on 1 and 2 ranks, as are the
+//     reactions at every step (1e-8).
+#include <algorithm>
+#include <array>
+
 #include "../tests.h"
 
 using namespace plyfrac_tests;
@@ -37,11 +45,29 @@ namespace
       }
     values.push_back(recorder.reports.back().dissipated_energy);
     values.push_back(model.interface_statistics()[1]);
+    // Locations of the failed interface points, from every rank, sorted.
+    std::vector<std::array<double, dim>> failed;
+    for (const auto &p : model.interface_points())
+      if (p.state.status == material::InterfaceStatus::failed)
+        {
+          std::array<double, dim> x;
+          for (unsigned int d = 0; d < dim; ++d)
+            x[d] = p.location[d];
+          failed.push_back(x);
+        }
+    std::vector<std::array<double, dim>> all;
+    for (const auto &part : dealii::Utilities::MPI::all_gather(comm, failed))
+      all.insert(all.end(), part.begin(), part.end());
+    std::sort(all.begin(), all.end());
+    values.push_back(all.size());
+    for (const auto &x : all)
+      values.insert(values.end(), x.begin(), x.end());
+    values.push_back(all.size());
     return values;
   }
 
   template <int dim>
-  void
+  std::vector<double>
   compare(const std::string &name, const std::string &text)
   {
     const auto parallel = solve<dim>(text, MPI_COMM_WORLD);
@@ -58,6 +84,7 @@ namespace
             " ranks and 1 rank agree to 1e-8",
           parallel.size() == serial.size() && norm > 0. &&
             std::sqrt(diff / norm) < 1e-8);
+    return serial;
   }
 } // namespace
 
@@ -111,5 +138,26 @@ main(int argc, char **argv)
              "subsection Solver\n  set Type = static\n"
              "  subsection Static\n    set Load steps = 100\n"
              "    set Max Newton iterations = 30\n  end\nend\n");
+  const auto peel =
+    compare<2>("asymmetric peel, explicit, crack growth",
+               "set Dimension = 2\nset Plane assumption = plane strain\n"
+               "subsection Geometry\n  set Stacking sequence = 0/0\n"
+               "  set Ply thicknesses = 0.25\n  set Cells per ply = 1\n"
+               "  set Width = 1\n  set End faces by ply = true\n"
+               "  subsection Laminate\n    set Length = 6\n"
+               "    set Cells along length = 24\n  end\nend\n"
+               "subsection Finite elements\n  set Degree = 1\nend\n"
+               "subsection Discrete elements\n  set Region = all\n"
+               "  subsection Interlaminar\n    set Law = bilinear\n"
+               "    set Initial crack min = 5, 0.2\n"
+               "    set Initial crack max = 6, 0.3\n  end\nend\n"
+               "subsection Boundary conditions\n  set Clamped = 2\n"
+               "  set Prescribed displacement = 13:y:0.3:ramp(1e-4)\nend\n"
+               "subsection Solver\n  set Type = explicit\n"
+               "  set End time = 1e-4\nend\n");
+  // The 1 mm starter crack holds 8 points (2 per 0.25 mm face): the crack
+  // must have grown for the comparison to mean something.
+  check_range(
+    "asymmetric peel: failed interface points", peel.back(), 16., 48., 3);
   return failures();
 }
