@@ -277,7 +277,13 @@ namespace plyfrac
                        r.energy_error() / max_energy);
           observer.after_step(r);
           if (observer.wants_report(step, t, last))
-            full_report(r);
+            {
+              full_report(r);
+              // Checked on report steps only (a global sum over the cells).
+              const std::string warning = model.fe_failure_warning(t);
+              if (!warning.empty())
+                observer.message(warning);
+            }
 
           // Split cells ahead of cracks: u and v move to the new mesh, the
           // forces and the stable step are computed again.

@@ -105,6 +105,7 @@ namespace plyfrac
                                                        geometry::is_curved(
                                                          parameters.geometry));
       face_history.clear();
+      fe_failure_warned = false;
       interlaminar_law.reset();
       if (has_discrete_region() &&
           parameters.discrete.interlaminar_law != "intact")
@@ -908,6 +909,56 @@ namespace plyfrac
                   break;
                 }
       return Utilities::MPI::sum(flagged, comm);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    SolidModel<dim>::fe_cells_at_failure() const
+    {
+      unsigned int count = 0;
+      if (has_material_history() && has_discrete_region() &&
+          parameters.discrete.region != discretization::RegionType::all)
+        for (const auto &cell : space->dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned() && !space->discrete(cell) &&
+              inelastic[parameters.geometry.laminate.plies[cell->material_id()]
+                          .material])
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                // On or past the failure surface: the index at 1 (to the
+                // return map's tolerance) or plastic flow / softening begun.
+                const auto &state =
+                  history.committed_state(cell->active_cell_index(), q);
+                if (state.failure_index >= 1. - 1e-6 || state.kappa > 0.)
+                  {
+                    ++count;
+                    break;
+                  }
+              }
+      return Utilities::MPI::sum(count, comm);
+    }
+
+
+
+    template <int dim>
+    std::string
+    SolidModel<dim>::fe_failure_warning(const double t) const
+    {
+      if (fe_failure_warned)
+        return "";
+      const unsigned int n = fe_cells_at_failure();
+      if (n == 0)
+        return "";
+      fe_failure_warned = true;
+      std::ostringstream s;
+      s << "Warning: " << n
+        << " cell(s) of the FE region reached the failure criterion at t = "
+        << t
+        << " s; FE cells cannot crack or delaminate, so the DE region is too "
+           "small: enlarge Discrete elements/Box min and Box max (or list "
+           "more Plies)";
+      return s.str();
     }
 
 

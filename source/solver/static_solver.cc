@@ -420,6 +420,11 @@ namespace plyfrac
               f_int_old = f_int;
             }
           summary.steps = step;
+          {
+            const std::string warning = model.fe_failure_warning(t);
+            if (!warning.empty())
+              observer.message(warning);
+          }
 
           const bool last = (step == prm.load_steps);
           if (observer.wants_report(step, t, last))

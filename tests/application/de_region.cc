@@ -11,6 +11,8 @@
 //     deflection with the whole structure as DE, and with a DE box, equals
 //     the FE one within 1e-4 and the beam + shear reference 1.0527 mm within
 //     0.5 % (the FE tolerance of tests/application/cantilever).
+//  4. A Hoffman bar with a DE box over one column of cells warns once that
+//     the 6 FE cells reached the failure criterion; all DE: no warning.
 //  3. Wave speed along the fibres (2-D plane stress Q1 bar, all DE, lumped
 //     DG mass): sqrt(E11/rho) = 9.7319e6 mm/s within 0.3 %; the stable time
 //     step (power iteration) is at least 1/3 of the FE one on the same mesh.
@@ -214,6 +216,60 @@ namespace
                 1.,
                 2);
   }
+
+  /**
+   * Item 9: a Hoffman bar (90 degree ply, 4 x 2 cells) stretched past its
+   * peak with a DE box over its first column of cells only: the 6 FE cells
+   * reach the failure criterion and the run warns once that the DE region
+   * is too small; with the whole bar DE (run just past the peak) it does
+   * not warn.
+   */
+  void
+  fe_failure_warning()
+  {
+    const std::string bar =
+      "set Dimension = 2\nset Plane assumption = plane stress\n"
+      "subsection Geometry\n  set Stacking sequence = 90\n"
+      "  set Ply thicknesses = 0.25\n  set Cells per ply = 2\n"
+      "  set Width = 1\n  subsection Laminate\n    set Length = 1\n"
+      "    set Cells along length = 4\n  end\nend\n"
+      "subsection Materials\n  subsection T300-1034C\n"
+      "    set Model = Hoffman\n  end\nend\n"
+      "subsection Finite elements\n  set Degree = 1\nend\n"
+      "subsection Discrete elements\n  set Region = box\n"
+      "  set Box min = 0, 0\n  set Box max = 0.3, 1\nend\n"
+      "subsection Boundary conditions\n  set Symmetry = 0:x, 2:y\n"
+      "  set Prescribed displacement = 1:x:0.012:ramp(1)\nend\n"
+      "subsection Solver\n  set Type = static\n"
+      "  subsection Static\n    set Load steps = 60\n"
+      "    set Max Newton iterations = 20\n  end\nend\n";
+    const auto count_warnings = [](const std::string &text) {
+      solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
+      model.setup();
+      Recorder<2> recorder;
+      solver::run_static(model, recorder);
+      unsigned int warnings = 0;
+      for (const auto &m : recorder.messages)
+        if (m.find("6 cell(s) of the FE region reached the failure") !=
+            std::string::npos)
+          ++warnings;
+      return std::make_pair(warnings, recorder.messages.size());
+    };
+    std::cout << "# Warning when FE cells reach the failure criterion"
+              << std::endl;
+    const auto box = count_warnings(bar);
+    check("DE box too small: one warning naming the 6 FE cells",
+          box.first == 1 && box.second == 1);
+    std::string all = bar;
+    all.replace(all.find("Region = box"), 12, "Region = all");
+    // Up to just past the peak (t = 0.49 s): beyond it the uniformly
+    // softening DG cells bifurcate and Newton fails.
+    all.replace(all.find("set Type = static"),
+                17,
+                "set Type = static\n  set End time = 0.55");
+    const auto whole = count_warnings(all);
+    check("whole bar DE: no warning", whole.second == 0);
+  }
 } // namespace
 
 int
@@ -225,5 +281,6 @@ main(int argc, char **argv)
   patch<3>(1);
   cantilever();
   waves();
+  fe_failure_warning();
   return failures();
 }

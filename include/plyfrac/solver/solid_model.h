@@ -306,6 +306,24 @@ namespace plyfrac
        */
       mutable bool secant_interface_stiffness = false;
 
+      /**
+       * Number of cells of the FE (continuous) region, over all ranks, in
+       * which some point's committed failure index has reached 1: the DE
+       * region does not cover the damage. 0 without a DE region, with the
+       * whole structure DE, or without a material that has a failure
+       * criterion.
+       */
+      unsigned int
+      fe_cells_at_failure() const;
+
+      /**
+       * After a converged step at time @p t (s): the message to warn, once
+       * per run, that cells of the FE region have reached the failure
+       * criterion; empty if there are none or the warning was given.
+       */
+      std::string
+      fe_failure_warning(const double t) const;
+
       /// One quadrature point of an interface face with a history.
       struct InterfacePoint
       {
@@ -393,6 +411,8 @@ namespace plyfrac
       mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>
                                                     face_history;
       std::unique_ptr<const material::InterfaceLaw> interlaminar_law;
+      /// True once fe_failure_warning() has returned a warning.
+      mutable bool fe_failure_warned = false;
 
       /**
        * DoFs whose support point lies on a face of boundary @p id, with
