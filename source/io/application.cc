@@ -7,7 +7,9 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/grid/grid_tools.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -34,25 +36,17 @@ namespace plyfrac
         "Units: N, mm, MPa, s, t/mm^3. Results go to Output/Directory:\n"
         "a .pvd for ParaView, statistics.csv, original.prm, parameters.prm.\n";
 
-      /// Distinct mesh vertices (each counted on one rank), all ranks.
+      /// Distinct mesh vertices (each counted on one rank), all ranks; also
+      /// for DG cells, which have no vertex DoFs.
       template <int dim>
       types::global_dof_index
       count_vertices(const solver::SolidModel<dim> &model)
       {
-        std::set<types::global_dof_index> owned;
-        const auto &owned_dofs = model.space->locally_owned_dofs;
-        for (const auto &cell :
-             model.space->dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
-            for (const unsigned int v : cell->vertex_indices())
-              {
-                const auto dof =
-                  cell->vertex_dof_index(v, 0, cell->active_fe_index());
-                if (owned_dofs.is_element(dof))
-                  owned.insert(dof);
-              }
-        return Utilities::MPI::sum<types::global_dof_index>(owned.size(),
-                                                            model.comm);
+        const std::vector<bool> owned =
+          GridTools::get_locally_owned_vertices(model.triangulation);
+        const types::global_dof_index n =
+          std::count(owned.begin(), owned.end(), true);
+        return Utilities::MPI::sum<types::global_dof_index>(n, model.comm);
       }
 
 

@@ -11,11 +11,11 @@
 //     deflection with the whole structure as DE, and with a DE box, equals
 //     the FE one within 1e-4 and the beam + shear reference 1.0527 mm within
 //     0.5 % (the FE tolerance of tests/application/cantilever).
-//  4. A Hoffman bar with a DE box over one column of cells warns once that
-//     the 6 FE cells reached the failure criterion; all DE: no warning.
 //  3. Wave speed along the fibres (2-D plane stress Q1 bar, all DE, lumped
 //     DG mass): sqrt(E11/rho) = 9.7319e6 mm/s within 0.3 %; the stable time
 //     step (power iteration) is at least 1/3 of the FE one on the same mesh.
+//  4. A Hoffman bar with a DE box over one column of cells warns once that
+//     the 6 FE cells reached the failure criterion; all DE: no warning.
 #include <iomanip>
 #include <sstream>
 
