@@ -171,6 +171,60 @@ namespace plyfrac
           trial_norm(best_alpha);
       };
 
+      // AMG-preconditioned CG or GMRES on K du = rhs; returns the Krylov
+      // iterations, throws RunError (naming step and iteration) on failure.
+      auto krylov_solve = [&](const TrilinosWrappers::SparseMatrix &K,
+                              const VectorType                     &rhs,
+                              VectorType                           &du,
+                              const double                          norm,
+                              const unsigned int                    step,
+                              const unsigned int iteration) -> unsigned int {
+        TrilinosWrappers::PreconditionAMG                 amg;
+        TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        data.elliptic              = true;
+        data.higher_order_elements = (model.parameters.degree > 1);
+        data.smoother_sweeps       = 2;
+        data.aggregation_threshold = 0.02;
+        Teuchos::ParameterList              ml;
+        std::unique_ptr<Epetra_MultiVector> constant_modes;
+        data.set_parameters(ml, constant_modes, K);
+        ml.set("null space: type", "pre-computed");
+        ml.set("null space: dimension", dim == 2 ? 3 : 6);
+        ml.set("null space: vectors", modes.data());
+        amg.initialize(K, ml);
+
+        SolverControl control(prm.max_linear_iterations,
+                              prm.linear_tolerance * norm);
+        try
+          {
+            if (use_gmres)
+              {
+                // Right preconditioning: GMRES measures the true
+                // residual.
+                SolverGMRES<VectorType> gmres(
+                  control,
+                  typename SolverGMRES<VectorType>::AdditionalData(100, true));
+                gmres.solve(K, du, rhs, amg);
+              }
+            else
+              {
+                SolverCG<VectorType> cg(control);
+                cg.solve(K, du, rhs, amg);
+              }
+          }
+        catch (const SolverControl::NoConvergence &e)
+          {
+            std::ostringstream s;
+            s << (use_gmres ? "GMRES" : "CG")
+              << " did not converge at load step " << step
+              << ", Newton iteration " << iteration << ": " << e.last_step
+              << " iterations, residual " << e.last_residual << " N (tolerance "
+              << prm.linear_tolerance * norm << " N)";
+            throw RunError(s.str());
+          }
+        return control.last_step();
+      };
+
       if (observer.wants_report(0, 0., false))
         {
           StepReport<dim> r;
@@ -294,74 +348,18 @@ namespace plyfrac
                       assembly_timer.stop();
 
                       linear_timer.start();
+                      du = 0.;
                       if (use_direct)
                         {
                           SolverControl                  control_direct;
                           TrilinosWrappers::SolverDirect direct(control_direct);
-                          du = 0.;
                           direct.solve(K, du, rhs);
-                          linear_timer.stop();
                           ++linear_iterations;
-                          homogeneous.distribute(du);
-                          if (predictor)
-                            {
-                              u += du;
-                              u += lift;
-                              continue;
-                            }
-                          line_search(norm);
-                          residual_current = true;
-                          continue;
                         }
-                      TrilinosWrappers::PreconditionAMG                 amg;
-                      TrilinosWrappers::PreconditionAMG::AdditionalData data;
-                      data.elliptic = true;
-                      data.higher_order_elements =
-                        (model.parameters.degree > 1);
-                      data.smoother_sweeps       = 2;
-                      data.aggregation_threshold = 0.02;
-                      Teuchos::ParameterList              ml;
-                      std::unique_ptr<Epetra_MultiVector> constant_modes;
-                      data.set_parameters(ml, constant_modes, K);
-                      ml.set("null space: type", "pre-computed");
-                      ml.set("null space: dimension", dim == 2 ? 3 : 6);
-                      ml.set("null space: vectors", modes.data());
-                      amg.initialize(K, ml);
-
-                      SolverControl control(prm.max_linear_iterations,
-                                            prm.linear_tolerance * norm);
-                      du = 0.;
-                      try
-                        {
-                          if (use_gmres)
-                            {
-                              // Right preconditioning: GMRES measures the true
-                              // residual.
-                              SolverGMRES<VectorType> gmres(
-                                control,
-                                typename SolverGMRES<
-                                  VectorType>::AdditionalData(100, true));
-                              gmres.solve(K, du, rhs, amg);
-                            }
-                          else
-                            {
-                              SolverCG<VectorType> cg(control);
-                              cg.solve(K, du, rhs, amg);
-                            }
-                        }
-                      catch (const SolverControl::NoConvergence &e)
-                        {
-                          std::ostringstream s;
-                          s << (use_gmres ? "GMRES" : "CG")
-                            << " did not converge at load step " << step
-                            << ", Newton iteration " << iteration << ": "
-                            << e.last_step << " iterations, residual "
-                            << e.last_residual << " N (tolerance "
-                            << prm.linear_tolerance * norm << " N)";
-                          throw RunError(s.str());
-                        }
+                      else
+                        linear_iterations +=
+                          krylov_solve(K, rhs, du, norm, step, iteration);
                       linear_timer.stop();
-                      linear_iterations += control.last_step();
                       homogeneous.distribute(du);
                       if (predictor)
                         {
