@@ -5,7 +5,9 @@
 // displacement control (2-D plane strain, static Newton with GMRES):
 //  - mode I: pulled apart, unloaded to a small opening and reloaded;
 //  - mode II: sheared off;
-//  - friction: opened in mode I, closed into compression, then slid.
+//  - friction: opened in mode I, closed into compression, then slid;
+//  - mode I again with the top ply one refinement level finer (hanging
+//    interlaminar faces): the same peak as the matching mesh (0.1 %).
 //
 // Checks: the peak reaction is N * area (mode I) or S * area (mode II)
 // within 1 % (the law starts from the traction of the load step at which
@@ -17,6 +19,8 @@
 // the work of the support, and both equal G_c * area (benchmarks.md,
 // 0.5 %); once failed and closed, the sliding face carries mu |sigma_n|
 // (1e-6).
+#include <array>
+
 #include "../tests.h"
 
 using namespace plyfrac_tests;
@@ -190,6 +194,42 @@ main(int argc, char **argv)
                  Gc,
                  0.005,
                  4);
+
+  // Plies one refinement level apart (hanging interlaminar faces): the
+  // same mode-I opening on 2 cells along the length, with the top ply
+  // refined once (4 small faces on 2 large ones) and without.
+  const auto opened = [&](const bool refined) {
+    std::string t = text;
+    t.replace(t.find("Cells along length = 1"), 22, "Cells along length = 2");
+    if (refined)
+      t.replace(t.find("set Degree = 1"),
+                14,
+                "set Degree = 1\n  set Refined plies = 1");
+    t.replace(t.find("3:y:0.02:"),
+              t.find("\nend\n", t.find("3:y:0.02:")) - t.find("3:y:0.02:"),
+              "3:y:0.02:ramp(0.5)");
+    t.replace(t.find("Load steps = 400"), 16, "Load steps = 200");
+    solver::SolidModel<2> m(model_from_text<2>(t), MPI_COMM_WORLD);
+    m.setup();
+    Recorder<2> rec(true);
+    solver::run_static(m, rec);
+    double p = 0.;
+    for (const auto &r : rec.reports)
+      p = std::max(p, r.reactions.at(3)[1]);
+    return std::array<double, 3>{
+      {p, rec.reports.back().dissipated_energy, m.interface_statistics()[1]}};
+  };
+  const auto matching = opened(false), hanging = opened(true);
+  std::cout << "# Plies one level apart (hanging interlaminar faces)"
+            << std::endl;
+  check_relative("peak reaction, hanging / matching faces (N)",
+                 hanging[0],
+                 matching[0],
+                 0.001,
+                 4);
+  check_relative(
+    "dissipated energy = G_c * area (mJ)", hanging[1], Gc, 0.005, 4);
+  check_relative("delaminated area (mm^2)", hanging[2], 1., 1e-12, 4);
 
   // Mode II: the top sheared along x, held in y.
   std::string shear = text;
