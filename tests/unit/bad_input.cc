@@ -128,6 +128,16 @@ main(int argc, char **argv)
                good + "subsection Materials\n  subsection T300-1034C\n"
                       "    set Model = Tsai-Wu\n  end\nend\n",
                "Model");
+  expect_error("initial crack box with max below min",
+               good + "subsection Discrete elements\n  set Region = all\n"
+                      "  subsection Interlaminar\n    set Law = bilinear\n"
+                      "    set Initial crack min = 5, 0.2\n"
+                      "    set Initial crack max = 1, 0.3\n  end\nend\n",
+               "Initial crack max");
+  expect_error("refined ply that does not exist",
+               good + "subsection Finite elements\n"
+                      "  set Refined plies = 7\nend\n",
+               "Refined plies");
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }
