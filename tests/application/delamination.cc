@@ -96,6 +96,23 @@ namespace
     return {std::abs(zero - rec.onset_jumps[last][c]),
             std::abs(rec.onset_tractions[last][c])};
   }
+
+
+
+  /**
+   * The mode-I text with its prescribed displacement replaced by
+   * @p displacement and its number of load steps by @p steps.
+   */
+  std::string
+  with_loading(std::string        text,
+               const std::string &displacement,
+               const std::string &steps)
+  {
+    const auto begin = text.find("3:y:0.02:");
+    text.replace(begin, text.find("\nend\n", begin) - begin, displacement);
+    text.replace(text.find("Load steps = 400"), 16, "Load steps = " + steps);
+    return text;
+  }
 } // namespace
 
 int
@@ -205,10 +222,7 @@ main(int argc, char **argv)
       t.replace(t.find("set Degree = 1"),
                 14,
                 "set Degree = 1\n  set Refined plies = 1");
-    t.replace(t.find("3:y:0.02:"),
-              t.find("\nend\n", t.find("3:y:0.02:")) - t.find("3:y:0.02:"),
-              "3:y:0.02:ramp(0.5)");
-    t.replace(t.find("Load steps = 400"), 16, "Load steps = 200");
+    t = with_loading(t, "3:y:0.02:ramp(0.5)", "200");
     solver::SolidModel<2> m(model_from_text<2>(t), MPI_COMM_WORLD);
     m.setup();
     Recorder<2> rec(true);
@@ -232,12 +246,8 @@ main(int argc, char **argv)
   check_relative("delaminated area (mm^2)", hanging[2], 1., 1e-12, 4);
 
   // Mode II: the top sheared along x, held in y.
-  std::string shear = text;
-  shear.replace(shear.find("3:y:0.02:"),
-                shear.find("\nend\n", shear.find("3:y:0.02:")) -
-                  shear.find("3:y:0.02:"),
-                "3:x:0.04:t; 3:y:0:constant");
-  shear.replace(shear.find("Load steps = 400"), 16, "Load steps = 200");
+  const std::string shear =
+    with_loading(text, "3:x:0.04:t; 3:y:0:constant", "200");
   solver::SolidModel<2> model3(model_from_text<2>(shear), MPI_COMM_WORLD);
   model3.setup();
   InterfaceRecorder recorder3;
@@ -271,13 +281,11 @@ main(int argc, char **argv)
   // then slid by 10 um along x. (Opening increments of 0.11 um, as in mode
   // I: with 0.33 um increments Newton at onset sometimes creeps, depending
   // on round-off, and the run fails; see issue 4's note.)
-  std::string slide = text;
-  slide.replace(slide.find("3:y:0.02:"),
-                slide.find("\nend\n", slide.find("3:y:0.02:")) -
-                  slide.find("3:y:0.02:"),
-                "3:x:0.01:if(t<0.4, 0, (t-0.4)/0.6); 3:y:1:if(t<0.3, "
-                "0.02*t/0.3, if(t<0.4, 0.02-0.021*(t-0.3)/0.1, -0.001))");
-  slide.replace(slide.find("Load steps = 400"), 16, "Load steps = 600");
+  const std::string slide =
+    with_loading(text,
+                 "3:x:0.01:if(t<0.4, 0, (t-0.4)/0.6); 3:y:1:if(t<0.3, "
+                 "0.02*t/0.3, if(t<0.4, 0.02-0.021*(t-0.3)/0.1, -0.001))",
+                 "600");
   solver::SolidModel<2> model4(model_from_text<2>(slide), MPI_COMM_WORLD);
   model4.setup();
   Recorder<2> recorder4(true);
