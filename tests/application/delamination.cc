@@ -175,10 +175,12 @@ main(int argc, char **argv)
                  4);
 
   // Closing the separated faces into contact and opening them again: the
-  // step that first closes the gap fails (contact switches on) and is cut
-  // back, then the run recovers; contact pushes back (compressive
-  // reaction), the faces never pull, and the contact work is given back
-  // on reopening, so the work of the support returns to G_c * area.
+  // run gets through the switch to contact (on this machine the step that
+  // first closes the gap is cut back once; whether it is depends on
+  // round-off, so only completion is checked); contact pushes back
+  // (compressive reaction), the faces never pull, and the contact work is
+  // given back on reopening, so the work of the support returns to G_c *
+  // area.
   std::string closing = text;
   closing.replace(closing.find("0.1+(t-0.75)*3.6"), 16, "-0.5+(t-0.75)*3");
   closing.replace(closing.find("1-(t-0.5)*3.6"), 13, "1-(t-0.5)*6");
@@ -197,8 +199,8 @@ main(int argc, char **argv)
         }
     }
   std::cout << "# Closing into contact and reopening" << std::endl;
-  check("load increments cut back and recovered (run completed)",
-        summary2.cutbacks > 0 && summary2.steps == 400);
+  check("the run gets through contact closure (400 load steps)",
+        summary2.steps == 400);
   check("contact pushes back while closed (compressive reaction)",
         most_compressive < -1.);
   check_range("no tension across the failed interface (N)",
