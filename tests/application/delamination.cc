@@ -259,8 +259,7 @@ main(int argc, char **argv)
     peak_II = std::max(peak_II, r.reactions.at(3)[0]);
   const double S = 92.3, GIIc = 0.788;
   std::cout << "# Mode II, one interlaminar interface: " << summary3.steps
-            << " load steps, " << summary3.cutbacks << " cut-backs"
-            << std::endl;
+            << " load steps" << std::endl;
   check_relative("peak reaction = S * area (N)", peak_II, S, 0.01, 4);
   const auto opening_II = softening_opening(recorder3, 1);
   check_relative("slip from onset to zero traction = 2 G_IIc / t0 (mm)",
