@@ -523,7 +523,6 @@ namespace plyfrac
                                           (1. - d) * Ks * delta[1],
                                           (1. - d) * Ks * delta[2]);
       response.tangent.diagonal() << kn, (1. - d) * Ks, (1. - d) * Ks;
-      response.secant = response.tangent;
       if (loading)
         {
           // Loading: d depends on lambda.
@@ -654,8 +653,6 @@ namespace plyfrac
                             old_state,
                             new_state)
            : damage_update(delta, old_state, new_state));
-      if (response.status != InterfaceStatus::softening)
-        response.secant = response.tangent;
       new_state.jump          = jump;
       new_state.traction      = response.traction;
       new_state.stored_energy = response.stored_energy;

@@ -194,10 +194,7 @@ namespace plyfrac
                         {
                           const Eigen::Vector3d t = R.transpose() * r.traction;
                           const Eigen::Matrix3d Dg =
-                            R.transpose() *
-                            (secant_interface_stiffness ? r.secant
-                                                        : r.tangent) *
-                            R;
+                            R.transpose() * r.tangent * R;
                           Tensor<1, dim> traction;
                           Tensor<2, dim> D;
                           for (unsigned int a = 0; a < dim; ++a)

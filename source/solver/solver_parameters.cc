@@ -70,15 +70,6 @@ namespace plyfrac
                         "Newton steps). Damps the cycling of Newton where "
                         "interface points switch between loading, unloading "
                         "and contact.");
-      prm.declare_entry("Secant interface stiffness after",
-                        "8",
-                        Patterns::Integer(1),
-                        "Newton iterations of a load increment after which "
-                        "softening interface points contribute their secant "
-                        "stiffness (damaged penalties) instead of the "
-                        "consistent tangent, for the rest of the increment: "
-                        "slower but robust where loading/unloading switches "
-                        "at a crack front make Newton cycle.");
       prm.declare_entry("Max cut-backs",
                         "8",
                         Patterns::Integer(0),
@@ -168,7 +159,6 @@ namespace plyfrac
       max_newton_iterations = prm.get_integer("Max Newton iterations");
       max_cutbacks          = prm.get_integer("Max cut-backs");
       line_search_halvings  = prm.get_integer("Line search");
-      secant_after = prm.get_integer("Secant interface stiffness after");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       refinement_threshold = prm.get_double("Failure index threshold");

@@ -114,6 +114,8 @@ namespace plyfrac
                               : use_gmres ? "GMRES"
                                           : "CG";
 
+      // Diagnostic: PLYFRAC_DEBUG_NEWTON prints every residual and cut-back.
+      const bool debug_newton = std::getenv("PLYFRAC_DEBUG_NEWTON") != nullptr;
       MaterialUpdateStatistics material_statistics;
       double                   t_current   = 0.;
       auto                     residual_of = [&](const double t) {
@@ -270,9 +272,8 @@ namespace plyfrac
               const bool lifting = lift.linfty_norm() > 0.;
 
 
-              iteration                        = 0;
-              linear_iterations                = 0;
-              model.secant_interface_stiffness = false;
+              iteration         = 0;
+              linear_iterations = 0;
               residual_norms.clear();
               try
                 {
@@ -315,7 +316,7 @@ namespace plyfrac
                         }
                       const double norm = rhs.l2_norm();
                       residual_norms.push_back(norm);
-                      if (std::getenv("PLYFRAC_DEBUG_NEWTON"))
+                      if (debug_newton)
                         std::cerr << "step " << step << " t " << t << " it "
                                   << iteration << " |r| " << norm << " plastic "
                                   << material_statistics.n_plastic << std::endl;
@@ -340,8 +341,6 @@ namespace plyfrac
                         }
 
                       assembly_timer.start();
-                      model.secant_interface_stiffness =
-                        (iteration >= prm.secant_after);
                       u.update_ghost_values();
                       model.assemble_stiffness(u, homogeneous, K);
                       u.zero_out_ghost_values();
@@ -375,7 +374,7 @@ namespace plyfrac
                 {
                   assembly_timer.stop();
                   linear_timer.stop();
-                  if (std::getenv("PLYFRAC_DEBUG_NEWTON"))
+                  if (debug_newton)
                     std::cerr << "cut-back: " << e.what() << std::endl;
                   if (cuts >= prm.max_cutbacks)
                     throw RunError(std::string(e.what()) + " (after " +

@@ -263,14 +263,6 @@ namespace plyfrac
       /// Algorithmic tangent d traction / d jump (N/mm^3), unsymmetric.
       Eigen::Matrix3d tangent = Eigen::Matrix3d::Zero();
       /**
-       * Secant stiffness (N/mm^3) of a softening point: the damaged
-       * penalties diag((1 - d) Kn, (1 - d) Ks, (1 - d) Ks) (Kn in
-       * compression) without the loading term; equal to the tangent in
-       * every other state. Positive definite, for a fallback iteration
-       * where the loading/unloading switches make Newton cycle.
-       */
-      Eigen::Matrix3d secant = Eigen::Matrix3d::Zero();
-      /**
        * False only for an extrinsic law whose point is still bonded: the law
        * carries nothing (traction and tangent zero) and the caller keeps the
        * continuum coupling at this point.

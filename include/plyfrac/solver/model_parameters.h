@@ -42,8 +42,6 @@ namespace plyfrac
       unsigned int max_cutbacks = 8;
       /// Largest number of step halvings of the Newton line search.
       unsigned int line_search_halvings = 4;
-      /// Newton iterations after which interfaces use secant stiffness.
-      unsigned int secant_after = 8;
 
       // Explicit.
       /// Fixed time step (s); 0 = safety factor x estimated stable step.

@@ -300,13 +300,6 @@ namespace plyfrac
       interface_statistics() const;
 
       /**
-       * If true, the stiffness of softening interface points is their
-       * secant (InterfaceResponse::secant) instead of the consistent
-       * tangent: set by the static solver when Newton cycles.
-       */
-      mutable bool secant_interface_stiffness = false;
-
-      /**
        * Number of cells of the FE (continuous) region, over all ranks, in
        * which some point's committed failure index has reached 1: the DE
        * region does not cover the damage. 0 without a DE region, with the
