@@ -237,10 +237,11 @@ namespace plyfrac
       const Eigen::Vector3d &intact_traction,
       const InterfaceState  &old_state,
       InterfaceState        &new_state,
-      const bool             defer_onset) const
+      const bool             defer_onset,
+      const SofteningBranch  branch) const
     {
       if (!extrinsic() || old_state.status != InterfaceStatus::bonded)
-        return update(jump, old_state, new_state);
+        return update_on_branch(jump, old_state, new_state, branch);
       if (defer_onset)
         {
           InterfaceResponse response;
@@ -285,8 +286,53 @@ namespace plyfrac
                             traction = state.onset_traction;
       initiate(jump, traction, state);
       if (!state.failed())
-        state.traction = traction;
+        {
+          state.traction = traction;
+          state.branch   = SofteningBranch::loading;
+        }
       return true;
+    }
+
+
+
+    InterfaceResponse
+    InterfaceLaw::update_on_branch(const Eigen::Vector3d &jump,
+                                   const InterfaceState  &old_state,
+                                   InterfaceState        &new_state,
+                                   const SofteningBranch  branch) const
+    {
+      if (branch == SofteningBranch::automatic)
+        return update(jump, old_state, new_state);
+      return common_update(jump, old_state, new_state, branch);
+    }
+
+
+
+    SofteningBranch
+    InterfaceLaw::branch_of(const Eigen::Vector3d &jump,
+                            const InterfaceState  &old_state,
+                            const SofteningBranch  held,
+                            const double           tolerance) const
+    {
+      if (old_state.status != InterfaceStatus::softening)
+        return SofteningBranch::automatic;
+      const double lam     = lambda(jump - origin(old_state));
+      const double lambda0 = old_state.onset_opening / length;
+      const double lambdaf = old_state.final_opening / length;
+      const double kappa_0 =
+        std::max(old_state.max_effective_opening / length, lambda0);
+      // A held branch is kept within the hysteresis band; the law's own
+      // choice applies outside it.
+      const double fail_at =
+        lambdaf *
+        (held == SofteningBranch::failure ? 1. - tolerance : 1. + tolerance);
+      if (lam >= fail_at)
+        return SofteningBranch::failure;
+      const double load_at =
+        kappa_0 *
+        (held == SofteningBranch::loading ? 1. - tolerance : 1. + tolerance);
+      return (lam >= load_at ? SofteningBranch::loading
+                             : SofteningBranch::unloading);
     }
 
 
@@ -419,7 +465,8 @@ namespace plyfrac
     InterfaceResponse
     InterfaceLaw::damage_update(const Eigen::Vector3d &delta,
                                 const InterfaceState  &old_state,
-                                InterfaceState        &new_state) const
+                                InterfaceState        &new_state,
+                                const SofteningBranch  branch) const
     {
       InterfaceResponse response;
       new_state              = old_state;
@@ -466,10 +513,27 @@ namespace plyfrac
       const double lambda0 = new_state.onset_opening / length;
       const double lambdaf = new_state.final_opening / length;
       const double kappa_0 = std::max(kappa_old, lambda0);
+      // A branch is held only for a point that was softening already.
+      const bool was_softening = old_state.status == InterfaceStatus::softening;
+      const SofteningBranch held =
+        (was_softening ? branch : SofteningBranch::automatic);
       // Loading only beyond round-off of the stored kappa (the same jump as
-      // the converged state must neither dissipate nor switch branch).
-      const bool   loading = lam > kappa_0 * (1. + 1e-12);
-      const double kappa   = (loading ? lam : kappa_0);
+      // the converged state must neither dissipate nor switch branch). A
+      // held loading branch continues d(lambda) below kappa_0, so the
+      // response is smooth in the jump there; it still fails at full
+      // damage (continuing past it would make the traction attract the
+      // faces ever more strongly as they open).
+      const bool loading =
+        (held == SofteningBranch::automatic ? lam > kappa_0 * (1. + 1e-12)
+                                            : held == SofteningBranch::loading);
+      const double kappa = (loading ? lam : kappa_0);
+      const bool   fails =
+        (held == SofteningBranch::failure ||
+         (held != SofteningBranch::unloading && kappa >= lambdaf));
+      const SofteningBranch taken = (!was_softening ? SofteningBranch::automatic
+                                     : fails        ? SofteningBranch::failure
+                                     : loading      ? SofteningBranch::loading
+                                               : SofteningBranch::unloading);
 
       // Dissipation: with d(kappa) = 1 - lambda0 (lambda_f - kappa) /
       // (kappa (lambda_f - lambda0)), kappa^2 d'(kappa) = lambda0 lambda_f /
@@ -479,15 +543,17 @@ namespace plyfrac
       const double Y_plus =
         0.5 *
         (Kn * dnp * dnp + Ks * (delta[1] * delta[1] + delta[2] * delta[2]));
-      if (loading)
+      if (loading || fails)
         {
-          const double phi = Y_plus / (lam * lam);
+          // A point held on failure releases what remains up to lambda_f.
+          const double kappa_end = (fails ? lambdaf : std::min(kappa, lambdaf));
+          const double phi       = Y_plus / (lam * lam);
           new_state.dissipated_energy += phi * lambda0 * lambdaf /
                                          (lambdaf - lambda0) *
-                                         (std::min(kappa, lambdaf) - kappa_0);
+                                         (kappa_end - kappa_0);
         }
 
-      if (kappa >= lambdaf)
+      if (fails)
         {
           // Full damage: contact and friction from here on, with the
           // frictional spring unstressed at the failure instant (the
@@ -508,15 +574,22 @@ namespace plyfrac
                                                new_state);
           r.onset             = response.onset;
           r.failed            = true;
+          r.branch            = taken;
           return r;
         }
 
-      const double d = std::max(
-        old_state.status == InterfaceStatus::softening ? old_state.damage : 0.,
-        1. - lambda0 * (lambdaf - kappa) / (kappa * (lambdaf - lambda0)));
-      new_state.damage                = d;
-      new_state.max_effective_opening = kappa * length;
+      const double d_old = (was_softening ? old_state.damage : 0.);
+      const double d_of_kappa =
+        1. - lambda0 * (lambdaf - kappa) / (kappa * (lambdaf - lambda0));
+      const double d =
+        (held == SofteningBranch::loading ? d_of_kappa
+                                          : std::max(d_old, d_of_kappa));
+      // The stored history never heals (a held loading branch below
+      // kappa_0 is accepted only within the solver's hysteresis band).
+      new_state.damage                = std::max(d_old, std::min(d, 1.));
+      new_state.max_effective_opening = std::max(kappa, kappa_0) * length;
       new_state.status                = InterfaceStatus::softening;
+      response.branch                 = taken;
 
       const double kn   = (dn < 0. ? Kn : (1. - d) * Kn);
       response.traction = Eigen::Vector3d(kn * dn,
@@ -627,7 +700,8 @@ namespace plyfrac
     InterfaceResponse
     InterfaceLaw::common_update(const Eigen::Vector3d &jump,
                                 const InterfaceState  &old_state,
-                                InterfaceState        &new_state) const
+                                InterfaceState        &new_state,
+                                const SofteningBranch  branch) const
     {
       if (!jump.allFinite())
         {
@@ -652,8 +726,9 @@ namespace plyfrac
            ? contact_update(contact_jump(delta, old_state),
                             old_state,
                             new_state)
-           : damage_update(delta, old_state, new_state));
+           : damage_update(delta, old_state, new_state, branch));
       new_state.jump          = jump;
+      new_state.branch        = response.branch;
       new_state.traction      = response.traction;
       new_state.stored_energy = response.stored_energy;
       new_state.contact       = response.contact;

@@ -130,6 +130,9 @@ namespace plyfrac
                         precracked ? interlaminar_law->failed_state()
                                    : interlaminar_law->initial_state());
                       record->trial = record->committed;
+                      record->held.assign(s0.n_quadrature_points,
+                                          material::SofteningBranch::automatic);
+                      record->changes.assign(s0.n_quadrature_points, 0);
                       record->area.resize(s0.n_quadrature_points);
                       record->location.resize(s0.n_quadrature_points);
                       record->normal.resize(s0.n_quadrature_points);
@@ -189,7 +192,13 @@ namespace plyfrac
                         update_states ? record->trial[q] : scratch;
                       const material::InterfaceResponse r =
                         interlaminar_law->update_with_onset_check(
-                          R * j3, R * t3, record->committed[q], state, true);
+                          R * j3,
+                          R * t3,
+                          record->committed[q],
+                          state,
+                          true,
+                          branches_held ? record->held[q]
+                                        : material::SofteningBranch::automatic);
                       if (r.active)
                         {
                           const Eigen::Vector3d t = R.transpose() * r.traction;

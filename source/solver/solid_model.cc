@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace plyfrac
@@ -746,6 +747,7 @@ namespace plyfrac
           for (auto &state : face.second.trial)
             interlaminar_law->initiate_pending(state);
           face.second.committed = face.second.trial;
+          restore_held_branches(face.second);
         }
       if (has_material_history())
         history.commit();
@@ -755,10 +757,85 @@ namespace plyfrac
 
     template <int dim>
     void
+    SolidModel<dim>::restore_held_branches(FaceHistory &record) const
+    {
+      record.held.resize(record.committed.size());
+      record.changes.assign(record.committed.size(), 0);
+      for (unsigned int q = 0; q < record.committed.size(); ++q)
+        record.held[q] =
+          (record.committed[q].status == material::InterfaceStatus::softening
+             ? record.committed[q].branch
+             : material::SofteningBranch::automatic);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::hold_softening_branches(const bool hold)
+    {
+      branches_held = hold;
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    SolidModel<dim>::update_held_branches(const double tolerance)
+    {
+      // A point whose branch changes more often than this within a step
+      // stays on the unloading branch for the rest of the step: its damage
+      // then lags by one step (it grows at the next step's first check),
+      // instead of the active set cycling, which happens when the step
+      // would need a snap-back (one group of points loading unloads
+      // another, and back).
+      constexpr unsigned char max_changes = 2, frozen = 255;
+      const bool   debug   = std::getenv("PLYFRAC_DEBUG_NEWTON") != nullptr;
+      unsigned int changed = 0;
+      if (branches_held)
+        for (auto &face : face_history)
+          {
+            FaceHistory &record = face.second;
+            for (unsigned int q = 0; q < record.committed.size(); ++q)
+              {
+                if (record.changes[q] == frozen)
+                  continue;
+                material::SofteningBranch law_choice =
+                  interlaminar_law->branch_of(record.trial[q].jump,
+                                              record.committed[q],
+                                              record.held[q],
+                                              tolerance);
+                if (law_choice == record.held[q])
+                  continue;
+                if (++record.changes[q] > max_changes)
+                  {
+                    record.changes[q] = frozen;
+                    law_choice        = material::SofteningBranch::unloading;
+                    if (debug)
+                      std::cerr << "  interface point at " << record.location[q]
+                                << " held on unloading for this step"
+                                << std::endl;
+                    if (law_choice == record.held[q])
+                      continue;
+                  }
+                record.held[q] = law_choice;
+                ++changed;
+              }
+          }
+      return Utilities::MPI::sum(changed, comm);
+    }
+
+
+
+    template <int dim>
+    void
     SolidModel<dim>::reset_material_state()
     {
       for (auto &face : face_history)
-        face.second.trial = face.second.committed;
+        {
+          face.second.trial = face.second.committed;
+          restore_held_branches(face.second);
+        }
       if (has_material_history())
         history.reset_trial();
     }

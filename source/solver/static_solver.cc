@@ -116,6 +116,14 @@ namespace plyfrac
 
       // Diagnostic: PLYFRAC_DEBUG_NEWTON prints every residual and cut-back.
       const bool debug_newton = std::getenv("PLYFRAC_DEBUG_NEWTON") != nullptr;
+      // Softening interface points keep their loading/unloading branch
+      // within a step unless the converged state contradicts it
+      // (relative hysteresis on the largest opening); a step whose
+      // branches flip more often than this is cut back.
+      model.hold_softening_branches(true);
+      const double             branch_tolerance  = 1e-8;
+      const unsigned int       max_branch_rounds = 10;
+      unsigned int             branch_rounds     = 0;
       MaterialUpdateStatistics material_statistics;
       double                   t_current   = 0.;
       auto                     residual_of = [&](const double t) {
@@ -274,6 +282,7 @@ namespace plyfrac
 
               iteration         = 0;
               linear_iterations = 0;
+              branch_rounds     = 0;
               residual_norms.clear();
               try
                 {
@@ -327,7 +336,33 @@ namespace plyfrac
                           std::to_string(step));
                       if (!predictor &&
                           norm <= prm.newton_tolerance * reference)
-                        break;
+                        {
+                          // Active set of the softening interface points:
+                          // converged only if every held branch is the
+                          // law's own choice at the converged jumps.
+                          const unsigned int changed =
+                            model.update_held_branches(branch_tolerance);
+                          if (changed == 0)
+                            break;
+                          if (debug_newton)
+                            std::cerr << "step " << step << " it " << iteration
+                                      << ": " << changed
+                                      << " interface point(s) change branch"
+                                      << std::endl;
+                          if (++branch_rounds > max_branch_rounds)
+                            {
+                              std::ostringstream s;
+                              s << "the loading/unloading branches of "
+                                << changed
+                                << " softening interface point(s) did not "
+                                   "settle at load step "
+                                << step << " (t = " << t << " s) after "
+                                << max_branch_rounds
+                                << " rounds; use more Solver/Static/Load steps";
+                              throw RunError(s.str());
+                            }
+                          continue;
+                        }
                       if (iteration >= prm.max_newton_iterations)
                         {
                           std::ostringstream s;
@@ -480,6 +515,7 @@ namespace plyfrac
         }
       summary.wall_seconds_assembly = assembly_timer.wall_time();
       summary.wall_seconds_linear   = linear_timer.wall_time();
+      model.hold_softening_branches(false);
       return summary;
     }
 

@@ -26,6 +26,11 @@
 //   slip.
 // - Tangent: equals a central finite difference of the update at random
 //   states of every law and branch.
+// - Held branches (SofteningBranch): a point held on loading follows the
+//   softening line N l0 (lf - l) / (lf - l0) of the effective traction also
+//   below its largest opening, one held on unloading the secant (1 - d) Kn
+//   also beyond it, both smooth there; a point held on failure still
+//   dissipates G_c in all.
 
 #include <plyfrac/material/interface_law.h>
 
@@ -731,6 +736,108 @@ main(int argc, char **argv)
         report(law->name() + ", contact slip", err_slip);
         report(law->name() + ", open after failure", err_open);
       }
+  }
+
+  // -------------------------------------------------------------------
+  std::cout << "# 7. Held branches (the static solver's active set), "
+               "bilinear law, mode I"
+            << std::endl;
+  {
+    // Soften to kappa1 = 0.5 (lambda0 + lambda_f) along the normal.
+    InterfaceState s0 = bilinear.initial_state(), s1, nx;
+    bilinear.initiate(Vec3::Zero(), Vec3(N, 0., 0.), s0);
+    const double len = N / Kn;
+    const double l0  = s0.onset_opening / len;
+    const double lf  = s0.final_opening / len;
+    const Vec3   o   = bilinear.origin(s0);
+    const double k1  = 0.5 * (l0 + lf);
+    bilinear.update(o + Vec3(k1 * len, 0., 0.), s0, s1);
+    const double d1 = s1.damage;
+    // Softening line of the effective traction: N l0 (lf - l) / (lf - l0).
+    auto line = [&](const double l) { return N * l0 * (lf - l) / (lf - l0); };
+
+    const Vec3        below = o + Vec3(0.8 * k1 * len, 0., 0.);
+    const Vec3        above = o + Vec3(1.2 * k1 * len, 0., 0.);
+    InterfaceResponse r =
+      bilinear.update_on_branch(below, s1, nx, SofteningBranch::loading);
+    check_relative("held loading below kappa: on the softening line (MPa)",
+                   r.traction[0],
+                   line(0.8 * k1),
+                   1e-9);
+    check("held loading below kappa: stored damage does not decrease",
+          nx.damage >= d1 &&
+            nx.max_effective_opening >= s1.max_effective_opening);
+    r = bilinear.update_on_branch(above, s1, nx, SofteningBranch::unloading);
+    check_relative("held unloading beyond kappa: secant (1 - d) Kn (MPa)",
+                   r.traction[0],
+                   (1. - d1) * Kn * 1.2 * k1 * len,
+                   1e-9);
+    check("held unloading beyond kappa: damage unchanged",
+          nx.damage == d1 && nx.dissipated_energy == s1.dissipated_energy);
+
+    // Smooth in the jump on a held branch: tangent = central difference
+    // where the law itself switches branch (at kappa).
+    auto held_tangent_error = [&](const Vec3           &jump,
+                                  const SofteningBranch branch) {
+      const double    h = 1e-9;
+      InterfaceState  n;
+      Eigen::Matrix3d D =
+        bilinear.update_on_branch(jump, s1, n, branch).tangent;
+      Eigen::Matrix3d FD;
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          Vec3 jp = jump, jm = jump;
+          jp[j] += h;
+          jm[j] -= h;
+          FD.col(j) = (bilinear.update_on_branch(jp, s1, n, branch).traction -
+                       bilinear.update_on_branch(jm, s1, n, branch).traction) /
+                      (2. * h);
+        }
+      return (D - FD).cwiseAbs().maxCoeff() /
+             std::max(D.cwiseAbs().maxCoeff(), 1e-30);
+    };
+    const Vec3 at_kappa = o + Vec3(k1 * len, 0., 0.);
+    check_range("held loading at kappa: tangent vs central difference",
+                held_tangent_error(at_kappa, SofteningBranch::loading),
+                0.,
+                1e-6,
+                2);
+    check_range("held unloading at kappa: tangent vs central difference",
+                held_tangent_error(at_kappa, SofteningBranch::unloading),
+                0.,
+                1e-6,
+                2);
+
+    // The law's own choice, with a relative hysteresis of 1e-8.
+    const double tol = 1e-8;
+    auto at = [&](const double l) -> Vec3 { return o + Vec3(l * len, 0., 0.); };
+    check(
+      "branch_of: below kappa unloads, above loads, beyond lambda_f fails",
+      bilinear.branch_of(at(0.9 * k1), s1, SofteningBranch::loading, tol) ==
+          SofteningBranch::unloading &&
+        bilinear.branch_of(at(1.1 * k1), s1, SofteningBranch::unloading, tol) ==
+          SofteningBranch::loading &&
+        bilinear.branch_of(at(1.01 * lf), s1, SofteningBranch::loading, tol) ==
+          SofteningBranch::failure);
+    check("branch_of: a held branch within the hysteresis band is kept",
+          bilinear.branch_of(at(k1 * (1. - 0.1 * tol)),
+                             s1,
+                             SofteningBranch::loading,
+                             tol) == SofteningBranch::loading &&
+            bilinear.branch_of(at(k1 * (1. + 0.1 * tol)),
+                               s1,
+                               SofteningBranch::unloading,
+                               tol) == SofteningBranch::unloading);
+
+    // Held on failure before lambda_f: the rest of the triangle is
+    // released, so the work from onset is still G_c.
+    r = bilinear.update_on_branch(at_kappa, s1, nx, SofteningBranch::failure);
+    check("held failure: failed, no tension",
+          nx.failed() && r.traction[0] <= 0.);
+    check_relative("held failure: dissipated - onset energy = G_c (N/mm)",
+                   nx.dissipated_energy - nx.onset_energy,
+                   GIc,
+                   1e-9);
   }
 
   if (failures() > 0)

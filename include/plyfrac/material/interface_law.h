@@ -68,6 +68,32 @@ namespace plyfrac
       slip = 3
     };
 
+    /**
+     * Branch of the bilinear law that a softening point follows in an
+     * update. `automatic` picks it from the jump (the law as such); the
+     * others hold it fixed, so that within the Newton iterations of a load
+     * step the point's response is smooth (an active-set strategy: the
+     * solver checks after convergence that every held branch is the one
+     * the law would pick, see branch_of(), and iterates on otherwise).
+     * Loading/unloading switches in the process zone made plain Newton
+     * cycle (issue 4's note: a 3-cycle of the residual at the onset of
+     * propagation, persisting at tiny increments).
+     */
+    enum class SofteningBranch : unsigned int
+    {
+      /// Chosen from the jump.
+      automatic = 0,
+      /// Elastic unloading or reloading on the secant (1 - d) K.
+      unloading = 1,
+      /**
+       * Damage grows with the effective opening, d = d(lambda), continued
+       * smoothly below the largest opening and beyond full damage.
+       */
+      loading = 2,
+      /// Fully damaged: contact and friction.
+      failure = 3
+    };
+
     /// The laws of create_interface_law().
     enum class InterfaceLawType
     {
@@ -232,6 +258,12 @@ namespace plyfrac
       Eigen::Vector3d traction = Eigen::Vector3d::Zero();
       /// Contact status of the last update.
       ContactStatus contact = ContactStatus::none;
+      /**
+       * Softening branch of the last update (InterfaceResponse::branch;
+       * loading for a point initiated at the commit). Not packed; the
+       * solver starts the next step's held branches from it.
+       */
+      SofteningBranch branch = SofteningBranch::automatic;
 
       /// Number of doubles written by pack().
       static constexpr unsigned int n_doubles =
@@ -282,6 +314,11 @@ namespace plyfrac
       ContactStatus contact = ContactStatus::none;
       /// Elastic energy stored after the update (N/mm).
       double stored_energy = 0.;
+      /**
+       * Branch of a point that was softening before the update; automatic
+       * for points that were bonded or failed before it.
+       */
+      SofteningBranch branch = SofteningBranch::automatic;
     };
 
     /**
@@ -365,11 +402,37 @@ namespace plyfrac
        * price is an onset up to one load increment late.
        */
       InterfaceResponse
-      update_with_onset_check(const Eigen::Vector3d &jump,
-                              const Eigen::Vector3d &intact_traction,
-                              const InterfaceState  &old_state,
-                              InterfaceState        &new_state,
-                              const bool             defer_onset = false) const;
+      update_with_onset_check(
+        const Eigen::Vector3d &jump,
+        const Eigen::Vector3d &intact_traction,
+        const InterfaceState  &old_state,
+        InterfaceState        &new_state,
+        const bool             defer_onset = false,
+        const SofteningBranch  branch      = SofteningBranch::automatic) const;
+
+      /**
+       * update() with a softening point held on @p branch (automatic:
+       * update() itself). Points that are bonded or failed in
+       * @p old_state ignore @p branch.
+       */
+      InterfaceResponse
+      update_on_branch(const Eigen::Vector3d &jump,
+                       const InterfaceState  &old_state,
+                       InterfaceState        &new_state,
+                       const SofteningBranch  branch) const;
+
+      /**
+       * The branch the law itself picks at @p jump for a point softening
+       * in @p old_state, with the loading/unloading decision made with the
+       * relative hysteresis @p tolerance about the largest opening (so a
+       * held branch that agrees up to round-off is kept): automatic if
+       * the point is not softening in @p old_state.
+       */
+      SofteningBranch
+      branch_of(const Eigen::Vector3d &jump,
+                const InterfaceState  &old_state,
+                const SofteningBranch  held,
+                const double           tolerance) const;
 
       /**
        * Start the law at a point whose deferred onset is pending (see
@@ -453,7 +516,8 @@ namespace plyfrac
       InterfaceResponse
       damage_update(const Eigen::Vector3d &delta,
                     const InterfaceState  &old_state,
-                    InterfaceState        &new_state) const;
+                    InterfaceState        &new_state,
+                    const SofteningBranch  branch) const;
 
       /// Contact and friction of a failed point for @p delta from the
       /// origin; friction work is added to @p new_state.
@@ -472,9 +536,11 @@ namespace plyfrac
       /// Checks finiteness, dispatches on the status, records the jump,
       /// traction and energy in @p new_state.
       InterfaceResponse
-      common_update(const Eigen::Vector3d &jump,
-                    const InterfaceState  &old_state,
-                    InterfaceState        &new_state) const;
+      common_update(
+        const Eigen::Vector3d &jump,
+        const InterfaceState  &old_state,
+        InterfaceState        &new_state,
+        const SofteningBranch  branch = SofteningBranch::automatic) const;
 
       /// lambda of a jump from the origin (dimensionless).
       double

@@ -118,6 +118,30 @@ namespace plyfrac
       void
       reset_material_state();
 
+      /**
+       * Hold the softening interface points on a branch within a load step
+       * (material::SofteningBranch; static solver): from the next
+       * internal_force() on, a point that is softening in its committed
+       * state keeps the branch of its last converged update until
+       * update_held_branches() changes it. Off (the law's own choice at
+       * every update) by default and in explicit runs.
+       */
+      void
+      hold_softening_branches(const bool hold);
+
+      /**
+       * Active-set check after a converged Newton iteration: compare each
+       * held branch with the one the law picks at the point's last jump
+       * (relative hysteresis @p tolerance) and take the law's where they
+       * differ. Returns the number of points changed on all ranks (0: the
+       * converged state is consistent). A point that changed twice already
+       * in this step is held on the unloading branch instead (its damage
+       * lags by one step; this breaks the cycles of a step that would need
+       * a snap-back).
+       */
+      unsigned int
+      update_held_branches(const double tolerance);
+
       /// True if some ply material has history (plasticity, softening).
       bool
       has_material_history() const
@@ -396,14 +420,23 @@ namespace plyfrac
       struct FaceHistory
       {
         std::vector<material::InterfaceState> committed, trial;
-        std::vector<double>                   area;
-        std::vector<dealii::Point<dim>>       location;
-        std::vector<dealii::Tensor<1, dim>>   normal;
+        /// Branch held in the current load step (hold_softening_branches()).
+        std::vector<material::SofteningBranch> held;
+        /// Branch changes of each point in the current step.
+        std::vector<unsigned char>          changes;
+        std::vector<double>                 area;
+        std::vector<dealii::Point<dim>>     location;
+        std::vector<dealii::Tensor<1, dim>> normal;
       };
       /// Keyed by (active cell index, face number) of the canonical side.
       mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>
                                                     face_history;
       std::unique_ptr<const material::InterfaceLaw> interlaminar_law;
+      /// See hold_softening_branches().
+      bool branches_held = false;
+      /// Held branches of @p record = those of its committed states.
+      void
+      restore_held_branches(FaceHistory &record) const;
       /// True once fe_failure_warning() has returned a warning.
       mutable bool fe_failure_warned = false;
 
