@@ -98,6 +98,14 @@ namespace plyfrac_tests
     {
       reports.push_back(r);
     }
+    /// Increments of path following: recorded in order with the steps.
+    void
+    report_increment(const solver::SolidModel<dim> &,
+                     const solver::StepReport<dim> &r) override
+    {
+      if (every_step)
+        reports.push_back(r);
+    }
     void
     message(const std::string &text) override
     {

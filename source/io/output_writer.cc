@@ -60,6 +60,16 @@ namespace plyfrac
 
     template <int dim>
     void
+    OutputWriter<dim>::report_increment(const solver::SolidModel<dim> &,
+                                        const solver::StepReport<dim> &r)
+    {
+      write_statistics(r);
+    }
+
+
+
+    template <int dim>
+    void
     OutputWriter<dim>::write_fields(const solver::SolidModel<dim> &model,
                                     const solver::StepReport<dim> &r,
                                     const solver::VectorType      &u,

@@ -199,6 +199,16 @@ namespace plyfrac
                           true,
                           branches_held ? record->held[q]
                                         : material::SofteningBranch::automatic);
+                      // Full damage reached by a Newton iterate sticks for
+                      // the rest of the step (the active-set check undoes
+                      // it if the converged jump is short of it): Newton
+                      // otherwise crossed the kink at lambda_f back and
+                      // forth and crept with the line search.
+                      if (update_states && branches_held &&
+                          record->held[q] ==
+                            material::SofteningBranch::loading &&
+                          r.branch == material::SofteningBranch::failure)
+                        record->held[q] = material::SofteningBranch::failure;
                       if (r.active)
                         {
                           const Eigen::Vector3d t = R.transpose() * r.traction;
@@ -252,6 +262,84 @@ namespace plyfrac
                 constraints->distribute_local_to_global(
                   local_K, face.joint_dof_indices(), *K);
             }
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::process_zone_opening(VectorType &c,
+                                          double     *softening_range) const
+    {
+      c           = 0.;
+      double area = 0., range = 0.;
+      if (softening_range)
+        *softening_range = 0.;
+      if (!has_discrete_region() || !interlaminar_law)
+        return 0.;
+      discretization::InterfaceValues<dim> face(
+        *space, update_values | update_JxW_values | update_normal_vectors);
+      Vector<double> local_c;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f_no : cell->face_indices())
+            {
+              const auto record =
+                face_history.find({cell->active_cell_index(), f_no});
+              if (record == face_history.end())
+                continue;
+              const FaceHistory &history = record->second;
+              bool               any     = false;
+              for (const auto &state : history.committed)
+                any =
+                  any || state.status == material::InterfaceStatus::softening;
+              if (!any)
+                continue;
+              face.reinit(cell, f_no);
+              const auto        &s0 = face.side(0);
+              const unsigned int n  = face.n_joint_dofs();
+              local_c.reinit(n);
+              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
+                {
+                  const material::InterfaceState &state = history.committed[q];
+                  if (state.status != material::InterfaceStatus::softening)
+                    continue;
+                  // Direction of the law's opening (the committed jump
+                  // from the law's origin; at onset K^-1 t0, which is well
+                  // defined where the jump itself is still at the level of
+                  // the intact coupling and may point either way), in the
+                  // global frame.
+                  const Tensor<1, dim> normal = s0.normal_vector(q);
+                  Eigen::Vector3d      n3     = Eigen::Vector3d::Zero();
+                  for (unsigned int d = 0; d < dim; ++d)
+                    n3[d] = normal[d];
+                  const Eigen::Vector3d global =
+                    material::interface_frame(n3, dim).transpose() *
+                    (state.jump - interlaminar_law->origin(state));
+                  Tensor<1, dim> m = normal;
+                  if (global.norm() > 0.)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      m[d] = global[d] / global.norm();
+                  const double weight = history.area[q];
+                  area += weight;
+                  range += weight * (state.final_opening - state.onset_opening);
+                  // Opening [[u]] = -jump (see interior_penalty()).
+                  for (unsigned int i = 0; i < n; ++i)
+                    local_c(i) -= weight * (face.jump(i, q) * m);
+                }
+              hanging_constraints.distribute_local_to_global(
+                local_c, face.joint_dof_indices(), c);
+            }
+      c.compress(VectorOperation::add);
+      area  = Utilities::MPI::sum(area, comm);
+      range = Utilities::MPI::sum(range, comm);
+      if (area > 0.)
+        {
+          c /= area;
+          if (softening_range)
+            *softening_range = range / area;
+        }
+      return area;
     }
 
 
@@ -323,5 +411,9 @@ namespace plyfrac
     SolidModel<2>::interface_statistics() const;
     template std::array<double, 3>
     SolidModel<3>::interface_statistics() const;
+    template double
+    SolidModel<2>::process_zone_opening(VectorType &, double *) const;
+    template double
+    SolidModel<3>::process_zone_opening(VectorType &, double *) const;
   } // namespace solver
 } // namespace plyfrac

@@ -70,6 +70,26 @@ namespace plyfrac
                         "Newton steps). Damps the cycling of Newton where "
                         "interface points switch between loading, unloading "
                         "and contact.");
+      prm.declare_entry(
+        "Path following",
+        "none",
+        Patterns::Selection("none|crack opening"),
+        "'none': the load factor (pseudo-time) follows the load steps. "
+        "'crack opening': once some interface point softens, each "
+        "increment prescribes the growth of the mean opening (mm) of the "
+        "process zone (the softening interface points, along their jumps) "
+        "and the load factor becomes an unknown of Newton (bordered "
+        "system), so the run follows a snap-back (the load factor falls "
+        "while the crack opens). Statistics and fields are still written "
+        "at the nominal load steps.");
+      prm.declare_entry("Opening increment",
+                        "0",
+                        Patterns::Double(0.),
+                        "Path following: growth of the process zone's mean "
+                        "opening per increment (mm); 0 = estimated from the "
+                        "last load-controlled increment, then adapted so "
+                        "that stable increments are about one load step "
+                        "long.");
       prm.declare_entry("Max cut-backs",
                         "8",
                         Patterns::Integer(0),
@@ -159,6 +179,8 @@ namespace plyfrac
       max_newton_iterations = prm.get_integer("Max Newton iterations");
       max_cutbacks          = prm.get_integer("Max cut-backs");
       line_search_halvings  = prm.get_integer("Line search");
+      path_following        = prm.get("Path following") == "crack opening";
+      opening_increment     = prm.get_double("Opening increment");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       refinement_threshold = prm.get_double("Failure index threshold");

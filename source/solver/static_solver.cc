@@ -10,6 +10,7 @@
 #include <deal.II/lac/trilinos_solver.h>
 
 #include <Teuchos_ParameterList.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -256,6 +257,187 @@ namespace plyfrac
       // convergence the increment grows again, up to the nominal step.
       const double nominal        = prm.end_time / prm.load_steps;
       double       increment_size = nominal, t_done = 0.;
+
+      // Crack-opening path following (Solver/Static/Path following): c .
+      // u is the mean opening of the process zone; an increment prescribes
+      // its growth, opening_per_step per nominal load step (scaled with the
+      // increment), and the load factor t is solved for.
+      VectorType opening;
+      model.initialize_vector(opening);
+      double opening_per_step = prm.opening_increment;
+      // Increments in a row that overshot the end of their load step
+      // (after three, the increment is load-controlled: the load factor
+      // may not respond to the opening, e.g. just after an onset).
+      unsigned int overshoots = 0;
+
+      // One increment of crack-opening path following from the converged
+      // (u, t_done): Newton on [r(u, t) = 0, c . u = c . u_old + d_opening]
+      // by bordering (two solves with the tangent per iteration: K a = -r,
+      // K b = -dr/dt); returns the load factor reached. Throws RunError
+      // like the load-controlled Newton.
+      auto path_increment = [&](const unsigned int   step,
+                                const double         d_opening,
+                                unsigned int        &iteration,
+                                unsigned int        &linear_iterations,
+                                std::vector<double> &residual_norms) {
+        const double target = opening * u_old + d_opening;
+        double       t_path = t_done;
+        VectorType   rate, a, b, rhs_b, f_plus, f_minus;
+        for (VectorType *x : {&rate, &a, &b, &rhs_b, &f_plus, &f_minus})
+          model.initialize_vector(*x);
+        const double h = nominal;
+        for (iteration = 0;; ++iteration)
+          {
+            residual_of(t_path);
+            if (material_statistics.n_failed > 0)
+              throw RunError("load step " + std::to_string(step) +
+                             ", path following, Newton iteration " +
+                             std::to_string(iteration) + ": " +
+                             std::to_string(material_statistics.n_failed) +
+                             " material point(s) failed; the first: " +
+                             material_statistics.failure);
+            reference =
+              std::max({reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
+            VectorType rhs(residual);
+            for (const auto i : model.space->locally_owned_dofs)
+              if (homogeneous.is_constrained(i))
+                rhs(i) = 0.;
+            rhs *= -1.;
+            const double norm = rhs.l2_norm();
+            residual_norms.push_back(norm);
+            if (debug_newton)
+              std::cerr << "step " << step << " path t " << t_path << " it "
+                        << iteration << " |r| " << norm << std::endl;
+            if (!std::isfinite(norm) || !std::isfinite(t_path))
+              throw RunError("the static solver's residual or load factor is "
+                             "not a number at load step " +
+                             std::to_string(step) + " (path following)");
+            if (iteration > 0 && norm <= prm.newton_tolerance * reference)
+              {
+                const unsigned int changed =
+                  model.update_held_branches(branch_tolerance);
+                if (changed == 0)
+                  break;
+                if (++branch_rounds > max_branch_rounds)
+                  throw RunError(
+                    "the loading/unloading branches of " +
+                    std::to_string(changed) +
+                    " softening interface point(s) did not settle at load "
+                    "step " +
+                    std::to_string(step) + " (path following)");
+                continue;
+              }
+            if (iteration >= prm.max_newton_iterations)
+              {
+                std::ostringstream m;
+                m << "Newton-Raphson did not converge at load step " << step
+                  << " (path following, t = " << t_path << " s): residual "
+                  << norm << " N after " << iteration << " iterations";
+                throw RunError(m.str());
+              }
+
+            // Rate of the Dirichlet values and loads per unit load factor
+            // (a difference over one nominal step: exact for linear
+            // histories).
+            {
+              VectorType g_plus(u), g_now(u);
+              model.apply_dirichlet_values(t_path + h, g_plus);
+              model.apply_dirichlet_values(t_path, g_now);
+              rate = g_plus;
+              rate -= g_now;
+              rate /= h;
+              model.hanging_constraints.distribute(rate);
+              model.external_force(t_path + h, f_plus);
+              model.external_force(t_path, f_minus);
+            }
+
+            assembly_timer.start();
+            u.update_ghost_values();
+            model.assemble_stiffness(u, homogeneous, K);
+            rate.update_ghost_values();
+            model.tangent_action(u, rate, f_lift);
+            u.zero_out_ghost_values();
+            rate.zero_out_ghost_values();
+            assembly_timer.stop();
+            // K b = -(K rate - d f_ext / dt) on the free DoFs.
+            for (const auto i : model.space->locally_owned_dofs)
+              rhs_b(i) = homogeneous.is_constrained(i)
+                           ? 0.
+                           : -(f_lift(i) - (f_plus(i) - f_minus(i)) / h);
+            rhs_b.compress(VectorOperation::insert);
+
+            linear_timer.start();
+            a = 0.;
+            b = 0.;
+            if (use_direct)
+              {
+                SolverControl                  control_direct;
+                TrilinosWrappers::SolverDirect direct(control_direct);
+                direct.initialize(K);
+                direct.solve(a, rhs);
+                direct.solve(b, rhs_b);
+                linear_iterations += 2;
+              }
+            else
+              {
+                linear_iterations +=
+                  krylov_solve(K, rhs, a, norm, step, iteration);
+                linear_iterations +=
+                  krylov_solve(K,
+                               rhs_b,
+                               b,
+                               std::max(rhs_b.l2_norm(), 1e-300),
+                               step,
+                               iteration);
+              }
+            linear_timer.stop();
+            homogeneous.distribute(a);
+            homogeneous.distribute(b);
+
+            VectorType response(b);
+            response += rate;
+            const double slope = opening * response;
+            if (!(std::abs(slope) > 0.) || !std::isfinite(slope))
+              throw RunError(
+                "path following at load step " + std::to_string(step) +
+                ": the process zone's opening does not respond to the load");
+            const double dt = (target - opening * u - opening * a) / slope;
+            u += a;
+            u.add(dt, response);
+            t_path += dt;
+            model.apply_dirichlet_values(t_path, u);
+          }
+        if (t_path < 0.)
+          throw RunError("path following at load step " + std::to_string(step) +
+                         " unloaded past the initial state (t < 0)");
+        return t_path;
+      };
+      const unsigned int max_increments_per_step = 1000;
+
+      // Report of the converged state (u, t) of load step @p step.
+      auto step_report = [&](const unsigned int         step,
+                             const double               t,
+                             const unsigned int         iterations,
+                             const unsigned int         linear,
+                             const std::vector<double> &residual_norms) {
+        StepReport<dim> r;
+        r.step              = step;
+        r.time              = t;
+        r.internal_energy   = W_int;
+        r.dissipated_energy = model.dissipated_energy();
+        r.delaminated_area  = model.interface_statistics()[1];
+        r.plastic_points    = material_statistics.n_plastic;
+        r.newton_residuals  = residual_norms;
+        r.external_work     = W_ext;
+        r.applied_load      = model.applied_load(t);
+        r.reactions         = model.reactions(residual);
+        r.newton_iterations = iterations;
+        r.linear_iterations = linear;
+        r.progress          = double(step) / prm.load_steps;
+        return r;
+      };
+
+
       for (unsigned int step = 1; step <= prm.load_steps; ++step)
         {
           const double        t_step    = prm.end_time * step / prm.load_steps;
@@ -263,6 +445,7 @@ namespace plyfrac
           unsigned int        iteration = 0, linear_iterations = 0;
           unsigned int        cuts = 0;
           std::vector<double> residual_norms;
+          unsigned int        increments_in_step = 0;
           while (t_done < t_step - 1e-12 * prm.end_time)
             {
               t = std::min(t_done + increment_size, t_step);
@@ -270,6 +453,29 @@ namespace plyfrac
                 t = t_step;
               t_current = t;
               u_old     = u;
+              if (++increments_in_step > max_increments_per_step)
+                throw RunError(
+                  "path following did not reach the end of load step " +
+                  std::to_string(step) + " in " +
+                  std::to_string(max_increments_per_step) + " increments");
+              bool following = false;
+              // The last few per cent of a step are load-controlled.
+              double softening_range = 0.;
+              if (prm.path_following && overshoots < 3 &&
+                  t_step - t_done > 0.05 * nominal &&
+                  model.process_zone_opening(opening, &softening_range) > 0.)
+                {
+                  // Automatic: a twentieth of the zone's softening range
+                  // per nominal step to start with; adapted after each
+                  // increment, within 1/200 and 1/5 of that range.
+                  if (!(opening_per_step > 0.))
+                    opening_per_step = softening_range / 20.;
+                  if (prm.opening_increment == 0.)
+                    opening_per_step = std::clamp(opening_per_step,
+                                                  softening_range / 200.,
+                                                  softening_range / 5.);
+                  following = opening_per_step > 0.;
+                }
               // The step's Dirichlet increment enters through the first Newton
               // iteration (lifting with the tangent of the converged state), so
               // no iterate carries the whole increment in the boundary cells.
@@ -286,8 +492,39 @@ namespace plyfrac
               residual_norms.clear();
               try
                 {
-                  bool residual_current = false;
-                  for (;; ++iteration)
+                  if (following)
+                    {
+                      const double d_opening =
+                        opening_per_step * increment_size / nominal;
+                      t         = path_increment(step,
+                                         d_opening,
+                                         iteration,
+                                         linear_iterations,
+                                         residual_norms);
+                      t_current = t;
+                      if (t > t_step + 1e-9 * nominal)
+                        {
+                          // Past the end of the step: redo the increment
+                          // with the opening scaled to land just short of
+                          // t_step (the rest is then load-controlled).
+                          u = u_old;
+                          model.reset_material_state();
+                          opening_per_step *=
+                            std::max(0.05,
+                                     0.98 * (t_step - t_done) / (t - t_done));
+                          ++overshoots;
+                          continue;
+                        }
+                      // Aim the next increment at about one load increment
+                      // of t where the path is stable.
+                      if (t > t_done)
+                        opening_per_step =
+                          std::clamp(d_opening * nominal / (t - t_done),
+                                     0.5 * opening_per_step,
+                                     2. * opening_per_step);
+                    }
+                  bool residual_current = following;
+                  for (; !following; ++iteration)
                     {
                       if (!residual_current)
                         residual_of(t);
@@ -424,6 +661,7 @@ namespace plyfrac
                   continue;
                 }
               model.commit_material_state();
+              overshoots = 0;
               summary.newton_iterations += iteration;
               summary.linear_iterations += linear_iterations;
               ++summary.increments;
@@ -450,6 +688,15 @@ namespace plyfrac
               W_int += 0.5 * (increment * f_int + increment * f_int_old);
               f_ext_old = f_ext;
               f_int_old = f_int;
+              // Increments of path following inside the step (a snap-back
+              // lies between two nominal steps) go to the statistics too.
+              if (following && t_done < t_step - 1e-12 * prm.end_time)
+                observer.report_increment(model,
+                                          step_report(step,
+                                                      t,
+                                                      iteration,
+                                                      linear_iterations,
+                                                      residual_norms));
             }
           summary.steps = step;
           {
@@ -461,21 +708,9 @@ namespace plyfrac
           const bool last = (step == prm.load_steps);
           if (observer.wants_report(step, t, last))
             {
-              StepReport<dim> r;
-              r.step              = step;
-              r.time              = t;
-              r.internal_energy   = W_int;
-              r.dissipated_energy = model.dissipated_energy();
-              r.delaminated_area  = model.interface_statistics()[1];
-              r.plastic_points    = material_statistics.n_plastic;
-              r.newton_residuals  = residual_norms;
-              r.external_work     = W_ext;
-              r.applied_load      = model.applied_load(t);
-              r.reactions         = model.reactions(residual);
-              r.newton_iterations = iteration;
-              r.linear_iterations = linear_iterations;
-              r.progress          = double(step) / prm.load_steps;
-              r.last              = last;
+              StepReport<dim> r = step_report(
+                step, t, iteration, linear_iterations, residual_norms);
+              r.last = last;
               u.update_ghost_values();
               r.probes = model.probe_values(u);
               observer.report(model, r, u, v);

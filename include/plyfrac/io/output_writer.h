@@ -56,6 +56,11 @@ namespace plyfrac
       void
       after_step(const solver::StepReport<dim> &report) override;
 
+      /// A statistics line for the increment (path following).
+      void
+      report_increment(const solver::SolidModel<dim> &model,
+                       const solver::StepReport<dim> &report) override;
+
       void
       message(const std::string &text) override;
 

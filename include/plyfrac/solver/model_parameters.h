@@ -42,6 +42,11 @@ namespace plyfrac
       unsigned int max_cutbacks = 8;
       /// Largest number of step halvings of the Newton line search.
       unsigned int line_search_halvings = 4;
+      /// Crack-opening path following once a process zone exists.
+      bool path_following = false;
+      /// Mean opening growth of the process zone per increment (mm); 0 =
+      /// automatic.
+      double opening_increment = 0.;
 
       // Explicit.
       /// Fixed time step (s); 0 = safety factor x estimated stable step.

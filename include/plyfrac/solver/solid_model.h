@@ -362,6 +362,22 @@ namespace plyfrac
       std::vector<InterfacePoint>
       interface_points() const;
 
+      /**
+       * Path following by crack opening: the linear functional c with
+       * c . u = mean opening (mm) of the process zone, i.e. of the
+       * interface points that are softening in their committed state, each
+       * measured along its committed opening from the law's origin (along
+       * the face normal if that is zero) and weighted by its area. Writes c (not ghosted,
+       * hanging-node constraints applied) and returns the zone's area
+       * (mm^2, all ranks); 0 and c = 0 if no point is softening. If
+       * @p softening_range is given, it receives the zone's mean effective
+       * opening from onset to full damage (mm), the scale of the
+       * increments.
+       */
+      double
+      process_zone_opening(VectorType &c,
+                           double     *softening_range = nullptr) const;
+
       /// True if some cells carry FE_DGQ (a DE region exists).
       bool
       has_discrete_region() const

@@ -91,6 +91,18 @@ namespace plyfrac
              const VectorType      &displacement,
              const VectorType      &velocity) = 0;
 
+      /**
+       * A converged increment inside a load step of the static solver's
+       * path following (between two reports; no fields, no probes).
+       */
+      virtual void
+      report_increment(const SolidModel<dim> &model,
+                       const StepReport<dim> &report)
+      {
+        (void)model;
+        (void)report;
+      }
+
       /// Called after every step (cheap; e.g. a progress line).
       virtual void
       after_step(const StepReport<dim> &report)
