@@ -14,6 +14,10 @@
 // Part 3, closed form: a 2-D plane-stress bar (90-degree ply, perfect
 // plasticity) pulled to twice its yield strain carries Yt = 66.5 MPa
 // (1e-6) and has dissipated Yt * (eps - Yt/E2) * volume (1e-6).
+//
+// Part 4, cut-back (issue 6, item 5): the single element's whole load in
+// one increment with at most 8 Newton iterations is cut back, recovers,
+// and ends at the reaction of a 64-step run (0.5 %).
 #include <iomanip>
 #include <sstream>
 
@@ -157,6 +161,45 @@ namespace
                    1e-6,
                    10);
   }
+  /**
+   * The single element's load in one step with at most 8 Newton iterations:
+   * Newton cannot converge from the unloaded state in one increment, so
+   * the increment is cut back and regrown; the run must still end at the
+   * full load, with the reaction of a 64-step run (the softening return
+   * map is path dependent: 0.5 %).
+   */
+  void
+  cut_back_case()
+  {
+    const auto run = [](const std::string &steps) {
+      std::string text = single_element();
+      text.replace(text.find("Load steps = 8"), 14, "Load steps = " + steps);
+      text.replace(text.find("Newton tolerance = 1e-14"),
+                   24,
+                   "Newton tolerance = 1e-12");
+      text.replace(text.find("Max Newton iterations = 30"),
+                   26,
+                   "Max Newton iterations = 8");
+      solver::SolidModel<3> model(model_from_text<3>(text), MPI_COMM_WORLD);
+      model.setup();
+      Recorder<3> recorder;
+      const auto  summary = solver::run_static(model, recorder);
+      return std::make_pair(summary, recorder.reports.back());
+    };
+    const auto one = run("1"), fine = run("64");
+    std::cout << "# single element, whole load in one step, at most 8 "
+                 "Newton iterations"
+              << std::endl;
+    check("  the increment is cut back", one.first.cutbacks > 0);
+    check("  the run ends at the full load (t = 1 s)",
+          std::abs(one.second.time - 1.) < 1e-12);
+    check_relative("  reaction along z against 64 load steps (N)",
+                   one.second.reactions.at(5)[2],
+                   fine.second.reactions.at(5)[2],
+                   0.005,
+                   3);
+  }
+
 } // namespace
 
 int
@@ -167,5 +210,6 @@ main(int argc, char **argv)
                  single_element());
   newton_case<3>("3-D [0/90]s plate, Hoffman with softening", plate());
   plane_stress_bar();
+  cut_back_case();
   return failures();
 }
