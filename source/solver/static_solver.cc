@@ -115,6 +115,9 @@ namespace plyfrac
                               : use_gmres ? "GMRES"
                                           : "CG";
 
+      const char *direct_package = std::getenv("PLYFRAC_DIRECT");
+      const TrilinosWrappers::SolverDirect::AdditionalData direct_data(
+        false, direct_package ? direct_package : "Amesos_Klu");
       // Diagnostic: PLYFRAC_DEBUG_NEWTON prints every residual and cut-back.
       const bool debug_newton = std::getenv("PLYFRAC_DEBUG_NEWTON") != nullptr;
       // Softening interface points keep their loading/unloading branch
@@ -372,7 +375,8 @@ namespace plyfrac
             if (use_direct)
               {
                 SolverControl                  control_direct;
-                TrilinosWrappers::SolverDirect direct(control_direct);
+                TrilinosWrappers::SolverDirect direct(control_direct,
+                                                      direct_data);
                 direct.initialize(K);
                 direct.solve(a, rhs);
                 direct.solve(b, rhs_b);
@@ -623,7 +627,8 @@ namespace plyfrac
                       if (use_direct)
                         {
                           SolverControl                  control_direct;
-                          TrilinosWrappers::SolverDirect direct(control_direct);
+                          TrilinosWrappers::SolverDirect direct(control_direct,
+                                                                direct_data);
                           direct.solve(K, du, rhs);
                           ++linear_iterations;
                         }

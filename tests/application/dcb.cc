@@ -1,0 +1,120 @@
+// Double cantilever beam under displacement control with crack-opening path
+// following (issue 4, items 7 and 10; issue 6, item 1): a small IM7/8552
+// DCB against modified beam theory (benchmarks.md, DCB).
+//
+// Two 1 mm arms (0/0, plane strain, width 1 mm), 30 mm long, starter
+// crack a0 = 12 mm, Q2 DG cells of 0.25 x 0.5 mm, the extrinsic bilinear
+// law (G_Ic = 0.277 N/mm, N = 62.3 MPa), the arm ends pulled apart to 0.9
+// mm in total in 45 load steps (sparse direct solver). Modified beam theory,
+// with I = b H^3 / 12, chi = 2.0216 (from E11, E22, G13) and H the arm
+// thickness:
+//  - elastic branch: P = 3 E11 I delta / (2 (a0 + chi H)^3);
+//  - propagation: P = sqrt(G_c b E11 I) / (a + chi H) and delta =
+//    2 P (a + chi H)^3 / (3 E11 I), which peaks at P_c = sqrt(G_c b E11 I)
+//    / (a0 + chi H) = 4.486 N;
+//  - crack length from the compliance C = delta / P: a + chi H =
+//    (3 E11 I C / 2)^(1/3).
+// Checks: elastic stiffness at 0.2 mm (2 %, the beam theory's own accuracy
+// at a0 / H = 12); peak P_c (3 %); the dissipated energy equals G_c b times
+// the crack advance from the compliance (2 %); the load on the
+// propagation branch (delta > 0.75 mm), averaged over the converged
+// states, equals the beam theory's at the same opening (5 %; the load
+// saws by a few per cent as each quadrature point of the 0.25 mm faces
+// lets go).
+#include <cmath>
+
+#include "../tests.h"
+
+using namespace plyfrac_tests;
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const std::string                        text =
+    "set Dimension = 2\nset Plane assumption = plane strain\n"
+    "subsection Geometry\n  set Stacking sequence = 0/0\n"
+    "  set Ply thicknesses = 1\n  set Ply materials = IM7-8552\n"
+    "  set Cells per ply = 2\n  set Width = 1\n"
+    "  set End faces by ply = true\n"
+    "  subsection Laminate\n    set Length = 30\n"
+    "    set Cells along length = 120\n  end\nend\n"
+    "subsection Materials\n  set Names = IM7-8552\n"
+    "  subsection IM7-8552\n    set E11 = 171420\n    set E22 = 9080\n"
+    "    set E33 = 9080\n    set G12 = 5290\n    set G13 = 5290\n"
+    "    set G23 = 2977\n    set nu12 = 0.32\n    set nu13 = 0.32\n"
+    "    set nu23 = 0.525\n    set Density = 1.57e-9\n  end\nend\n"
+    "subsection Finite elements\n  set Degree = 2\nend\n"
+    "subsection Discrete elements\n  set Region = all\n"
+    "  subsection Interlaminar\n    set Law = bilinear\n"
+    "    set Initial crack min = 0, 0.9\n"
+    "    set Initial crack max = 12, 1.1\n  end\nend\n"
+    "subsection Boundary conditions\n  set Symmetry = 11:x, 13:x\n"
+    "  set Prescribed displacement = 10:y:-1:t; 12:y:1:t\nend\n"
+    "subsection Solver\n  set Type = static\n  set End time = 0.45\n"
+    "  subsection Static\n    set Load steps = 45\n"
+    "    set Max Newton iterations = 30\n"
+    "    set Linear solver = direct\n"
+    "    set Path following = crack opening\n  end\nend\n";
+  solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
+  model.setup();
+  Recorder<2> recorder(true);
+  const auto  summary = solver::run_static(model, recorder);
+
+  const double E11 = 171420., H = 1., b = 1., a0 = 12., Gc = 0.277;
+  const double EI = E11 * b * H * H * H / 12., chiH = 2.0216 * H;
+  const double root       = std::sqrt(Gc * b * EI);
+  const auto   opening_of = [](const solver::StepReport<2> &r) {
+    return 2. * r.time; // the two arm ends move by 1 mm each at t = 1 s
+  };
+  const auto load_of = [](const solver::StepReport<2> &r) {
+    return r.reactions.at(12)[1];
+  };
+
+  double stiffness = 0., peak = 0., ratio_sum = 0.;
+  int    n_propagation = 0;
+  for (const auto &r : recorder.reports)
+    {
+      const double delta = opening_of(r), P = load_of(r);
+      if (std::abs(delta - 0.2) < 1e-9)
+        stiffness = P / delta;
+      peak = std::max(peak, P);
+      if (delta > 0.75)
+        {
+          const double lever = std::sqrt(3. * delta * EI / (2. * root));
+          ratio_sum += P / (root / lever);
+          ++n_propagation;
+        }
+    }
+  const auto  &last    = recorder.reports.back();
+  const double C       = opening_of(last) / load_of(last);
+  const double advance = std::cbrt(1.5 * EI * C) - chiH - a0;
+
+  std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm: " << summary.steps
+            << " load steps" << std::endl;
+  check("the run reaches 0.9 mm of opening",
+        std::abs(opening_of(last) - 0.9) < 1e-9);
+  check_relative("elastic stiffness (N/mm)",
+                 stiffness,
+                 3. * EI / (2. * std::pow(a0 + chiH, 3)),
+                 0.02,
+                 4);
+  check_relative("peak load = sqrt(G_c b E11 I) / (a0 + chi H) (N)",
+                 peak,
+                 root / (a0 + chiH),
+                 0.03,
+                 3);
+  check_range("crack advance from the compliance (mm)", advance, 1., 10., 2);
+  check_relative("dissipated energy = G_c b x crack advance (mJ)",
+                 last.dissipated_energy,
+                 Gc * b * advance,
+                 0.02,
+                 3);
+  check("propagation states recorded", n_propagation >= 10);
+  check_relative("mean load / beam theory on the propagation branch",
+                 ratio_sum / std::max(n_propagation, 1),
+                 1.,
+                 0.05,
+                 2);
+  return failures();
+}
