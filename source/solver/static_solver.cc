@@ -268,9 +268,10 @@ namespace plyfrac
       VectorType opening;
       model.initialize_vector(opening);
       double opening_per_step = prm.opening_increment;
-      // Increments in a row that overshot the end of their load step
-      // (after three, the increment is load-controlled: the load factor
-      // may not respond to the opening, e.g. just after an onset).
+      // Increments in a row redone because they overshot the end of their
+      // load step by more than a quarter step (after three, the overshoot
+      // is accepted: near a snap-through the load factor may not respond
+      // to the opening, and load control could not follow there).
       unsigned int overshoots = 0;
 
       // One increment of crack-opening path following from the converged
@@ -462,11 +463,9 @@ namespace plyfrac
                   "path following did not reach the end of load step " +
                   std::to_string(step) + " in " +
                   std::to_string(max_increments_per_step) + " increments");
-              bool following = false;
-              // The last few per cent of a step are load-controlled.
+              bool   following       = false;
               double softening_range = 0.;
-              if (prm.path_following && overshoots < 3 &&
-                  t_step - t_done > 0.05 * nominal &&
+              if (prm.path_following &&
                   model.process_zone_opening(opening, &softening_range) > 0.)
                 {
                   // Automatic: a twentieth of the zone's softening range
@@ -506,11 +505,12 @@ namespace plyfrac
                                          linear_iterations,
                                          residual_norms);
                       t_current = t;
-                      if (t > t_step + 1e-9 * nominal)
+                      if (t > t_step + 0.25 * nominal && overshoots < 3)
                         {
-                          // Past the end of the step: redo the increment
-                          // with the opening scaled to land just short of
-                          // t_step (the rest is then load-controlled).
+                          // Far past the end of the step: redo the
+                          // increment with the opening scaled to land near
+                          // t_step. A smaller overshoot ends the step
+                          // there (t_done >= t_step).
                           u = u_old;
                           model.reset_material_state();
                           opening_per_step *=

@@ -1,6 +1,7 @@
 // Double cantilever beam under displacement control with crack-opening path
-// following (issue 4, items 7 and 10; issue 6, item 1): a small IM7/8552
-// DCB against modified beam theory (benchmarks.md, DCB).
+// following (issue 4, items 7 and 10; issue 6, items 1 and 5): a small
+// IM7/8552 DCB against modified beam theory (benchmarks.md, DCB), on 1 and
+// 2 ranks (the same output).
 //
 // Two 1 mm arms (0/0, plane strain, width 1 mm), 30 mm long, starter
 // crack a0 = 12 mm, Q2 DG cells of 0.25 x 0.5 mm, the extrinsic bilinear
@@ -14,9 +15,9 @@
 //    / (a0 + chi H) = 4.486 N;
 //  - crack length from the compliance C = delta / P: a + chi H =
 //    (3 E11 I C / 2)^(1/3).
-// Checks: elastic stiffness at 0.2 mm (2 %, the beam theory's own accuracy
-// at a0 / H = 12); peak P_c (3 %); the dissipated energy equals G_c b times
-// the crack advance from the compliance (2 %); the load on the
+// Checks: elastic stiffness at about 0.2 mm (2 %, the beam theory's own
+// accuracy at a0 / H = 12); peak P_c (3 %); the dissipated energy equals G_c b
+// times the crack advance from the compliance (2 %); the load on the
 // propagation branch (delta > 0.75 mm), averaged over the converged
 // states, equals the beam theory's at the same opening (5 %; the load
 // saws by a few per cent as each quadrature point of the 0.25 mm faces
@@ -71,13 +72,17 @@ main(int argc, char **argv)
     return r.reactions.at(12)[1];
   };
 
-  double stiffness = 0., peak = 0., ratio_sum = 0.;
+  double stiffness = 0., peak = 0., ratio_sum = 0., delta_elastic = 0.;
   int    n_propagation = 0;
   for (const auto &r : recorder.reports)
     {
       const double delta = opening_of(r), P = load_of(r);
-      if (std::abs(delta - 0.2) < 1e-9)
-        stiffness = P / delta;
+      // The last state at or below 0.2 mm of opening.
+      if (delta <= 0.2 + 1e-9 && delta > delta_elastic)
+        {
+          delta_elastic = delta;
+          stiffness     = P / delta;
+        }
       peak = std::max(peak, P);
       if (delta > 0.75)
         {
@@ -90,10 +95,14 @@ main(int argc, char **argv)
   const double C       = opening_of(last) / load_of(last);
   const double advance = std::cbrt(1.5 * EI * C) - chiH - a0;
 
-  std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm: " << summary.steps
-            << " load steps" << std::endl;
+  if (plyfrac_tests::root())
+    std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm: " << summary.steps
+              << " load steps" << std::endl;
+  check("elastic stiffness taken at 0.15-0.2 mm of opening",
+        delta_elastic > 0.15);
+  // Path following may end a step a little beyond it (t >= t_step).
   check("the run reaches 0.9 mm of opening",
-        std::abs(opening_of(last) - 0.9) < 1e-9);
+        opening_of(last) >= 0.9 - 1e-9 && opening_of(last) < 0.95);
   check_relative("elastic stiffness (N/mm)",
                  stiffness,
                  3. * EI / (2. * std::pow(a0 + chiH, 3)),
