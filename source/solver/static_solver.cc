@@ -274,6 +274,59 @@ namespace plyfrac
       // to the opening, and load control could not follow there).
       unsigned int overshoots = 0;
 
+      // Shared by the load-controlled and the path-following Newton.
+      // Stops the increment if a return map failed in the last residual.
+      auto check_material_points = [&](const unsigned int step,
+                                       const double       t,
+                                       const unsigned int iteration) {
+        if (material_statistics.n_failed == 0)
+          return;
+        std::ostringstream s;
+        s << "load step " << step << " (t = " << t << " s), Newton iteration "
+          << iteration << ": " << material_statistics.n_failed
+          << " material point(s) failed; the first: "
+          << material_statistics.failure
+          << ". Use more Solver/Static/Load steps";
+        throw RunError(s.str());
+      };
+      // -residual on the free DoFs (only they carry a residual to be
+      // removed); updates the force scale of the tolerance.
+      auto free_rhs = [&]() {
+        reference =
+          std::max({reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
+        VectorType rhs(residual);
+        for (const auto i : model.space->locally_owned_dofs)
+          if (homogeneous.is_constrained(i))
+            rhs(i) = 0.;
+        rhs *= -1.;
+        return rhs;
+      };
+      // Active set of the softening interface points after a converged
+      // iteration: true if every held branch is the law's own choice at
+      // the converged jumps; otherwise the branches are switched (Newton
+      // goes on), and the increment stops after max_branch_rounds.
+      auto branches_settled = [&](const unsigned int step,
+                                  const double       t,
+                                  const unsigned int iteration) {
+        const unsigned int changed =
+          model.update_held_branches(branch_tolerance);
+        if (changed == 0)
+          return true;
+        if (debug_newton)
+          std::cerr << "step " << step << " it " << iteration << ": " << changed
+                    << " interface point(s) change branch" << std::endl;
+        if (++branch_rounds > max_branch_rounds)
+          {
+            std::ostringstream s;
+            s << "the loading/unloading branches of " << changed
+              << " softening interface point(s) did not settle at load step "
+              << step << " (t = " << t << " s) after " << max_branch_rounds
+              << " rounds; use more Solver/Static/Load steps";
+            throw RunError(s.str());
+          }
+        return false;
+      };
+
       // One increment of crack-opening path following from the converged
       // (u, t_done): Newton on [r(u, t) = 0, c . u = c . u_old + d_opening]
       // by bordering (two solves with the tangent per iteration: K a = -r,
@@ -290,24 +343,27 @@ namespace plyfrac
         for (VectorType *x : {&rate, &a, &b, &rhs_b, &f_plus, &f_minus})
           model.initialize_vector(*x);
         const double h = nominal;
+        // Rate of the Dirichlet values and loads per unit load factor, at
+        // the start of the increment (a difference over one nominal step:
+        // exact for linear histories; it enters only the tangent of the
+        // bordered system, so the converged state does not depend on it).
+        {
+          VectorType g_plus(u), g_now(u);
+          model.apply_dirichlet_values(t_path + h, g_plus);
+          model.apply_dirichlet_values(t_path, g_now);
+          rate = g_plus;
+          rate -= g_now;
+          rate /= h;
+          model.hanging_constraints.distribute(rate);
+          model.external_force(t_path + h, f_plus);
+          model.external_force(t_path, f_minus);
+        }
         for (iteration = 0;; ++iteration)
           {
             residual_of(t_path);
-            if (material_statistics.n_failed > 0)
-              throw RunError("load step " + std::to_string(step) +
-                             ", path following, Newton iteration " +
-                             std::to_string(iteration) + ": " +
-                             std::to_string(material_statistics.n_failed) +
-                             " material point(s) failed; the first: " +
-                             material_statistics.failure);
-            reference =
-              std::max({reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
-            VectorType rhs(residual);
-            for (const auto i : model.space->locally_owned_dofs)
-              if (homogeneous.is_constrained(i))
-                rhs(i) = 0.;
-            rhs *= -1.;
-            const double norm = rhs.l2_norm();
+            check_material_points(step, t_path, iteration);
+            const VectorType rhs  = free_rhs();
+            const double     norm = rhs.l2_norm();
             residual_norms.push_back(norm);
             if (debug_newton)
               std::cerr << "step " << step << " path t " << t_path << " it "
@@ -318,17 +374,8 @@ namespace plyfrac
                              std::to_string(step) + " (path following)");
             if (iteration > 0 && norm <= prm.newton_tolerance * reference)
               {
-                const unsigned int changed =
-                  model.update_held_branches(branch_tolerance);
-                if (changed == 0)
+                if (branches_settled(step, t_path, iteration))
                   break;
-                if (++branch_rounds > max_branch_rounds)
-                  throw RunError(
-                    "the loading/unloading branches of " +
-                    std::to_string(changed) +
-                    " softening interface point(s) did not settle at load "
-                    "step " +
-                    std::to_string(step) + " (path following)");
                 continue;
               }
             if (iteration >= prm.max_newton_iterations)
@@ -340,20 +387,6 @@ namespace plyfrac
                 throw RunError(m.str());
               }
 
-            // Rate of the Dirichlet values and loads per unit load factor
-            // (a difference over one nominal step: exact for linear
-            // histories).
-            {
-              VectorType g_plus(u), g_now(u);
-              model.apply_dirichlet_values(t_path + h, g_plus);
-              model.apply_dirichlet_values(t_path, g_now);
-              rate = g_plus;
-              rate -= g_now;
-              rate /= h;
-              model.hanging_constraints.distribute(rate);
-              model.external_force(t_path + h, f_plus);
-              model.external_force(t_path, f_minus);
-            }
 
             assembly_timer.start();
             u.update_ghost_values();
@@ -533,25 +566,8 @@ namespace plyfrac
                       if (!residual_current)
                         residual_of(t);
                       residual_current = false;
-                      if (material_statistics.n_failed > 0)
-                        {
-                          std::ostringstream s;
-                          s << "load step " << step << " (t = " << t
-                            << " s), Newton iteration " << iteration << ": "
-                            << material_statistics.n_failed
-                            << " material point(s) failed; the first: "
-                            << material_statistics.failure
-                            << ". Use more Solver/Static/Load steps";
-                          throw RunError(s.str());
-                        }
-                      reference = std::max(
-                        {reference, f_int.l2_norm(), f_ext.l2_norm(), 1e-300});
-                      // Only free DoFs carry a residual to be removed.
-                      VectorType rhs(residual);
-                      for (const auto i : model.space->locally_owned_dofs)
-                        if (homogeneous.is_constrained(i))
-                          rhs(i) = 0.;
-                      rhs *= -1.;
+                      check_material_points(step, t, iteration);
+                      VectorType rhs       = free_rhs();
                       const bool predictor = (iteration == 0 && lifting);
                       if (predictor)
                         {
@@ -578,30 +594,8 @@ namespace plyfrac
                       if (!predictor &&
                           norm <= prm.newton_tolerance * reference)
                         {
-                          // Active set of the softening interface points:
-                          // converged only if every held branch is the
-                          // law's own choice at the converged jumps.
-                          const unsigned int changed =
-                            model.update_held_branches(branch_tolerance);
-                          if (changed == 0)
+                          if (branches_settled(step, t, iteration))
                             break;
-                          if (debug_newton)
-                            std::cerr << "step " << step << " it " << iteration
-                                      << ": " << changed
-                                      << " interface point(s) change branch"
-                                      << std::endl;
-                          if (++branch_rounds > max_branch_rounds)
-                            {
-                              std::ostringstream s;
-                              s << "the loading/unloading branches of "
-                                << changed
-                                << " softening interface point(s) did not "
-                                   "settle at load step "
-                                << step << " (t = " << t << " s) after "
-                                << max_branch_rounds
-                                << " rounds; use more Solver/Static/Load steps";
-                              throw RunError(s.str());
-                            }
                           continue;
                         }
                       if (iteration >= prm.max_newton_iterations)
