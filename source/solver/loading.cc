@@ -2,6 +2,9 @@
 #include <plyfrac/solver/loading.h>
 
 #include <deal.II/base/utilities.h>
+#include <deal.II/lac/vector.h>
+
+#include <algorithm>
 
 namespace plyfrac
 {
@@ -112,6 +115,14 @@ namespace plyfrac
         "by ';', e.g. '1:y:-0.5:ramp(1)': u_component = amplitude (mm) times "
         "the history (constant, ramp(T), triangle(t_peak, t_end), "
         "smoothstep(T) or an expression in t; t in s).");
+      prm.declare_entry(
+        "Pinned points",
+        "",
+        Patterns::Anything(),
+        "Points where displacement components are zero, as 'coordinates : "
+        "components' separated by ';', e.g. '10, 0 : x' (coordinates in mm; "
+        "components x, y, z or several, e.g. 'xy'). Every node at the point "
+        "is held: use it to remove a rigid-body mode.");
       prm.leave_subsection();
 
       prm.enter_subsection("Loads");
@@ -142,6 +153,24 @@ namespace plyfrac
                      "Total force",
                      "Total force (N), spread as a uniform traction "
                      "(MPa) over the patch.");
+      prm.declare_entry("History",
+                        "constant",
+                        Patterns::Anything(),
+                        history_help);
+      prm.leave_subsection();
+      prm.enter_subsection("Boundary traction");
+      prm.declare_entry("Boundary id",
+                        "-1",
+                        Patterns::Integer(-1),
+                        "Boundary id carrying the traction (-1 = none).");
+      prm.declare_entry(
+        "Traction",
+        "0; 0; 0",
+        Patterns::Anything(),
+        "Traction vector (MPa) as expressions in x, y (and z in 3-D; mm), "
+        "one per component separated by ';', e.g. '0; -2*x' (a third "
+        "component is ignored in 2-D). Functions as in deal.II's "
+        "FunctionParser, with if(condition, a, b).");
       prm.declare_entry("History",
                         "constant",
                         Patterns::Anything(),
@@ -235,6 +264,7 @@ namespace plyfrac
             }
           prescribed.push_back(p);
         }
+      parse_pinned_points(prm.get("Pinned points"));
       prm.leave_subsection();
 
       prm.enter_subsection("Loads");
@@ -252,11 +282,101 @@ namespace plyfrac
       patch_force   = parse_vector<dim>(prm, "Loads/Patch load", "Total force");
       patch_history = parse_history(prm, "Loads/Patch load", "History");
       prm.leave_subsection();
+      prm.enter_subsection("Boundary traction");
+      traction_boundary = prm.get_integer("Boundary id");
+      traction          = parse_traction(prm.get("Traction"));
+      traction_history =
+        parse_history(prm, "Loads/Boundary traction", "History");
+      prm.leave_subsection();
       prm.enter_subsection("Body force");
       body_force = parse_vector<dim>(prm, "Loads/Body force", "Force density");
       body_history = parse_history(prm, "Loads/Body force", "History");
       prm.leave_subsection();
       prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    void
+    LoadingParameters<dim>::parse_pinned_points(const std::string &text)
+    {
+      const std::string section = "Boundary conditions";
+      const std::string entry   = "Pinned points";
+      pinned.clear();
+      for (const std::string &item : Utilities::split_string_list(text, ';'))
+        {
+          const auto parts = Utilities::split_string_list(item, ':');
+          if (parts.size() != 2 || parts[1].empty())
+            throw InputError(section,
+                             entry,
+                             "'" + item +
+                               "' is not of the form 'coordinates : "
+                               "components'");
+          std::vector<double> x;
+          try
+            {
+              x = Utilities::string_to_double(
+                Utilities::split_string_list(parts[0]));
+            }
+          catch (...)
+            {}
+          if (x.size() != dim)
+            throw InputError(section,
+                             entry,
+                             "'" + parts[0] + "' is not a point of " +
+                               std::to_string(dim) + " coordinates");
+          Point<dim> p;
+          for (unsigned int d = 0; d < dim; ++d)
+            p[d] = x[d];
+          for (const char c : parts[1])
+            pinned.emplace_back(
+              p, parse_component(std::string(1, c), dim, section, entry));
+        }
+    }
+
+
+
+    template <int dim>
+    std::shared_ptr<FunctionParser<dim>>
+    LoadingParameters<dim>::parse_traction(const std::string &text) const
+    {
+      auto components = Utilities::split_string_list(text, ';');
+      if (components.size() < dim || components.size() > 3)
+        throw InputError("Loads/Boundary traction",
+                         "Traction",
+                         "needs " + std::to_string(dim) +
+                           " expressions separated by ';' in a " +
+                           std::to_string(dim) + "-D model");
+      components.resize(dim);
+      auto function = std::make_shared<FunctionParser<dim>>(dim);
+      try
+        {
+          function->initialize(dim == 2 ? "x,y" : "x,y,z",
+                               components,
+                               std::map<std::string, double>());
+          Vector<double> value(dim);
+          function->vector_value(Point<dim>(), value);
+        }
+      catch (const std::exception &e)
+        {
+          // deal.II's message: keep its "Additional information" only.
+          std::string       why = e.what();
+          const std::string key = "Additional information:";
+          if (why.find(key) != std::string::npos)
+            why = why.substr(why.find(key) + key.size());
+          why = why.substr(0, why.find("Stacktrace"));
+          std::replace(why.begin(), why.end(), '\n', ' ');
+          while (why.find("  ") != std::string::npos)
+            why.erase(why.find("  "), 1);
+          why = Utilities::trim(why);
+          throw InputError("Loads/Boundary traction",
+                           "Traction",
+                           "cannot evaluate '" + text +
+                             "' as expressions in x, y" +
+                             (dim == 3 ? ", z" : "") + ": " + why);
+        }
+      return function;
     }
 
 

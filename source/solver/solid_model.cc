@@ -403,6 +403,7 @@ namespace plyfrac
         }
       for (const auto id : loading.clamped)
         mark(id, ComponentMask(dim, true), -1);
+      mark_pinned_points();
 
       // DoFs (owned, with component) on each boundary id with a Dirichlet
       // condition, for the reactions.
@@ -411,6 +412,50 @@ namespace plyfrac
           if (space->locally_owned_dofs.is_element(dof.first) &&
               dirichlet_dofs.count(dof.first))
             entry.second.push_back(dof);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::mark_pinned_points()
+    {
+      std::vector<types::global_dof_index> dofs;
+      const auto near_cell = [](const auto &cell, const Point<dim> &p) {
+        auto box = cell->bounding_box();
+        box.extend(1e-9 * cell->diameter());
+        return box.point_inside(p);
+      };
+      for (const auto &pin : parameters.loading.pinned)
+        {
+          unsigned int found = 0;
+          for (const auto &cell : space->dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned() && near_cell(cell, pin.first))
+              {
+                const auto &fe = cell->get_fe();
+                dofs.resize(fe.n_dofs_per_cell());
+                cell->get_dof_indices(dofs);
+                const double tolerance = 1e-9 * cell->diameter();
+                for (unsigned int i = 0; i < dofs.size(); ++i)
+                  if (fe.system_to_component_index(i).first == pin.second &&
+                      space->mapping[0]
+                          .transform_unit_to_real_cell(
+                            cell, fe.get_unit_support_points()[i])
+                          .distance(pin.first) < tolerance)
+                    {
+                      dirichlet_dofs[dofs[i]] = -1;
+                      ++found;
+                    }
+              }
+          if (Utilities::MPI::sum(found, comm) == 0)
+            {
+              std::ostringstream where;
+              where << pin.first;
+              throw InputError("Boundary conditions",
+                               "Pinned points",
+                               "no mesh node lies at (" + where.str() + ")");
+            }
+        }
     }
 
 
@@ -1121,13 +1166,9 @@ namespace plyfrac
 
     template <int dim>
     void
-    SolidModel<dim>::setup_loads()
+    SolidModel<dim>::setup_point_load()
     {
       const auto &loading = parameters.loading;
-      initialize_vector(point_load_vector);
-      initialize_vector(patch_load_vector);
-      initialize_vector(body_load_vector);
-
       // Point load on the nearest vertex: every rank proposes its nearest
       // vertex of an owned cell, the globally nearest one wins (ties to the
       // lowest rank).
@@ -1172,6 +1213,79 @@ namespace plyfrac
             }
           point_load_vector.compress(VectorOperation::add);
         }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_traction_load()
+    {
+      const auto &loading = parameters.loading;
+      initialize_vector(traction_load_vector);
+      traction_total = Tensor<1, dim>();
+      if (loading.traction_boundary < 0)
+        return;
+      hp::FEFaceValues<dim>                hp_face(space->mapping,
+                                    space->fe,
+                                    space->face_quadrature,
+                                    update_values | update_JxW_values |
+                                      update_quadrature_points);
+      const FEValuesExtractors::Vector     displacement(0);
+      std::vector<types::global_dof_index> dofs;
+      Vector<double>                       local, value(dim);
+      double                               area = 0.;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                static_cast<int>(cell->face(f)->boundary_id()) ==
+                  loading.traction_boundary)
+              {
+                hp_face.reinit(cell, f);
+                const auto        &fv = hp_face.get_present_fe_values();
+                const unsigned int n  = fv.dofs_per_cell;
+                local.reinit(n);
+                for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+                  {
+                    loading.traction->vector_value(fv.quadrature_point(q),
+                                                   value);
+                    Tensor<1, dim> traction;
+                    for (unsigned int d = 0; d < dim; ++d)
+                      traction[d] = value(d);
+                    const double dA = fv.JxW(q) * thickness_scale();
+                    traction_total += dA * traction;
+                    area += dA;
+                    for (unsigned int i = 0; i < n; ++i)
+                      local(i) += traction * fv[displacement].value(i, q) * dA;
+                  }
+                dofs.resize(n);
+                cell->get_dof_indices(dofs);
+                hanging_constraints.distribute_local_to_global(
+                  local, dofs, traction_load_vector);
+              }
+      traction_load_vector.compress(VectorOperation::add);
+      traction_total = Utilities::MPI::sum(traction_total, comm);
+      if (!(Utilities::MPI::sum(area, comm) > 0.))
+        throw InputError("Loads/Boundary traction",
+                         "Boundary id",
+                         "no boundary face has id " +
+                           std::to_string(loading.traction_boundary));
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_loads()
+    {
+      const auto &loading = parameters.loading;
+      initialize_vector(point_load_vector);
+      initialize_vector(patch_load_vector);
+      initialize_vector(body_load_vector);
+
+      setup_point_load();
+      setup_traction_load();
 
       // Patch and body loads by quadrature.
       hp::FEFaceValues<dim>                hp_face(space->mapping,
@@ -1308,6 +1422,7 @@ namespace plyfrac
       f.add(loading.point_history.value(t), point_load_vector);
       f.add(loading.patch_history.value(t), patch_load_vector);
       f.add(loading.body_history.value(t), body_load_vector);
+      f.add(loading.traction_history.value(t), traction_load_vector);
     }
 
 
@@ -1321,6 +1436,7 @@ namespace plyfrac
         loading.point_history.value(t) * loading.point_force +
         loading.patch_history.value(t) * loading.patch_force;
       total += loading.body_history.value(t) * body_total;
+      total += loading.traction_history.value(t) * traction_total;
       return total;
     }
 

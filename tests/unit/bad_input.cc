@@ -138,6 +138,17 @@ main(int argc, char **argv)
                good + "subsection Finite elements\n"
                       "  set Refined plies = 7\nend\n",
                "Refined plies");
+  expect_error("traction expression with an unknown variable",
+               good + "subsection Loads\n  subsection Boundary traction\n"
+                      "    set Boundary id = 1\n"
+                      "    set Traction = 0; 2*q\n  end\nend\n",
+               "Traction");
+  expect_error("pinned point that is not a mesh node",
+               replace(good,
+                       "  set Clamped = 0\n",
+                       "  set Clamped = 0\n"
+                       "  set Pinned points = 1.2345, 0.1 : y\n"),
+               "Pinned points");
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }

@@ -3,11 +3,13 @@
 
 #include <plyfrac/solver/time_function.h>
 
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
 
+#include <memory>
 #include <vector>
 
 namespace plyfrac
@@ -36,6 +38,9 @@ namespace plyfrac
       /// that is held at zero.
       std::vector<std::pair<dealii::types::boundary_id, unsigned int>> symmetry;
       std::vector<PrescribedDisplacement> prescribed;
+      /// Pinned points: a location (mm) and a component held at zero at
+      /// every node there (to remove a rigid-body mode).
+      std::vector<std::pair<dealii::Point<dim>, unsigned int>> pinned;
 
       // Point load (N) at the mesh vertex nearest to the position (mm).
       dealii::Point<dim>     point_position;
@@ -50,6 +55,12 @@ namespace plyfrac
       dealii::Tensor<1, dim> patch_force;
       TimeFunction           patch_history;
 
+      // Boundary traction (MPa): dim expressions in x, y (, z) (mm) on the
+      // faces of a boundary id, scaled by the history.
+      int                                          traction_boundary = -1;
+      std::shared_ptr<dealii::FunctionParser<dim>> traction;
+      TimeFunction                                 traction_history;
+
       // Body force density (N/mm^3).
       dealii::Tensor<1, dim> body_force;
       TimeFunction           body_history;
@@ -59,6 +70,12 @@ namespace plyfrac
       /// Throws InputError naming the entry.
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+    private:
+      void
+      parse_pinned_points(const std::string &text);
+      std::shared_ptr<dealii::FunctionParser<dim>>
+      parse_traction(const std::string &text) const;
     };
   } // namespace solver
 } // namespace plyfrac

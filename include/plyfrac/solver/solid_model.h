@@ -367,9 +367,9 @@ namespace plyfrac
        * c . u = mean opening (mm) of the process zone, i.e. of the
        * interface points that are softening in their committed state, each
        * measured along its committed opening from the law's origin (along
-       * the face normal if that is zero) and weighted by its area. Writes c (not ghosted,
-       * hanging-node constraints applied) and returns the zone's area
-       * (mm^2, all ranks); 0 and c = 0 if no point is softening. If
+       * the face normal if that is zero) and weighted by its area. Writes c
+       * (not ghosted, hanging-node constraints applied) and returns the zone's
+       * area (mm^2, all ranks); 0 and c = 0 if no point is softening. If
        * @p softening_range is given, it receives the zone's mean effective
        * opening from onset to full damage (mm), the scale of the
        * increments.
@@ -500,6 +500,15 @@ namespace plyfrac
       setup_dof_lists();
       void
       setup_loads();
+      /// Point load vector (nearest vertex) of setup_loads().
+      void
+      setup_point_load();
+      /// Boundary traction vector and its total of setup_loads().
+      void
+      setup_traction_load();
+      /// Zero conditions of the pinned points in setup_dirichlet_dofs().
+      void
+      mark_pinned_points();
 
       /// Value (mm) of each prescribed displacement at time t.
       std::vector<double>
@@ -538,9 +547,12 @@ namespace plyfrac
         std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>>
         reaction_dofs;
 
-      VectorType point_load_vector, patch_load_vector, body_load_vector;
+      VectorType point_load_vector, patch_load_vector, body_load_vector,
+        traction_load_vector;
       /// Total body force at load factor 1 (N).
       dealii::Tensor<1, dim> body_total;
+      /// Total boundary traction force at load factor 1 (N).
+      dealii::Tensor<1, dim> traction_total;
 
       struct ProbeLocation
       {
