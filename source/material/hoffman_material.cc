@@ -352,6 +352,30 @@ namespace plyfrac
 
 
 
+    Matrix6
+    HoffmanMaterial::softening_tangent(const Vector6    &sigma,
+                                       const double      s,
+                                       const FailureMode mode,
+                                       const double      kappa,
+                                       const double      h) const
+    {
+      const double    ds     = softening_factor(kappa, mode, h).second;
+      const Vector6   a      = P * sigma + s * p;
+      const Vector6   Ca     = C * a;
+      const double    sqrt23 = std::sqrt(2. / 3.);
+      Eigen::Matrix2d M;
+      M(0, 0) = a.dot(Ca);
+      M(0, 1) = ds * (-sigma.dot(p) + 2. * s);
+      M(1, 0) = -sqrt23 * a.norm();
+      M(1, 1) = 1.;
+      // L = M^-1 [a^T C; 0]: only the first row enters at dlambda = 0.
+      const double  det = M.determinant();
+      const Vector6 L0  = (M(1, 1) / det) * Ca;
+      return C - Ca * L0.transpose();
+    }
+
+
+
     MaterialResponse
     HoffmanMaterial::return_map(const Vector6       &total_strain_ply,
                                 const MaterialState &old_state,
@@ -383,6 +407,14 @@ namespace plyfrac
           finish_state(new_state, s_n, h);
           response.stress  = sigma_tr;
           response.tangent = C;
+          // A softening point still on its surface (no strain increment
+          // yet, as at the start of a load increment): the tangent of
+          // continued softening, the algorithmic tangent below at dlambda
+          // = 0, so that a Newton predictor sees the crack band soften
+          // instead of reloading elastically. The stress is unchanged.
+          if (old_state.failure_mode != 0 && seq_tr >= s_n * (1. - 1e-6))
+            response.tangent =
+              softening_tangent(sigma_tr, s_n, mode, kappa_n, h);
           return response;
         }
 

@@ -1010,6 +1010,150 @@ namespace plyfrac
 
 
     template <int dim>
+    std::vector<typename SolidModel<dim>::FracturePoint>
+    SolidModel<dim>::fracture_points() const
+    {
+      std::vector<FracturePoint> points;
+      if (!has_material_history())
+        return points;
+      hp::FEValues<dim> hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_quadrature_points | update_JxW_values);
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            inelastic[parameters.geometry.laminate.plies[cell->material_id()]
+                        .material])
+          {
+            bool values_ready = false;
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                const auto &state =
+                  history.committed_state(cell->active_cell_index(), q);
+                if (state.failure_mode == 0 || !(state.band_width > 0.))
+                  continue;
+                if (!values_ready)
+                  {
+                    hp_values.reinit(cell);
+                    values_ready = true;
+                  }
+                const auto &fv = hp_values.get_present_fe_values();
+                points.push_back(
+                  {fv.quadrature_point(q),
+                   cell->material_id(),
+                   fv.JxW(q) * thickness_scale() / state.band_width,
+                   state.failure_mode,
+                   state.fracture_indicator,
+                   state.cracked});
+              }
+          }
+      return points;
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::process_zone_strain(VectorType &c,
+                                         double     *strain_scale) const
+    {
+      c             = 0.;
+      double volume = 0., scale = 0.;
+      if (strain_scale)
+        *strain_scale = 0.;
+      if (!has_material_history())
+        return 0.;
+      hp::FEValues<dim>                    hp_values(space->mapping,
+                                  space->fe,
+                                  space->quadrature,
+                                  update_gradients | update_JxW_values);
+      const FEValuesExtractors::Vector     displacement(0);
+      std::vector<types::global_dof_index> dofs;
+      Vector<double>                       local_c;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            inelastic[parameters.geometry.laminate.plies[cell->material_id()]
+                        .material])
+          {
+            bool any = false;
+            for (unsigned int q = 0; q < n_q_points && !any; ++q)
+              {
+                const auto &state =
+                  history.committed_state(cell->active_cell_index(), q);
+                any = state.failure_mode != 0 &&
+                      state.fracture_indicator < 1. &&
+                      state.plastic_strain.norm() > 0.;
+              }
+            if (!any)
+              continue;
+            hp_values.reinit(cell);
+            const auto        &fv = hp_values.get_present_fe_values();
+            const unsigned int n  = fv.dofs_per_cell;
+            local_c.reinit(n);
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              {
+                const auto &state =
+                  history.committed_state(cell->active_cell_index(), q);
+                if (state.failure_mode == 0 ||
+                    !(state.fracture_indicator < 1.) ||
+                    !(state.plastic_strain.norm() > 0.))
+                  continue;
+                // m . eps_ply = m . T^T eps_global = (T m) . eps_global.
+                const material::Vector6 m =
+                  state.plastic_strain / state.plastic_strain.norm();
+                const material::Vector6 g =
+                  point_rotation[cell->active_cell_index() * n_q_points + q].T *
+                  m;
+                const double weight = fv.JxW(q);
+                volume += weight;
+                scale += weight * std::abs(m.dot(state.plastic_strain));
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    const SymmetricTensor<2, dim> e =
+                      fv[displacement].symmetric_gradient(i, q);
+                    double projection = g(0) * e[0][0] + g(1) * e[1][1];
+                    if (dim == 2)
+                      projection += g(3) * 2. * e[0][1];
+                    else
+                      projection +=
+                        g(2) * e[dim - 1][dim - 1] + g(3) * 2. * e[0][1] +
+                        g(4) * 2. * e[1][dim - 1] + g(5) * 2. * e[dim - 1][0];
+                    local_c(i) += weight * projection;
+                  }
+              }
+            dofs.resize(n);
+            cell->get_dof_indices(dofs);
+            hanging_constraints.distribute_local_to_global(local_c, dofs, c);
+          }
+      c.compress(VectorOperation::add);
+      volume = Utilities::MPI::sum(volume, comm);
+      scale  = Utilities::MPI::sum(scale, comm);
+      if (volume > 0.)
+        {
+          c /= volume;
+          if (strain_scale)
+            *strain_scale = scale / volume;
+        }
+      return volume;
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    SolidModel<dim>::cracked_area_by_ply() const
+    {
+      std::vector<double> area(parameters.geometry.laminate.plies.size(), 0.);
+      for (const auto &p : fracture_points())
+        if (p.cracked)
+          area[p.ply] += p.area;
+      Utilities::MPI::sum(area, comm, area);
+      return area;
+    }
+
+
+
+    template <int dim>
     unsigned int
     SolidModel<dim>::flag_cells_at_failure(const double       threshold,
                                            const unsigned int levels)

@@ -73,7 +73,7 @@ namespace plyfrac
       prm.declare_entry(
         "Path following",
         "none",
-        Patterns::Selection("none|crack opening"),
+        Patterns::Selection("none|crack opening|load point"),
         "'none': the load factor (pseudo-time) follows the load steps. "
         "'crack opening': once some interface point softens, each "
         "increment prescribes the growth of the mean opening (mm) of the "
@@ -81,7 +81,20 @@ namespace plyfrac
         "and the load factor becomes an unknown of Newton (bordered "
         "system), so the run follows a snap-back (the load factor falls "
         "while the crack opens). Statistics and fields are still written "
-        "at the nominal load steps.");
+        "at the nominal load steps. 'load point': displacement control of "
+        "the loads: each load step advances the load point's displacement "
+        "(the mean displacement of the loaded faces along the load, the "
+        "work-conjugate of its total) by Load point displacement / Load "
+        "steps, and the load factor t is solved for (bordered Newton), so "
+        "a spread load follows the structure through its peak and the "
+        "load drops after it. The loads' histories should be linear in t "
+        "(e.g. 't'); Load steps still counts the reports.");
+      prm.declare_entry("Load point displacement",
+                        "0",
+                        Patterns::Double(),
+                        "Path following = load point: displacement (mm) of "
+                        "the load point along the load at the last step "
+                        "(negative to move against the load).");
       prm.declare_entry("Opening increment",
                         "0",
                         Patterns::Double(0.),
@@ -171,16 +184,23 @@ namespace plyfrac
       if (!(end_time > 0.))
         throw InputError("Solver", "End time", "must be positive (s)");
       prm.enter_subsection("Static");
-      load_steps            = prm.get_integer("Load steps");
-      linear_tolerance      = prm.get_double("Linear solver tolerance");
-      linear_solver         = prm.get("Linear solver");
-      max_linear_iterations = prm.get_integer("Max linear iterations");
-      newton_tolerance      = prm.get_double("Newton tolerance");
-      max_newton_iterations = prm.get_integer("Max Newton iterations");
-      max_cutbacks          = prm.get_integer("Max cut-backs");
-      line_search_halvings  = prm.get_integer("Line search");
-      path_following        = prm.get("Path following") == "crack opening";
-      opening_increment     = prm.get_double("Opening increment");
+      load_steps              = prm.get_integer("Load steps");
+      linear_tolerance        = prm.get_double("Linear solver tolerance");
+      linear_solver           = prm.get("Linear solver");
+      max_linear_iterations   = prm.get_integer("Max linear iterations");
+      newton_tolerance        = prm.get_double("Newton tolerance");
+      max_newton_iterations   = prm.get_integer("Max Newton iterations");
+      max_cutbacks            = prm.get_integer("Max cut-backs");
+      line_search_halvings    = prm.get_integer("Line search");
+      path_following          = prm.get("Path following") == "crack opening";
+      load_point_control      = prm.get("Path following") == "load point";
+      load_point_displacement = prm.get_double("Load point displacement");
+      if (load_point_control && load_point_displacement == 0.)
+        throw InputError("Solver/Static",
+                         "Load point displacement",
+                         "must not be zero with Path following = load point "
+                         "(mm)");
+      opening_increment = prm.get_double("Opening increment");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       refinement_threshold = prm.get_double("Failure index threshold");

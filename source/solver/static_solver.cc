@@ -154,27 +154,33 @@ namespace plyfrac
       // residual (and the trial material states) are left at the accepted u.
       VectorType u_base;
       model.initialize_vector(u_base);
-      auto trial_norm = [&](const double alpha) {
+      // In path following the load factor moves along: t = t_base + alpha
+      // dt_line (dt_line = 0 under load control).
+      double t_base = 0., dt_line = 0.;
+      auto   trial_norm = [&](const double alpha) {
         u = u_base;
         u.add(alpha, du);
+        if (dt_line != 0.)
+          t_current = t_base + alpha * dt_line;
         residual_of(t_current);
         const double r = free_residual_norm();
         return (material_statistics.n_failed > 0 || !std::isfinite(r))
-                 ? std::numeric_limits<double>::infinity()
-                 : r;
+                   ? std::numeric_limits<double>::infinity()
+                   : r;
       };
+      // Returns the accepted alpha.
       auto line_search = [&](const double norm) {
         u_base            = u;
         double best_alpha = 1., best = trial_norm(1.), alpha = 1.;
         if (!(best > (1. - 1e-4) * norm))
-          return;
+          return 1.;
         for (unsigned int halving = 0; halving < prm.line_search_halvings;
              ++halving)
           {
             alpha *= 0.5;
             const double r = trial_norm(alpha);
             if (!(r > (1. - 1e-4 * alpha) * norm))
-              return;
+              return alpha;
             if (r < best)
               {
                 best       = r;
@@ -183,6 +189,7 @@ namespace plyfrac
           }
         if (best_alpha != alpha)
           trial_norm(best_alpha);
+        return best_alpha;
       };
 
       // AMG-preconditioned CG or GMRES on K du = rhs; returns the Krylov
@@ -243,7 +250,8 @@ namespace plyfrac
         {
           StepReport<dim> r;
           residual_of(0.);
-          r.reactions = model.reactions(residual);
+          r.reactions      = model.reactions(residual);
+          r.has_load_point = prm.load_point_control;
           u.update_ghost_values();
           r.probes = model.probe_values(u);
           observer.report(model, r, u, v);
@@ -268,6 +276,42 @@ namespace plyfrac
       VectorType opening;
       model.initialize_vector(opening);
       double opening_per_step = prm.opening_increment;
+      // Load-point control (Path following = load point): the same
+      // bordered Newton with c . u the load point's displacement, c =
+      // (f_ext(T) - f_ext(0)) / |F(T) - F(0)| (the mean displacement of a
+      // uniform patch load's faces along the load); each load step
+      // advances it by a fixed amount.
+      const bool   load_point    = prm.load_point_control;
+      const double control_total = prm.load_point_displacement;
+      double       control_done  = 0.;
+      // Load-point control: the load fell to zero (the increment found no
+      // state with a positive load factor): the structure has collapsed
+      // and the run ends at the last converged state.
+      bool       collapsed = false;
+      VectorType load_point_vector;
+      model.initialize_vector(load_point_vector);
+      // Once a process zone exists (softening interface points or crack
+      // bands in the plies), load-point control hands over to its opening,
+      // as in crack-opening path following, so Newton follows the
+      // snap-back of brittle fracture; the load steps still end where the
+      // load point reaches its nominal displacement.
+      if (load_point)
+        {
+          VectorType f_start;
+          model.initialize_vector(f_start);
+          model.external_force(prm.end_time, load_point_vector);
+          model.external_force(0., f_start);
+          load_point_vector -= f_start;
+          const double total =
+            (model.applied_load(prm.end_time) - model.applied_load(0.)).norm();
+          if (!(total > 0.))
+            throw InputError("Solver/Static",
+                             "Path following",
+                             "'load point' needs a load (subsection Loads) "
+                             "that changes with t");
+          load_point_vector /= total;
+          opening = load_point_vector;
+        }
       // Increments in a row redone because they overshot the end of their
       // load step by more than a quarter step (after three, the overshoot
       // is accepted: near a snap-through the load factor may not respond
@@ -438,14 +482,35 @@ namespace plyfrac
             if (!(std::abs(slope) > 0.) || !std::isfinite(slope))
               throw RunError(
                 "path following at load step " + std::to_string(step) +
-                ": the process zone's opening does not respond to the load");
+                (load_point
+                   ? ": the load point's displacement does not respond to "
+                     "the load"
+                   : ": the process zone's opening does not respond to the "
+                     "load"));
             const double dt = (target - opening * u - opening * a) / slope;
-            u += a;
-            u.add(dt, response);
-            t_path += dt;
+            du              = a;
+            du.add(dt, response);
+            if (iteration == 0)
+              {
+                // The first iteration carries the increment of the
+                // constraint: take it whole.
+                u += du;
+                t_path += dt;
+              }
+            else
+              {
+                // Line search on (du, dt): the constraint holds after the
+                // first iteration and c . du = 0, so any alpha keeps it.
+                t_base  = t_path;
+                dt_line = dt;
+                t_path += line_search(norm) * dt;
+                dt_line = 0.;
+              }
             model.apply_dirichlet_values(t_path, u);
           }
-        if (t_path < 0.)
+        if (t_path < 0. && load_point)
+          collapsed = true;
+        else if (t_path < 0.)
           throw RunError("path following at load step " + std::to_string(step) +
                          " unloaded past the initial state (t < 0)");
         return t_path;
@@ -472,6 +537,11 @@ namespace plyfrac
         r.newton_iterations = iterations;
         r.linear_iterations = linear;
         r.progress          = double(step) / prm.load_steps;
+        if (load_point)
+          {
+            r.has_load_point          = true;
+            r.load_point_displacement = load_point_vector * u;
+          }
         return r;
       };
 
@@ -484,7 +554,16 @@ namespace plyfrac
           unsigned int        cuts = 0;
           std::vector<double> residual_norms;
           unsigned int        increments_in_step = 0;
-          while (t_done < t_step - 1e-12 * prm.end_time)
+          const double control_step = control_total * step / prm.load_steps;
+          // The step ends at t_step, or with load-point control where the
+          // load point reaches control_step.
+          const auto step_unfinished = [&]() {
+            if (load_point)
+              return (control_step - control_done) * control_total >
+                     1e-9 * control_total * control_total / prm.load_steps;
+            return t_done < t_step - 1e-12 * prm.end_time;
+          };
+          while (step_unfinished())
             {
               t = std::min(t_done + increment_size, t_step);
               if (t_step - t < 1e-9 * nominal)
@@ -498,8 +577,29 @@ namespace plyfrac
                   std::to_string(max_increments_per_step) + " increments");
               bool   following       = false;
               double softening_range = 0.;
-              if (prm.path_following &&
-                  model.process_zone_opening(opening, &softening_range) > 0.)
+              bool   zone            = false;
+              if (load_point)
+                {
+                  following = true;
+                  // The process zone: softening interface points, else
+                  // crack bands (scale: their mean strain along the
+                  // plastic flow).
+                  double scale = 0.;
+                  zone = model.process_zone_opening(opening, &scale) > 0.;
+                  if (!zone && model.process_zone_strain(opening) > 0.)
+                    {
+                      zone  = true;
+                      scale = std::abs(opening * u);
+                    }
+                  if (zone && !(opening_per_step > 0.))
+                    opening_per_step = scale / 20.;
+                  if (zone && prm.opening_increment == 0.)
+                    opening_per_step =
+                      std::clamp(opening_per_step, scale / 200., scale);
+                }
+              else if (prm.path_following &&
+                       model.process_zone_opening(opening, &softening_range) >
+                         0.)
                 {
                   // Automatic: a twentieth of the zone's softening range
                   // per nominal step to start with; adapted after each
@@ -528,7 +628,44 @@ namespace plyfrac
               residual_norms.clear();
               try
                 {
-                  if (following)
+                  if (load_point)
+                    {
+                      double d = control_total / prm.load_steps *
+                                 increment_size / nominal;
+                      if (std::abs(d) > std::abs(control_step - control_done))
+                        d = control_step - control_done;
+                      if (zone)
+                        d = opening_per_step * increment_size / nominal;
+                      else
+                        opening = load_point_vector;
+                      t = path_increment(
+                        step, d, iteration, linear_iterations, residual_norms);
+                      t_current = t;
+                      if (collapsed)
+                        {
+                          u = u_old;
+                          model.reset_material_state();
+                          t         = t_done;
+                          t_current = t_done;
+                          break;
+                        }
+                      // Aim the next zone increment at about one nominal
+                      // step of the load point.
+                      const double moved =
+                        std::abs(load_point_vector * u - control_done);
+                      if (zone && moved > 0.)
+                        opening_per_step =
+                          std::clamp(d * std::abs(control_total) /
+                                       prm.load_steps / moved,
+                                     0.5 * opening_per_step,
+                                     2. * opening_per_step);
+                      if (debug_newton)
+                        std::cerr << "load point: zone " << zone << " d " << d
+                                  << " moved " << moved << " next "
+                                  << opening_per_step << " size "
+                                  << increment_size / nominal << std::endl;
+                    }
+                  else if (following)
                     {
                       const double d_opening =
                         opening_per_step * increment_size / nominal;
@@ -664,6 +801,8 @@ namespace plyfrac
               summary.newton_iterations += iteration;
               summary.linear_iterations += linear_iterations;
               ++summary.increments;
+              if (load_point)
+                control_done = load_point_vector * u;
               t_done = t;
               if (iteration <= 4)
                 increment_size = std::min(2. * increment_size, nominal);
@@ -689,7 +828,7 @@ namespace plyfrac
               f_int_old = f_int;
               // Increments of path following inside the step (a snap-back
               // lies between two nominal steps) go to the statistics too.
-              if (following && t_done < t_step - 1e-12 * prm.end_time)
+              if (following && step_unfinished())
                 observer.report_increment(model,
                                           step_report(step,
                                                       t,
@@ -698,6 +837,23 @@ namespace plyfrac
                                                       residual_norms));
             }
           summary.steps = step;
+          if (collapsed)
+            {
+              residual_of(t_done);
+              observer.message(
+                "the load fell to zero at load step " + std::to_string(step) +
+                ": the structure carries no load (collapse); the run ends "
+                "at its last converged state");
+              observer.wants_report(step, t_done, true);
+              StepReport<dim> r = step_report(
+                step, t_done, iteration, linear_iterations, residual_norms);
+              r.last = true;
+              u.update_ghost_values();
+              r.probes = model.probe_values(u);
+              observer.report(model, r, u, v);
+              u.zero_out_ghost_values();
+              break;
+            }
           {
             const std::string warning = model.fe_failure_warning(t);
             if (!warning.empty())

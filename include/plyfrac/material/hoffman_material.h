@@ -225,6 +225,15 @@ namespace plyfrac
       }
 
     private:
+      /// The algorithmic tangent at dlambda = 0 of a softening point on its
+      /// surface (stress @p sigma in the ply frame, softening factor @p s,
+      /// internal variable @p kappa, band width @p h in mm).
+      Matrix6
+                        softening_tangent(const Vector6    &sigma,
+                                          const double      s,
+                                          const FailureMode mode,
+                                          const double      kappa,
+                                          const double      h) const;
       HoffmanParameters parameters;
       Matrix6           C;
       Matrix6           S;

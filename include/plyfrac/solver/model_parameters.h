@@ -44,6 +44,10 @@ namespace plyfrac
       unsigned int line_search_halvings = 4;
       /// Crack-opening path following once a process zone exists.
       bool path_following = false;
+      /// Displacement control of the loads (Path following = load point).
+      bool load_point_control = false;
+      /// Load point displacement at the last step (mm).
+      double load_point_displacement = 0.;
       /// Mean opening growth of the process zone per increment (mm); 0 =
       /// automatic.
       double opening_increment = 0.;

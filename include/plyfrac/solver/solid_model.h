@@ -341,6 +341,32 @@ namespace plyfrac
       std::string
       fe_failure_warning(const double t) const;
 
+      /// A ply material point that has begun to soften (a crack band).
+      struct FracturePoint
+      {
+        /// Location (mm) and ply index.
+        dealii::Point<dim> location;
+        unsigned int       ply;
+        /// Crack area (mm^2) the point stands for once cracked: its
+        /// volume (mm^3, the 2-D width included) over its band width.
+        double area;
+        /// material::FailureMode of the softening, fracture indicator (0
+        /// at the peak, 1 fully softened) and whether it passed the crack
+        /// limit.
+        unsigned int failure_mode;
+        double       fracture_indicator;
+        bool         cracked;
+      };
+
+      /// The committed softening points of the locally owned cells.
+      std::vector<FracturePoint>
+      fracture_points() const;
+
+      /// Cracked area (mm^2, all ranks) of each ply: the crack areas of
+      /// its points that passed the crack limit.
+      std::vector<double>
+      cracked_area_by_ply() const;
+
       /// One quadrature point of an interface face with a history.
       struct InterfacePoint
       {
@@ -377,6 +403,20 @@ namespace plyfrac
       double
       process_zone_opening(VectorType &c,
                            double     *softening_range = nullptr) const;
+
+      /**
+       * Path following in the ply material: the linear functional c with
+       * c . u = mean strain (dimensionless) of the crack bands, i.e. of the
+       * ply points that soften in their committed state (fracture
+       * indicator below 1), each measured along its committed plastic
+       * strain direction (ply frame, unit) and weighted by its volume.
+       * Writes c like process_zone_opening() and returns the bands' volume
+       * (mm^3, all ranks); 0 and c = 0 if no point softens. If @p
+       * strain_scale is given, it receives the bands' mean strain along
+       * that direction (the scale of the increments).
+       */
+      double
+      process_zone_strain(VectorType &c, double *strain_scale = nullptr) const;
 
       /// True if some cells carry FE_DGQ (a DE region exists).
       bool

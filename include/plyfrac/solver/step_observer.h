@@ -36,6 +36,10 @@ namespace plyfrac
       double dissipated_energy = 0.;
       /// Area of interlaminar faces past onset (mm^2; x width in 2-D).
       double delaminated_area = 0.;
+      /// Static runs with Path following = load point: the load point's
+      /// displacement along the load (mm); else not set.
+      bool   has_load_point          = false;
+      double load_point_displacement = 0.;
       /// Material points on the plastic or softening branch in the step.
       unsigned int plastic_points    = 0;
       unsigned int newton_iterations = 0;
