@@ -203,6 +203,8 @@ namespace plyfrac
           for (unsigned int p = 0; p < r.probes.size(); ++p)
             for (unsigned int d = 0; d < dim; ++d)
               s << ",probe" << p << "_u" << axes[d] << "_mm";
+          for (unsigned int k = 0; k < r.cracked_area.size(); ++k)
+            s << ",cracked_area_ply" << k << "_mm2";
           if (r.has_load_point)
             s << ",load_point_displacement_mm";
           s << ",newton_iterations,linear_iterations\n";
@@ -221,6 +223,8 @@ namespace plyfrac
       for (const auto &p : r.probes)
         for (unsigned int d = 0; d < dim; ++d)
           s << ',' << p[d];
+      for (const double a : r.cracked_area)
+        s << ',' << a;
       if (r.has_load_point)
         s << ',' << r.load_point_displacement;
       s << ',' << r.newton_iterations << ',' << r.linear_iterations << '\n';

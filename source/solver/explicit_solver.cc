@@ -179,8 +179,10 @@ namespace plyfrac
         r.applied_load      = model.applied_load(t);
         r.dissipated_energy = model.dissipated_energy();
         r.delaminated_area  = model.interface_statistics()[1];
-        r.plastic_points    = plastic_points;
-        r.reactions         = model.reactions(residual);
+        if (model.has_material_history())
+          r.cracked_area = model.cracked_area_by_ply();
+        r.plastic_points = plastic_points;
+        r.reactions      = model.reactions(residual);
         if (observer.wants_fields() || r.last)
           {
             u.update_ghost_values();

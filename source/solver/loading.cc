@@ -5,6 +5,8 @@
 #include <deal.II/lac/vector.h>
 
 #include <algorithm>
+#include <iostream>
+#include <sstream>
 
 namespace plyfrac
 {
@@ -350,6 +352,10 @@ namespace plyfrac
                            std::to_string(dim) + "-D model");
       components.resize(dim);
       auto function = std::make_shared<FunctionParser<dim>>(dim);
+      // muParser's own report of a parse error goes to std::cerr: keep it
+      // there only as part of our message.
+      std::ostringstream muted;
+      std::streambuf    *cerr_buffer = std::cerr.rdbuf(muted.rdbuf());
       try
         {
           function->initialize(dim == 2 ? "x,y" : "x,y,z",
@@ -357,9 +363,11 @@ namespace plyfrac
                                std::map<std::string, double>());
           Vector<double> value(dim);
           function->vector_value(Point<dim>(), value);
+          std::cerr.rdbuf(cerr_buffer);
         }
       catch (const std::exception &e)
         {
+          std::cerr.rdbuf(cerr_buffer);
           // deal.II's message: keep its "Additional information" only.
           std::string       why = e.what();
           const std::string key = "Additional information:";

@@ -252,6 +252,8 @@ namespace plyfrac
           residual_of(0.);
           r.reactions      = model.reactions(residual);
           r.has_load_point = prm.load_point_control;
+          if (model.has_material_history())
+            r.cracked_area = model.cracked_area_by_ply();
           u.update_ghost_values();
           r.probes = model.probe_values(u);
           observer.report(model, r, u, v);
@@ -529,6 +531,8 @@ namespace plyfrac
         r.internal_energy   = W_int;
         r.dissipated_energy = model.dissipated_energy();
         r.delaminated_area  = model.interface_statistics()[1];
+        if (model.has_material_history())
+          r.cracked_area = model.cracked_area_by_ply();
         r.plastic_points    = material_statistics.n_plastic;
         r.newton_residuals  = residual_norms;
         r.external_work     = W_ext;
