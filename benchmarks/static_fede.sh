@@ -1,0 +1,43 @@
+#!/bin/bash
+# Quasi-static FE/DE solver figures (issue 6, item 6) on the seed's bend
+# (prm/bend_120.prm: 1152 Q2 DG cells, 20 736 DoFs, whole bend DE):
+# Newton iterations per load step, us per DoF per Krylov (GMRES + ML AMG)
+# iteration or per direct (KLU) solve, and assembly us per cell and Newton
+# iteration (tangent, residual and the bordering's tangent action).
+#  - elastic part: load-point control to 0.4 mm in 20 steps (below the peak);
+#  - through the peak: the whole prm (to the collapse), direct solver only.
+# Usage: benchmarks/static_fede.sh [build folder, default build]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+build="$(cd "${1:-$here/../build}" && pwd)"
+prm="$here/../prm/bend_120.prm"
+work="$(mktemp -d)"
+cd "$work"
+figures() {
+  # $1: plyfrac's terminal output
+  awk -v cells=1152 '
+    /^Static:/ { for (i = 1; i <= NF; ++i) {
+                   if ($(i+1) ~ /^load/) steps = $i;
+                   if ($(i+1) ~ /^Newton/) newton = $i } }
+    /^Linear solver:/ { us = $3; for (i = 1; i <= NF; ++i) if ($i == "assembly") assembly = $(i+1) }
+    /^Wall time/ { wall = $3 }
+    END { printf "  %d load steps, %.2f Newton iterations per step, %s us per DoF per linear iteration, assembly %.0f us per cell per Newton iteration, wall %s s\n",
+                 steps, newton / steps, us, assembly / (newton * cells) * 1e6, wall }' "$1"
+}
+for solver in direct GMRES; do
+  sed -e "s#output/bend_120#$work/out_$solver#" \
+      -e "s#Load steps              = 60#Load steps              = 20#" \
+      -e "s#Load point displacement = 1.2#Load point displacement = 0.4#" \
+      -e "s#Linear solver           = direct#Linear solver           = $solver#" \
+      "$prm" > elastic_$solver.prm
+  echo "== bend, elastic part (0.4 mm, 20 steps), linear solver $solver"
+  "$build/plyfrac" elastic_$solver.prm > log_$solver.txt
+  grep -E "^Static|^Linear" log_$solver.txt | sed 's/^/  /'
+  figures log_$solver.txt
+done
+echo "== bend, the whole prm (through the peak to the collapse), direct"
+sed -e "s#output/bend_120#$work/out_full#" "$prm" > full.prm
+"$build/plyfrac" full.prm > log_full.txt
+grep -E "^Static|^Linear|collapse" log_full.txt | sed 's/^/  /'
+figures log_full.txt
+rm -rf "$work"
