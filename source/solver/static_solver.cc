@@ -550,6 +550,22 @@ namespace plyfrac
       };
 
 
+      // A report with the probes and the (ghosted) displacement.
+      auto full_report = [&](const unsigned int         step,
+                             const double               t,
+                             const bool                 last,
+                             const unsigned int         iterations,
+                             const unsigned int         linear,
+                             const std::vector<double> &residual_norms) {
+        StepReport<dim> r =
+          step_report(step, t, iterations, linear, residual_norms);
+        r.last = last;
+        u.update_ghost_values();
+        r.probes = model.probe_values(u);
+        observer.report(model, r, u, v);
+        u.zero_out_ghost_values();
+      };
+
       for (unsigned int step = 1; step <= prm.load_steps; ++step)
         {
           const double        t_step    = prm.end_time * step / prm.load_steps;
@@ -848,14 +864,13 @@ namespace plyfrac
                 "the load fell to zero at load step " + std::to_string(step) +
                 ": the structure carries no load (collapse); the run ends "
                 "at its last converged state");
-              observer.wants_report(step, t_done, true);
-              StepReport<dim> r = step_report(
-                step, t_done, iteration, linear_iterations, residual_norms);
-              r.last = true;
-              u.update_ghost_values();
-              r.probes = model.probe_values(u);
-              observer.report(model, r, u, v);
-              u.zero_out_ghost_values();
+              if (observer.wants_report(step, t_done, true))
+                full_report(step,
+                            t_done,
+                            true,
+                            iteration,
+                            linear_iterations,
+                            residual_norms);
               break;
             }
           {
@@ -866,15 +881,8 @@ namespace plyfrac
 
           const bool last = (step == prm.load_steps);
           if (observer.wants_report(step, t, last))
-            {
-              StepReport<dim> r = step_report(
-                step, t, iteration, linear_iterations, residual_norms);
-              r.last = last;
-              u.update_ghost_values();
-              r.probes = model.probe_values(u);
-              observer.report(model, r, u, v);
-              u.zero_out_ghost_values();
-            }
+            full_report(
+              step, t, last, iteration, linear_iterations, residual_norms);
 
           // Split cells ahead of cracks; the history and u move along.
           if (!last && model.refine_ahead_of_cracks(step, {&u}))

@@ -20,34 +20,7 @@ namespace
   double
   peak_load(const std::string &refined_plies)
   {
-    const std::string text =
-      "set Dimension = 2\nset Plane assumption = plane strain\n"
-      "subsection Geometry\n  set Stacking sequence = 0/0\n"
-      "  set Ply thicknesses = 1\n  set Ply materials = IM7-8552\n"
-      "  set Cells per ply = 2\n  set Width = 1\n"
-      "  set End faces by ply = true\n"
-      "  subsection Laminate\n    set Length = 30\n"
-      "    set Cells along length = 120\n  end\nend\n"
-      "subsection Materials\n  set Names = IM7-8552\n"
-      "  subsection IM7-8552\n    set E11 = 171420\n    set E22 = 9080\n"
-      "    set E33 = 9080\n    set G12 = 5290\n    set G13 = 5290\n"
-      "    set G23 = 2977\n    set nu12 = 0.32\n    set nu13 = 0.32\n"
-      "    set nu23 = 0.525\n    set Density = 1.57e-9\n  end\nend\n"
-      "subsection Finite elements\n  set Degree = 2\n"
-      "  set Refined plies = " +
-      refined_plies +
-      "\nend\n"
-      "subsection Discrete elements\n  set Region = all\n"
-      "  subsection Interlaminar\n    set Law = bilinear\n"
-      "    set Initial crack min = 0, 0.9\n"
-      "    set Initial crack max = 12, 1.1\n  end\nend\n"
-      "subsection Boundary conditions\n  set Symmetry = 11:x, 13:x\n"
-      "  set Prescribed displacement = 10:y:-1:t; 12:y:1:t\nend\n"
-      "subsection Solver\n  set Type = static\n  set End time = 0.35\n"
-      "  subsection Static\n    set Load steps = 35\n"
-      "    set Max Newton iterations = 30\n"
-      "    set Linear solver = direct\n"
-      "    set Path following = crack opening\n  end\nend\n";
+    const std::string     text = small_dcb_text(0.35, 35, refined_plies);
     solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder(true);
