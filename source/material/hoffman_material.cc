@@ -31,6 +31,32 @@ namespace plyfrac
         double  r1 = 0.;
         double  r2 = 0.;
       };
+
+      /**
+       * Algorithmic tangent D_ct of the return map at iterate @p x (design.md
+       * section 3), from linearising (C^-1 + dlambda P) sigma + dlambda s p =
+       * e, r1 = 0, r2 = 0; at dlambda = 0 (Q = C) the tangent of continued
+       * softening from a point on its surface.
+       */
+      Matrix6
+      algorithmic_tangent(const Iterate &x, const Matrix6 &P, const Vector6 &p)
+      {
+        const Vector6   Qa  = x.Q * x.a;
+        const Vector6   Qp  = x.Q * p;
+        const Vector6   PQa = P * Qa;
+        const Vector6   PQp = P * Qp;
+        const double    c   = sqrt_2_3 * x.dlambda / x.norm_a;
+        Eigen::Matrix2d M;
+        M(0, 0) = x.a.dot(Qa);
+        M(0, 1) = x.ds * (x.dlambda * x.a.dot(Qp) - x.sigma.dot(p) + 2. * x.s);
+        M(1, 0) = -sqrt_2_3 * x.norm_a + c * x.a.dot(PQa);
+        M(1, 1) = 1. + c * x.ds * (x.dlambda * x.a.dot(PQp) - x.a.dot(p));
+        Eigen::Matrix<double, 2, 6> rhs;
+        rhs.row(0) = Qa.transpose();                  // a^T Q (Q symmetric)
+        rhs.row(1) = c * (x.Q * P * x.a).transpose(); // c a^T P Q
+        const Eigen::Matrix<double, 2, 6> L = M.inverse() * rhs;
+        return x.Q - Qa * L.row(0) - x.dlambda * x.ds * Qp * L.row(1);
+      }
     } // namespace
 
 
@@ -359,19 +385,14 @@ namespace plyfrac
                                        const double      kappa,
                                        const double      h) const
     {
-      const double    ds     = softening_factor(kappa, mode, h).second;
-      const Vector6   a      = P * sigma + s * p;
-      const Vector6   Ca     = C * a;
-      const double    sqrt23 = std::sqrt(2. / 3.);
-      Eigen::Matrix2d M;
-      M(0, 0) = a.dot(Ca);
-      M(0, 1) = ds * (-sigma.dot(p) + 2. * s);
-      M(1, 0) = -sqrt23 * a.norm();
-      M(1, 1) = 1.;
-      // L = M^-1 [a^T C; 0]: only the first row enters at dlambda = 0.
-      const double  det = M.determinant();
-      const Vector6 L0  = (M(1, 1) / det) * Ca;
-      return C - Ca * L0.transpose();
+      Iterate x;
+      x.s      = s;
+      x.ds     = softening_factor(kappa, mode, h).second;
+      x.Q      = C;
+      x.sigma  = sigma;
+      x.a      = P * sigma + s * p;
+      x.norm_a = x.a.norm();
+      return algorithmic_tangent(x, P, p);
     }
 
 
@@ -652,22 +673,7 @@ namespace plyfrac
           return response;
         }
 
-      // Algorithmic tangent (design.md section 3).
-      const Vector6   Qa  = x.Q * x.a;
-      const Vector6   Qp  = x.Q * p;
-      const Vector6   PQa = P * Qa;
-      const Vector6   PQp = P * Qp;
-      const double    c   = sqrt_2_3 * x.dlambda / x.norm_a;
-      Eigen::Matrix2d M;
-      M(0, 0) = x.a.dot(Qa);
-      M(0, 1) = x.ds * (x.dlambda * x.a.dot(Qp) - x.sigma.dot(p) + 2. * x.s);
-      M(1, 0) = -sqrt_2_3 * x.norm_a + c * x.a.dot(PQa);
-      M(1, 1) = 1. + c * x.ds * (x.dlambda * x.a.dot(PQp) - x.a.dot(p));
-      Eigen::Matrix<double, 2, 6> rhs;
-      rhs.row(0) = Qa.transpose();                  // a^T Q (Q symmetric)
-      rhs.row(1) = c * (x.Q * P * x.a).transpose(); // c a^T P Q
-      const Eigen::Matrix<double, 2, 6> L = M.inverse() * rhs;
-      response.tangent = x.Q - Qa * L.row(0) - x.dlambda * x.ds * Qp * L.row(1);
+      response.tangent = algorithmic_tangent(x, P, p);
       response.stress  = x.sigma;
 
       new_state                   = old_state;

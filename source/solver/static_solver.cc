@@ -246,19 +246,6 @@ namespace plyfrac
         return control.last_step();
       };
 
-      if (observer.wants_report(0, 0., false))
-        {
-          StepReport<dim> r;
-          residual_of(0.);
-          r.reactions      = model.reactions(residual);
-          r.has_load_point = prm.load_point_control;
-          if (model.has_material_history())
-            r.cracked_area = model.cracked_area_by_ply();
-          u.update_ghost_values();
-          r.probes = model.probe_values(u);
-          observer.report(model, r, u, v);
-          u.zero_out_ghost_values();
-        }
 
       // Force scale of the Newton tolerance: the largest force norm of the
       // run so far (a fully separated body carries almost no force).
@@ -566,6 +553,13 @@ namespace plyfrac
         u.zero_out_ghost_values();
       };
 
+      // The initial state (after the input checks above).
+      if (observer.wants_report(0, 0., false))
+        {
+          residual_of(0.);
+          full_report(0, 0., false, 0, 0, {});
+        }
+
       for (unsigned int step = 1; step <= prm.load_steps; ++step)
         {
           const double        t_step    = prm.end_time * step / prm.load_steps;
@@ -650,14 +644,18 @@ namespace plyfrac
                 {
                   if (load_point)
                     {
-                      double d = control_total / prm.load_steps *
-                                 increment_size / nominal;
-                      if (std::abs(d) > std::abs(control_step - control_done))
-                        d = control_step - control_done;
-                      if (zone)
-                        d = opening_per_step * increment_size / nominal;
-                      else
-                        opening = load_point_vector;
+                      // The zone's growth, or the load point's, not past
+                      // the end of the step.
+                      double d = opening_per_step * increment_size / nominal;
+                      if (!zone)
+                        {
+                          opening = load_point_vector;
+                          d = control_total / prm.load_steps * increment_size /
+                              nominal;
+                          if (std::abs(d) >
+                              std::abs(control_step - control_done))
+                            d = control_step - control_done;
+                        }
                       t = path_increment(
                         step, d, iteration, linear_iterations, residual_norms);
                       t_current = t;
