@@ -129,6 +129,37 @@ namespace plyfrac_tests
       return run.model_3d;
   }
   /**
+   * A coarse version of the bend of prm/bend_120.prm for solver
+   * comparisons: [0_4/90_4/0_4] T300/1034-C with each group of four plies
+   * one 1 mm discrete element (stacking [0/90/0]), 24 x 3 Q2 DG cells,
+   * plane strain, bilinear interlaminar law, base clamped, a patch load of
+   * -1 N per unit t on the top end face; @p solver is the text of
+   * subsection Solver.
+   */
+  inline std::string
+  coarse_bend_text(const std::string &solver)
+  {
+    return "set Dimension = 2\nset Plane assumption = plane strain\n"
+           "subsection Geometry\n  set Type = bend\n"
+           "  set Stacking sequence = [0/90/0]\n"
+           "  set Ply thicknesses = 1\n  set Cells per ply = 1\n"
+           "  set Width = 10\n  subsection Bend\n    set Inner radius = 10\n"
+           "    set Arc angle = 120\n    set Cells along arc = 24\n  end\n"
+           "end\n"
+           "subsection Materials\n  subsection T300-1034C\n"
+           "    set Model = Hoffman\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = 2\nend\n"
+           "subsection Discrete elements\n  set Region = all\n"
+           "  subsection Interlaminar\n    set Law = bilinear\n  end\nend\n"
+           "subsection Boundary conditions\n  set Clamped = 0\nend\n"
+           "subsection Loads\n  subsection Patch load\n"
+           "    set Boundary id = 1\n    set Total force = 0, -1\n"
+           "    set History = t\n  end\nend\n"
+           "subsection Solver\n" +
+           solver + "end\n";
+  }
+
+  /**
    * The small IM7/8552 DCB of mpi/dcb and application/dcb_hanging: two 1
    * mm arms (plane strain, width 1 mm), 30 mm long, starter crack a0 = 12
    * mm, Q2 DG cells of 0.25 x 0.5 mm, bilinear law, arm ends pulled apart

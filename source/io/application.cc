@@ -118,6 +118,15 @@ namespace plyfrac
             out << "Explicit: " << s.steps << " steps of " << s.time_step
                 << " s (estimated stable step "
                 << s.estimated_critical_time_step << " s)" << std::endl;
+            if (s.load_point_control)
+              out << "Quasi-static: peak load " << s.peak_load
+                  << " N at a load point displacement of "
+                  << s.peak_load_point_displacement
+                  << " mm; kinetic energy there "
+                  << 100. * s.kinetic_ratio_at_peak
+                  << " % of the internal energy"
+                  << (s.collapsed ? "; ended at the collapse" : "")
+                  << std::endl;
             if (root)
               print_summary(writer.last_report(), terminal);
             if (run.output.print_timing)

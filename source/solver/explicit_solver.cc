@@ -1,5 +1,6 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/explicit_solver.h>
+#include <plyfrac/solver/load_point_control.h>
 
 #include <deal.II/base/timer.h>
 
@@ -20,8 +21,9 @@ namespace plyfrac
       // The Rayleigh quotient of the power iteration approaches lambda_max
       // from below; 1.1 lambda covers its under-estimate after a few dozen
       // iterations (checked against a converged iteration in the tests).
-      const double lambda =
-        1.1 * model.max_eigenvalue_estimate(power_iterations);
+      const double lambda = 1.1 *
+                            model.max_eigenvalue_estimate(power_iterations) /
+                            model.parameters.solver.mass_scaling;
       const double omega = std::sqrt(lambda);
       const double xi    = 0.5 * model.parameters.solver.rayleigh_beta * omega;
       return 2. / omega * (std::sqrt(1. + xi * xi) - xi);
@@ -35,6 +37,7 @@ namespace plyfrac
     {
       const SolverParameters &prm = model.parameters.solver;
       ExplicitSummary         summary;
+      model.use_secant_face_symmetry(true);
       summary.estimated_critical_time_step =
         estimate_critical_time_step(model, prm.power_iterations);
       double dt = prm.time_step > 0.
@@ -54,7 +57,8 @@ namespace plyfrac
       dt                = prm.end_time / n_steps;
       summary.time_step = dt;
 
-      const VectorType &M = model.lumped_mass();
+      VectorType M = model.lumped_mass();
+      M *= prm.mass_scaling;
       VectorType u, u_old, v, a, f_int, f_int_old, f_ext, f_ext_old, f_damp,
         residual, du, v_full, kv;
       // Work vectors, re-created on every mesh change; u and v carry the
@@ -74,6 +78,9 @@ namespace plyfrac
       model.initialize_vector(v);
       for (VectorType *x : work)
         model.initialize_vector(*x);
+
+      LoadPointControl<dim> control(model, prm);
+      summary.load_point_control = control.active();
 
       // Initial state: at rest, Dirichlet values of t = 0.
       double t = 0.;
@@ -99,7 +106,7 @@ namespace plyfrac
           }
         model.commit_material_state();
         plastic_points = statistics.n_plastic;
-        model.external_force(time, f_ext);
+        model.external_force(control.active() ? 0. : time, f_ext);
       };
       unsigned int n_local = u.locally_owned_size();
       const auto  &weight  = model.energy_weights();
@@ -115,8 +122,13 @@ namespace plyfrac
               model.is_dirichlet_local(k) ? 0. : -r / M.local_element(k);
           }
         model.hanging_constraints.distribute(a);
+        // The load factor that keeps the load point on its path at the
+        // next step (the time of that step is t + dt).
+        if (control.active())
+          control.apply(t + dt, dt, u, v, a, f_ext, residual);
       };
 
+      control.setup(M, 1.);
       compute_forces(t, 0);
       f_damp = 0.;
       compute_acceleration();
@@ -176,7 +188,13 @@ namespace plyfrac
       };
 
       auto full_report = [&](StepReport<dim> &r) {
-        r.applied_load      = model.applied_load(t);
+        r.applied_load =
+          model.applied_load(control.active() ? control.load_factor() : t);
+        if (control.active())
+          {
+            r.has_load_point          = true;
+            r.load_point_displacement = control.displacement(u);
+          }
         r.dissipated_energy = model.dissipated_energy();
         r.delaminated_area  = model.interface_statistics()[1];
         if (model.has_material_history())
@@ -211,7 +229,11 @@ namespace plyfrac
           full_report(r0);
       }
 
-      Timer timer;
+      // Largest load factor so far (load-point control).
+      double peak_factor = 0.;
+      // Load factor after the low-pass filter of the quasi-static control.
+      double filtered_load = 0.;
+      Timer  timer;
       timer.start();
       for (unsigned int step = 1; step <= n_steps; ++step)
         {
@@ -250,7 +272,59 @@ namespace plyfrac
           compute_acceleration();
           update_energies();
 
-          const bool      last       = (step == n_steps);
+          // Load-point control: track the peak, stop at the collapse.
+          bool collapsed = false;
+          if (control.active())
+            {
+              const double raw = control.load_factor();
+              filtered_load =
+                prm.load_filter_time > 0.
+                  ? filtered_load + std::min(1., dt / prm.load_filter_time) *
+                                      (raw - filtered_load)
+                  : raw;
+              // Past the ramp, kinetic energy comparable to the internal
+              // energy means the structure no longer follows its load
+              // quasi-statically.
+              const bool dynamic = prm.kinetic_energy_limit > 0. &&
+                                   t > prm.load_point_ramp_time &&
+                                   E_kin > prm.kinetic_energy_limit * E_int;
+              if (!dynamic && filtered_load > peak_factor)
+                {
+                  peak_factor       = filtered_load;
+                  summary.peak_load = model.applied_load(peak_factor).norm();
+                  summary.peak_load_point_displacement =
+                    control.displacement(u);
+                  summary.kinetic_ratio_at_peak =
+                    E_int > 0. ? E_kin / E_int : 0.;
+                }
+              // Not during the first tenth of the path, where the load
+              // starts from zero.
+              const bool unloaded =
+                prm.collapse_fraction > 0. && peak_factor > 0. &&
+                std::abs(control.path(t)) >
+                  0.1 * std::abs(prm.explicit_load_point_displacement) &&
+                filtered_load < prm.collapse_fraction * peak_factor;
+              collapsed = dynamic || unloaded;
+              if (collapsed)
+                {
+                  summary.collapsed = true;
+                  std::ostringstream m;
+                  if (dynamic)
+                    m << "the kinetic energy reached "
+                      << 100. * prm.kinetic_energy_limit
+                      << " % of the internal energy at step " << step
+                      << " (t = " << t
+                      << " s): the structure fails dynamically (collapse); "
+                         "the quasi-static run ends here";
+                  else
+                    m << "the load fell below " << 100. * prm.collapse_fraction
+                      << " % of its peak at step " << step << " (t = " << t
+                      << " s): the structure carries no load (collapse); the "
+                         "run ends here";
+                  observer.message(m.str());
+                }
+            }
+          const bool      last       = (step == n_steps) || collapsed;
           StepReport<dim> r          = make_report(step, last);
           const double    mechanical = r.kinetic_energy + r.internal_energy;
           max_work                   = std::max(max_work, std::abs(W_ext));
@@ -287,6 +361,11 @@ namespace plyfrac
                 observer.message(warning);
             }
 
+          if (collapsed)
+            {
+              n_steps = step;
+              break;
+            }
           // Split cells ahead of cracks: u and v move to the new mesh, the
           // forces and the stable step are computed again.
           if (!last && model.refine_ahead_of_cracks(step, {&u, &v}))
@@ -296,8 +375,9 @@ namespace plyfrac
               for (VectorType *x : work)
                 model.initialize_vector(*x);
               n_local = u.locally_owned_size();
-              compute_forces(t, step);
-              compute_acceleration();
+              M       = model.lumped_mass();
+              M *= prm.mass_scaling;
+              control.setup(M, 1.);
               const double critical =
                 estimate_critical_time_step(model, prm.power_iterations);
               summary.estimated_critical_time_step =
@@ -310,6 +390,8 @@ namespace plyfrac
               n_steps           = step + left;
               dt                = (prm.end_time - t) / left;
               summary.time_step = std::min(summary.time_step, dt);
+              compute_forces(t, step);
+              compute_acceleration();
               ++summary.refinements;
               std::ostringstream m;
               m << "Refined ahead of cracks after step " << step << ": "

@@ -63,6 +63,9 @@ namespace plyfrac
       FullMatrix<double>          local_K;
       std::vector<Tensor<1, dim>> jumps;
       std::vector<Tensor<1, dim>> mean_traction;
+      // d({sigma} n)/du_j of the consistency term: the elastic traction
+      // less the sides' plastic correction (cell_tangent_correction).
+      std::vector<Tensor<1, dim>> consistency_traction;
       material::InterfaceState    scratch;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -110,6 +113,38 @@ namespace plyfrac
                   : cell->neighbor_of_neighbor(f_no);
               const double h = std::min(width_across(cell, f_no),
                                         width_across(neighbor, neighbor_face));
+              // The consistency flux of the residual takes the material
+              // stress: the sides' mean plastic correction is removed.
+              // The residual of internal_force() (update_states) uses the
+              // material stress in the consistency flux: the sides' mean
+              // plastic correction is removed (its derivative enters the
+              // tangent through cell_tangent_correction).
+              SymmetricTensor<2, dim> stress_correction;
+              if (update_states && cell_stress_correction.size() ==
+                                     triangulation.n_active_cells())
+                stress_correction =
+                  0.5 * (cell_stress_correction[cell->active_cell_index()] +
+                         cell_stress_correction[neighbor->active_cell_index()]);
+              // The symmetry term of faces next to inelastic plies: see
+              // use_secant_face_symmetry().
+              const bool inelastic_face =
+                inelastic[parameters.geometry.laminate
+                            .plies[cell->material_id()]
+                            .material] ||
+                inelastic[parameters.geometry.laminate
+                            .plies[neighbor->material_id()]
+                            .material];
+              double symmetry_weight = 1.;
+              if (inelastic_face && (update_states || want_matrix))
+                {
+                  if (!secant_face_symmetry)
+                    symmetry_weight = 0.;
+                  else if (cell_symmetry_weight.size() ==
+                           triangulation.n_active_cells())
+                    symmetry_weight = std::min(
+                      cell_symmetry_weight[cell->active_cell_index()],
+                      cell_symmetry_weight[neighbor->active_cell_index()]);
+                }
 
               // Interlaminar faces with a law carry a history per point.
               const bool interlaminar =
@@ -151,6 +186,21 @@ namespace plyfrac
                 local_K.reinit(n, n);
               jumps.resize(n);
               mean_traction.resize(n);
+              consistency_traction.resize(n);
+              const std::vector<SymmetricTensor<2, dim>>
+                *tangent_correction[2] = {nullptr, nullptr};
+              if (want_matrix && cell_tangent_correction.size() ==
+                                   triangulation.n_active_cells())
+                {
+                  const auto &c0 =
+                    cell_tangent_correction[cell->active_cell_index()];
+                  const auto &c1 =
+                    cell_tangent_correction[neighbor->active_cell_index()];
+                  if (c0.size() == n0)
+                    tangent_correction[0] = &c0;
+                  if (c1.size() == n - n0)
+                    tangent_correction[1] = &c1;
+                }
               for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
                 {
                   const Tensor<1, dim> normal = s0.normal_vector(q);
@@ -166,7 +216,15 @@ namespace plyfrac
                         normal;
                       jump_u += local_u(i) * jumps[i];
                       traction_u += local_u(i) * mean_traction[i];
+                      consistency_traction[i] = mean_traction[i];
+                      const unsigned int side = face.side_of(i);
+                      if (tangent_correction[side])
+                        consistency_traction[i] -=
+                          0.5 *
+                          ((*tangent_correction[side])[side == 0 ? i : i - n0] *
+                           normal);
                     }
+                  traction_u -= stress_correction * normal;
 
                   if (interlaminar)
                     {
@@ -240,7 +298,8 @@ namespace plyfrac
                       const Tensor<1, dim> penalty = (eta / h) * (A * jump_u);
                       for (unsigned int i = 0; i < n; ++i)
                         local_f(i) +=
-                          (-traction_u * jumps[i] - mean_traction[i] * jump_u +
+                          (-traction_u * jumps[i] -
+                           symmetry_weight * (mean_traction[i] * jump_u) +
                            penalty * jumps[i]) *
                           JxW;
                     }
@@ -248,8 +307,8 @@ namespace plyfrac
                     for (unsigned int i = 0; i < n; ++i)
                       for (unsigned int j = 0; j < n; ++j)
                         local_K(i, j) +=
-                          (-mean_traction[j] * jumps[i] -
-                           mean_traction[i] * jumps[j] +
+                          (-consistency_traction[j] * jumps[i] -
+                           symmetry_weight * (mean_traction[i] * jumps[j]) +
                            (eta / h) * ((A * jumps[j]) * jumps[i])) *
                           JxW;
                 }

@@ -685,9 +685,28 @@ namespace plyfrac
       f = 0.;
       Vector<double>          local_f;
       material::MaterialState scratch;
-      const auto start = [&](const unsigned int n) { local_f.reinit(n); };
+      // Cell means of C eps - sigma for the DE face fluxes.
+      const bool track_correction =
+        has_discrete_region() && has_material_history();
+      if (track_correction)
+        {
+          cell_stress_correction.assign(triangulation.n_active_cells(),
+                                        SymmetricTensor<2, dim>());
+        }
+      if (track_correction && secant_face_symmetry)
+        trial_symmetry_weight.assign(triangulation.n_active_cells(), 1.);
+      SymmetricTensor<2, dim> correction, elastic_stress;
+      double                  cell_volume  = 0.;
+      unsigned int            current_cell = 0;
+      const auto              start        = [&](const unsigned int n) {
+        local_f.reinit(n);
+        correction     = SymmetricTensor<2, dim>();
+        elastic_stress = SymmetricTensor<2, dim>();
+        cell_volume    = 0.;
+      };
       const auto point = [&](const PointData &p) {
-        const unsigned int       c = p.cell->active_cell_index();
+        const unsigned int c = p.cell->active_cell_index();
+        current_cell         = c;
         SymmetricTensor<2, dim>  stress;
         material::MaterialState &state =
           inelastic[p.material] ? history.trial_state(c, p.q) : scratch;
@@ -714,6 +733,16 @@ namespace plyfrac
             if (state.kappa > history.committed_state(c, p.q).kappa)
               ++statistics.n_plastic;
             statistics.local_iterations += r.iterations;
+            // Elastic points (kappa = 0) add exactly nothing.
+            if (track_correction)
+              {
+                const SymmetricTensor<2, dim> trial =
+                  point_stiffness[c * n_q_points + p.q] * p.strain;
+                elastic_stress += trial * p.JxW;
+                if (state.kappa > 0.)
+                  correction += (trial - stress) * p.JxW;
+              }
+            cell_volume += p.JxW;
           }
         for (unsigned int i = 0; i < local_f.size(); ++i)
           local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
@@ -721,8 +750,29 @@ namespace plyfrac
       const auto finish =
         [&](const std::vector<types::global_dof_index> &dofs) {
           hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+          if (track_correction && cell_volume > 0.)
+            {
+              cell_stress_correction[current_cell] = correction / cell_volume;
+              // Secant ratio of the cell means, 1 while elastic.
+              const double trial = elastic_stress.norm();
+              if (secant_face_symmetry && trial > 0.)
+                trial_symmetry_weight[current_cell] =
+                  1. - std::min(1., correction.norm() / trial);
+            }
         };
       for_each_point(u, nullptr, start, point, finish);
+      if (track_correction && Utilities::MPI::n_mpi_processes(comm) > 1)
+        GridTools::exchange_cell_data_to_ghosts<
+          SymmetricTensor<2, dim>,
+          parallel::distributed::Triangulation<dim>>(
+          triangulation,
+          [&](const auto &cell) {
+            return cell_stress_correction[cell->active_cell_index()];
+          },
+          [&](const auto &cell, const SymmetricTensor<2, dim> &value) {
+            cell_stress_correction[cell->active_cell_index()] = value;
+          });
+
       interior_penalty(u, nullptr, &f, nullptr, nullptr, true);
       f.compress(VectorOperation::add);
 
@@ -796,6 +846,23 @@ namespace plyfrac
         }
       if (has_material_history())
         history.commit();
+      // Symmetry weights of the converged state for the next step.
+      if (secant_face_symmetry &&
+          trial_symmetry_weight.size() == triangulation.n_active_cells())
+        {
+          cell_symmetry_weight = trial_symmetry_weight;
+          if (Utilities::MPI::n_mpi_processes(comm) > 1)
+            GridTools::exchange_cell_data_to_ghosts<
+              double,
+              parallel::distributed::Triangulation<dim>>(
+              triangulation,
+              [&](const auto &cell) {
+                return cell_symmetry_weight[cell->active_cell_index()];
+              },
+              [&](const auto &cell, const double &value) {
+                cell_symmetry_weight[cell->active_cell_index()] = value;
+              });
+        }
     }
 
 
@@ -1003,6 +1070,7 @@ namespace plyfrac
         [&](const std::vector<types::global_dof_index> &dofs) {
           hanging_constraints.distribute_local_to_global(local_f, dofs, f);
         });
+      compute_tangent_correction(u);
       interior_penalty(u, &du, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
@@ -1302,8 +1370,69 @@ namespace plyfrac
         [&](const std::vector<types::global_dof_index> &dofs) {
           constraints.distribute_local_to_global(local_K, dofs, K);
         });
+      compute_tangent_correction(u);
       interior_penalty(u, nullptr, nullptr, &constraints, &K, false);
       K.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::compute_tangent_correction(const VectorType &u) const
+    {
+      if (!has_discrete_region() || !has_material_history())
+        return;
+      cell_tangent_correction.assign(triangulation.n_active_cells(), {});
+      std::vector<SymmetricTensor<2, dim>> sum;
+      material::MaterialState              scratch;
+      double                               volume  = 0.;
+      bool                                 plastic = false;
+      unsigned int                         current = 0;
+      for_each_point(
+        u,
+        nullptr,
+        [&](const unsigned int n) {
+          sum.assign(n, SymmetricTensor<2, dim>());
+          volume  = 0.;
+          plastic = false;
+        },
+        [&](const PointData &p) {
+          current = p.cell->active_cell_index();
+          volume += p.JxW;
+          if (!inelastic[p.material])
+            return;
+          SymmetricTensor<2, dim> stress;
+          SymmetricTensor<4, dim> D;
+          point_stress(p.cell, p.material, p.q, p.strain, scratch, stress, &D);
+          // The same points as the residual's correction.
+          if (!(scratch.kappa > 0.))
+            return;
+          plastic = true;
+          const SymmetricTensor<4, dim> CD =
+            point_stiffness[current * n_q_points + p.q] - D;
+          for (unsigned int j = 0; j < sum.size(); ++j)
+            sum[j] += (CD * p.sym_grad[j]) * p.JxW;
+        },
+        [&](const std::vector<types::global_dof_index> &) {
+          if (!plastic)
+            return;
+          for (auto &x : sum)
+            x /= volume;
+          cell_tangent_correction[current] = sum;
+        });
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+        GridTools::exchange_cell_data_to_ghosts<
+          std::vector<SymmetricTensor<2, dim>>,
+          parallel::distributed::Triangulation<dim>>(
+          triangulation,
+          [&](const auto &cell) {
+            return cell_tangent_correction[cell->active_cell_index()];
+          },
+          [&](const auto                                 &cell,
+              const std::vector<SymmetricTensor<2, dim>> &value) {
+            cell_tangent_correction[cell->active_cell_index()] = value;
+          });
     }
 
 

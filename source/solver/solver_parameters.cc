@@ -147,6 +147,64 @@ namespace plyfrac
                         "Stop as unstable when kinetic plus internal energy "
                         "exceeds this factor times the work put in "
                         "(dimensionless).");
+      prm.enter_subsection("Quasi-static");
+      prm.declare_entry("Mass scaling",
+                        "1",
+                        Patterns::Double(1.),
+                        "Factor on every lumped mass (dimensionless, >= 1). "
+                        "For explicit quasi-static runs: the stable time "
+                        "step grows with its square root, and so do the "
+                        "natural periods, so a load that is slow against "
+                        "them stays quasi-static in fewer steps of a given "
+                        "load duration. The kinetic energy is reported with "
+                        "the scaled masses; keep it a small fraction of the "
+                        "internal energy.");
+      prm.declare_entry("Load point displacement",
+                        "0",
+                        Patterns::Double(),
+                        "Explicit displacement control of the loads (mm): "
+                        "the load point (the mean displacement of the "
+                        "loaded faces along the load, as for Solver/Static/"
+                        "Path following = load point) is moved to this "
+                        "value at End time, and at every step the load "
+                        "factor t of the loads' histories (which should be "
+                        "linear in t) is the one that puts the load point "
+                        "exactly on its path; the load then falls by itself "
+                        "after the peak. 0 = the loads follow their "
+                        "histories in time.");
+      prm.declare_entry("Ramp time",
+                        "0",
+                        Patterns::Double(0.),
+                        "Load point displacement: time (s) over which the "
+                        "load point's velocity rises linearly from zero to "
+                        "its constant value. A ramp as long as the first "
+                        "natural period leaves no vibration in that mode.");
+      prm.declare_entry("Collapse fraction",
+                        "0.02",
+                        Patterns::Double(0., 1.),
+                        "Load point displacement: the run ends as collapsed "
+                        "when, after the peak, the load falls below this "
+                        "fraction of the peak load (dimensionless; 0 = run "
+                        "to End time).");
+      prm.declare_entry("Load filter time",
+                        "0",
+                        Patterns::Double(0.),
+                        "Load point displacement: time constant (s) of the "
+                        "first-order low-pass filter applied to the load "
+                        "before its peak is taken (the load factor that "
+                        "holds the load point on its path carries the "
+                        "stress waves that reach the loaded faces); 0 = no "
+                        "filter. The statistics keep the unfiltered load.");
+      prm.declare_entry("Kinetic energy limit",
+                        "0.25",
+                        Patterns::Double(0.),
+                        "Load point displacement: after the ramp, the run "
+                        "ends as a dynamic collapse once the kinetic energy "
+                        "exceeds this fraction of the internal energy "
+                        "(dimensionless; a quasi-static run stays at a few "
+                        "per cent). The peak load is taken while the run is "
+                        "quasi-static. 0 = never.");
+      prm.leave_subsection();
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       prm.declare_entry("Failure index threshold",
@@ -215,6 +273,19 @@ namespace plyfrac
       rayleigh_beta       = prm.get_double("Rayleigh beta");
       rotation_warning    = prm.get_double("Rotation warning");
       energy_growth_limit = prm.get_double("Energy growth limit");
+      prm.enter_subsection("Quasi-static");
+      mass_scaling = prm.get_double("Mass scaling");
+      explicit_load_point_displacement =
+        prm.get_double("Load point displacement");
+      load_point_ramp_time = prm.get_double("Ramp time");
+      collapse_fraction    = prm.get_double("Collapse fraction");
+      load_filter_time     = prm.get_double("Load filter time");
+      kinetic_energy_limit = prm.get_double("Kinetic energy limit");
+      if (load_point_ramp_time >= end_time)
+        throw InputError("Solver/Explicit/Quasi-static",
+                         "Ramp time",
+                         "must be shorter than Solver/End time (s)");
+      prm.leave_subsection();
       prm.leave_subsection();
       prm.leave_subsection();
     }

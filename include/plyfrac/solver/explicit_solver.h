@@ -20,6 +20,16 @@ namespace plyfrac
       double final_time                   = 0.;
       /// Refinement batches done (Solver/Refinement).
       unsigned int refinements = 0;
+      /// Quasi-static load-point control (Solver/Explicit/Quasi-static):
+      /// the largest load (N) and the load point's displacement there (mm).
+      bool   load_point_control           = false;
+      double peak_load                    = 0.;
+      double peak_load_point_displacement = 0.;
+      /// Kinetic / internal energy at the peak (dimensionless): a few per
+      /// cent at most in a quasi-static run.
+      double kinetic_ratio_at_peak = 0.;
+      /// The load fell below Collapse fraction of its peak.
+      bool collapsed = false;
     };
 
     /**
@@ -27,9 +37,15 @@ namespace plyfrac
      * v_{n+1/2} = v_{n-1/2} + dt a_n, u_{n+1} = u_n + dt v_{n+1/2},
      * a_{n+1} = M^{-1} (f_ext - f_int(u_{n+1}) - C v_{n+1/2}) with Rayleigh
      * damping C = alpha M + beta K. Energies are integrated with the
-     * trapezoidal rule. Throws RunError when the energy grows without
-     * bound (unstable step) or becomes NaN, before anything invalid is
-     * reported.
+     * trapezoidal rule. With Solver/Explicit/Quasi-static/Load point
+     * displacement the load factor lambda_n of the loads is the one for
+     * which the central-difference update puts the load point on its path:
+     * c . u_{n+1} = delta(t_{n+1}), i.e. lambda_n = (delta - c . u*) /
+     * (dt^2 c . M^{-1} g) with u* the update without the loads' change g =
+     * df_ext/dlambda and c = g / |G| (the static solver's load point); the
+     * run ends when the load collapses after its peak. Throws RunError when the
+     * energy grows without bound (unstable step) or becomes NaN, before
+     * anything invalid is reported.
      */
     template <int dim>
     ExplicitSummary

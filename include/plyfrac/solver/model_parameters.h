@@ -65,6 +65,27 @@ namespace plyfrac
       /// Stop as unstable when the mechanical energy exceeds this factor
       /// times the energy put in (plus the initial energy).
       double energy_growth_limit = 10.;
+      /// Factor on the lumped masses (dimensionless, >= 1): explicit
+      /// quasi-static runs; the stable step grows with its square root.
+      double mass_scaling = 1.;
+      /// Explicit displacement control of the loads: the load point
+      /// (defined as for the static solver) reaches this displacement
+      /// (mm) at End time; 0 = the loads follow their histories in time.
+      double explicit_load_point_displacement = 0.;
+      /// Time (s) over which the load point's velocity rises from zero to
+      /// its constant value (no vibration is left in a mode of this
+      /// period).
+      double load_point_ramp_time = 0.;
+      /// Explicit load-point control: the run ends as collapsed when the
+      /// load falls below this fraction of its peak after the peak.
+      double collapse_fraction = 0.02;
+      /// Explicit load-point control: time constant (s) of the first-order
+      /// low-pass filter of the load that finds its peak; 0 = none.
+      double load_filter_time = 0.;
+      /// Explicit load-point control: past the ramp, the run ends as a
+      /// dynamic collapse when the kinetic energy exceeds this fraction of
+      /// the internal energy; 0 = never.
+      double kinetic_energy_limit = 0.25;
 
       // Refinement ahead of cracks (subsection Solver/Refinement).
       /// Cells whose largest pre-peak failure index reaches this are split

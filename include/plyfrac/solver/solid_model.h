@@ -239,6 +239,26 @@ namespace plyfrac
                      const VectorType &du,
                      VectorType       &f) const;
 
+      /**
+       * How the DE faces next to plies with an inelastic material treat
+       * the symmetry term {C eps(phi)} n . [[u]] of the interior penalty.
+       * Its elastic C is not controlled by a softened cell's energy: kept
+       * in full, it made the coupling indefinite (an explicit run gained
+       * energy) and lowered the bend's peak 7 % below the continuous FE
+       * one. By default (implicit) such faces drop it (incomplete interior
+       * penalty, consistent, and the tangent stays exact). With @p secant
+       * (explicit dynamics, which needs a symmetric operator: central
+       * differences grow on the complex eigenvalues of an unsymmetric
+       * one) it is scaled by the smaller secant ratio of the two cells in
+       * the last step, so it is symmetric while elastic and fades as a
+       * cell softens.
+       */
+      void
+      use_secant_face_symmetry(const bool secant)
+      {
+        secant_face_symmetry = secant;
+      }
+
       /// True if the tangent may be unsymmetric (some material softens).
       bool
       tangent_may_be_unsymmetric() const
@@ -458,7 +478,10 @@ namespace plyfrac
 
       /**
        * Symmetric interior-penalty coupling of the faces with a DE side
-       * (design.md section 4; intact interfaces, elastic stiffness): adds
+       * (design.md section 4; intact interfaces, elastic stiffness in the
+       * symmetry and penalty terms; with @p update_states, the residual of
+       * internal_force(), the consistency flux {sigma} n uses the cells'
+       * material stress through cell_stress_correction): adds
        * the face forces of @p u (ghosted) to @p f and, if @p K is given,
        * the face stiffness, distributed with @p constraints.
        */
@@ -568,7 +591,38 @@ namespace plyfrac
       /// Elastic stiffness at the centre of every owned and ghost cell, for
       /// the face terms.
       std::vector<dealii::SymmetricTensor<4, dim>> cell_stiffness;
-      std::vector<double>                          cell_size;
+      /**
+       * Per cell (active index) with an inelastic ply material: the cell
+       * mean of C eps(u) - sigma (MPa, global frame) of the last
+       * internal_force(), i.e. the stress the plastic strains remove. The
+       * DE face fluxes subtract it, so a softened cell's faces carry its
+       * material stress, not the elastic one of its total strain; empty or
+       * zero elsewhere.
+       */
+      std::vector<dealii::SymmetricTensor<2, dim>> cell_stress_correction;
+      /**
+       * Explicit dynamics (use_secant_face_symmetry()): per cell, the
+       * weight of the DE faces' symmetry term, the secant ratio 1 - |mean
+       * (C eps - sigma)| / |mean C eps| of the last converged step (1
+       * while elastic), and the same of the trial state.
+       */
+      std::vector<double> cell_symmetry_weight, trial_symmetry_weight;
+      bool                secant_face_symmetry = false;
+      /**
+       * Its derivative per shape function of the cell (MPa per mm of the
+       * DoF): the cell mean of (C - D) eps(phi_j) over the plastic points,
+       * D the algorithmic tangent, filled by assemble_stiffness() and
+       * tangent_action() for the face terms' tangent; empty for cells
+       * without plastic points.
+       */
+      mutable std::vector<std::vector<dealii::SymmetricTensor<2, dim>>>
+        cell_tangent_correction;
+
+      /// Fill cell_tangent_correction at @p u (ghosted), ghost cells
+      /// included.
+      void
+                          compute_tangent_correction(const VectorType &u) const;
+      std::vector<double> cell_size;
       std::vector<std::string>                     warnings;
       std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;
       std::vector<dealii::Tensor<2, 3>>            point_frame;
