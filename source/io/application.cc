@@ -154,6 +154,10 @@ namespace plyfrac
                 << s.newton_iterations << " Newton iteration(s), "
                 << s.linear_iterations << " " << s.linear_solver
                 << " iteration(s)" << std::endl;
+            if (parameters.solver.stabilisation > 0.)
+              out << "Stabilisation: the springs carried at most "
+                  << s.max_stabilisation_ratio << " of the load (force norms)"
+                  << std::endl;
             if (root)
               print_summary(writer.last_report(), terminal);
             if (run.output.print_timing && s.linear_iterations > 0)

@@ -3,7 +3,9 @@
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <fstream>
 #include <iomanip>
+#include <sstream>
 
 namespace plyfrac
 {
@@ -160,6 +162,8 @@ namespace plyfrac
       const std::string  pvtu    = data_out.write_vtu_with_pvtu_record(
         parameters.directory + "/", parameters.base_name, counter, comm, 4);
       pvd_records.emplace_back(r.time, pvtu);
+      if (model.has_material_history())
+        write_fracture_points(model, counter);
 
       // The interface faces, once some rank has interface points.
       const auto interface_points = model.interface_points();
@@ -175,6 +179,53 @@ namespace plyfrac
                             ".pvd");
           DataOutBase::write_pvd_record(pvd, pvd_records);
         }
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::write_fracture_points(
+      const solver::SolidModel<dim> &model,
+      const unsigned int             counter) const
+    {
+      // Rows of doubles: location, ply, mode, indicator, cracked, area.
+      std::vector<double> rows;
+      for (const auto &p : model.fracture_points())
+        {
+          for (unsigned int d = 0; d < dim; ++d)
+            rows.push_back(p.location[d]);
+          rows.insert(rows.end(),
+                      {double(p.ply),
+                       double(p.failure_mode),
+                       p.fracture_indicator,
+                       p.cracked ? 1. : 0.,
+                       p.area});
+        }
+      const std::vector<std::vector<double>> all =
+        Utilities::MPI::gather(comm, rows, 0);
+      if (Utilities::MPI::this_mpi_process(comm) != 0)
+        return;
+      std::size_t n = 0;
+      for (const auto &part : all)
+        n += part.size();
+      if (n == 0)
+        return;
+      std::ostringstream name;
+      name << parameters.directory << "/" << parameters.base_name
+           << "_fracture_" << std::setw(4) << std::setfill('0') << counter
+           << ".csv";
+      std::ofstream csv(name.str());
+      const char   *axes[3] = {"x_mm", "y_mm", "z_mm"};
+      for (unsigned int d = 0; d < dim; ++d)
+        csv << axes[d] << ",";
+      csv << "ply,failure_mode,fracture_indicator,cracked,area_mm2\n";
+      const unsigned int width = dim + 5;
+      csv << std::setprecision(8);
+      for (const auto &part : all)
+        for (std::size_t i = 0; i + width <= part.size(); i += width)
+          for (unsigned int k = 0; k < width; ++k)
+            csv << part[i + k] << (k + 1 < width ? "," : "\n");
     }
 
 

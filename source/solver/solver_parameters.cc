@@ -103,6 +103,18 @@ namespace plyfrac
                         "last load-controlled increment, then adapted so "
                         "that stable increments are about one load step "
                         "long.");
+      prm.declare_entry(
+        "Stabilisation",
+        "0",
+        Patterns::Double(0., 1.),
+        "Fragments and plies that have lost all their supports make the "
+        "tangent singular. With a value s > 0 every free DoF i gets a "
+        "spring s K_ii (K_ii its elastic diagonal stiffness, N/mm, from the "
+        "first assembly) towards its position at the last converged "
+        "increment: a free fragment stays where it was, a supported part "
+        "feels a force of order s times its load per increment. "
+        "Dimensionless; 1e-8 to 1e-6 is enough; 0 = none. The largest "
+        "spring force over the load is reported.");
       prm.declare_entry("Max cut-backs",
                         "8",
                         Patterns::Integer(0),
@@ -259,6 +271,7 @@ namespace plyfrac
                          "must not be zero with Path following = load point "
                          "(mm)");
       opening_increment = prm.get_double("Opening increment");
+      stabilisation     = prm.get_double("Stabilisation");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       refinement_threshold = prm.get_double("Failure index threshold");

@@ -106,6 +106,11 @@ namespace plyfrac
       model.initialize_vector(f_int_old);
       VectorType u_old;
       model.initialize_vector(u_old);
+      // Solver/Static/Stabilisation: spring stiffness (N/mm) per free DoF,
+      // set at the first assembly; zero on constrained DoFs.
+      VectorType spring;
+      model.initialize_vector(spring);
+      bool spring_set = false;
 
       const bool use_direct = prm.linear_solver == "direct";
       const bool use_gmres =
@@ -136,7 +141,57 @@ namespace plyfrac
         model.external_force(t, f_ext);
         u.zero_out_ghost_values();
         for (const auto i : model.space->locally_owned_dofs)
-          residual(i) = f_int(i) - f_ext(i);
+          residual(i) = f_int(i) - f_ext(i) + spring(i) * (u(i) - u_old(i));
+      };
+      // The stabilisation springs on the diagonal of the tangent.
+      auto assemble_tangent = [&]() {
+        u.update_ghost_values();
+        model.assemble_stiffness(u, homogeneous, K);
+        if (prm.stabilisation > 0.)
+          {
+            if (!spring_set)
+              {
+                for (const auto i : model.space->locally_owned_dofs)
+                  spring(i) =
+                    homogeneous.is_constrained(i)
+                      ? 0.
+                      : prm.stabilisation * std::abs(K.diag_element(i));
+                spring_set = true;
+              }
+            for (const auto i : model.space->locally_owned_dofs)
+              if (spring(i) != 0.)
+                K.add(i, i, spring(i));
+            K.compress(VectorOperation::add);
+          }
+      };
+      // A direct solve of a singular tangent (a part without supports
+      // under a force that does not vanish) gives no solution: the linear
+      // residual K x - b stays above 1e-4 of b after two steps of iterative
+      // refinement (which remove the round-off of a merely ill-conditioned
+      // tangent, e.g. a stabilised fragment), or x is not finite.
+      auto refine_direct_solution = [&](TrilinosWrappers::SolverDirect &direct,
+                                        VectorType                     &x,
+                                        const VectorType               &b) {
+        VectorType misfit(b), correction(b);
+        double     relative = 0.;
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            K.vmult(misfit, x);
+            misfit.sadd(-1., b);
+            relative = misfit.l2_norm() / std::max(b.l2_norm(), 1e-300);
+            if (!std::isfinite(relative) || relative < 1e-10 || k == 2)
+              break;
+            direct.solve(correction, misfit);
+            x += correction;
+          }
+        if (!std::isfinite(relative) || relative > 1e-4)
+          throw RunError(
+            "the direct solver found the tangent singular (linear residual " +
+            std::to_string(relative) +
+            " of the right-hand side): some part of the model (a fragment "
+            "or a ply whose interfaces all failed) has lost all its "
+            "supports; set Solver/Static/Stabilisation (e.g. 1e-10) to hold "
+            "it");
       };
 
       // Norm of the residual on the free DoFs.
@@ -422,8 +477,7 @@ namespace plyfrac
 
 
             assembly_timer.start();
-            u.update_ghost_values();
-            model.assemble_stiffness(u, homogeneous, K);
+            assemble_tangent();
             rate.update_ghost_values();
             model.tangent_action(u, rate, f_lift);
             u.zero_out_ghost_values();
@@ -447,6 +501,7 @@ namespace plyfrac
                 direct.initialize(K);
                 direct.solve(a, rhs);
                 direct.solve(b, rhs_b);
+                refine_direct_solution(direct, a, rhs);
                 linear_iterations += 2;
               }
             else
@@ -766,8 +821,7 @@ namespace plyfrac
                         }
 
                       assembly_timer.start();
-                      u.update_ghost_values();
-                      model.assemble_stiffness(u, homogeneous, K);
+                      assemble_tangent();
                       u.zero_out_ghost_values();
                       assembly_timer.stop();
 
@@ -778,7 +832,9 @@ namespace plyfrac
                           SolverControl                  control_direct;
                           TrilinosWrappers::SolverDirect direct(control_direct,
                                                                 direct_data);
-                          direct.solve(K, du, rhs);
+                          direct.initialize(K);
+                          direct.solve(du, rhs);
+                          refine_direct_solution(direct, du, rhs);
                           ++linear_iterations;
                         }
                       else
@@ -816,6 +872,17 @@ namespace plyfrac
                 }
               model.commit_material_state();
               overshoots = 0;
+              if (spring_set)
+                {
+                  VectorType force(u);
+                  force -= u_old;
+                  force.scale(spring);
+                  const double load = f_ext.l2_norm();
+                  if (load > 0.)
+                    summary.max_stabilisation_ratio =
+                      std::max(summary.max_stabilisation_ratio,
+                               force.l2_norm() / load);
+                }
               summary.newton_iterations += iteration;
               summary.linear_iterations += linear_iterations;
               ++summary.increments;

@@ -80,6 +80,17 @@ namespace plyfrac
       void
       write_statistics(const solver::StepReport<dim> &report);
 
+      /**
+       * <base>_fracture_<counter>.csv (rank 0, all ranks' points): one line
+       * per softening ply point with its location (mm), ply, failure mode,
+       * fracture indicator, whether it cracked and its crack area (mm^2);
+       * written with the fields once some point softens, for maps of the
+       * fracture pattern (doc/cases/fracture_map.gp).
+       */
+      void
+      write_fracture_points(const solver::SolidModel<dim> &model,
+                            const unsigned int             counter) const;
+
       OutputParameters                            parameters;
       MPI_Comm                                    comm;
       dealii::ConditionalOStream                  out;

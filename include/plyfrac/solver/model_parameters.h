@@ -51,6 +51,10 @@ namespace plyfrac
       /// Mean opening growth of the process zone per increment (mm); 0 =
       /// automatic.
       double opening_increment = 0.;
+      /// Spring of this fraction of each free DoF's elastic diagonal
+      /// stiffness towards its last converged position (dimensionless);
+      /// holds fragments that lost all supports. 0 = none.
+      double stabilisation = 0.;
 
       // Explicit.
       /// Fixed time step (s); 0 = safety factor x estimated stable step.

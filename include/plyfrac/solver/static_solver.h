@@ -26,6 +26,10 @@ namespace plyfrac
       std::string linear_solver;
       double      wall_seconds_linear   = 0.;
       double      wall_seconds_assembly = 0.;
+      /// Solver/Static/Stabilisation: the largest norm of the spring
+      /// forces at a converged increment over the norm of the external
+      /// forces (dimensionless).
+      double max_stabilisation_ratio = 0.;
     };
 
     /**
