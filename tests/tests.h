@@ -129,23 +129,28 @@ namespace plyfrac_tests
       return run.model_3d;
   }
   /**
-   * A coarse version of the bend of prm/bend_120.prm for solver
-   * comparisons: [0_4/90_4/0_4] T300/1034-C with each group of four plies
-   * one 1 mm discrete element (stacking [0/90/0]), 24 x 3 Q2 DG cells,
-   * plane strain, bilinear interlaminar law, base clamped, a patch load of
-   * -1 N per unit t on the top end face; @p solver is the text of
-   * subsection Solver.
+   * The bend of prm/bend_120.prm (T300/1034-C, Hoffman with softening,
+   * inner radius 10 mm, 120 degrees, plane strain, width 10 mm, the whole
+   * bend DE with the bilinear interlaminar law, base clamped, a patch
+   * load of -1 N per unit t on the top end face, Q2 DG cells, one per
+   * ply): @p stacking with plies of @p ply_thickness (mm), @p arc_cells
+   * along the arc; @p solver is the text of subsection Solver.
    */
   inline std::string
-  coarse_bend_text(const std::string &solver)
+  bend_text(const std::string &stacking,
+            const std::string &ply_thickness,
+            const unsigned int arc_cells,
+            const std::string &solver)
   {
     return "set Dimension = 2\nset Plane assumption = plane strain\n"
            "subsection Geometry\n  set Type = bend\n"
-           "  set Stacking sequence = [0/90/0]\n"
-           "  set Ply thicknesses = 1\n  set Cells per ply = 1\n"
+           "  set Stacking sequence = " +
+           stacking + "\n  set Ply thicknesses = " + ply_thickness +
+           "\n  set Cells per ply = 1\n"
            "  set Width = 10\n  subsection Bend\n    set Inner radius = 10\n"
-           "    set Arc angle = 120\n    set Cells along arc = 24\n  end\n"
-           "end\n"
+           "    set Arc angle = 120\n    set Cells along arc = " +
+           std::to_string(arc_cells) +
+           "\n  end\nend\n"
            "subsection Materials\n  subsection T300-1034C\n"
            "    set Model = Hoffman\n  end\nend\n"
            "subsection Finite elements\n  set Degree = 2\nend\n"
@@ -157,6 +162,17 @@ namespace plyfrac_tests
            "    set History = t\n  end\nend\n"
            "subsection Solver\n" +
            solver + "end\n";
+  }
+
+  /**
+   * A coarse bend for solver comparisons: [0_4/90_4/0_4] with each group
+   * of four plies one 1 mm discrete element (stacking [0/90/0]), 24 x 3
+   * cells (bend_text()).
+   */
+  inline std::string
+  coarse_bend_text(const std::string &solver)
+  {
+    return bend_text("[0/90/0]", "1", 24, solver);
   }
 
   /**

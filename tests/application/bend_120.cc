@@ -37,25 +37,13 @@ using namespace plyfrac_tests;
 namespace
 {
   const std::string text =
-    "set Dimension = 2\nset Plane assumption = plane strain\n"
-    "subsection Geometry\n  set Type = bend\n"
-    "  set Stacking sequence = [0_4/90_4/0_4]\n"
-    "  set Ply thicknesses = 0.25\n  set Cells per ply = 1\n"
-    "  set Width = 10\n  subsection Bend\n    set Inner radius = 10\n"
-    "    set Arc angle = 120\n    set Cells along arc = 48\n  end\nend\n"
-    "subsection Materials\n  subsection T300-1034C\n"
-    "    set Model = Hoffman\n  end\nend\n"
-    "subsection Finite elements\n  set Degree = 2\nend\n"
-    "subsection Discrete elements\n  set Region = all\n"
-    "  subsection Interlaminar\n    set Law = bilinear\n  end\nend\n"
-    "subsection Boundary conditions\n  set Clamped = 0\nend\n"
-    "subsection Loads\n  subsection Patch load\n    set Boundary id = 1\n"
-    "    set Total force = 0, -1\n    set History = t\n  end\nend\n"
-    "subsection Solver\n  set Type = static\n"
-    "  subsection Static\n    set Load steps = 30\n"
-    "    set Linear solver = direct\n"
-    "    set Path following = load point\n"
-    "    set Load point displacement = 0.6\n  end\nend\n";
+    bend_text("[0_4/90_4/0_4]",
+              "0.25",
+              48,
+              "  set Type = static\n  subsection Static\n"
+              "    set Load steps = 30\n    set Linear solver = direct\n"
+              "    set Path following = load point\n"
+              "    set Load point displacement = 0.6\n  end\n");
 
   /// delta / P (mm/N) of the arc: bending plus shear.
   double
