@@ -5,7 +5,9 @@
 # iteration or per direct (KLU) solve, and assembly us per cell and Newton
 # iteration (tangent, residual and the bordering's tangent action).
 #  - elastic part: load-point control to 0.4 mm in 20 steps (below the peak);
-#  - through the peak: the whole prm (to the collapse), direct solver only.
+#  - through the peak: the prm to 0.5 mm in 25 steps (the peak is at 0.497
+#    mm; the whole prm ends where Newton gives up in the delamination that
+#    follows, and prints no summary), direct solver only.
 # Usage: benchmarks/static_fede.sh [build folder, default build]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -35,8 +37,11 @@ for solver in direct GMRES; do
   grep -E "^Static|^Linear" log_$solver.txt | sed 's/^/  /'
   figures log_$solver.txt
 done
-echo "== bend, the whole prm (through the peak to the collapse), direct"
-sed -e "s#output/bend_120#$work/out_full#" "$prm" > full.prm
+echo "== bend, through the peak (0.5 mm, 25 steps), direct"
+sed -e "s#output/bend_120#$work/out_full#" \
+    -e "s#Load steps              = 60#Load steps              = 25#" \
+    -e "s#Load point displacement = 1.2#Load point displacement = 0.5#" \
+    "$prm" > full.prm
 "$build/plyfrac" full.prm > log_full.txt
 grep -E "^Static|^Linear|collapse" log_full.txt | sed 's/^/  /'
 figures log_full.txt

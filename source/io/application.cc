@@ -3,6 +3,7 @@
 #include <plyfrac/io/output_writer.h>
 #include <plyfrac/io/parameter_reader.h>
 #include <plyfrac/solver/explicit_solver.h>
+#include <plyfrac/solver/load_point_control.h>
 #include <plyfrac/solver/static_solver.h>
 
 #include <deal.II/base/mpi.h>
@@ -90,6 +91,11 @@ namespace plyfrac
 
         solver::SolidModel<dim> model(parameters, comm);
         model.setup();
+        // Explicit load-point control needs loads that change with t:
+        // checked here, before anything is written.
+        if (parameters.solver.type == solver::SolverType::explicit_dynamics)
+          solver::LoadPointControl<dim>(model, parameters.solver)
+            .setup(model.lumped_mass(), 1.);
 
         // Only now, with valid input and a valid model, touch the disk.
         if (root)

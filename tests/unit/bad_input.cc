@@ -149,6 +149,17 @@ main(int argc, char **argv)
                        "  set Clamped = 0\n"
                        "  set Pinned points = 1.2345, 0.1 : y\n"),
                "Pinned points");
+  const std::string explicit_control =
+    "subsection Solver\n  set Type = explicit\n  set End time = 1e-6\n"
+    "  subsection Explicit\n    subsection Quasi-static\n"
+    "      set Load point displacement = 0.1\n";
+  expect_error("explicit load-point control without a load",
+               good + explicit_control + "    end\n  end\nend\n",
+               "Load point displacement");
+  expect_error("explicit load-point ramp not shorter than End time",
+               good + explicit_control +
+                 "      set Ramp time = 1e-6\n    end\n  end\nend\n",
+               "Ramp time");
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }
