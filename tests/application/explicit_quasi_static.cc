@@ -18,7 +18,8 @@
 //    the largest internal energy over the whole run, the fracture
 //    included;
 //  - both runs lose more than 30 % of the peak load after it (the 90
-//    degree plies crack and the 0 degree plies carry on).
+//    degree plies crack and the 0 degree plies carry on);
+//  - Mass scaling = 4 doubles the estimated stable step (1e-9).
 #include "../tests.h"
 
 using namespace plyfrac_tests;
@@ -60,6 +61,22 @@ main(int argc, char **argv)
         std::min(implicit_after, -recorder.reports[k].applied_load[1]);
   }
 
+  // Mass scaling by 4 doubles the stable step (and every period).
+  double stable_step[2];
+  for (unsigned int k = 0; k < 2; ++k)
+    {
+      solver::SolidModel<2> scaled(
+        model_from_text<2>(coarse_bend_text(
+          std::string("  set Type = explicit\n  set End time = 3e-4\n"
+                      "  subsection Explicit\n"
+                      "    subsection Quasi-static\n"
+                      "      set Mass scaling = ") +
+          (k == 0 ? "1" : "4") + "\n    end\n  end\n")),
+        MPI_COMM_WORLD);
+      scaled.setup();
+      stable_step[k] = solver::estimate_critical_time_step(scaled, 60);
+    }
+
   solver::SolidModel<2> model(
     model_from_text<2>(coarse_bend_text(
       "  set Type = explicit\n  set End time = 3e-4\n"
@@ -85,6 +102,11 @@ main(int argc, char **argv)
   std::cout << std::setprecision(4) << "# implicit peak " << implicit_peak
             << " N; explicit peak " << s.peak_load << " N at "
             << s.peak_load_point_displacement << " mm" << std::endl;
+  check_relative("stable step with Mass scaling = 4 / without",
+                 stable_step[1] / stable_step[0],
+                 2.,
+                 1e-9,
+                 6);
   check("the implicit run loses more than 30 % of its peak after it",
         implicit_after < 0.7 * implicit_peak);
   check_relative("explicit quasi-static peak load (N) against the implicit",
