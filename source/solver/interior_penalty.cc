@@ -113,8 +113,6 @@ namespace plyfrac
                   : cell->neighbor_of_neighbor(f_no);
               const double h = std::min(width_across(cell, f_no),
                                         width_across(neighbor, neighbor_face));
-              // The consistency flux of the residual takes the material
-              // stress: the sides' mean plastic correction is removed.
               // The residual of internal_force() (update_states) uses the
               // material stress in the consistency flux: the sides' mean
               // plastic correction is removed (its derivative enters the

@@ -339,23 +339,28 @@ namespace plyfrac
       // as in crack-opening path following, so Newton follows the
       // snap-back of brittle fracture; the load steps still end where the
       // load point reaches its nominal displacement.
-      if (load_point)
-        {
-          VectorType f_start;
-          model.initialize_vector(f_start);
-          model.external_force(prm.end_time, load_point_vector);
-          model.external_force(0., f_start);
-          load_point_vector -= f_start;
-          const double total =
-            (model.applied_load(prm.end_time) - model.applied_load(0.)).norm();
-          if (!(total > 0.))
-            throw InputError("Solver/Static",
-                             "Path following",
-                             "'load point' needs a load (subsection Loads) "
-                             "that changes with t");
-          load_point_vector /= total;
-          opening = load_point_vector;
-        }
+      // (Again after every refinement: the vectors follow the mesh.)
+      const auto setup_load_point = [&]() {
+        model.initialize_vector(load_point_vector);
+        model.initialize_vector(opening);
+        if (!load_point)
+          return;
+        VectorType f_start;
+        model.initialize_vector(f_start);
+        model.external_force(prm.end_time, load_point_vector);
+        model.external_force(0., f_start);
+        load_point_vector -= f_start;
+        const double total =
+          (model.applied_load(prm.end_time) - model.applied_load(0.)).norm();
+        if (!(total > 0.))
+          throw InputError("Solver/Static",
+                           "Path following",
+                           "'load point' needs a load (subsection Loads) "
+                           "that changes with t");
+        load_point_vector /= total;
+        opening = load_point_vector;
+      };
+      setup_load_point();
       // Increments in a row redone because they overshot the end of their
       // load step by more than a quarter step (after three, the overshoot
       // is accepted: near a snap-through the load factor may not respond
@@ -961,9 +966,13 @@ namespace plyfrac
                                     &f_ext_old,
                                     &u_old,
                                     &lift,
-                                    &f_lift})
+                                    &f_lift,
+                                    &spring})
                 model.initialize_vector(*x);
               model.initialize_vector(f_int_old);
+              // The springs are set again at the next assembly.
+              spring_set = false;
+              setup_load_point();
               model.make_constraints(0., homogeneous, true);
               K.clear();
               modes = rigid_body_modes(model);

@@ -110,12 +110,11 @@ namespace
                        expected);
         }
     error = Utilities::MPI::max(error, MPI_COMM_WORLD);
-    check_range("  largest relative error of sigma_xx over the cells "
-                "(weak ply 6.8165 MPa, strong 33.25 MPa)",
-                error,
-                0.,
-                1e-6,
-                2);
+    // The error itself is round-off (1e-15 to 1e-13, it depends on the
+    // linear solver's last digits): only its bound is printed.
+    check("  largest relative error of sigma_xx over the cells "
+          "(weak ply 6.8165 MPa, strong 33.25 MPa) below 1e-6",
+          error < 1e-6);
     const double force = (sigma_weak + sigma_strong) * 0.5 * 1.;
     check_relative("  reaction on x = 0 (N)",
                    -recorder.reports.back().reactions.at(0)[0],
