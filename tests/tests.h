@@ -116,6 +116,23 @@ namespace plyfrac_tests
     std::vector<std::string>             messages;
   };
 
+  /// Run the static solver; the message it stopped with, or "" if it
+  /// reached its last step (the recorder keeps what was reported).
+  template <int dim>
+  std::string
+  run_static_until_stop(solver::SolidModel<dim> &model, Recorder<dim> &recorder)
+  {
+    try
+      {
+        solver::run_static(model, recorder);
+      }
+    catch (const std::exception &e)
+      {
+        return e.what();
+      }
+    return "";
+  }
+
   /// Model parameters of dimension dim from a parameter file's text.
   template <int dim>
   solver::ModelParameters<dim>

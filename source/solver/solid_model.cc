@@ -61,6 +61,53 @@ namespace plyfrac
       }
     } // namespace
 
+    /**
+     * Cell by cell, the mean over the cell of (C - D) eps(phi_j) at its
+     * plastic points (SolidModel::cell_tangent_correction), summed in the
+     * tangent loops that evaluate D anyway.
+     */
+    template <int dim>
+    struct SolidModel<dim>::TangentCorrectionSum
+    {
+      std::vector<SymmetricTensor<2, dim>> sum;
+      double                               volume  = 0.;
+      bool                                 plastic = false;
+      unsigned int                         cell    = 0;
+
+      void
+      start(const unsigned int n)
+      {
+        sum.assign(n, SymmetricTensor<2, dim>());
+        volume  = 0.;
+        plastic = false;
+      }
+
+      void
+      add(const unsigned int                          active_cell,
+          const double                                JxW,
+          const std::vector<SymmetricTensor<2, dim>> &sym_grad,
+          const SymmetricTensor<4, dim>              *C_minus_D)
+      {
+        cell = active_cell;
+        volume += JxW;
+        if (!C_minus_D)
+          return;
+        plastic = true;
+        for (unsigned int j = 0; j < sum.size(); ++j)
+          sum[j] += ((*C_minus_D) * sym_grad[j]) * JxW;
+      }
+
+      void
+      finish(std::vector<std::vector<SymmetricTensor<2, dim>>> &store)
+      {
+        if (!plastic)
+          return;
+        for (auto &x : sum)
+          x /= volume;
+        store[cell] = sum;
+      }
+    };
+
 
 
     template <int dim>
@@ -1055,10 +1102,15 @@ namespace plyfrac
       f = 0.;
       Vector<double>          local_f;
       material::MaterialState scratch;
+      const bool              track = begin_tangent_correction();
+      TangentCorrectionSum    correction;
       for_each_point(
         u,
         &du,
-        [&](const unsigned int n) { local_f.reinit(n); },
+        [&](const unsigned int n) {
+          local_f.reinit(n);
+          correction.start(n);
+        },
         [&](const PointData &p) {
           SymmetricTensor<2, dim> stress;
           SymmetricTensor<4, dim> D;
@@ -1066,11 +1118,16 @@ namespace plyfrac
           const SymmetricTensor<2, dim> dstress = D * p.dstrain;
           for (unsigned int i = 0; i < local_f.size(); ++i)
             local_f(i) += (p.sym_grad[i] * dstress) * p.JxW;
+          if (track)
+            add_tangent_correction(p, scratch, D, correction);
         },
         [&](const std::vector<types::global_dof_index> &dofs) {
           hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+          if (track)
+            correction.finish(cell_tangent_correction);
         });
-      compute_tangent_correction(u);
+      if (track)
+        exchange_tangent_correction();
       interior_penalty(u, &du, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
@@ -1348,12 +1405,15 @@ namespace plyfrac
       FullMatrix<double>                   local_K;
       std::vector<SymmetricTensor<2, dim>> D_grad;
       material::MaterialState              scratch;
+      const bool                           track = begin_tangent_correction();
+      TangentCorrectionSum                 correction;
       for_each_point(
         u,
         nullptr,
         [&](const unsigned int n) {
           local_K.reinit(n, n);
           D_grad.resize(n);
+          correction.start(n);
         },
         [&](const PointData &p) {
           SymmetricTensor<2, dim> stress;
@@ -1366,11 +1426,16 @@ namespace plyfrac
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = 0; j < n; ++j)
               local_K(i, j) += (p.sym_grad[i] * D_grad[j]) * p.JxW;
+          if (track)
+            add_tangent_correction(p, scratch, D, correction);
         },
         [&](const std::vector<types::global_dof_index> &dofs) {
           constraints.distribute_local_to_global(local_K, dofs, K);
+          if (track)
+            correction.finish(cell_tangent_correction);
         });
-      compute_tangent_correction(u);
+      if (track)
+        exchange_tangent_correction();
       interior_penalty(u, nullptr, nullptr, &constraints, &K, false);
       K.compress(VectorOperation::add);
     }
@@ -1378,49 +1443,41 @@ namespace plyfrac
 
 
     template <int dim>
-    void
-    SolidModel<dim>::compute_tangent_correction(const VectorType &u) const
+    bool
+    SolidModel<dim>::begin_tangent_correction() const
     {
       if (!has_discrete_region() || !has_material_history())
-        return;
+        return false;
       cell_tangent_correction.assign(triangulation.n_active_cells(), {});
-      std::vector<SymmetricTensor<2, dim>> sum;
-      material::MaterialState              scratch;
-      double                               volume  = 0.;
-      bool                                 plastic = false;
-      unsigned int                         current = 0;
-      for_each_point(
-        u,
-        nullptr,
-        [&](const unsigned int n) {
-          sum.assign(n, SymmetricTensor<2, dim>());
-          volume  = 0.;
-          plastic = false;
-        },
-        [&](const PointData &p) {
-          current = p.cell->active_cell_index();
-          volume += p.JxW;
-          if (!inelastic[p.material])
-            return;
-          SymmetricTensor<2, dim> stress;
-          SymmetricTensor<4, dim> D;
-          point_stress(p.cell, p.material, p.q, p.strain, scratch, stress, &D);
-          // The same points as the residual's correction.
-          if (!(scratch.kappa > 0.))
-            return;
-          plastic = true;
-          const SymmetricTensor<4, dim> CD =
-            point_stiffness[current * n_q_points + p.q] - D;
-          for (unsigned int j = 0; j < sum.size(); ++j)
-            sum[j] += (CD * p.sym_grad[j]) * p.JxW;
-        },
-        [&](const std::vector<types::global_dof_index> &) {
-          if (!plastic)
-            return;
-          for (auto &x : sum)
-            x /= volume;
-          cell_tangent_correction[current] = sum;
-        });
+      return true;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::add_tangent_correction(
+      const PointData               &p,
+      const material::MaterialState &state,
+      const SymmetricTensor<4, dim> &D,
+      TangentCorrectionSum          &correction) const
+    {
+      // The same points as the residual's correction: plastic ones.
+      const bool         plastic = inelastic[p.material] && state.kappa > 0.;
+      const unsigned int c       = p.cell->active_cell_index();
+      const SymmetricTensor<4, dim> C_minus_D =
+        plastic
+          ? SymmetricTensor<4, dim>(point_stiffness[c * n_q_points + p.q] - D)
+          : SymmetricTensor<4, dim>();
+      correction.add(c, p.JxW, p.sym_grad, plastic ? &C_minus_D : nullptr);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::exchange_tangent_correction() const
+    {
       if (Utilities::MPI::n_mpi_processes(comm) > 1)
         GridTools::exchange_cell_data_to_ghosts<
           std::vector<SymmetricTensor<2, dim>>,

@@ -85,18 +85,10 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
   model.setup();
-  Recorder<2> recorder(true);
-  std::string stop;
-  try
-    {
-      solver::run_static(model, recorder);
-    }
-  catch (const std::exception &e)
-    {
-      stop = e.what();
-    }
-  double       peak = 0., peak_displacement = 0., stiffness = 0.;
-  unsigned int peak_index = 0;
+  Recorder<2>       recorder(true);
+  const std::string stop = run_static_until_stop(model, recorder);
+  double            peak = 0., peak_displacement = 0., stiffness = 0.;
+  unsigned int      peak_index = 0;
   for (unsigned int k = 0; k < recorder.reports.size(); ++k)
     {
       const auto  &r = recorder.reports[k];

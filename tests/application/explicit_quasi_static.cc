@@ -40,14 +40,8 @@ main(int argc, char **argv)
       MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder(true);
-    try
-      {
-        solver::run_static(model, recorder);
-      }
-    catch (const std::exception &)
-      {
-        // Past the peak Newton may give up: the peak is what is compared.
-      }
+    // Past the peak Newton may give up: the peak is what is compared.
+    run_static_until_stop(model, recorder);
     unsigned int peak_index = 0;
     for (unsigned int k = 0; k < recorder.reports.size(); ++k)
       if (-recorder.reports[k].applied_load[1] > implicit_peak)

@@ -63,14 +63,7 @@ main(int argc, char **argv)
                                 MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder(true);
-    try
-      {
-        solver::run_static(model, recorder);
-      }
-    catch (const std::exception &)
-      {
-        load_control_failed = true;
-      }
+    load_control_failed = !run_static_until_stop(model, recorder).empty();
   }
   std::cout << "# Snap-back of a pulled 2-ply bar" << std::endl;
   check("load control alone stops at the snap-back", load_control_failed);

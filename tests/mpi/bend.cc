@@ -34,18 +34,10 @@ main(int argc, char **argv)
                          "    set Load point displacement = 0.9\n  end\n")),
     MPI_COMM_WORLD);
   model.setup();
-  Recorder<2> recorder(true);
-  std::string stop;
-  try
-    {
-      solver::run_static(model, recorder);
-    }
-  catch (const std::exception &e)
-    {
-      stop = e.what();
-    }
-  double       peak       = 0.;
-  unsigned int peak_index = 0;
+  Recorder<2>       recorder(true);
+  const std::string stop       = run_static_until_stop(model, recorder);
+  double            peak       = 0.;
+  unsigned int      peak_index = 0;
   for (unsigned int k = 0; k < recorder.reports.size(); ++k)
     if (-recorder.reports[k].applied_load[1] > peak)
       {

@@ -618,12 +618,26 @@ namespace plyfrac
       mutable std::vector<std::vector<dealii::SymmetricTensor<2, dim>>>
         cell_tangent_correction;
 
-      /// Fill cell_tangent_correction at @p u (ghosted), ghost cells
-      /// included.
+      /// Sums of cell_tangent_correction, filled in the tangent loops.
+      struct TangentCorrectionSum;
+
+      /// Clear cell_tangent_correction; false if the model needs none.
+      bool
+      begin_tangent_correction() const;
+
+      /// Add point @p p (its state and algorithmic tangent @p D) to the
+      /// sums of its cell.
       void
-                          compute_tangent_correction(const VectorType &u) const;
-      std::vector<double> cell_size;
-      std::vector<std::string>                     warnings;
+      add_tangent_correction(const PointData                       &p,
+                             const material::MaterialState         &state,
+                             const dealii::SymmetricTensor<4, dim> &D,
+                             TangentCorrectionSum &correction) const;
+
+      /// Send the corrections of owned cells to their ghost copies.
+      void
+                               exchange_tangent_correction() const;
+      std::vector<double>      cell_size;
+      std::vector<std::string> warnings;
       std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;
       std::vector<dealii::Tensor<2, 3>>            point_frame;
       unsigned int                                 n_q_points = 0;
