@@ -76,6 +76,19 @@ namespace plyfrac
                         "eta (n.C.n)/h (dimensionless; 0 = 2 p (p+1) for "
                         "degree p). Larger values stiffen the coupling and "
                         "shorten the stable explicit time step.");
+      prm.declare_entry("Open faces of cracked cells",
+                        "true",
+                        Patterns::Bool(),
+                        "When a point of a DE cell passes its material's "
+                        "Crack limit, open the cell's faces to DE cells of "
+                        "the same ply whose outward normal lies within 45 "
+                        "degrees of the crack normal (the crack direction of "
+                        "the material: fibre or acoustic tensor): they then "
+                        "carry penalty contact and Coulomb friction only "
+                        "(Interlaminar Normal stiffness, Shear stiffness and "
+                        "Friction coefficient; N/mm^3, dimensionless), never "
+                        "tension, and never close again. false = cracks stay "
+                        "smeared in their cells.");
       prm.enter_subsection("Interlaminar");
       prm.declare_entry("Law",
                         "intact",
@@ -166,6 +179,7 @@ namespace plyfrac
                                "Box max",
                                "must exceed Box min in every coordinate (mm)");
         }
+      open_cracked_faces = prm.get_bool("Open faces of cracked cells");
       prm.enter_subsection("Interlaminar");
       interlaminar_law               = prm.get("Law");
       interface.normal_strength      = prm.get_double("Normal strength");

@@ -69,6 +69,8 @@ namespace plyfrac
               << "\n";
         if (last.delaminated_area > 0.)
           out << "Delaminated area: " << last.delaminated_area << " mm^2\n";
+        if (last.opened_crack_area > 0.)
+          out << "Opened crack faces: " << last.opened_crack_area << " mm^2\n";
         if (last.dissipated_energy > 0.)
           out << "Energy dissipated by the ply material and the interfaces: "
               << last.dissipated_energy << " mJ of " << last.internal_energy

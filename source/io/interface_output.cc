@@ -86,6 +86,8 @@ namespace plyfrac
           InterfaceFace<dim> f;
           f.cell = cell_index;
           f.face = entry.first.second;
+          f.type = entry.second.front()->crack ? InterfaceType::intra_ply
+                                               : InterfaceType::interlaminar;
           for (const unsigned int v : vtk_vertex_order<dim>())
             f.vertices.push_back(cell->face(f.face)->vertex(v));
 

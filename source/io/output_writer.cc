@@ -244,7 +244,8 @@ namespace plyfrac
           std::ostream &s = *statistics;
           s << "step,time_s,time_step_s,kinetic_energy_mJ,internal_energy_mJ,"
                "external_work_mJ,damping_work_mJ,energy_error_mJ,"
-               "dissipated_energy_mJ,plastic_points,delaminated_area_mm2";
+               "dissipated_energy_mJ,plastic_points,delaminated_area_mm2,"
+               "opened_crack_area_mm2";
           for (unsigned int d = 0; d < dim; ++d)
             s << ",load_" << axes[d] << "_N";
           for (const auto &reaction : r.reactions)
@@ -265,7 +266,8 @@ namespace plyfrac
         << r.time_step << ',' << r.kinetic_energy << ',' << r.internal_energy
         << ',' << r.external_work << ',' << r.damping_work << ','
         << r.energy_error() << ',' << r.dissipated_energy << ','
-        << r.plastic_points << ',' << r.delaminated_area;
+        << r.plastic_points << ',' << r.delaminated_area << ','
+        << r.opened_crack_area;
       for (unsigned int d = 0; d < dim; ++d)
         s << ',' << r.applied_load[d];
       for (const auto &reaction : r.reactions)

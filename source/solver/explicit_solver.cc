@@ -195,8 +195,10 @@ namespace plyfrac
             r.has_load_point          = true;
             r.load_point_displacement = control.displacement(u);
           }
-        r.dissipated_energy = model.dissipated_energy();
-        r.delaminated_area  = model.interface_statistics()[1];
+        r.dissipated_energy   = model.dissipated_energy();
+        const auto interfaces = model.interface_statistics();
+        r.delaminated_area    = interfaces[1];
+        r.opened_crack_area   = interfaces[3];
         if (model.has_material_history())
           r.cracked_area = model.cracked_area_by_ply();
         r.plastic_points = plastic_points;

@@ -39,6 +39,22 @@ namespace plyfrac
 
 
     template <int dim>
+    bool
+    SolidModel<dim>::is_canonical_face(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const unsigned int                                    f)
+    {
+      if (cell->at_boundary(f))
+        return false;
+      const auto neighbor = cell->neighbor(f);
+      if (neighbor->has_children())
+        return false;
+      return cell->neighbor_is_coarser(f) || cell->id() < neighbor->id();
+    }
+
+
+
+    template <int dim>
     void
     SolidModel<dim>::interior_penalty(
       const VectorType                &u,
@@ -71,17 +87,11 @@ namespace plyfrac
         if (cell->is_locally_owned())
           for (const unsigned int f_no : cell->face_indices())
             {
-              if (cell->at_boundary(f_no))
+              // Each face once, from its canonical side.
+              if (!is_canonical_face(cell, f_no))
                 continue;
               const auto neighbor = cell->neighbor(f_no);
-              // Each face once: finer side of a hanging face, else the
-              // side with the lower CellId.
-              if (neighbor->has_children())
-                continue;
               if (!space->discrete(cell) && !space->discrete(neighbor))
-                continue;
-              if (!cell->neighbor_is_coarser(f_no) &&
-                  neighbor->id() < cell->id())
                 continue;
 
               face.reinit(cell, f_no);
@@ -144,11 +154,16 @@ namespace plyfrac
                       cell_symmetry_weight[neighbor->active_cell_index()]);
                 }
 
-              // Interlaminar faces with a law carry a history per point.
+              // Interlaminar faces with a law, and opened crack faces,
+              // carry a history per point.
+              const auto opened =
+                face_history.find({cell->active_cell_index(), f_no});
+              const bool crack =
+                opened != face_history.end() && opened->second.crack;
               const bool interlaminar =
-                interlaminar_law && space->discrete(cell) &&
-                space->discrete(neighbor) &&
-                cell->material_id() != neighbor->material_id();
+                crack || (interlaminar_law && space->discrete(cell) &&
+                          space->discrete(neighbor) &&
+                          cell->material_id() != neighbor->material_id());
               FaceHistory *record = nullptr;
               if (interlaminar)
                 {
@@ -156,12 +171,12 @@ namespace plyfrac
                   if (record->committed.empty())
                     {
                       const bool precracked =
-                        parameters.discrete.in_initial_crack(
-                          cell->face(f_no)->center());
+                        crack || parameters.discrete.in_initial_crack(
+                                   cell->face(f_no)->center());
                       record->committed.assign(
                         s0.n_quadrature_points,
-                        precracked ? interlaminar_law->failed_state()
-                                   : interlaminar_law->initial_state());
+                        precracked ? face_law(*record).failed_state()
+                                   : face_law(*record).initial_state());
                       record->trial = record->committed;
                       record->held.assign(s0.n_quadrature_points,
                                           material::SofteningBranch::automatic);
@@ -247,7 +262,7 @@ namespace plyfrac
                       material::InterfaceState &state =
                         update_states ? record->trial[q] : scratch;
                       const material::InterfaceResponse r =
-                        interlaminar_law->update_with_onset_check(
+                        face_law(*record).update_with_onset_check(
                           R * j3,
                           R * t3,
                           record->committed[q],
@@ -346,7 +361,9 @@ namespace plyfrac
               if (record == face_history.end())
                 continue;
               const FaceHistory &history = record->second;
-              bool               any     = false;
+              if (history.crack)
+                continue;
+              bool any = false;
               for (const auto &state : history.committed)
                 any =
                   any || state.status == material::InterfaceStatus::softening;
@@ -413,6 +430,7 @@ namespace plyfrac
                             face.second.area[q],
                             face.first.first,
                             face.first.second,
+                            face.second.crack,
                             face.second.committed[q]});
       return points;
     }
@@ -420,28 +438,30 @@ namespace plyfrac
 
 
     template <int dim>
-    std::array<double, 3>
+    std::array<double, 4>
     SolidModel<dim>::interface_statistics() const
     {
-      double local[3] = {0., 0., 0.}, global[3];
+      double local[4] = {0., 0., 0., 0.}, global[4];
       for (const auto &face : face_history)
         for (unsigned int q = 0; q < face.second.committed.size(); ++q)
           {
             const auto &state = face.second.committed[q];
             local[0] += 1.;
-            if (state.status != material::InterfaceStatus::bonded)
+            if (face.second.crack)
+              local[3] += face.second.area[q];
+            else if (state.status != material::InterfaceStatus::bonded)
               local[1] += face.second.area[q];
             // Extrinsic laws book the energy of a fictitious penalty spring
             // at onset (onset_energy) that the intact coupling never
             // stored: the model's dissipation is the work from onset.
             const double fictitious =
-              interlaminar_law->extrinsic() ? state.onset_energy : 0.;
+              face_law(face.second).extrinsic() ? state.onset_energy : 0.;
             local[2] += (std::max(state.dissipated_energy - fictitious, 0.) +
                          state.friction_work) *
                         face.second.area[q];
           }
       Utilities::MPI::sum(local, comm, global);
-      return {{global[0], global[1], global[2]}};
+      return {{global[0], global[1], global[2], global[3]}};
     }
 
 
@@ -464,10 +484,18 @@ namespace plyfrac
     SolidModel<2>::interface_points() const;
     template std::vector<SolidModel<3>::InterfacePoint>
     SolidModel<3>::interface_points() const;
-    template std::array<double, 3>
+    template std::array<double, 4>
     SolidModel<2>::interface_statistics() const;
-    template std::array<double, 3>
+    template std::array<double, 4>
     SolidModel<3>::interface_statistics() const;
+    template bool
+    SolidModel<2>::is_canonical_face(
+      const DoFHandler<2>::active_cell_iterator &,
+      const unsigned int);
+    template bool
+    SolidModel<3>::is_canonical_face(
+      const DoFHandler<3>::active_cell_iterator &,
+      const unsigned int);
     template double
     SolidModel<2>::process_zone_opening(VectorType &, double *) const;
     template double

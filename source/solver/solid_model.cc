@@ -161,6 +161,12 @@ namespace plyfrac
           material::interface_law_type_from_name(
             parameters.discrete.interlaminar_law),
           parameters.discrete.interface);
+      crack_law.reset();
+      crack_face_masks.clear();
+      if (has_discrete_region() && parameters.discrete.open_cracked_faces)
+        crack_law =
+          material::create_interface_law(material::InterfaceLawType::brittle,
+                                         parameters.discrete.interface);
       if (has_discrete_region())
         space->is_discrete =
           [this](const typename Triangulation<dim>::active_cell_iterator &c) {
@@ -887,12 +893,14 @@ namespace plyfrac
       for (auto &face : face_history)
         {
           for (auto &state : face.second.trial)
-            interlaminar_law->initiate_pending(state);
+            face_law(face.second).initiate_pending(state);
           face.second.committed = face.second.trial;
           restore_held_branches(face.second);
         }
       if (has_material_history())
         history.commit();
+      if (crack_law && has_material_history())
+        open_cracked_faces();
       // Symmetry weights of the converged state for the next step.
       if (secant_face_symmetry &&
           trial_symmetry_weight.size() == triangulation.n_active_cells())
@@ -960,10 +968,10 @@ namespace plyfrac
                 if (record.changes[q] == frozen)
                   continue;
                 material::SofteningBranch law_choice =
-                  interlaminar_law->branch_of(record.trial[q].jump,
-                                              record.committed[q],
-                                              record.held[q],
-                                              tolerance);
+                  face_law(record).branch_of(record.trial[q].jump,
+                                             record.committed[q],
+                                             record.held[q],
+                                             tolerance);
                 if (law_choice == record.held[q])
                   continue;
                 if (++record.changes[q] > max_changes)

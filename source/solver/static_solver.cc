@@ -573,11 +573,13 @@ namespace plyfrac
                              const unsigned int         linear,
                              const std::vector<double> &residual_norms) {
         StepReport<dim> r;
-        r.step              = step;
-        r.time              = t;
-        r.internal_energy   = W_int;
-        r.dissipated_energy = model.dissipated_energy();
-        r.delaminated_area  = model.interface_statistics()[1];
+        r.step                = step;
+        r.time                = t;
+        r.internal_energy     = W_int;
+        r.dissipated_energy   = model.dissipated_energy();
+        const auto interfaces = model.interface_statistics();
+        r.delaminated_area    = interfaces[1];
+        r.opened_crack_area   = interfaces[3];
         if (model.has_material_history())
           r.cracked_area = model.cracked_area_by_ply();
         r.plastic_points    = material_statistics.n_plastic;

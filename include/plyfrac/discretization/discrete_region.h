@@ -51,6 +51,17 @@ namespace plyfrac
        */
       std::string interlaminar_law = "intact";
       /**
+       * Open the faces of cracked DE cells (design.md section 4, seed
+       * section 4): once a point of a DE cell of an inelastic ply passes its
+       * material's crack limit, the cell's faces to other DE cells of the
+       * same ply whose outward normal lies within 45 degrees of the crack
+       * normal (in its canonical orientation, see crack_faces.h) open for
+       * good: they carry penalty
+       * contact and Coulomb friction only (the Interlaminar stiffnesses and
+       * friction coefficient), no tension.
+       */
+      bool open_cracked_faces = true;
+      /**
        * Pre-existing delamination (mm): interlaminar faces whose centre
        * lies in the box [initial_crack_min, initial_crack_max] start as
        * failed (contact and friction only), e.g. the starter crack a0 of a

@@ -26,8 +26,8 @@ namespace plyfrac
     {
       /// Between discrete-element cells of two different plies.
       interlaminar = 1,
-      /// Between discrete-element cells of one ply (a crack inside a ply;
-      /// not produced yet).
+      /// Between discrete-element cells of one ply: a crack face opened
+      /// inside a ply.
       intra_ply = 2,
       /// Between a finite-element and a discrete-element cell (not produced
       /// yet: transition faces carry no history).

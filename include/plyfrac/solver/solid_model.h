@@ -338,9 +338,10 @@ namespace plyfrac
       std::unique_ptr<discretization::FESpace<dim>>     space;
       dealii::AffineConstraints<double>                 hanging_constraints;
 
-      /// Interlaminar faces: (number of points, delaminated area in mm^2,
-      /// energy dissipated by the interface law in mJ), all ranks.
-      std::array<double, 3>
+      /// Faces with a history, all ranks: (number of points, delaminated
+      /// interlaminar area in mm^2, energy dissipated by the interface laws
+      /// and friction in mJ, area of the opened crack faces in mm^2).
+      std::array<double, 4>
       interface_statistics() const;
 
       /**
@@ -397,6 +398,8 @@ namespace plyfrac
         double area;
         /// Active cell index and face number of the canonical side.
         unsigned int cell, face;
+        /// True for an opened crack face inside a ply (else interlaminar).
+        bool crack;
         /// Converged state: status, damage, contact, local jump (mm; normal
         /// gap first, then slip), traction (MPa), energies (mJ/mm^2).
         material::InterfaceState state;
@@ -506,11 +509,47 @@ namespace plyfrac
         std::vector<double>                 area;
         std::vector<dealii::Point<dim>>     location;
         std::vector<dealii::Tensor<1, dim>> normal;
+        /// An intra-ply face opened by a crack (open_cracked_faces()): its
+        /// points start failed and follow crack_law.
+        bool crack = false;
       };
       /// Keyed by (active cell index, face number) of the canonical side.
       mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>
                                                     face_history;
       std::unique_ptr<const material::InterfaceLaw> interlaminar_law;
+      /// Contact and friction of opened crack faces (its failed state).
+      std::unique_ptr<const material::InterfaceLaw> crack_law;
+      /// The law of a face with a history.
+      const material::InterfaceLaw &
+      face_law(const FaceHistory &record) const
+      {
+        return record.crack ? *crack_law : *interlaminar_law;
+      }
+      /**
+       * Per active cell (owned and ghost): the faces its cracked points
+       * opened (bit f for face f, discretization::crack_face_mask()); the
+       * faces stay open.
+       */
+      std::vector<unsigned int> crack_face_masks;
+      /**
+       * After a converged step: the DE cells of inelastic plies with a
+       * point past its crack limit open the faces that their crack normal
+       * (at their point of largest fracture indicator) selects; the masks
+       * go to the ghosts, and the canonical side of each selected face
+       * creates its record (failed, crack_law). Returns the number of faces
+       * opened now, all ranks.
+       */
+      unsigned int
+      open_cracked_faces();
+      /**
+       * True if face @p f of the locally owned @p cell is evaluated from
+       * this side: the finer side of a hanging face, else the side with the
+       * lower CellId. False at the boundary and for a refined neighbour.
+       */
+      static bool
+      is_canonical_face(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const unsigned int                                            f);
       /// See hold_softening_branches().
       bool branches_held = false;
       /// Held branches of @p record = those of its committed states.

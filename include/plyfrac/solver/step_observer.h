@@ -36,6 +36,9 @@ namespace plyfrac
       double dissipated_energy = 0.;
       /// Area of interlaminar faces past onset (mm^2; x width in 2-D).
       double delaminated_area = 0.;
+      /// Area of the crack faces opened inside plies (mm^2; x width in
+      /// 2-D; Discrete elements/Open faces of cracked cells).
+      double opened_crack_area = 0.;
       /// Cracked area of each ply (mm^2): the crack areas of its ply
       /// points past the crack limit; empty without a softening material.
       std::vector<double> cracked_area;
