@@ -77,7 +77,7 @@ namespace plyfrac
                         "degree p). Larger values stiffen the coupling and "
                         "shorten the stable explicit time step.");
       prm.declare_entry("Open faces of cracked cells",
-                        "true",
+                        "false",
                         Patterns::Bool(),
                         "When a point of a DE cell passes its material's "
                         "Crack limit, open the cell's faces to DE cells of "
@@ -88,7 +88,8 @@ namespace plyfrac
                         "(Interlaminar Normal stiffness, Shear stiffness and "
                         "Friction coefficient; N/mm^3, dimensionless), never "
                         "tension, and never close again. false = cracks stay "
-                        "smeared in their cells.");
+                        "smeared in their cells (the default: the bend "
+                        "cases' published results are for it).");
       prm.enter_subsection("Interlaminar");
       prm.declare_entry("Law",
                         "intact",

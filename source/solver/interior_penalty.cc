@@ -1,5 +1,6 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/interface_values.h>
+#include <plyfrac/solver/face_history_transfer.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/lac/full_matrix.h>
@@ -35,6 +36,98 @@ namespace plyfrac
         return cell->measure() / cell->face(f)->measure();
       }
     } // namespace
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::fill_face_record(FaceHistory                 &record,
+                                      const FEFaceValuesBase<dim> &side) const
+    {
+      record.trial = record.committed;
+      restore_held_branches(record);
+      record.area.resize(side.n_quadrature_points);
+      record.location.resize(side.n_quadrature_points);
+      record.normal.resize(side.n_quadrature_points);
+      for (unsigned int q = 0; q < side.n_quadrature_points; ++q)
+        {
+          record.area[q]     = side.JxW(q) * thickness_scale();
+          record.location[q] = side.quadrature_point(q);
+          record.normal[q]   = side.normal_vector(q);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::rebuild_face_history(
+      const FaceHistoryTransfer<dim> &transfer)
+    {
+      face_history.clear();
+      discretization::InterfaceValues<dim> face(*space,
+                                                update_JxW_values |
+                                                  update_normal_vectors |
+                                                  update_quadrature_points);
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && space->discrete(cell))
+          for (const unsigned int f_no : cell->face_indices())
+            {
+              if (!is_canonical_face(cell, f_no))
+                continue;
+              const auto neighbor = cell->neighbor(f_no);
+              if (!space->discrete(neighbor))
+                continue;
+              const bool same_ply =
+                cell->material_id() == neighbor->material_id();
+              if ((same_ply && !crack_law) || (!same_ply && !interlaminar_law))
+                continue;
+              face.reinit(cell, f_no);
+              const auto        &s0 = face.side(0);
+              const unsigned int neighbor_face =
+                cell->neighbor_is_coarser(f_no)
+                  ? cell->neighbor_of_coarser_neighbor(f_no).first
+                  : cell->neighbor_of_neighbor(f_no);
+              // The old points of this face lie in its plane, the opposite
+              // faces of its cells at least a cell width away.
+              const double tolerance =
+                0.25 * std::min(width_across(cell, f_no),
+                                width_across(neighbor, neighbor_face));
+              const double radius = 2. * cell->face(f_no)->diameter();
+              FaceHistory  record;
+              record.crack           = same_ply;
+              bool       found_any   = false;
+              bool       found_crack = false;
+              const bool precracked =
+                !same_ply && parameters.discrete.in_initial_crack(
+                               cell->face(f_no)->center());
+              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
+                {
+                  const auto *old =
+                    transfer.nearest(cell->active_cell_index(),
+                                     neighbor->active_cell_index(),
+                                     s0.quadrature_point(q),
+                                     s0.normal_vector(q),
+                                     tolerance,
+                                     radius);
+                  found_any   = found_any || old;
+                  found_crack = found_crack || (old && old->crack);
+                  record.committed.push_back(
+                    old          ? old->state
+                    : same_ply   ? crack_law->failed_state()
+                    : precracked ? interlaminar_law->failed_state()
+                                 : interlaminar_law->initial_state());
+                }
+              // Intra-ply faces keep a record only where a crack had
+              // opened; interlaminar faces without old points get theirs
+              // at the next force evaluation.
+              if ((same_ply && !found_crack) || !found_any)
+                continue;
+              fill_face_record(record, s0);
+              face_history[{cell->active_cell_index(), f_no}] =
+                std::move(record);
+            }
+    }
 
 
 
@@ -177,19 +270,7 @@ namespace plyfrac
                         s0.n_quadrature_points,
                         precracked ? face_law(*record).failed_state()
                                    : face_law(*record).initial_state());
-                      record->trial = record->committed;
-                      record->held.assign(s0.n_quadrature_points,
-                                          material::SofteningBranch::automatic);
-                      record->changes.assign(s0.n_quadrature_points, 0);
-                      record->area.resize(s0.n_quadrature_points);
-                      record->location.resize(s0.n_quadrature_points);
-                      record->normal.resize(s0.n_quadrature_points);
-                      for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
-                        {
-                          record->area[q]     = s0.JxW(q) * thickness_scale();
-                          record->location[q] = s0.quadrature_point(q);
-                          record->normal[q]   = s0.normal_vector(q);
-                        }
+                      fill_face_record(*record, s0);
                     }
                 }
 
@@ -488,6 +569,10 @@ namespace plyfrac
     SolidModel<2>::interface_statistics() const;
     template std::array<double, 4>
     SolidModel<3>::interface_statistics() const;
+    template void
+    SolidModel<2>::rebuild_face_history(const FaceHistoryTransfer<2> &);
+    template void
+    SolidModel<3>::rebuild_face_history(const FaceHistoryTransfer<3> &);
     template bool
     SolidModel<2>::is_canonical_face(
       const DoFHandler<2>::active_cell_iterator &,

@@ -2,6 +2,7 @@
 #include <plyfrac/geometry/mesh_builder.h>
 #include <plyfrac/material/frame_rotation.h>
 #include <plyfrac/material/plane_reduction.h>
+#include <plyfrac/solver/face_history_transfer.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/base/mpi.h>
@@ -1043,11 +1044,6 @@ namespace plyfrac
     SolidModel<dim>::refine_and_transfer(
       const std::vector<VectorType *> &vectors)
     {
-      if (!face_history.empty())
-        throw RunError("refining a mesh whose interlaminar faces carry a "
-                       "history is not supported yet: set "
-                       "Solver/Refinement/Failure index threshold = 0 with "
-                       "an interlaminar law");
       std::vector<VectorType *>       out(vectors);
       std::vector<VectorType>         ghosted(vectors.size());
       std::vector<const VectorType *> in;
@@ -1064,6 +1060,22 @@ namespace plyfrac
       transfer.prepare_for_coarsening_and_refinement(in);
       if (has_material_history())
         history.prepare_for_refinement(triangulation);
+      // Interface points go with the canonical cell of their face.
+      FaceHistoryTransfer<dim> face_transfer;
+      const bool               move_faces =
+        Utilities::MPI::logical_or(!face_history.empty(), comm);
+      if (move_faces)
+        {
+          std::vector<std::vector<typename FaceHistoryTransfer<dim>::FacePoint>>
+            points(triangulation.n_active_cells());
+          for (const auto &face : face_history)
+            for (unsigned int q = 0; q < face.second.committed.size(); ++q)
+              points[face.first.first].push_back({face.second.location[q],
+                                                  face.second.normal[q],
+                                                  face.second.crack,
+                                                  face.second.committed[q]});
+          face_transfer.prepare(triangulation, points);
+        }
       triangulation.execute_coarsening_and_refinement();
 
       setup_dofs();
@@ -1077,12 +1089,22 @@ namespace plyfrac
         }
       if (has_material_history())
         history.unpack_after_refinement(triangulation);
+      crack_face_masks.clear();
+      if (move_faces)
+        {
+          face_transfer.unpack(triangulation);
+          face_history.clear();
+        }
       setup_material_data();
       setup_cell_sizes();
       setup_mass();
       setup_dirichlet_dofs();
       setup_dof_lists();
       setup_loads();
+      // After setup_material_data(): the face records need the new cells'
+      // geometry only, but keep the order of setup().
+      if (move_faces)
+        rebuild_face_history(face_transfer);
     }
 
 

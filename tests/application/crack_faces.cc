@@ -136,6 +136,7 @@ namespace
            "      set S23 = 67\n      set S31 = 67\n    end\n  end\nend\n"
            "subsection Finite elements\n  set Degree = 1\nend\n"
            "subsection Discrete elements\n  set Region = all\n"
+           "  set Open faces of cracked cells = true\n"
            "  subsection Interlaminar\n    set Law = brittle\n  end\nend\n"
            "subsection Boundary conditions\n"
            "  set Symmetry = 10:x, 14:z\n"

@@ -60,7 +60,7 @@ namespace plyfrac
        * contact and Coulomb friction only (the Interlaminar stiffnesses and
        * friction coefficient), no tension.
        */
-      bool open_cracked_faces = true;
+      bool open_cracked_faces = false;
       /**
        * Pre-existing delamination (mm): interlaminar faces whose centre
        * lies in the box [initial_crack_min, initial_crack_max] start as

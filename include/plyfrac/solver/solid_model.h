@@ -11,6 +11,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -24,6 +25,8 @@ namespace plyfrac
 {
   namespace solver
   {
+    template <int dim>
+    class FaceHistoryTransfer;
     using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
 
     /// Cell-averaged fields for output (one entry per active cell).
@@ -546,6 +549,20 @@ namespace plyfrac
        * this side: the finer side of a hanging face, else the side with the
        * lower CellId. False at the boundary and for a refined neighbour.
        */
+      /// Fill @p record's trial states, held branches, areas, locations and
+      /// normals from its committed states and the face values @p side of
+      /// its canonical side.
+      void
+      fill_face_record(FaceHistory                         &record,
+                       const dealii::FEFaceValuesBase<dim> &side) const;
+      /**
+       * After a refinement: the records of the faces with a history, each
+       * point with the state of the nearest old point of its face plane
+       * (FaceHistoryTransfer); intra-ply faces only where a crack had
+       * opened.
+       */
+      void
+      rebuild_face_history(const FaceHistoryTransfer<dim> &transfer);
       static bool
       is_canonical_face(
         const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
