@@ -1,4 +1,8 @@
-// Face histories through refinement (issue 4, item 1): the small IM7/8552
+// Face histories through refinement (issue 4, item 1), on 1 and 2 ranks
+// (p4est repartitions after each refinement, so faces and their cells move
+// between the ranks; the same cells are split on both, and the last states
+// differ in the third digit, where path following lands the last
+// increments of the saw-toothed propagation): the small IM7/8552
 // DCB of mpi/dcb (two 1 mm arms, a0 = 12 mm, Q2 DG cells of 0.25 x 0.5 mm,
 // bilinear law, crack-opening path following to 0.9 mm of opening in 45
 // steps), its arms now Hoffman plies with the T300/1034-C strengths, so
