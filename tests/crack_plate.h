@@ -139,6 +139,19 @@ namespace plyfrac_tests
            "end\n";
   }
 
+
+  /// Run @p model (of plate_text()) explicitly; its peak grip force (N).
+  inline double
+  run_plate(solver::SolidModel<3> &model)
+  {
+    model.setup();
+    Recorder<3> recorder(true);
+    solver::run_explicit(model, recorder);
+    double peak = 0.;
+    for (const auto &r : recorder.reports)
+      peak = std::max(peak, std::abs(r.reactions.at(11)[0]));
+    return peak;
+  }
 } // namespace plyfrac_tests
 
 #endif

@@ -86,9 +86,7 @@ namespace plyfrac
                   neighbor->material_id() != cell->material_id())
                 continue;
               const unsigned int neighbor_face =
-                cell->neighbor_is_coarser(f)
-                  ? cell->neighbor_of_coarser_neighbor(f).first
-                  : cell->neighbor_of_neighbor(f);
+                face_number_on_neighbor(cell, f);
               const bool selected =
                 (crack_face_masks[cell->active_cell_index()] >> f) & 1u ||
                 (crack_face_masks[neighbor->active_cell_index()] >>

@@ -85,9 +85,7 @@ namespace plyfrac
               face.reinit(cell, f_no);
               const auto        &s0 = face.side(0);
               const unsigned int neighbor_face =
-                cell->neighbor_is_coarser(f_no)
-                  ? cell->neighbor_of_coarser_neighbor(f_no).first
-                  : cell->neighbor_of_neighbor(f_no);
+                face_number_on_neighbor(cell, f_no);
               // The old points of this face lie in its plane, the opposite
               // faces of its cells at least a cell width away.
               const double tolerance =
@@ -127,6 +125,19 @@ namespace plyfrac
               face_history[{cell->active_cell_index(), f_no}] =
                 std::move(record);
             }
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    SolidModel<dim>::face_number_on_neighbor(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const unsigned int                                    f)
+    {
+      return cell->neighbor_is_coarser(f)
+               ? cell->neighbor_of_coarser_neighbor(f).first
+               : cell->neighbor_of_neighbor(f);
     }
 
 
@@ -211,9 +222,7 @@ namespace plyfrac
                 &cell_stiffness[cell->active_cell_index()],
                 &cell_stiffness[neighbor->active_cell_index()]};
               const unsigned int neighbor_face =
-                cell->neighbor_is_coarser(f_no)
-                  ? cell->neighbor_of_coarser_neighbor(f_no).first
-                  : cell->neighbor_of_neighbor(f_no);
+                face_number_on_neighbor(cell, f_no);
               const double h = std::min(width_across(cell, f_no),
                                         width_across(neighbor, neighbor_face));
               // The residual of internal_force() (update_states) uses the
@@ -573,6 +582,14 @@ namespace plyfrac
     SolidModel<2>::rebuild_face_history(const FaceHistoryTransfer<2> &);
     template void
     SolidModel<3>::rebuild_face_history(const FaceHistoryTransfer<3> &);
+    template unsigned int
+    SolidModel<2>::face_number_on_neighbor(
+      const DoFHandler<2>::active_cell_iterator &,
+      const unsigned int);
+    template unsigned int
+    SolidModel<3>::face_number_on_neighbor(
+      const DoFHandler<3>::active_cell_iterator &,
+      const unsigned int);
     template bool
     SolidModel<2>::is_canonical_face(
       const DoFHandler<2>::active_cell_iterator &,

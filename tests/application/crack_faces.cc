@@ -37,17 +37,11 @@ namespace
 
   /// Run the specimen; its opened crack faces (area-weighted centres).
   std::vector<OpenedFace>
-  run(const std::string &angle, double &max_tension, double &load_ratio)
+  run(const std::string &angle, double &max_tension)
   {
     solver::SolidModel<3> model(model_from_text<3>(plate_text(angle)),
                                 MPI_COMM_WORLD);
-    model.setup();
-    Recorder<3> recorder(true);
-    solver::run_explicit(model, recorder);
-    double peak = 0.;
-    for (const auto &r : recorder.reports)
-      peak = std::max(peak, std::abs(r.reactions.at(11)[0]));
-    load_ratio = std::abs(recorder.reports.back().reactions.at(11)[0]) / peak;
+    run_plate(model);
 
     std::map<std::pair<unsigned int, unsigned int>, OpenedFace> faces;
     max_tension = -1e300;
@@ -104,9 +98,9 @@ main(int argc, char **argv)
   std::cout << std::setprecision(4);
   write_plate_mesh("plate.msh");
 
-  double max_tension = 0., load_ratio = 0.;
+  double max_tension = 0.;
   {
-    const auto faces = run("90", max_tension, load_ratio);
+    const auto faces = run("90", max_tension);
     // Opened faces per column x (to 1e-6 mm) with their rows.
     std::map<long, std::set<long>> columns;
     unsigned int                   along = 0;
@@ -132,7 +126,7 @@ main(int argc, char **argv)
     check("90 degree ply: no opened face carries tension", max_tension <= 0.);
   }
   {
-    const auto   faces    = run("45", max_tension, load_ratio);
+    const auto   faces    = run("45", max_tension);
     unsigned int normal_x = 0, normal_y = 0;
     for (const auto &f : faces)
       {

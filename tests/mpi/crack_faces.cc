@@ -18,13 +18,7 @@ main(int argc, char **argv)
   write_plate_mesh("plate.msh");
   solver::SolidModel<3> model(model_from_text<3>(plate_text("45")),
                               MPI_COMM_WORLD);
-  model.setup();
-  Recorder<3> recorder(true);
-  solver::run_explicit(model, recorder);
-
-  double peak = 0.;
-  for (const auto &r : recorder.reports)
-    peak = std::max(peak, std::abs(r.reactions.at(11)[0]));
+  const double          peak = run_plate(model);
 
   // Local sums over the locally owned faces, then over the ranks.
   std::map<std::pair<unsigned int, unsigned int>, dealii::Point<3>> centres;

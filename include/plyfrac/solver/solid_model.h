@@ -563,6 +563,11 @@ namespace plyfrac
        */
       void
       rebuild_face_history(const FaceHistoryTransfer<dim> &transfer);
+      /// Number of the face of @p cell's neighbour across its face @p f.
+      static unsigned int
+      face_number_on_neighbor(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const unsigned int                                            f);
       static bool
       is_canonical_face(
         const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
