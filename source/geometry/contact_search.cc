@@ -732,7 +732,8 @@ namespace plyfrac
           hits.clear();
           tree.query(bgi::intersects(box), collect);
           for (const unsigned int q : hits)
-            if (ids[p] < ids[q] && !excluded(p, bodies[q], faces[order[q]]))
+            if ((data.both_sides ? ids[p] != ids[q] : ids[p] < ids[q]) &&
+                !excluded(p, bodies[q], faces[order[q]]))
               candidates.push_back({p, ids[q], my_rank, order[q], order[q]});
             else
               Assert(q == p || ids[p] != ids[q],
@@ -757,7 +758,8 @@ namespace plyfrac
                   AssertThrow(ids[q] != other.id,
                               ExcMessage("Two faces on different ranks have "
                                          "the same id."));
-                  if (ids[q] < other.id && !excluded(q, other.body, other))
+                  if ((data.both_sides || ids[q] < other.id) &&
+                      !excluded(q, other.body, other))
                     candidates.push_back({q, other.id, rank, m.index, k});
                 }
             }
@@ -851,11 +853,15 @@ namespace plyfrac
             {
               const ContactPair &pair = found_pairs[k];
               partner_ids[slot]       = pair.partner_id;
+              // With both sides, each pair is counted by its lower id.
+              const bool counted = pair.local_id < pair.partner_id;
               while (old_k < old_end &&
                      previous_partner_ids[old_k] < pair.partner_id)
                 ++old_k;
               if (old_k < old_end &&
                   previous_partner_ids[old_k] == pair.partner_id)
+                continue;
+              if (!counted)
                 continue;
               ++n_new;
               if (!searched_before)
@@ -878,8 +884,14 @@ namespace plyfrac
       previous_partner_ids.swap(partner_ids);
       searched_before = true;
 
+      const std::uint64_t n_counted =
+        std::count_if(found_pairs.begin(),
+                      found_pairs.end(),
+                      [](const ContactPair &pair) {
+                        return pair.local_id < pair.partner_id;
+                      });
       const std::vector<std::uint64_t> local_counts = {
-        faces.size(), found_pairs.size(), n_new, n_late, n_sent};
+        faces.size(), n_counted, n_new, n_late, n_sent};
       std::vector<std::uint64_t> global_counts(local_counts.size());
       Utilities::MPI::sum(local_counts, comm, global_counts);
       stats.n_faces      = global_counts[0];

@@ -259,6 +259,20 @@ namespace plyfrac
             s << ",cracked_area_ply" << k << "_mm2";
           if (r.has_load_point)
             s << ",load_point_displacement_mm";
+          if (r.has_contact)
+            {
+              s << ",contact_energy_mJ,friction_dissipation_mJ,"
+                   "contact_searches,contact_pairs,late_contact_pairs,"
+                   "contact_points";
+              for (const auto &force : r.contact_forces)
+                for (unsigned int d = 0; d < dim; ++d)
+                  s << ",contact_" << int(force.first) << "_" << axes[d]
+                    << "_N";
+              for (unsigned int d = 0; d < dim; ++d)
+                s << ",impactor_force_" << axes[d] << "_N";
+              for (unsigned int d = 0; d < dim; ++d)
+                s << ",impactor_" << axes[d] << "_mm";
+            }
           s << ",newton_iterations,linear_iterations\n";
         }
       std::ostream &s = *statistics;
@@ -280,6 +294,19 @@ namespace plyfrac
         s << ',' << a;
       if (r.has_load_point)
         s << ',' << r.load_point_displacement;
+      if (r.has_contact)
+        {
+          s << ',' << r.contact_energy << ',' << r.friction_dissipation << ','
+            << r.contact_searches << ',' << r.contact_pairs << ','
+            << r.late_contact_pairs << ',' << r.contact_points;
+          for (const auto &force : r.contact_forces)
+            for (unsigned int d = 0; d < dim; ++d)
+              s << ',' << force.second[d];
+          for (unsigned int d = 0; d < dim; ++d)
+            s << ',' << r.impactor_force[d];
+          for (unsigned int d = 0; d < dim; ++d)
+            s << ',' << r.impactor_center[d];
+        }
       s << ',' << r.newton_iterations << ',' << r.linear_iterations << '\n';
       s.flush();
     }

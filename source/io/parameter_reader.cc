@@ -106,6 +106,7 @@ namespace plyfrac
         material::MaterialParameters::declare_parameters(prm, names);
         solver::LoadingParameters<3>::declare_parameters(prm);
         solver::SolverParameters::declare_parameters(prm);
+        solver::ContactParameters<3>::declare_parameters(prm);
         discretization::DiscreteRegionParameters::declare_parameters(prm);
       }
 
@@ -240,6 +241,14 @@ namespace plyfrac
         model.geometry.parse_parameters(prm, names, dim, input_directory);
         model.loading.parse_parameters(prm);
         model.solver.parse_parameters(prm);
+        model.contact.parse_parameters(prm);
+        if (model.contact.active() &&
+            model.solver.type != solver::SolverType::explicit_dynamics)
+          throw InputError(
+            model.contact.surfaces.empty() ? "Contact/Impactor" : "Contact",
+            model.contact.surfaces.empty() ? "Radius" : "Surfaces",
+            "contact works with the explicit solver only (Solver/"
+            "Type = explicit)");
         model.discrete.parse_parameters(prm,
                                         dim,
                                         model.geometry.laminate.plies.size());

@@ -1,8 +1,10 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/explicit_solver.h>
 #include <plyfrac/solver/load_point_control.h>
+#include <plyfrac/solver/surface_contact.h>
 
 #include <deal.II/base/timer.h>
+#include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
 #include <sstream>
@@ -31,6 +33,27 @@ namespace plyfrac
 
 
 
+    /// The stable step with the contact penalties: the eigenvalue bound of
+    /// M^-1 K_contact added to that of M^-1 K (@p mass is the lumped mass,
+    /// scaled).
+    template <int dim>
+    double
+    estimate_critical_time_step(const SolidModel<dim>     &model,
+                                const SurfaceContact<dim> &contact,
+                                const VectorType          &mass)
+    {
+      const double dt =
+        estimate_critical_time_step(model,
+                                    model.parameters.solver.power_iterations);
+      if (!contact.active())
+        return dt;
+      const double lambda_k = 4. / (dt * dt);
+      const double lambda_c = contact.max_eigenvalue(mass);
+      return dt * std::sqrt(lambda_k / (lambda_k + lambda_c));
+    }
+
+
+
     template <int dim>
     ExplicitSummary
     run_explicit(SolidModel<dim> &model, StepObserver<dim> &observer)
@@ -38,8 +61,12 @@ namespace plyfrac
       const SolverParameters &prm = model.parameters.solver;
       ExplicitSummary         summary;
       model.use_secant_face_symmetry(true);
+      VectorType M = model.lumped_mass();
+      M *= prm.mass_scaling;
+      SurfaceContact<dim> contact(model);
+      contact.reinit();
       summary.estimated_critical_time_step =
-        estimate_critical_time_step(model, prm.power_iterations);
+        estimate_critical_time_step(model, contact, M);
       double dt = prm.time_step > 0.
                     ? prm.time_step
                     : prm.safety_factor * summary.estimated_critical_time_step;
@@ -57,10 +84,8 @@ namespace plyfrac
       dt                = prm.end_time / n_steps;
       summary.time_step = dt;
 
-      VectorType M = model.lumped_mass();
-      M *= prm.mass_scaling;
-      VectorType u, u_old, v, a, f_int, f_int_old, f_ext, f_ext_old, f_damp,
-        residual, du, v_full, kv;
+      VectorType u, u_old, f_contact, f_contact_old, v, a, f_int, f_int_old,
+        f_ext, f_ext_old, f_damp, residual, du, v_full, kv;
       // Work vectors, re-created on every mesh change; u and v carry the
       // state and are transferred instead.
       const std::vector<VectorType *> work = {&u_old,
@@ -73,7 +98,9 @@ namespace plyfrac
                                               &residual,
                                               &du,
                                               &v_full,
-                                              &kv};
+                                              &kv,
+                                              &f_contact,
+                                              &f_contact_old};
       model.initialize_vector(u);
       model.initialize_vector(v);
       for (VectorType *x : work)
@@ -107,6 +134,8 @@ namespace plyfrac
         model.commit_material_state();
         plastic_points = statistics.n_plastic;
         model.external_force(control.active() ? 0. : time, f_ext);
+        if (contact.active())
+          contact.forces(u, f_contact);
       };
       unsigned int n_local = u.locally_owned_size();
       const auto  &weight  = model.energy_weights();
@@ -116,7 +145,8 @@ namespace plyfrac
         for (unsigned int k = 0; k < n_local; ++k)
           {
             const double r = f_int.local_element(k) + f_damp.local_element(k) -
-                             f_ext.local_element(k);
+                             f_ext.local_element(k) -
+                             f_contact.local_element(k);
             residual.local_element(k) = r;
             a.local_element(k) =
               model.is_dirichlet_local(k) ? 0. : -r / M.local_element(k);
@@ -132,15 +162,39 @@ namespace plyfrac
       compute_forces(t, 0);
       f_damp = 0.;
       compute_acceleration();
+      // Initial velocity v_0: the stored half-step velocity is
+      // v_{-1/2} = v_0 - dt / 2 a_0.
+      double E_0 = contact.impactor_kinetic_energy(0.);
+      if (model.parameters.loading.initial_velocity)
+        {
+          VectorType v0;
+          model.initialize_vector(v0);
+          VectorTools::interpolate(model.space->mapping,
+                                   model.space->dof_handler,
+                                   *model.parameters.loading.initial_velocity,
+                                   v0);
+          for (const auto &d : model.owned_dirichlet_dofs())
+            v0.local_element(d.first) = 0.;
+          model.hanging_constraints.distribute(v0);
+          double e0 = 0.;
+          for (unsigned int k = 0; k < n_local; ++k)
+            {
+              v.local_element(k) =
+                v0.local_element(k) - 0.5 * dt * a.local_element(k);
+              e0 += 0.5 * weight[k] * M.local_element(k) * v0.local_element(k) *
+                    v0.local_element(k);
+            }
+          E_0 += dealii::Utilities::MPI::sum(e0, model.comm);
+        }
 
       // Energies (mJ), integrated with the trapezoidal rule.
-      double E_int = 0., W_ext = 0., W_damp = 0., E_kin = 0.;
+      double E_int = 0., W_ext = 0., W_damp = 0., E_kin = E_0, W_contact = 0.;
       // One pass over the owned DoFs and one reduction per step: the
       // increments of E_int, W_ext (loads and supports), W_damp, and the
       // kinetic energy of the free DoFs with the full-step velocity
       // v_n = v_{n-1/2} + dt/2 a_n.
       auto update_energies = [&]() {
-        double local[4] = {0., 0., 0., 0.}, global[4];
+        double local[5] = {0., 0., 0., 0., 0.}, global[5];
         for (unsigned int k = 0; k < n_local; ++k)
           {
             const double w  = weight[k];
@@ -155,6 +209,9 @@ namespace plyfrac
                 (residual.local_element(k) + f_int_old.local_element(k) +
                  f_damp.local_element(k) - f_ext_old.local_element(k));
             local[2] += w * du * f_damp.local_element(k);
+            local[4] +=
+              0.5 * w * du *
+              (f_contact.local_element(k) + f_contact_old.local_element(k));
             // Prescribed DoFs move as they are told: their kinetic energy
             // is supplied from outside, not by the reactions' work (an
             // impulsive start would otherwise break the balance).
@@ -169,7 +226,8 @@ namespace plyfrac
         E_int += global[0];
         W_ext += global[1];
         W_damp += global[2];
-        E_kin = global[3];
+        E_kin = global[3] + contact.impactor_kinetic_energy(dt);
+        W_contact += global[4];
       };
 
       double max_work = 0., max_energy = 0.;
@@ -182,6 +240,8 @@ namespace plyfrac
         r.internal_energy = E_int;
         r.external_work   = W_ext;
         r.damping_work    = W_damp;
+        r.contact_energy  = -(W_contact + contact.impactor_work());
+        r.initial_energy  = E_0;
         r.progress        = t / prm.end_time;
         r.last            = last;
         return r;
@@ -203,6 +263,20 @@ namespace plyfrac
           r.cracked_area = model.cracked_area_by_ply();
         r.plastic_points = plastic_points;
         r.reactions      = model.reactions(residual);
+        if (contact.active())
+          {
+            const ContactStatistics<dim> &c = contact.statistics();
+            r.has_contact                   = true;
+            r.friction_dissipation          = c.friction_dissipation;
+            r.contact_forces                = c.force;
+            r.impactor_force                = c.impactor_force;
+            r.impactor_center               = c.impactor_center;
+            r.contact_searches              = c.n_searches;
+            r.contact_pairs                 = c.n_pairs;
+            r.late_contact_pairs            = c.n_late_pairs;
+            r.contact_points                = c.n_points_in_contact;
+            r.slipping_points               = c.n_slipping_points;
+          }
         if (observer.wants_fields() || r.last)
           {
             u.update_ghost_values();
@@ -241,12 +315,14 @@ namespace plyfrac
         {
           const double t_new = (step == n_steps) ? prm.end_time : t + dt;
           u.zero_out_ghost_values();
-          u_old     = u;
-          f_int_old = f_int;
-          f_ext_old = f_ext;
+          u_old         = u;
+          f_int_old     = f_int;
+          f_ext_old     = f_ext;
+          f_contact_old = f_contact;
           // Half-step velocity and new displacement.
           v.add(dt, a);
           u.add(dt, v);
+          contact.advance_impactor(dt);
           model.apply_dirichlet_values(t_new, u);
           for (const auto &d : model.owned_dirichlet_dofs())
             v.local_element(d.first) =
@@ -329,7 +405,7 @@ namespace plyfrac
           const bool      last       = (step == n_steps) || collapsed;
           StepReport<dim> r          = make_report(step, last);
           const double    mechanical = r.kinetic_energy + r.internal_energy;
-          max_work                   = std::max(max_work, std::abs(W_ext));
+          max_work = std::max(max_work, std::abs(W_ext) + E_0);
           if (!std::isfinite(mechanical) ||
               (step > 10 && mechanical > prm.energy_growth_limit * max_work &&
                mechanical > 1e-12))
@@ -380,8 +456,9 @@ namespace plyfrac
               M       = model.lumped_mass();
               M *= prm.mass_scaling;
               control.setup(M, 1.);
+              contact.reinit();
               const double critical =
-                estimate_critical_time_step(model, prm.power_iterations);
+                estimate_critical_time_step(model, contact, M);
               summary.estimated_critical_time_step =
                 std::min(summary.estimated_critical_time_step, critical);
               const double       dt_new = prm.time_step > 0.

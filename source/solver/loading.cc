@@ -186,6 +186,16 @@ namespace plyfrac
                         history_help);
       prm.leave_subsection();
       prm.leave_subsection();
+
+      prm.enter_subsection("Initial conditions");
+      prm.declare_entry("Velocity",
+                        "",
+                        Patterns::Anything(),
+                        "Initial velocity (mm/s) of the explicit solver: dim "
+                        "expressions in x, y (, z) (mm) separated by ';', "
+                        "e.g. 'if(x < 0, 1000, -1000); 0'; empty = at rest. "
+                        "Prescribed DoFs keep their prescribed motion.");
+      prm.leave_subsection();
     }
 
 
@@ -286,7 +296,9 @@ namespace plyfrac
       prm.leave_subsection();
       prm.enter_subsection("Boundary traction");
       traction_boundary = prm.get_integer("Boundary id");
-      traction          = parse_traction(prm.get("Traction"));
+      traction          = parse_vector_field(prm.get("Traction"),
+                                    "Loads/Boundary traction",
+                                    "Traction");
       traction_history =
         parse_history(prm, "Loads/Boundary traction", "History");
       prm.leave_subsection();
@@ -294,6 +306,14 @@ namespace plyfrac
       body_force = parse_vector<dim>(prm, "Loads/Body force", "Force density");
       body_history = parse_history(prm, "Loads/Body force", "History");
       prm.leave_subsection();
+      prm.leave_subsection();
+
+      prm.enter_subsection("Initial conditions");
+      const std::string velocity = Utilities::trim(prm.get("Velocity"));
+      initial_velocity =
+        velocity.empty()
+          ? nullptr
+          : parse_vector_field(velocity, "Initial conditions", "Velocity");
       prm.leave_subsection();
     }
 
@@ -341,12 +361,14 @@ namespace plyfrac
 
     template <int dim>
     std::shared_ptr<FunctionParser<dim>>
-    LoadingParameters<dim>::parse_traction(const std::string &text) const
+    LoadingParameters<dim>::parse_vector_field(const std::string &text,
+                                               const std::string &section,
+                                               const std::string &entry)
     {
       auto components = Utilities::split_string_list(text, ';');
       if (components.size() < dim || components.size() > 3)
-        throw InputError("Loads/Boundary traction",
-                         "Traction",
+        throw InputError(section,
+                         entry,
                          "needs " + std::to_string(dim) +
                            " expressions separated by ';' in a " +
                            std::to_string(dim) + "-D model");
@@ -378,8 +400,8 @@ namespace plyfrac
           while (why.find("  ") != std::string::npos)
             why.erase(why.find("  "), 1);
           why = Utilities::trim(why);
-          throw InputError("Loads/Boundary traction",
-                           "Traction",
+          throw InputError(section,
+                           entry,
                            "cannot evaluate '" + text +
                              "' as expressions in x, y" +
                              (dim == 3 ? ", z" : "") + ": " + why);

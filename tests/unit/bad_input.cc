@@ -160,6 +160,17 @@ main(int argc, char **argv)
                good + explicit_control +
                  "      set Ramp time = 1e-6\n    end\n  end\nend\n",
                "Ramp time");
+  expect_error("contact with the static solver",
+               good + "subsection Contact\n  set Surfaces = 2, 3\nend\n",
+               "Surfaces");
+  expect_error("impactor without a mass",
+               good + "subsection Contact\n  subsection Impactor\n"
+                      "    set Radius = 1\n    set Surfaces = 3\n  end\nend\n",
+               "Mass");
+  expect_error("initial velocity of the wrong dimension",
+               good + "subsection Initial conditions\n"
+                      "  set Velocity = 1000\nend\n",
+               "Velocity");
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }

@@ -167,7 +167,8 @@ namespace plyfrac
       /// Index of the local face in the list passed to ContactSearch::search().
       unsigned int local_face;
 
-      /// Ids of the local and of the partner face (local_id < partner_id).
+      /// Ids of the local and of the partner face (local_id < partner_id
+      /// unless AdditionalData::both_sides).
       FaceId local_id;
       FaceId partner_id;
 
@@ -299,6 +300,11 @@ namespace plyfrac
 
         /// Gap below which a new pair counts as "late" (mm).
         double contact_tolerance = 0.;
+
+        /// Report each pair on both faces' ranks (each side as the local
+        /// face), e.g. for contact where every face pushes its own points
+        /// out of its partners; the statistics still count each pair once.
+        bool both_sides = false;
 
         /// Level of the local R-tree whose boxes describe the rank (0: at
         /// most 16 boxes, 1: at most 256, ...).

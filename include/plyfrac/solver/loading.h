@@ -65,6 +65,10 @@ namespace plyfrac
       dealii::Tensor<1, dim> body_force;
       TimeFunction           body_history;
 
+      /// Initial velocity (mm/s): dim expressions in x, y (, z) (mm) of
+      /// subsection "Initial conditions"; null = at rest.
+      std::shared_ptr<dealii::FunctionParser<dim>> initial_velocity;
+
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       /// Throws InputError naming the entry.
@@ -74,8 +78,12 @@ namespace plyfrac
     private:
       void
       parse_pinned_points(const std::string &text);
-      std::shared_ptr<dealii::FunctionParser<dim>>
-      parse_traction(const std::string &text) const;
+      /// dim expressions in x, y (, z) separated by ';'; throws
+      /// InputError naming @p section / @p entry.
+      static std::shared_ptr<dealii::FunctionParser<dim>>
+      parse_vector_field(const std::string &text,
+                         const std::string &section,
+                         const std::string &entry);
     };
   } // namespace solver
 } // namespace plyfrac

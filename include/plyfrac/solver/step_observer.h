@@ -59,12 +59,32 @@ namespace plyfrac
       double progress = 0.;
       bool   last     = false;
 
-      /// |E_kin + E_int + W_damp - W_ext| (mJ).
+      /// Contact (Contact subsection, explicit): energy taken by the
+      /// contact forces, i.e. stored penalty energy plus friction
+      /// dissipation (mJ), and the kinetic energy at t = 0 (initial
+      /// velocity, impactor; mJ); the impactor's kinetic energy is part of
+      /// kinetic_energy.
+      double contact_energy = 0.;
+      double initial_energy = 0.;
+      /// Contact figures (full reports of runs with contact).
+      bool   has_contact          = false;
+      double friction_dissipation = 0.;
+      std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>>
+                             contact_forces;
+      dealii::Tensor<1, dim> impactor_force;
+      dealii::Point<dim>     impactor_center;
+      unsigned int           contact_searches   = 0;
+      std::uint64_t          contact_pairs      = 0;
+      std::uint64_t          late_contact_pairs = 0;
+      std::uint64_t          contact_points     = 0;
+      std::uint64_t          slipping_points    = 0;
+
+      /// |E_kin + E_int + W_damp + E_contact - W_ext - E_0| (mJ).
       double
       energy_error() const
       {
-        return std::abs(kinetic_energy + internal_energy + damping_work -
-                        external_work);
+        return std::abs(kinetic_energy + internal_energy + damping_work +
+                        contact_energy - external_work - initial_energy);
       }
     };
 

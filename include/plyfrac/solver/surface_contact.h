@@ -1,0 +1,179 @@
+#ifndef plyfrac_solver_surface_contact_h
+#define plyfrac_solver_surface_contact_h
+
+#include <plyfrac/geometry/contact_search.h>
+#include <plyfrac/solver/solid_model.h>
+
+#include <map>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /// Figures of the contact at the last force evaluation (the same on
+    /// every rank).
+    template <int dim>
+    struct ContactStatistics
+    {
+      /// Contact faces and pairs of the last search, searches so far, and
+      /// pairs found already in contact (the buffer missed them).
+      std::uint64_t n_faces = 0, n_pairs = 0, n_late_pairs = 0;
+      unsigned int  n_searches = 0;
+      /// Sample points in contact, and of them slipping.
+      std::uint64_t n_points_in_contact = 0, n_slipping_points = 0;
+      /// Contact force (N) on the faces of each contact surface id.
+      std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> force;
+      /// Energy dissipated by friction so far (mJ).
+      double friction_dissipation = 0.;
+      /// Penalty energy stored now (mJ).
+      double stored_energy = 0.;
+      /// Impactor: contact force on it (N), centre (mm), velocity (mm/s).
+      dealii::Tensor<1, dim> impactor_force;
+      dealii::Point<dim>     impactor_center;
+      dealii::Tensor<1, dim> impactor_velocity;
+    };
+
+    /**
+     * Penalty contact with Coulomb friction between the boundary surfaces of
+     * Contact/Surfaces, wherever the bodies move (fragments, separated
+     * plies, independent meshes), and between those of Contact/Impactor/
+     * Surfaces and a rigid sphere; explicit dynamics.
+     *
+     * The faces take part at their current positions x = X + u at their
+     * vertices (bilinear faces); the global search (geometry::ContactSearch,
+     * pairs on both sides) pairs them, and is redone when a face has moved
+     * by Safety fraction x Search buffer since the last search. Every face
+     * pushes its own sample points (Gauss points, degree + 1 per direction)
+     * out of the partner faces they penetrate (two-pass, each pass acting on
+     * its own face): with gap g < 0 along the partner's normal n, the
+     * traction is p n with p = eps_n (-g); the tangential traction comes from
+     * a stick anchor on the partner face, t_T = -eps_t g_T, returned to the
+     * Coulomb cone |t_T| <= mu p (the anchor moves with the slip). For
+     * matching faces the two passes give equal and opposite forces. The
+     * friction dissipation and the stored penalty energy count each pass
+     * with half its value.
+     *
+     * The impactor (centre c, radius R, mass m) acts on the points of its
+     * surfaces with p = eps_n (R - |x - c|) along (x - c) / |x - c| and
+     * moves by central differences under the opposite force.
+     */
+    template <int dim>
+    class SurfaceContact
+    {
+    public:
+      explicit SurfaceContact(const SolidModel<dim> &model);
+
+      bool
+      active() const
+      {
+        return parameters.active();
+      }
+
+      /// Collect the contact faces of the locally owned cells (after setup
+      /// and after every mesh change); collective.
+      void
+      reinit();
+
+      /**
+       * Contact forces (N) at the displacement @p u (with ghost values)
+       * into @p f (zeroed first; condensed, compressed), and the force on
+       * the impactor; updates the friction anchors. Collective.
+       */
+      void
+      forces(const VectorType &u, VectorType &f);
+
+      /// Bound of the largest eigenvalue of M^-1 K_contact (1/s^2) for the
+      /// lumped mass @p mass (Gershgorin); add it to that of M^-1 K.
+      double
+      max_eigenvalue(const VectorType &mass) const;
+
+      /// Move the impactor by one step (central differences:
+      /// v += dt a, c += dt v); call before forces() of the new step.
+      void
+      advance_impactor(const double dt);
+
+      /// Kinetic energy of the impactor (mJ) with its full-step velocity
+      /// v + dt / 2 a.
+      double
+      impactor_kinetic_energy(const double dt) const;
+
+      /// Work of the contact forces on the impactor so far (mJ).
+      double
+      impactor_work() const
+      {
+        return impactor_work_done;
+      }
+
+      const ContactStatistics<dim> &
+      statistics() const
+      {
+        return stats;
+      }
+
+    private:
+      /// One contact face of a locally owned cell.
+      struct SurfaceFace
+      {
+        typename dealii::DoFHandler<dim>::active_cell_iterator cell;
+        unsigned int                                           face_no;
+        dealii::types::boundary_id                             boundary;
+        /// Unit-cell points of the face's vertices in ContactFace order.
+        std::vector<dealii::Point<dim>> unit_vertices;
+        /// Reference vertex positions (mm), same order.
+        std::vector<dealii::Point<dim>> vertices;
+        /// Normal penalty (MPa/mm).
+        double penalty;
+        bool   impactor;
+        bool   search;
+      };
+
+      /// Stick state of one sample point against one partner face.
+      struct Anchor
+      {
+        dealii::Point<dim - 1> reference_point;
+        bool                   touched = false;
+      };
+
+      const SolidModel<dim>        &model;
+      const ContactParameters<dim> &parameters;
+      std::vector<SurfaceFace>      faces;
+      /// Position in `faces` of each face given to the search.
+      std::vector<unsigned int>                     searched;
+      std::vector<geometry::ContactFace<dim>>       current;
+      std::unique_ptr<geometry::ContactSearch<dim>> search;
+      dealii::QGauss<dim - 1>                       sample_quadrature;
+      std::map<std::tuple<geometry::FaceId, geometry::FaceId, unsigned int>,
+               Anchor>
+                             anchors;
+      ContactStatistics<dim> stats;
+
+      dealii::Point<dim>     impactor_center;
+      dealii::Tensor<1, dim> impactor_velocity, impactor_acceleration;
+      dealii::Tensor<1, dim> impactor_force_old;
+      dealii::Point<dim>     impactor_center_old;
+      double                 impactor_work_done = 0.;
+
+      /// The face's current vertices from @p u.
+      geometry::ContactFace<dim>
+      deformed_face(const SurfaceFace &face, const VectorType &u) const;
+
+      /// Add the force @p force (N) at the face's reference point @p xi to
+      /// the cell's DoFs.
+      void
+      add_point_force(const SurfaceFace            &face,
+                      const dealii::Point<dim - 1> &xi,
+                      const dealii::Tensor<1, dim> &force,
+                      dealii::Vector<double>       &cell_force) const;
+
+      /// Sample points (reference coordinates) of a face and their area
+      /// weights (mm^2, in 2-D times the width) on its current geometry.
+      std::vector<double>
+      sample_weights(const geometry::ContactFace<dim> &face) const;
+    };
+  } // namespace solver
+} // namespace plyfrac
+
+#endif

@@ -1,0 +1,179 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/solver/contact_parameters.h>
+
+#include <deal.II/base/utilities.h>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      std::vector<types::boundary_id>
+      parse_ids(const std::string &text,
+                const std::string &section,
+                const std::string &entry)
+      {
+        std::vector<types::boundary_id> ids;
+        for (const std::string &item : Utilities::split_string_list(text))
+          {
+            int id = -1;
+            try
+              {
+                id = Utilities::string_to_int(item);
+              }
+            catch (...)
+              {}
+            if (id < 0)
+              throw InputError(section,
+                               entry,
+                               "'" + item + "' is not a boundary id");
+            ids.push_back(id);
+          }
+        return ids;
+      }
+
+
+
+      template <int dim>
+      Tensor<1, dim>
+      parse_components(const std::string &text,
+                       const std::string &section,
+                       const std::string &entry)
+      {
+        std::vector<double> values;
+        try
+          {
+            values =
+              Utilities::string_to_double(Utilities::split_string_list(text));
+          }
+        catch (...)
+          {
+            throw InputError(section, entry, "cannot read '" + text + "'");
+          }
+        if (values.size() < dim || values.size() > 3)
+          throw InputError(section,
+                           entry,
+                           "needs " + std::to_string(dim) +
+                             " comma-separated components in a " +
+                             std::to_string(dim) + "-D model");
+        Tensor<1, dim> v;
+        for (unsigned int d = 0; d < dim; ++d)
+          v[d] = values[d];
+        return v;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    ContactParameters<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      prm.declare_entry("Surfaces",
+                        "",
+                        Patterns::List(Patterns::Integer(0)),
+                        "Boundary ids of the surfaces in penalty contact "
+                        "(explicit solver): every face of these ids may touch "
+                        "every face of another id, wherever the bodies move; "
+                        "the pairs come from the global search. Empty = none.");
+      prm.declare_entry("Penalty factor",
+                        "3",
+                        Patterns::Double(0.),
+                        "Normal contact penalty (MPa/mm) = this factor "
+                        "(dimensionless) x the largest Young's modulus of the "
+                        "materials / the width of the face's cell. The stable "
+                        "time step accounts for it (factor 3: about 0.7 of the "
+                        "step without contact). Much stiffer penalties make "
+                        "contacts chatter.");
+      prm.declare_entry("Tangential penalty ratio",
+                        "1",
+                        Patterns::Double(0.),
+                        "Tangential (stick) penalty / normal penalty "
+                        "(dimensionless).");
+      prm.declare_entry("Friction coefficient",
+                        "0",
+                        Patterns::Double(0.),
+                        "Coulomb friction coefficient mu (dimensionless): a "
+                        "point slips when its tangential traction reaches mu "
+                        "times its contact pressure.");
+      prm.declare_entry("Search buffer",
+                        "0",
+                        Patterns::Double(0.),
+                        "Faces whose boxes are closer than this (mm) are "
+                        "paired; 0 = the largest contact face's diameter.");
+      prm.declare_entry("Safety fraction",
+                        "0.5",
+                        Patterns::Double(0., 1.),
+                        "The search is redone when a face has moved by this "
+                        "fraction of the buffer since the last one "
+                        "(dimensionless).");
+      prm.enter_subsection("Impactor");
+      prm.declare_entry("Radius",
+                        "0",
+                        Patterns::Double(0.),
+                        "Radius of a rigid spherical impactor (mm); 0 = none.");
+      prm.declare_entry("Mass", "0", Patterns::Double(0.), "Its mass (t).");
+      prm.declare_entry("Center",
+                        "0, 0, 0",
+                        Patterns::Anything(),
+                        "Its initial centre (mm).");
+      prm.declare_entry("Velocity",
+                        "0, 0, 0",
+                        Patterns::Anything(),
+                        "Its initial velocity (mm/s).");
+      prm.declare_entry("Surfaces",
+                        "",
+                        Patterns::List(Patterns::Integer(0)),
+                        "Boundary ids of the faces it may hit (penalty from "
+                        "Contact/Penalty factor, frictionless).");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    void
+    ContactParameters<dim>::parse_parameters(ParameterHandler &prm)
+    {
+      const std::string section = "Contact";
+      prm.enter_subsection(section);
+      surfaces         = parse_ids(prm.get("Surfaces"), section, "Surfaces");
+      penalty_factor   = prm.get_double("Penalty factor");
+      tangential_ratio = prm.get_double("Tangential penalty ratio");
+      friction         = prm.get_double("Friction coefficient");
+      buffer           = prm.get_double("Search buffer");
+      safety_fraction  = prm.get_double("Safety fraction");
+      prm.enter_subsection("Impactor");
+      const std::string impactor = section + "/Impactor";
+      impactor_radius            = prm.get_double("Radius");
+      impactor_mass              = prm.get_double("Mass");
+      impactor_center            = Point<dim>(
+        parse_components<dim>(prm.get("Center"), impactor, "Center"));
+      impactor_velocity =
+        parse_components<dim>(prm.get("Velocity"), impactor, "Velocity");
+      impactor_surfaces = parse_ids(prm.get("Surfaces"), impactor, "Surfaces");
+      prm.leave_subsection();
+      prm.leave_subsection();
+      if (!surfaces.empty() && !(penalty_factor > 0.))
+        throw InputError(section,
+                         "Penalty factor",
+                         "must be positive when Surfaces are given");
+      if (impactor_radius > 0. && !(impactor_mass > 0.))
+        throw InputError(impactor, "Mass", "an impactor needs a mass > 0 (t)");
+      if (impactor_radius > 0. && impactor_surfaces.empty())
+        throw InputError(impactor,
+                         "Surfaces",
+                         "an impactor needs the boundary ids it may hit");
+    }
+
+
+
+    template struct ContactParameters<2>;
+    template struct ContactParameters<3>;
+  } // namespace solver
+} // namespace plyfrac

@@ -1,0 +1,497 @@
+#include <plyfrac/solver/surface_contact.h>
+
+#include <deal.II/base/geometry_info.h>
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// Bilinear (linear in 2-D) weights of the face vertices at xi, in the
+      /// lexicographic order of geometry::ContactFace.
+      template <int dim>
+      std::array<double, GeometryInfo<dim>::vertices_per_face>
+      vertex_weights(const Point<dim - 1> &xi)
+      {
+        std::array<double, GeometryInfo<dim>::vertices_per_face> w;
+        if constexpr (dim == 2)
+          {
+            w[0] = 1. - xi[0];
+            w[1] = xi[0];
+          }
+        else
+          {
+            w[0] = (1. - xi[0]) * (1. - xi[1]);
+            w[1] = xi[0] * (1. - xi[1]);
+            w[2] = (1. - xi[0]) * xi[1];
+            w[3] = xi[0] * xi[1];
+          }
+        return w;
+      }
+
+
+
+      /// Largest Young's modulus of the materials (MPa).
+      double
+      largest_modulus(
+        const std::vector<material::MaterialParameters> &materials)
+      {
+        double E = 0.;
+        for (const auto &m : materials)
+          E = std::max({E, m.elastic.E1, m.elastic.E2, m.elastic.E3});
+        return E;
+      }
+
+
+
+      bool
+      contains(const std::vector<types::boundary_id> &ids,
+               const types::boundary_id               id)
+      {
+        return std::find(ids.begin(), ids.end(), id) != ids.end();
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    SurfaceContact<dim>::SurfaceContact(const SolidModel<dim> &model)
+        : model(model)
+        , parameters(model.parameters.contact)
+        , sample_quadrature(model.parameters.degree + 1)
+        , impactor_center(parameters.impactor_center)
+        , impactor_velocity(parameters.impactor_velocity)
+        , impactor_center_old(parameters.impactor_center)
+    {
+      stats.impactor_center   = impactor_center;
+      stats.impactor_velocity = impactor_velocity;
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::reinit()
+    {
+      faces.clear();
+      searched.clear();
+      anchors.clear();
+      search.reset();
+      if (!active())
+        return;
+      const double modulus      = largest_modulus(model.parameters.materials);
+      double       largest_face = 0.;
+      for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : GeometryInfo<dim>::face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                const types::boundary_id id = cell->face(f)->boundary_id();
+                SurfaceFace              face;
+                face.search   = contains(parameters.surfaces, id);
+                face.impactor = parameters.impactor_radius > 0. &&
+                                contains(parameters.impactor_surfaces, id);
+                if (!face.search && !face.impactor)
+                  continue;
+                face.cell     = cell;
+                face.face_no  = f;
+                face.boundary = id;
+                for (unsigned int v = 0;
+                     v < GeometryInfo<dim>::vertices_per_face;
+                     ++v)
+                  {
+                    const unsigned int cv =
+                      GeometryInfo<dim>::face_to_cell_vertices(f, v);
+                    face.unit_vertices.push_back(
+                      GeometryInfo<dim>::unit_cell_vertex(cv));
+                    face.vertices.push_back(cell->vertex(cv));
+                  }
+                // Vertex order with the outward normal (as
+                // ContactFace::orient()).
+                const geometry::ContactFace<dim> plain(0, 0, face.vertices);
+                if (plain.normal(plain.reference_center()) *
+                      (cell->face(f)->center() - cell->center()) <
+                    0.)
+                  {
+                    const unsigned int a = (dim == 2 ? 0 : 1),
+                                       b = (dim == 2 ? 1 : 2);
+                    std::swap(face.unit_vertices[a], face.unit_vertices[b]);
+                    std::swap(face.vertices[a], face.vertices[b]);
+                  }
+                const double width = cell->measure() / cell->face(f)->measure();
+                face.penalty = parameters.penalty_factor * modulus / width;
+                largest_face =
+                  std::max(largest_face, cell->face(f)->diameter());
+                if (face.search)
+                  searched.push_back(faces.size());
+                faces.push_back(face);
+              }
+      if (!parameters.surfaces.empty())
+        {
+          typename geometry::ContactSearch<dim>::AdditionalData data;
+          data.safety_fraction = parameters.safety_fraction;
+          data.both_sides      = true;
+          const double buffer =
+            parameters.buffer > 0.
+              ? parameters.buffer
+              : Utilities::MPI::max(largest_face, model.comm);
+          search = std::make_unique<geometry::ContactSearch<dim>>(model.comm,
+                                                                  buffer,
+                                                                  data);
+        }
+      current.clear();
+    }
+
+
+
+    template <int dim>
+    geometry::ContactFace<dim>
+    SurfaceContact<dim>::deformed_face(const SurfaceFace &face,
+                                       const VectorType  &u) const
+    {
+      const auto    &fe = face.cell->get_fe();
+      Vector<double> values(fe.n_dofs_per_cell());
+      face.cell->get_dof_values(u, values);
+      std::vector<Point<dim>> x = face.vertices;
+      for (unsigned int v = 0; v < x.size(); ++v)
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+          {
+            const unsigned int c = fe.system_to_component_index(i).first;
+            x[v][c] +=
+              values[i] * fe.shape_value_component(i, face.unit_vertices[v], c);
+          }
+      const geometry::FaceId id =
+        face.cell->global_active_cell_index() * 2 * dim + face.face_no;
+      return geometry::ContactFace<dim>(id, face.boundary, x);
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::add_point_force(const SurfaceFace    &face,
+                                         const Point<dim - 1> &xi,
+                                         const Tensor<1, dim> &force,
+                                         Vector<double>       &cell_force) const
+    {
+      const auto weights = vertex_weights<dim>(xi);
+      Point<dim> p;
+      for (unsigned int v = 0; v < face.unit_vertices.size(); ++v)
+        p += weights[v] * face.unit_vertices[v];
+      const auto &fe = face.cell->get_fe();
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        {
+          const unsigned int c = fe.system_to_component_index(i).first;
+          cell_force[i] += force[c] * fe.shape_value_component(i, p, c);
+        }
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    SurfaceContact<dim>::sample_weights(
+      const geometry::ContactFace<dim> &face) const
+    {
+      std::vector<double> w(sample_quadrature.size());
+      for (unsigned int q = 0; q < w.size(); ++q)
+        {
+          const Point<dim - 1> &xi = sample_quadrature.point(q);
+          double                jacobian;
+          if constexpr (dim == 2)
+            jacobian = face.vertices[0].distance(face.vertices[1]) *
+                       model.parameters.geometry.width;
+          else
+            {
+              const Tensor<1, dim> dx =
+                (1. - xi[1]) * (face.vertices[1] - face.vertices[0]) +
+                xi[1] * (face.vertices[3] - face.vertices[2]);
+              const Tensor<1, dim> dy =
+                (1. - xi[0]) * (face.vertices[2] - face.vertices[0]) +
+                xi[0] * (face.vertices[3] - face.vertices[1]);
+              jacobian = cross_product_3d(dx, dy).norm();
+            }
+          w[q] = sample_quadrature.weight(q) * jacobian;
+        }
+      return w;
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::advance_impactor(const double dt)
+    {
+      if (!(parameters.impactor_radius > 0.))
+        return;
+      impactor_center_old = impactor_center;
+      impactor_velocity += dt * impactor_acceleration;
+      impactor_center += dt * impactor_velocity;
+    }
+
+
+
+    template <int dim>
+    double
+    SurfaceContact<dim>::impactor_kinetic_energy(const double dt) const
+    {
+      if (!(parameters.impactor_radius > 0.))
+        return 0.;
+      const Tensor<1, dim> v =
+        impactor_velocity + 0.5 * dt * impactor_acceleration;
+      return 0.5 * parameters.impactor_mass * v.norm_square();
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::forces(const VectorType &u, VectorType &f)
+    {
+      f                         = 0.;
+      const double  mu          = parameters.friction;
+      double        dissipation = 0., stored = 0.;
+      std::uint64_t in_contact = 0, slipping = 0;
+      std::map<types::boundary_id, Tensor<1, dim>> surface_force;
+      for (const types::boundary_id id : parameters.surfaces)
+        surface_force[id] = Tensor<1, dim>();
+      Tensor<1, dim> impactor_force;
+
+      std::vector<types::global_dof_index> dofs;
+      Vector<double>                       cell_force;
+      auto distribute = [&](const SurfaceFace &face) {
+        dofs.resize(face.cell->get_fe().n_dofs_per_cell());
+        face.cell->get_dof_indices(dofs);
+        model.hanging_constraints.distribute_local_to_global(cell_force,
+                                                             dofs,
+                                                             f);
+      };
+
+      // Surface pairs: each face pushes its own sample points out of the
+      // partner faces they penetrate.
+      if (search)
+        {
+          current.resize(searched.size());
+          for (unsigned int k = 0; k < searched.size(); ++k)
+            current[k] = deformed_face(faces[searched[k]], u);
+          if (stats.n_searches == 0 || search->search_needed(current))
+            {
+              search->search(current);
+              ++stats.n_searches;
+              stats.n_late_pairs += search->statistics().n_late_pairs;
+            }
+          else
+            search->update_partner_vertices(current);
+
+          decltype(anchors) kept;
+          const auto       &pairs = search->pairs();
+          for (std::size_t begin = 0; begin < pairs.size();)
+            {
+              std::size_t end = begin;
+              while (end < pairs.size() &&
+                     pairs[end].local_face == pairs[begin].local_face)
+                ++end;
+              const unsigned int                local = pairs[begin].local_face;
+              const SurfaceFace                &face  = faces[searched[local]];
+              const geometry::ContactFace<dim> &own   = current[local];
+              const std::vector<double>         w     = sample_weights(own);
+              const double                      eps   = face.penalty;
+              const double eps_t = parameters.tangential_ratio * eps;
+              cell_force.reinit(face.cell->get_fe().n_dofs_per_cell());
+              bool touched = false;
+              for (unsigned int q = 0; q < w.size(); ++q)
+                {
+                  const Point<dim> x = own.point(sample_quadrature.point(q));
+                  // The nearest partner face the point penetrates.
+                  const geometry::ContactFace<dim> *partner = nullptr;
+                  geometry::Projection<dim>         best;
+                  for (std::size_t k = begin; k < end; ++k)
+                    {
+                      const auto &other = search->partner(pairs[k]);
+                      const auto  pr    = geometry::project_point(x, other);
+                      if (pr.inside && pr.gap < 0. &&
+                          pr.distance < best.distance)
+                        {
+                          best    = pr;
+                          partner = &other;
+                        }
+                    }
+                  if (partner == nullptr)
+                    continue;
+                  touched = true;
+                  ++in_contact;
+                  const double   p        = -eps * best.gap;
+                  Tensor<1, dim> traction = p * best.normal;
+                  stored += 0.25 * p * p / eps * w[q];
+                  if (mu > 0. && eps_t > 0.)
+                    {
+                      const auto key = std::make_tuple(own.id, partner->id, q);
+                      auto       it  = anchors.find(key);
+                      Anchor     anchor;
+                      if (it != anchors.end())
+                        anchor = it->second;
+                      else
+                        anchor.reference_point = best.reference_point;
+                      const Point<dim> a =
+                        partner->point(anchor.reference_point);
+                      Tensor<1, dim> g = x - a;
+                      g -= (g * best.normal) * best.normal;
+                      Tensor<1, dim> t     = -eps_t * g;
+                      const double   limit = mu * p;
+                      if (t.norm() > limit)
+                        {
+                          t *= limit / t.norm();
+                          ++slipping;
+                          // The anchor follows: g_T = -t / eps_t.
+                          const Point<dim> moved = x + t / eps_t;
+                          const auto       pr =
+                            geometry::project_point(moved, *partner);
+                          dissipation +=
+                            0.5 * limit * pr.point.distance(a) * w[q];
+                          anchor.reference_point = pr.reference_point;
+                        }
+                      traction += t;
+                      kept[key] = anchor;
+                    }
+                  const Tensor<1, dim> force = w[q] * traction;
+                  surface_force[face.boundary] += force;
+                  add_point_force(face,
+                                  sample_quadrature.point(q),
+                                  force,
+                                  cell_force);
+                }
+              if (touched)
+                distribute(face);
+              begin = end;
+            }
+          anchors.swap(kept);
+          stats.n_faces = search->statistics().n_faces;
+          stats.n_pairs = search->statistics().n_pairs;
+        }
+
+      // The rigid impactor.
+      if (parameters.impactor_radius > 0.)
+        {
+          const double R = parameters.impactor_radius;
+          for (const SurfaceFace &face : faces)
+            {
+              if (!face.impactor)
+                continue;
+              const geometry::ContactFace<dim> own  = deformed_face(face, u);
+              BoundingBox<dim>                 box  = own.bounding_box();
+              bool                             near = true;
+              for (unsigned int d = 0; d < dim; ++d)
+                near = near && impactor_center[d] > box.lower_bound(d) - R &&
+                       impactor_center[d] < box.upper_bound(d) + R;
+              if (!near)
+                continue;
+              const std::vector<double> w = sample_weights(own);
+              cell_force.reinit(face.cell->get_fe().n_dofs_per_cell());
+              bool touched = false;
+              for (unsigned int q = 0; q < w.size(); ++q)
+                {
+                  const Point<dim> x = own.point(sample_quadrature.point(q));
+                  const Tensor<1, dim> d = x - impactor_center;
+                  const double         r = d.norm();
+                  if (!(r < R) || r == 0.)
+                    continue;
+                  touched                    = true;
+                  const double         p     = face.penalty * (R - r);
+                  const Tensor<1, dim> force = (p * w[q] / r) * d;
+                  impactor_force -= force;
+                  stored += 0.5 * p * p / face.penalty * w[q];
+                  ++in_contact;
+                  add_point_force(face,
+                                  sample_quadrature.point(q),
+                                  force,
+                                  cell_force);
+                }
+              if (touched)
+                distribute(face);
+            }
+          impactor_force = Utilities::MPI::sum(impactor_force, model.comm);
+          impactor_work_done += 0.5 * (impactor_force + impactor_force_old) *
+                                (impactor_center - impactor_center_old);
+          impactor_center_old   = impactor_center;
+          impactor_force_old    = impactor_force;
+          impactor_acceleration = impactor_force / parameters.impactor_mass;
+        }
+      f.compress(VectorOperation::add);
+
+      stats.friction_dissipation +=
+        Utilities::MPI::sum(dissipation, model.comm);
+      stats.stored_energy       = Utilities::MPI::sum(stored, model.comm);
+      stats.n_points_in_contact = Utilities::MPI::sum(in_contact, model.comm);
+      stats.n_slipping_points   = Utilities::MPI::sum(slipping, model.comm);
+      for (auto &[id, force] : surface_force)
+        force = Utilities::MPI::sum(force, model.comm);
+      stats.force             = surface_force;
+      stats.impactor_force    = impactor_force;
+      stats.impactor_center   = impactor_center;
+      stats.impactor_velocity = impactor_velocity;
+    }
+
+
+
+    template <int dim>
+    double
+    SurfaceContact<dim>::max_eigenvalue(const VectorType &mass) const
+    {
+      if (!active())
+        return 0.;
+      VectorType k;
+      model.initialize_vector(k);
+      const double ratio = std::max(1., parameters.tangential_ratio);
+      std::vector<types::global_dof_index> dofs;
+      for (const SurfaceFace &face : faces)
+        {
+          const auto                      &fe = face.cell->get_fe();
+          Vector<double>                   cell_k(fe.n_dofs_per_cell());
+          const geometry::ContactFace<dim> reference(0, 0, face.vertices);
+          const std::vector<double>        w = sample_weights(reference);
+          // A pair couples both faces' points: twice the own stiffness.
+          const double scale = face.penalty * (face.search ? 2. * ratio : 1.);
+          for (unsigned int q = 0; q < w.size(); ++q)
+            {
+              const auto weights =
+                vertex_weights<dim>(sample_quadrature.point(q));
+              Point<dim> p;
+              for (unsigned int v = 0; v < face.unit_vertices.size(); ++v)
+                p += weights[v] * face.unit_vertices[v];
+              std::vector<double>     phi(fe.n_dofs_per_cell());
+              std::array<double, dim> sum{};
+              for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                {
+                  const unsigned int c = fe.system_to_component_index(i).first;
+                  phi[i] = std::abs(fe.shape_value_component(i, p, c));
+                  sum[c] += phi[i];
+                }
+              for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                cell_k[i] += scale * w[q] * phi[i] *
+                             sum[fe.system_to_component_index(i).first];
+            }
+          dofs.resize(fe.n_dofs_per_cell());
+          face.cell->get_dof_indices(dofs);
+          model.hanging_constraints.distribute_local_to_global(cell_k, dofs, k);
+        }
+      k.compress(VectorOperation::add);
+      double lambda = 0.;
+      for (unsigned int i = 0; i < k.locally_owned_size(); ++i)
+        if (mass.local_element(i) > 0.)
+          lambda = std::max(lambda, k.local_element(i) / mass.local_element(i));
+      return Utilities::MPI::max(lambda, model.comm);
+    }
+
+
+
+    template class SurfaceContact<2>;
+    template class SurfaceContact<3>;
+  } // namespace solver
+} // namespace plyfrac
