@@ -1,16 +1,19 @@
-// Two elastic bars colliding (issue 5, benchmarks.md "bar impact"): two
-// independently meshed steel bars (E = 200 GPa, nu = 0, rho = 7.85e-9
-// t/mm^3, plane stress, 20 x 1 mm each, 80 x 1 Q1 cells, width 1 mm), 1 um
-// apart, move towards each other at v = 1 m/s each and touch at
-// t0 = 1 um / (2 v). The
+// Two elastic bars colliding (issue 5, benchmarks.md "Contact and
+// dynamics"): two independently meshed T300/1034-C bars along the fibres
+// (E1 = 146.8 GPa, rho = 1.55e-9 t/mm^3, plane stress, 100 x 1 mm each,
+// 400 x 1 Q1 cells, width 1 mm), 1 um apart, approach each other at
+// v = 1 m/s each (2 m/s closing speed) and touch at t0 = 1 um / (2 v). The
 // only coupling is penalty contact between the two end faces (boundary ids
 // 21 and 22), paired by the global search. One-dimensional wave theory:
-// the contact lasts 2 L / c (c = sqrt(E / rho)) and the interface stress is
-// rho c v, after which the bars fly apart with reversed velocities.
-// Stiffness-proportional damping beta = 5e-9 s (damping ratio beta omega / 2
-// = 0.15 at the mesh's highest frequency omega = 2 / dt, below 0.001 at the
-// bars' fundamental) takes the ringing of the discrete wave fronts, which
-// otherwise makes the contact chatter as the release wave arrives.
+// the contact lasts 2 L / c = 20.55 us (c = sqrt(E1 / rho)) at the stress
+// rho c v_rel / 2 = 15.08 MPa, after which the bars fly apart with
+// reversed velocities.
+// Stiffness-proportional damping beta = 1e-9 s (damping ratio
+// beta omega / 2 = 0.09 at the mesh's highest frequency omega = 2 / dt,
+// 8e-5 at the bars' fundamental) takes the ringing of the discrete wave
+// fronts, which otherwise makes the contact open early while the release
+// wave arrives: without it the contact ended 3.3 steps early (10 steps on
+// 200 cells per bar).
 // Checked: the contact duration within 2 time steps of 2 L / c; the mean
 // contact force over the middle half of the contact within 2 % of
 // rho c v A; both bars' faces carry equal and opposite forces (1e-9); the
@@ -28,20 +31,19 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
 
-  const double L = 20., v = 1000., E = 200000., rho = 7.85e-9;
-  const double c = std::sqrt(E / rho), duration = 2. * L / c;
-  const double gap = 1e-3, t0 = gap / (2. * v);
-  write_blocks_mesh(
-    "bars.msh",
-    {{0., 0., L, 1., (unsigned int)(4 * L), 1, 1, 0, 21, 0, 0},
-     {L + gap, 0., L, 1., (unsigned int)(4 * L), 1, 2, 22, 0, 0, 0}});
+  const double       L = 100., v = 1000., E = 146800., rho = 1.55e-9;
+  const double       c = std::sqrt(E / rho), duration = 2. * L / c;
+  const double       gap = 1e-3, t0 = gap / (2. * v);
+  const unsigned int cells = 400;
+  write_blocks_mesh("bars.msh",
+                    {{0., 0., L, 1., cells, 1, 1, 0, 21, 0, 0},
+                     {L + gap, 0., L, 1., cells, 1, 2, 22, 0, 0, 0}});
   const std::string text =
     "set Dimension = 2\nset Plane assumption = plane stress\n"
     "subsection Geometry\n  set Type = gmsh\n  set Stacking sequence = 0/0\n"
-    "  set Ply thicknesses = 1\n  set Ply materials = steel\n"
+    "  set Ply thicknesses = 1\n"
     "  set Width = 1\n  subsection Gmsh\n    set Mesh file = bars.msh\n"
-    "    set Ply physical groups = 1, 2\n  end\nend\n" +
-    steel_material_text() +
+    "    set Ply physical groups = 1, 2\n  end\nend\n"
     "subsection Finite elements\n  set Degree = 1\nend\n"
     "subsection Initial conditions\n"
     "  set Velocity = if(x < " +
@@ -50,7 +52,7 @@ main(int argc, char **argv)
     "subsection Contact\n  set Surfaces = 21, 22\nend\n"
     "subsection Solver\n  set Type = explicit\n  set End time = " +
     dealii::Utilities::to_string(t0 + 1.25 * duration) +
-    "\n  subsection Explicit\n    set Rayleigh beta = " + "5e-9" +
+    "\n  subsection Explicit\n    set Rayleigh beta = " + "1e-9" +
     "\n  end\nend\n";
   solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
   model.setup();
@@ -99,7 +101,9 @@ main(int argc, char **argv)
                  rho * c * v * 1.,
                  0.02,
                  4);
-  check_range("largest |F_21 + F_22| (N)", balance, 0., 1e-9, 2);
+  check("equal and opposite forces on the two end faces (|F_21 + F_22| < "
+        "1e-9 N)",
+        balance < 1e-9);
   check_range("energy balance error / initial kinetic energy",
               energy_error / initial,
               0.,
