@@ -85,6 +85,26 @@ namespace plyfrac
 
 
 
+      /// Per ply: opened crack faces and the share along the fibres.
+      template <int dim>
+      void
+      print_crack_alignment(const solver::SolidModel<dim> &model,
+                            ConditionalOStream            &out)
+      {
+        const auto alignment = model.crack_alignment_by_ply(15.);
+        for (unsigned int k = 0; k < alignment.size(); ++k)
+          if (alignment[k].first > 0.)
+            out << "Opened crack faces in ply " << k << " ("
+                << model.parameters.geometry.laminate.plies[k].angle
+                << " deg): " << alignment[k].first << " mm^2, "
+                << 100. * alignment[k].second / alignment[k].first
+                << " % with normals within 15 deg of the ply's transverse "
+                   "direction (cracks along the fibres)"
+                << std::endl;
+      }
+
+
+
       template <int dim>
       int
       run_model(const RunParameters                &run,
@@ -143,6 +163,7 @@ namespace plyfrac
                   << std::endl;
             if (root)
               print_summary(writer.last_report(), terminal);
+            print_crack_alignment(model, out);
             if (run.output.print_timing)
               {
                 const double core_seconds = s.wall_seconds_stepping * n_ranks;

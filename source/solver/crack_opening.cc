@@ -11,6 +11,40 @@ namespace plyfrac
     using namespace dealii;
 
     template <int dim>
+    std::vector<std::pair<double, double>>
+    SolidModel<dim>::crack_alignment_by_ply(const double tolerance) const
+    {
+      if (dim != 3)
+        return {};
+      const auto         &plies = parameters.geometry.laminate.plies;
+      std::vector<double> area(plies.size(), 0.), aligned(plies.size(), 0.);
+      std::vector<unsigned int> ply_of(triangulation.n_active_cells(), 0);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        ply_of[cell->active_cell_index()] = cell->material_id();
+      const double cos_tolerance = std::cos(tolerance * M_PI / 180.);
+      for (const InterfacePoint &p : interface_points())
+        if (p.crack)
+          {
+            const unsigned int ply = ply_of[p.cell];
+            const double       a   = plies[ply].angle * M_PI / 180.;
+            Tensor<1, dim>     transverse;
+            transverse[0] = -std::sin(a);
+            transverse[1] = std::cos(a);
+            area[ply] += p.area;
+            if (std::abs(p.normal * transverse) >= cos_tolerance)
+              aligned[ply] += p.area;
+          }
+      Utilities::MPI::sum(area, comm, area);
+      Utilities::MPI::sum(aligned, comm, aligned);
+      std::vector<std::pair<double, double>> result;
+      for (unsigned int k = 0; k < plies.size(); ++k)
+        result.emplace_back(area[k], aligned[k]);
+      return result;
+    }
+
+
+
+    template <int dim>
     unsigned int
     SolidModel<dim>::open_cracked_faces()
     {
@@ -109,5 +143,9 @@ namespace plyfrac
     SolidModel<2>::open_cracked_faces();
     template unsigned int
     SolidModel<3>::open_cracked_faces();
+    template std::vector<std::pair<double, double>>
+    SolidModel<2>::crack_alignment_by_ply(const double) const;
+    template std::vector<std::pair<double, double>>
+    SolidModel<3>::crack_alignment_by_ply(const double) const;
   } // namespace solver
 } // namespace plyfrac

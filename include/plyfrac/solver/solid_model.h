@@ -391,6 +391,13 @@ namespace plyfrac
       std::vector<double>
       cracked_area_by_ply() const;
 
+      /// Opened crack faces of each ply (3-D): their area (mm^2, all ranks)
+      /// and the part of it whose normals lie within @p tolerance degrees
+      /// of the ply's in-plane transverse direction (-sin a, cos a, 0),
+      /// i.e. cracks along the fibres. Empty in 2-D.
+      std::vector<std::pair<double, double>>
+      crack_alignment_by_ply(const double tolerance) const;
+
       /// One quadrature point of an interface face with a history.
       struct InterfacePoint
       {
