@@ -72,11 +72,15 @@ namespace plyfrac
         if (last.opened_crack_area > 0.)
           out << "Opened crack faces: " << last.opened_crack_area << " mm^2\n";
         if (last.has_contact)
-          out << "Contact: " << last.contact_searches << " searches, "
-              << last.late_contact_pairs
-              << " pairs found already in contact (late), "
-              << last.contact_energy << " mJ taken by contact ("
-              << last.friction_dissipation << " mJ by friction)\n";
+          {
+            out << "Contact: ";
+            if (last.contact_searches > 0)
+              out << last.contact_searches << " searches, "
+                  << last.late_contact_pairs
+                  << " pairs found already in contact (late), ";
+            out << last.contact_energy << " mJ taken by contact ("
+                << last.friction_dissipation << " mJ by friction)\n";
+          }
         if (last.dissipated_energy > 0.)
           out << "Energy dissipated by the ply material and the interfaces: "
               << last.dissipated_energy << " mJ of " << last.internal_energy

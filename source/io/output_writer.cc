@@ -164,6 +164,7 @@ namespace plyfrac
       pvd_records.emplace_back(r.time, pvtu);
       if (model.has_material_history())
         write_fracture_points(model, counter);
+      write_delamination_map(model, counter);
 
       // The interface faces, once some rank has interface points.
       const auto interface_points = model.interface_points();
@@ -221,6 +222,51 @@ namespace plyfrac
         csv << axes[d] << ",";
       csv << "ply,failure_mode,fracture_indicator,cracked,area_mm2\n";
       const unsigned int width = dim + 5;
+      csv << std::setprecision(8);
+      for (const auto &part : all)
+        for (std::size_t i = 0; i + width <= part.size(); i += width)
+          for (unsigned int k = 0; k < width; ++k)
+            csv << part[i + k] << (k + 1 < width ? "," : "\n");
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::write_delamination_map(
+      const solver::SolidModel<dim> &model,
+      const unsigned int             counter) const
+    {
+      // Rows of doubles: location, damage, status, area of the interlaminar
+      // points that have passed their onset.
+      std::vector<double> rows;
+      for (const auto &p : model.interface_points())
+        if (!p.crack && p.state.status != material::InterfaceStatus::bonded)
+          {
+            for (unsigned int d = 0; d < dim; ++d)
+              rows.push_back(p.location[d]);
+            rows.insert(rows.end(),
+                        {p.state.damage, double(p.state.status), p.area});
+          }
+      const std::vector<std::vector<double>> all =
+        Utilities::MPI::gather(comm, rows, 0);
+      if (Utilities::MPI::this_mpi_process(comm) != 0)
+        return;
+      std::size_t n = 0;
+      for (const auto &part : all)
+        n += part.size();
+      if (n == 0)
+        return;
+      std::ostringstream name;
+      name << parameters.directory << "/" << parameters.base_name
+           << "_delamination_" << std::setw(4) << std::setfill('0') << counter
+           << ".csv";
+      std::ofstream csv(name.str());
+      const char   *axes[3] = {"x_mm", "y_mm", "z_mm"};
+      for (unsigned int d = 0; d < dim; ++d)
+        csv << axes[d] << ",";
+      csv << "damage,status,area_mm2\n";
+      const unsigned int width = dim + 3;
       csv << std::setprecision(8);
       for (const auto &part : all)
         for (std::size_t i = 0; i + width <= part.size(); i += width)

@@ -231,6 +231,7 @@ namespace plyfrac
       };
 
       double max_work = 0., max_energy = 0.;
+      bool   negative_work_warned = false;
       auto   make_report = [&](const unsigned int step, const bool last) {
         StepReport<dim> r;
         r.step            = step;
@@ -437,6 +438,19 @@ namespace plyfrac
               const std::string warning = model.fe_failure_warning(t);
               if (!warning.empty())
                 observer.message(warning);
+              if (!negative_work_warned && E_int < -0.01 * max_energy)
+                {
+                  negative_work_warned = true;
+                  std::ostringstream m;
+                  m << "Warning: the internal work is negative (" << E_int
+                    << " mJ at t = " << t
+                    << " s): the internal forces put energy into the model, "
+                       "which no stable material does. In a DE region this "
+                       "comes from the faces of fully softened cells (see "
+                       "doc/cases/plate_impact.md); energies and "
+                       "displacements past this time are not physical";
+                  observer.message(m.str());
+                }
             }
 
           if (collapsed)

@@ -91,6 +91,13 @@ namespace plyfrac
       write_fracture_points(const solver::SolidModel<dim> &model,
                             const unsigned int             counter) const;
 
+      /// `<base>_delamination_NNNN.csv`: location, damage, status and area
+      /// of every interlaminar point past its onset (the C-scan view: plot
+      /// x, y coloured by damage).
+      void
+      write_delamination_map(const solver::SolidModel<dim> &model,
+                             const unsigned int             counter) const;
+
       OutputParameters                            parameters;
       MPI_Comm                                    comm;
       dealii::ConditionalOStream                  out;
