@@ -245,10 +245,21 @@ namespace plyfrac
         if (model.contact.active() &&
             model.solver.type != solver::SolverType::explicit_dynamics)
           throw InputError(
-            model.contact.surfaces.empty() ? "Contact/Impactor" : "Contact",
-            model.contact.surfaces.empty() ? "Radius" : "Surfaces",
+            !model.contact.surfaces.empty() || !model.contact.tied.empty()
+              ? "Contact"
+              : "Contact/Impactor",
+            !model.contact.surfaces.empty() ? "Surfaces"
+            : !model.contact.tied.empty()   ? "Tied surfaces"
+                                            : "Radius",
             "contact works with the explicit solver only (Solver/"
             "Type = explicit)");
+        if (!model.contact.tied.empty() &&
+            model.solver.refinement_threshold > 0.)
+          throw InputError("Contact",
+                           "Tied surfaces",
+                           "tied surfaces cannot be combined with refinement "
+                           "(Solver/Refinement/Failure index threshold > 0) "
+                           "yet");
         model.discrete.parse_parameters(prm,
                                         dim,
                                         model.geometry.laminate.plies.size());

@@ -80,12 +80,29 @@ namespace plyfrac
                         "(explicit solver): every face of these ids may touch "
                         "every face of another id, wherever the bodies move; "
                         "the pairs come from the global search. Empty = none.");
+      prm.declare_entry("Tied surfaces",
+                        "",
+                        Patterns::Anything(),
+                        "Pairs 'a:b' of boundary ids separated by ';': every "
+                        "Gauss point of a face of id a (of b) is bonded for "
+                        "the whole run to the closest point of the surface "
+                        "of id b (of a) found at t = 0, with the penalty "
+                        "below in every direction (independently meshed "
+                        "bodies that share no nodes). Explicit solver.");
+      prm.declare_entry("Tie tolerance",
+                        "1e-6",
+                        Patterns::Double(0.),
+                        "Largest distance (mm) between a tied Gauss point and "
+                        "the partner surface at t = 0; a point farther away "
+                        "is an input error.");
       prm.declare_entry("Penalty factor",
                         "3",
                         Patterns::Double(0.),
                         "Normal contact penalty (MPa/mm) = this factor "
                         "(dimensionless) x the largest Young's modulus of the "
-                        "materials / the width of the face's cell. The stable "
+                        "materials / the narrowest width across a contact face "
+                        "of the cells (the impactor: of the face's cell). The "
+                        "stable "
                         "time step accounts for it (factor 3: about 0.7 of the "
                         "step without contact). Much stiffer penalties make "
                         "contacts chatter.");
@@ -142,7 +159,25 @@ namespace plyfrac
     {
       const std::string section = "Contact";
       prm.enter_subsection(section);
-      surfaces         = parse_ids(prm.get("Surfaces"), section, "Surfaces");
+      surfaces = parse_ids(prm.get("Surfaces"), section, "Surfaces");
+      tied.clear();
+      for (const std::string &item :
+           Utilities::split_string_list(prm.get("Tied surfaces"), ';'))
+        {
+          const auto parts = Utilities::split_string_list(item, ':');
+          const auto ids =
+            parts.size() == 2
+              ? parse_ids(parts[0] + "," + parts[1], section, "Tied surfaces")
+              : std::vector<types::boundary_id>();
+          if (ids.size() != 2 || ids[0] == ids[1])
+            throw InputError(section,
+                             "Tied surfaces",
+                             "'" + item +
+                               "' is not a pair a:b of two different "
+                               "boundary ids");
+          tied.emplace_back(ids[0], ids[1]);
+        }
+      tie_tolerance    = prm.get_double("Tie tolerance");
       penalty_factor   = prm.get_double("Penalty factor");
       tangential_ratio = prm.get_double("Tangential penalty ratio");
       friction         = prm.get_double("Friction coefficient");
@@ -159,7 +194,7 @@ namespace plyfrac
       impactor_surfaces = parse_ids(prm.get("Surfaces"), impactor, "Surfaces");
       prm.leave_subsection();
       prm.leave_subsection();
-      if (!surfaces.empty() && !(penalty_factor > 0.))
+      if ((!surfaces.empty() || !tied.empty()) && !(penalty_factor > 0.))
         throw InputError(section,
                          "Penalty factor",
                          "must be positive when Surfaces are given");

@@ -277,6 +277,7 @@ namespace plyfrac
             r.late_contact_pairs            = c.n_late_pairs;
             r.contact_points                = c.n_points_in_contact;
             r.slipping_points               = c.n_slipping_points;
+            r.tied_points                   = c.n_tied_points;
           }
         if (observer.wants_fields() || r.last)
           {

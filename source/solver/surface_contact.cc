@@ -1,3 +1,4 @@
+#include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/surface_contact.h>
 
 #include <deal.II/base/geometry_info.h>
@@ -5,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace plyfrac
 {
@@ -57,6 +59,35 @@ namespace plyfrac
       {
         return std::find(ids.begin(), ids.end(), id) != ids.end();
       }
+
+
+
+      /// Whether boundary ids a and b are a tied pair (either order).
+      template <int dim>
+      bool
+      tied_pair(const ContactParameters<dim> &prm,
+                const types::boundary_id      a,
+                const types::boundary_id      b)
+      {
+        for (const auto &pair : prm.tied)
+          if ((pair.first == a && pair.second == b) ||
+              (pair.first == b && pair.second == a))
+            return true;
+        return false;
+      }
+
+
+
+      /// Whether boundary id a belongs to a tied pair.
+      template <int dim>
+      bool
+      is_tied(const ContactParameters<dim> &prm, const types::boundary_id a)
+      {
+        for (const auto &pair : prm.tied)
+          if (pair.first == a || pair.second == a)
+            return true;
+        return false;
+      }
     } // namespace
 
 
@@ -88,6 +119,7 @@ namespace plyfrac
         return;
       const double modulus      = largest_modulus(model.parameters.materials);
       double       largest_face = 0.;
+      double       narrowest    = std::numeric_limits<double>::max();
       for (const auto &cell : model.space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f : GeometryInfo<dim>::face_indices())
@@ -95,7 +127,8 @@ namespace plyfrac
               {
                 const types::boundary_id id = cell->face(f)->boundary_id();
                 SurfaceFace              face;
-                face.search   = contains(parameters.surfaces, id);
+                face.search =
+                  contains(parameters.surfaces, id) || is_tied(parameters, id);
                 face.impactor = parameters.impactor_radius > 0. &&
                                 contains(parameters.impactor_surfaces, id);
                 if (!face.search && !face.impactor)
@@ -130,10 +163,22 @@ namespace plyfrac
                 largest_face =
                   std::max(largest_face, cell->face(f)->diameter());
                 if (face.search)
-                  searched.push_back(faces.size());
+                  {
+                    searched.push_back(faces.size());
+                    narrowest = std::min(narrowest, width);
+                  }
                 faces.push_back(face);
               }
-      if (!parameters.surfaces.empty())
+      // The faces of the search share one penalty, from the narrowest of
+      // their cells (all ranks): the two passes of a pair then give equal
+      // and opposite forces also where the meshes differ.
+      narrowest = Utilities::MPI::min(narrowest, model.comm);
+      for (const unsigned int k : searched)
+        faces[k].penalty = parameters.penalty_factor * modulus / narrowest;
+      tie_anchors.clear();
+      ties_made = false;
+      if (!searched.empty() || !parameters.surfaces.empty() ||
+          !parameters.tied.empty())
         {
           typename geometry::ContactSearch<dim>::AdditionalData data;
           data.safety_fraction = parameters.safety_fraction;
@@ -145,6 +190,15 @@ namespace plyfrac
           search = std::make_unique<geometry::ContactSearch<dim>>(model.comm,
                                                                   buffer,
                                                                   data);
+          // Contact surfaces meet each other; tied ids their partner only.
+          const ContactParameters<dim> &prm = parameters;
+          search->set_exclusion([&prm](const geometry::ContactFace<dim> &a,
+                                       const geometry::ContactFace<dim> &b) {
+            const types::boundary_id ia = a.body, ib = b.body;
+            if (is_tied(prm, ia) || is_tied(prm, ib))
+              return !tied_pair(prm, ia, ib);
+            return ia == ib;
+          });
         }
       current.clear();
     }
@@ -253,6 +307,91 @@ namespace plyfrac
 
     template <int dim>
     void
+    SurfaceContact<dim>::tie_face(
+      const SurfaceFace                            &face,
+      const geometry::ContactFace<dim>             &own,
+      const std::vector<double>                    &w,
+      const std::size_t                             begin,
+      const std::size_t                             end,
+      Vector<double>                               &cell_force,
+      double                                       &stored,
+      std::map<types::boundary_id, Tensor<1, dim>> &surface_force)
+    {
+      const auto &pairs = search->pairs();
+      for (unsigned int q = 0; q < w.size(); ++q)
+        {
+          const Point<dim> x   = own.point(sample_quadrature.point(q));
+          const auto       key = std::make_pair(own.id, q);
+          auto             it  = tie_anchors.find(key);
+          if (it == tie_anchors.end())
+            {
+              if (ties_made)
+                continue; // had no partner at t = 0 (reported then)
+              // At t = 0: the closest point of the partner surface.
+              geometry::Projection<dim> best;
+              geometry::FaceId          partner_id = geometry::invalid_face_id;
+              for (std::size_t k = begin; k < end; ++k)
+                {
+                  const auto &other = search->partner(pairs[k]);
+                  const auto  pr    = geometry::project_point(x, other);
+                  if (pr.distance < best.distance)
+                    {
+                      best       = pr;
+                      partner_id = other.id;
+                    }
+                }
+              if (!(best.distance <= parameters.tie_tolerance))
+                continue; // counted by check_ties()
+              it = tie_anchors
+                     .emplace(key,
+                              std::make_pair(partner_id, best.reference_point))
+                     .first;
+            }
+          const geometry::ContactFace<dim> *partner = nullptr;
+          for (std::size_t k = begin; k < end && partner == nullptr; ++k)
+            if (pairs[k].partner_id == it->second.first)
+              partner = &search->partner(pairs[k]);
+          if (partner == nullptr)
+            throw RunError("a tied face lost its partner in the contact "
+                           "search: raise Contact/Search buffer");
+          const Tensor<1, dim> g     = x - partner->point(it->second.second);
+          const Tensor<1, dim> force = -face.penalty * w[q] * g;
+          stored += 0.25 * face.penalty * g.norm_square() * w[q];
+          surface_force[face.boundary] += force;
+          add_point_force(face, sample_quadrature.point(q), force, cell_force);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::check_ties()
+    {
+      ties_made              = true;
+      std::uint64_t expected = 0;
+      for (const unsigned int k : searched)
+        if (is_tied(parameters, faces[k].boundary))
+          expected += sample_quadrature.size();
+      const std::uint64_t missing =
+        Utilities::MPI::sum<std::uint64_t>(expected - tie_anchors.size(),
+                                           model.comm);
+      if (missing > 0)
+        throw InputError("Contact",
+                         "Tie tolerance",
+                         std::to_string(missing) +
+                           " Gauss point(s) of the tied surfaces lie farther "
+                           "than " +
+                           std::to_string(parameters.tie_tolerance) +
+                           " mm from their partner surface at t = 0");
+      stats.n_tied_points =
+        Utilities::MPI::sum<std::uint64_t>(tie_anchors.size(), model.comm);
+    }
+
+
+
+    template <int dim>
+    void
     SurfaceContact<dim>::forces(const VectorType &u, VectorType &f)
     {
       f                         = 0.;
@@ -306,6 +445,20 @@ namespace plyfrac
               const double eps_t = parameters.tangential_ratio * eps;
               cell_force.reinit(face.cell->get_fe().n_dofs_per_cell());
               bool touched = false;
+              if (is_tied(parameters, face.boundary))
+                {
+                  tie_face(face,
+                           own,
+                           w,
+                           begin,
+                           end,
+                           cell_force,
+                           stored,
+                           surface_force);
+                  distribute(face);
+                  begin = end;
+                  continue;
+                }
               for (unsigned int q = 0; q < w.size(); ++q)
                 {
                   const Point<dim> x = own.point(sample_quadrature.point(q));
@@ -372,6 +525,8 @@ namespace plyfrac
               begin = end;
             }
           anchors.swap(kept);
+          if (!ties_made)
+            check_ties();
           stats.n_faces = search->statistics().n_faces;
           stats.n_pairs = search->statistics().n_pairs;
         }

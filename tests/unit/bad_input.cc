@@ -167,6 +167,9 @@ main(int argc, char **argv)
                good + "subsection Contact\n  subsection Impactor\n"
                       "    set Radius = 1\n    set Surfaces = 3\n  end\nend\n",
                "Mass");
+  expect_error("tied surfaces that are not a pair",
+               good + "subsection Contact\n  set Tied surfaces = 2\nend\n",
+               "Tied surfaces");
   expect_error("initial velocity of the wrong dimension",
                good + "subsection Initial conditions\n"
                       "  set Velocity = 1000\nend\n",

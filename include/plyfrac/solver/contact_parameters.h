@@ -24,6 +24,15 @@ namespace plyfrac
       /// Boundary ids of the contact surfaces; faces of the same id never
       /// pair with each other. Empty = no surface contact.
       std::vector<dealii::types::boundary_id> surfaces;
+      /// Tied pairs of boundary ids: each Gauss point of a face of one id
+      /// is bonded, for the whole run, to the closest point of the other
+      /// id's surface found at t = 0 (independently meshed bodies).
+      std::vector<
+        std::pair<dealii::types::boundary_id, dealii::types::boundary_id>>
+        tied;
+      /// Largest distance (mm) between a tied Gauss point and its partner
+      /// surface at t = 0.
+      double tie_tolerance = 1e-6;
       /// Normal penalty = factor x largest Young's modulus of the materials /
       /// the face's cell width (MPa/mm, per unit area; dimensionless factor).
       double penalty_factor = 3.;
@@ -47,7 +56,7 @@ namespace plyfrac
       bool
       active() const
       {
-        return !surfaces.empty() || impactor_radius > 0.;
+        return !surfaces.empty() || !tied.empty() || impactor_radius > 0.;
       }
 
       static void

@@ -78,6 +78,7 @@ namespace plyfrac
       std::uint64_t          late_contact_pairs = 0;
       std::uint64_t          contact_points     = 0;
       std::uint64_t          slipping_points    = 0;
+      std::uint64_t          tied_points        = 0;
 
       /// |E_kin + E_int + W_damp + E_contact - W_ext - E_0| (mJ).
       double
