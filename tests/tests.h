@@ -77,6 +77,29 @@ namespace plyfrac_tests
       std::cout << name << ": " << (ok ? "ok" : "FAILED") << std::endl;
   }
 
+  /// Time (s) at which the x displacement of probe @p p first reaches
+  /// @p half (mm), interpolated linearly between the recorded steps; 0 if
+  /// it never does (wave-arrival tests).
+  template <typename RecorderType>
+  double
+  arrival(const RecorderType &recorder,
+          const unsigned int  p,
+          const double        half = 0.005)
+  {
+    for (unsigned int k = 1; k < recorder.reports.size(); ++k)
+      {
+        const double u0 = recorder.reports[k - 1].probes[p][0];
+        const double u1 = recorder.reports[k].probes[p][0];
+        if (u0 < half && u1 >= half)
+          {
+            const double t0 = recorder.reports[k - 1].time;
+            const double t1 = recorder.reports[k].time;
+            return t0 + (half - u0) / (u1 - u0) * (t1 - t0);
+          }
+      }
+    return 0.;
+  }
+
   /// An observer that records every step's report and writes nothing.
   template <int dim>
   class Recorder : public solver::StepObserver<dim>

@@ -184,6 +184,59 @@ namespace plyfrac
 
 
 
+    namespace
+    {
+      /**
+       * Gather rows of @p width doubles from all ranks onto rank 0 and
+       * write them, with the header x_mm, y_mm[, z_mm], @p columns, to
+       * @p file; nothing when no rank has a row.
+       */
+      void
+      write_gathered_csv(const MPI_Comm             comm,
+                         const std::vector<double> &rows,
+                         const unsigned int         dim,
+                         const unsigned int         width,
+                         const std::string         &columns,
+                         const std::string         &file)
+      {
+        const std::vector<std::vector<double>> all =
+          Utilities::MPI::gather(comm, rows, 0);
+        if (Utilities::MPI::this_mpi_process(comm) != 0)
+          return;
+        std::size_t n = 0;
+        for (const auto &part : all)
+          n += part.size();
+        if (n == 0)
+          return;
+        std::ofstream csv(file);
+        const char   *axes[3] = {"x_mm", "y_mm", "z_mm"};
+        for (unsigned int d = 0; d < dim; ++d)
+          csv << axes[d] << ",";
+        csv << columns << "\n" << std::setprecision(8);
+        for (const auto &part : all)
+          for (std::size_t i = 0; i + width <= part.size(); i += width)
+            for (unsigned int k = 0; k < width; ++k)
+              csv << part[i + k] << (k + 1 < width ? "," : "\n");
+      }
+
+
+
+      /// `<directory>/<base>_<kind>_NNNN.csv`.
+      std::string
+      numbered_csv(const OutputParameters &parameters,
+                   const std::string      &kind,
+                   const unsigned int      counter)
+      {
+        std::ostringstream name;
+        name << parameters.directory << "/" << parameters.base_name << "_"
+             << kind << "_" << std::setw(4) << std::setfill('0') << counter
+             << ".csv";
+        return name.str();
+      }
+    } // namespace
+
+
+
     template <int dim>
     void
     OutputWriter<dim>::write_fracture_points(
@@ -203,30 +256,12 @@ namespace plyfrac
                        p.cracked ? 1. : 0.,
                        p.area});
         }
-      const std::vector<std::vector<double>> all =
-        Utilities::MPI::gather(comm, rows, 0);
-      if (Utilities::MPI::this_mpi_process(comm) != 0)
-        return;
-      std::size_t n = 0;
-      for (const auto &part : all)
-        n += part.size();
-      if (n == 0)
-        return;
-      std::ostringstream name;
-      name << parameters.directory << "/" << parameters.base_name
-           << "_fracture_" << std::setw(4) << std::setfill('0') << counter
-           << ".csv";
-      std::ofstream csv(name.str());
-      const char   *axes[3] = {"x_mm", "y_mm", "z_mm"};
-      for (unsigned int d = 0; d < dim; ++d)
-        csv << axes[d] << ",";
-      csv << "ply,failure_mode,fracture_indicator,cracked,area_mm2\n";
-      const unsigned int width = dim + 5;
-      csv << std::setprecision(8);
-      for (const auto &part : all)
-        for (std::size_t i = 0; i + width <= part.size(); i += width)
-          for (unsigned int k = 0; k < width; ++k)
-            csv << part[i + k] << (k + 1 < width ? "," : "\n");
+      write_gathered_csv(comm,
+                         rows,
+                         dim,
+                         dim + 5,
+                         "ply,failure_mode,fracture_indicator,cracked,area_mm2",
+                         numbered_csv(parameters, "fracture", counter));
     }
 
 
@@ -248,30 +283,12 @@ namespace plyfrac
             rows.insert(rows.end(),
                         {p.state.damage, double(p.state.status), p.area});
           }
-      const std::vector<std::vector<double>> all =
-        Utilities::MPI::gather(comm, rows, 0);
-      if (Utilities::MPI::this_mpi_process(comm) != 0)
-        return;
-      std::size_t n = 0;
-      for (const auto &part : all)
-        n += part.size();
-      if (n == 0)
-        return;
-      std::ostringstream name;
-      name << parameters.directory << "/" << parameters.base_name
-           << "_delamination_" << std::setw(4) << std::setfill('0') << counter
-           << ".csv";
-      std::ofstream csv(name.str());
-      const char   *axes[3] = {"x_mm", "y_mm", "z_mm"};
-      for (unsigned int d = 0; d < dim; ++d)
-        csv << axes[d] << ",";
-      csv << "damage,status,area_mm2\n";
-      const unsigned int width = dim + 3;
-      csv << std::setprecision(8);
-      for (const auto &part : all)
-        for (std::size_t i = 0; i + width <= part.size(); i += width)
-          for (unsigned int k = 0; k < width; ++k)
-            csv << part[i + k] << (k + 1 < width ? "," : "\n");
+      write_gathered_csv(comm,
+                         rows,
+                         dim,
+                         dim + 3,
+                         "damage,status,area_mm2",
+                         numbered_csv(parameters, "delamination", counter));
     }
 
 

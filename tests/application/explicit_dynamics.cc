@@ -44,26 +44,6 @@ namespace
            "\nend\n";
   }
 
-  /// Time (s) at which probe p first reaches half of the amplitude 0.01 mm.
-  template <int dim>
-  double
-  arrival(const Recorder<dim> &recorder, const unsigned int p)
-  {
-    const double half = 0.005;
-    for (unsigned int k = 1; k < recorder.reports.size(); ++k)
-      {
-        const double u0 = recorder.reports[k - 1].probes[p][0];
-        const double u1 = recorder.reports[k].probes[p][0];
-        if (u0 < half && u1 >= half)
-          {
-            const double t0 = recorder.reports[k - 1].time;
-            const double t1 = recorder.reports[k].time;
-            return t0 + (half - u0) / (u1 - u0) * (t1 - t0);
-          }
-      }
-    return 0.;
-  }
-
   template <int dim>
   void
   wave_speed(const std::string &assumption, const double reference)

@@ -23,28 +23,6 @@
 
 using namespace plyfrac_tests;
 
-namespace
-{
-  /// Time (s) at which probe p first reaches half of 0.01 mm.
-  double
-  arrival(const Recorder<2> &recorder, const unsigned int p)
-  {
-    const double half = 0.005;
-    for (unsigned int k = 1; k < recorder.reports.size(); ++k)
-      {
-        const double u0 = recorder.reports[k - 1].probes[p][0];
-        const double u1 = recorder.reports[k].probes[p][0];
-        if (u0 < half && u1 >= half)
-          {
-            const double t0 = recorder.reports[k - 1].time;
-            const double t1 = recorder.reports[k].time;
-            return t0 + (half - u0) / (u1 - u0) * (t1 - t0);
-          }
-      }
-    return 0.;
-  }
-} // namespace
-
 int
 main(int argc, char **argv)
 {
