@@ -352,8 +352,8 @@ namespace plyfrac
             if (pairs[k].partner_id == it->second.first)
               partner = &search->partner(pairs[k]);
           if (partner == nullptr)
-            throw RunError("a tied face lost its partner in the contact "
-                           "search: raise Contact/Search buffer");
+            continue; // lost: counted against the anchors after the loop
+          ++tied_points_used;
           const Tensor<1, dim> g     = x - partner->point(it->second.second);
           const Tensor<1, dim> force = -face.penalty * w[q] * g;
           stored += 0.25 * face.penalty * g.norm_square() * w[q];
@@ -430,7 +430,8 @@ namespace plyfrac
             search->update_partner_vertices(current);
 
           decltype(anchors) kept;
-          const auto       &pairs = search->pairs();
+          tied_points_used  = 0;
+          const auto &pairs = search->pairs();
           for (std::size_t begin = 0; begin < pairs.size();)
             {
               std::size_t end = begin;
@@ -527,6 +528,20 @@ namespace plyfrac
           anchors.swap(kept);
           if (!ties_made)
             check_ties();
+          else if (!tie_anchors.empty() || !parameters.tied.empty())
+            {
+              // Every anchored point must have found its partner face among
+              // the pairs (all ranks decide together).
+              const std::uint64_t lost = Utilities::MPI::sum<std::uint64_t>(
+                tie_anchors.size() - tied_points_used, model.comm);
+              if (lost > 0)
+                throw RunError(
+                  std::to_string(lost) +
+                  " tied Gauss point(s) lost their partner face in the "
+                  "contact search (the bodies moved apart by more than the "
+                  "buffer): raise Contact/Search buffer. Nothing of this "
+                  "step was written.");
+            }
           stats.n_faces = search->statistics().n_faces;
           stats.n_pairs = search->statistics().n_pairs;
         }

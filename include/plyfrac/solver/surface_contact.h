@@ -157,6 +157,8 @@ namespace plyfrac
                std::pair<geometry::FaceId, dealii::Point<dim - 1>>>
            tie_anchors;
       bool ties_made = false;
+      /// Anchored points that found their partner in this evaluation.
+      std::uint64_t tied_points_used = 0;
 
       /// Tied traction -eps (x - x_anchor) at the points of a tied face;
       /// the anchors are made at the first call.
