@@ -1,3 +1,4 @@
+#include <plyfrac/base/entry_parsing.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/contact_parameters.h>
 
@@ -8,65 +9,6 @@ namespace plyfrac
   namespace solver
   {
     using namespace dealii;
-
-    namespace
-    {
-      std::vector<types::boundary_id>
-      parse_ids(const std::string &text,
-                const std::string &section,
-                const std::string &entry)
-      {
-        std::vector<types::boundary_id> ids;
-        for (const std::string &item : Utilities::split_string_list(text))
-          {
-            int id = -1;
-            try
-              {
-                id = Utilities::string_to_int(item);
-              }
-            catch (...)
-              {}
-            if (id < 0)
-              throw InputError(section,
-                               entry,
-                               "'" + item + "' is not a boundary id");
-            ids.push_back(id);
-          }
-        return ids;
-      }
-
-
-
-      template <int dim>
-      Tensor<1, dim>
-      parse_components(const std::string &text,
-                       const std::string &section,
-                       const std::string &entry)
-      {
-        std::vector<double> values;
-        try
-          {
-            values =
-              Utilities::string_to_double(Utilities::split_string_list(text));
-          }
-        catch (...)
-          {
-            throw InputError(section, entry, "cannot read '" + text + "'");
-          }
-        if (values.size() < dim || values.size() > 3)
-          throw InputError(section,
-                           entry,
-                           "needs " + std::to_string(dim) +
-                             " comma-separated components in a " +
-                             std::to_string(dim) + "-D model");
-        Tensor<1, dim> v;
-        for (unsigned int d = 0; d < dim; ++d)
-          v[d] = values[d];
-        return v;
-      }
-    } // namespace
-
-
 
     template <int dim>
     void
@@ -159,16 +101,17 @@ namespace plyfrac
     {
       const std::string section = "Contact";
       prm.enter_subsection(section);
-      surfaces = parse_ids(prm.get("Surfaces"), section, "Surfaces");
+      surfaces = parse_boundary_ids(prm.get("Surfaces"), section, "Surfaces");
       tied.clear();
       for (const std::string &item :
            Utilities::split_string_list(prm.get("Tied surfaces"), ';'))
         {
           const auto parts = Utilities::split_string_list(item, ':');
-          const auto ids =
-            parts.size() == 2
-              ? parse_ids(parts[0] + "," + parts[1], section, "Tied surfaces")
-              : std::vector<types::boundary_id>();
+          const auto ids   = parts.size() == 2
+                               ? parse_boundary_ids(parts[0] + "," + parts[1],
+                                                  section,
+                                                  "Tied surfaces")
+                               : std::vector<types::boundary_id>();
           if (ids.size() != 2 || ids[0] == ids[1])
             throw InputError(section,
                              "Tied surfaces",
@@ -191,7 +134,8 @@ namespace plyfrac
         parse_components<dim>(prm.get("Center"), impactor, "Center"));
       impactor_velocity =
         parse_components<dim>(prm.get("Velocity"), impactor, "Velocity");
-      impactor_surfaces = parse_ids(prm.get("Surfaces"), impactor, "Surfaces");
+      impactor_surfaces =
+        parse_boundary_ids(prm.get("Surfaces"), impactor, "Surfaces");
       prm.leave_subsection();
       prm.leave_subsection();
       if ((!surfaces.empty() || !tied.empty()) && !(penalty_factor > 0.))

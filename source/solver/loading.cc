@@ -1,3 +1,4 @@
+#include <plyfrac/base/entry_parsing.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/loading.h>
 
@@ -42,18 +43,7 @@ namespace plyfrac
                    const std::string &section,
                    const std::string &entry)
       {
-        const auto values = Utilities::string_to_double(
-          Utilities::split_string_list(prm.get(entry)));
-        if (values.size() < dim || values.size() > 3)
-          throw InputError(section,
-                           entry,
-                           "needs " + std::to_string(dim) +
-                             " comma-separated components in a " +
-                             std::to_string(dim) + "-D model");
-        Tensor<1, dim> v;
-        for (unsigned int d = 0; d < dim; ++d)
-          v[d] = values[d];
-        return v;
+        return parse_components<dim>(prm.get(entry), section, entry);
       }
 
 

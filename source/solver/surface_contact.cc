@@ -113,6 +113,7 @@ namespace plyfrac
     {
       faces.clear();
       searched.clear();
+      shape_tables.clear();
       anchors.clear();
       search.reset();
       if (!active())
@@ -157,7 +158,10 @@ namespace plyfrac
                                        b = (dim == 2 ? 1 : 2);
                     std::swap(face.unit_vertices[a], face.unit_vertices[b]);
                     std::swap(face.vertices[a], face.vertices[b]);
+                    face.shapes = shape_table(face, true);
                   }
+                else
+                  face.shapes = shape_table(face, false);
                 const double width = cell->measure() / cell->face(f)->measure();
                 face.penalty = parameters.penalty_factor * modulus / width;
                 largest_face =
@@ -213,14 +217,11 @@ namespace plyfrac
       const auto    &fe = face.cell->get_fe();
       Vector<double> values(fe.n_dofs_per_cell());
       face.cell->get_dof_values(u, values);
-      std::vector<Point<dim>> x = face.vertices;
+      const ShapeTable       &shapes = *face.shapes;
+      std::vector<Point<dim>> x      = face.vertices;
       for (unsigned int v = 0; v < x.size(); ++v)
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-          {
-            const unsigned int c = fe.system_to_component_index(i).first;
-            x[v][c] +=
-              values[i] * fe.shape_value_component(i, face.unit_vertices[v], c);
-          }
+          x[v][shapes.component[i]] += values[i] * shapes.at_vertices[v][i];
       const geometry::FaceId id =
         face.cell->global_active_cell_index() * 2 * dim + face.face_no;
       return geometry::ContactFace<dim>(id, face.boundary, x);
@@ -229,22 +230,51 @@ namespace plyfrac
 
 
     template <int dim>
+    std::shared_ptr<const typename SurfaceContact<dim>::ShapeTable>
+    SurfaceContact<dim>::shape_table(const SurfaceFace &face,
+                                     const bool         reversed)
+    {
+      const auto key =
+        std::make_tuple(face.cell->active_fe_index(), face.face_no, reversed);
+      auto &table = shape_tables[key];
+      if (table)
+        return table;
+      const auto &fe        = face.cell->get_fe();
+      const auto  shapes    = std::make_shared<ShapeTable>();
+      const auto  values_at = [&](const Point<dim> &p) {
+        std::vector<double> values(fe.n_dofs_per_cell());
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+          values[i] = fe.shape_value_component(i, p, shapes->component[i]);
+        return values;
+      };
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        shapes->component.push_back(fe.system_to_component_index(i).first);
+      for (const Point<dim> &v : face.unit_vertices)
+        shapes->at_vertices.push_back(values_at(v));
+      for (unsigned int q = 0; q < sample_quadrature.size(); ++q)
+        {
+          const auto weights = vertex_weights<dim>(sample_quadrature.point(q));
+          Point<dim> p;
+          for (unsigned int v = 0; v < face.unit_vertices.size(); ++v)
+            p += weights[v] * face.unit_vertices[v];
+          shapes->at_samples.push_back(values_at(p));
+        }
+      table = shapes;
+      return table;
+    }
+
+
+
+    template <int dim>
     void
     SurfaceContact<dim>::add_point_force(const SurfaceFace    &face,
-                                         const Point<dim - 1> &xi,
+                                         const unsigned int    q,
                                          const Tensor<1, dim> &force,
                                          Vector<double>       &cell_force) const
     {
-      const auto weights = vertex_weights<dim>(xi);
-      Point<dim> p;
-      for (unsigned int v = 0; v < face.unit_vertices.size(); ++v)
-        p += weights[v] * face.unit_vertices[v];
-      const auto &fe = face.cell->get_fe();
-      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-        {
-          const unsigned int c = fe.system_to_component_index(i).first;
-          cell_force[i] += force[c] * fe.shape_value_component(i, p, c);
-        }
+      const ShapeTable &shapes = *face.shapes;
+      for (unsigned int i = 0; i < cell_force.size(); ++i)
+        cell_force[i] += force[shapes.component[i]] * shapes.at_samples[q][i];
     }
 
 
@@ -358,7 +388,7 @@ namespace plyfrac
           const Tensor<1, dim> force = -face.penalty * w[q] * g;
           stored += 0.25 * face.penalty * g.norm_square() * w[q];
           surface_force[face.boundary] += force;
-          add_point_force(face, sample_quadrature.point(q), force, cell_force);
+          add_point_force(face, q, force, cell_force);
         }
     }
 
@@ -516,10 +546,7 @@ namespace plyfrac
                     }
                   const Tensor<1, dim> force = w[q] * traction;
                   surface_force[face.boundary] += force;
-                  add_point_force(face,
-                                  sample_quadrature.point(q),
-                                  force,
-                                  cell_force);
+                  add_point_force(face, q, force, cell_force);
                 }
               if (touched)
                 distribute(face);
@@ -578,10 +605,7 @@ namespace plyfrac
                   impactor_force -= force;
                   stored += 0.5 * p * p / face.penalty * w[q];
                   ++in_contact;
-                  add_point_force(face,
-                                  sample_quadrature.point(q),
-                                  force,
-                                  cell_force);
+                  add_point_force(face, q, force, cell_force);
                 }
               if (touched)
                 distribute(face);
@@ -628,24 +652,15 @@ namespace plyfrac
           const std::vector<double>        w = sample_weights(reference);
           // A pair couples both faces' points: twice the own stiffness.
           const double scale = face.penalty * (face.search ? 2. * ratio : 1.);
+          const ShapeTable &shapes = *face.shapes;
           for (unsigned int q = 0; q < w.size(); ++q)
             {
-              const auto weights =
-                vertex_weights<dim>(sample_quadrature.point(q));
-              Point<dim> p;
-              for (unsigned int v = 0; v < face.unit_vertices.size(); ++v)
-                p += weights[v] * face.unit_vertices[v];
-              std::vector<double>     phi(fe.n_dofs_per_cell());
               std::array<double, dim> sum{};
               for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-                {
-                  const unsigned int c = fe.system_to_component_index(i).first;
-                  phi[i] = std::abs(fe.shape_value_component(i, p, c));
-                  sum[c] += phi[i];
-                }
+                sum[shapes.component[i]] += std::abs(shapes.at_samples[q][i]);
               for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-                cell_k[i] += scale * w[q] * phi[i] *
-                             sum[fe.system_to_component_index(i).first];
+                cell_k[i] += scale * w[q] * std::abs(shapes.at_samples[q][i]) *
+                             sum[shapes.component[i]];
             }
           dofs.resize(fe.n_dofs_per_cell());
           face.cell->get_dof_indices(dofs);

@@ -116,6 +116,18 @@ namespace plyfrac
       }
 
     private:
+      /// Shape values of one element at the vertices and the sample points
+      /// of one of its faces (in ContactFace order), computed once per
+      /// element, face number and orientation: the force loop only
+      /// multiplies.
+      struct ShapeTable
+      {
+        /// Vector component of each shape function.
+        std::vector<unsigned int> component;
+        /// [vertex][shape function] and [sample point][shape function].
+        std::vector<std::vector<double>> at_vertices, at_samples;
+      };
+
       /// One contact face of a locally owned cell.
       struct SurfaceFace
       {
@@ -126,6 +138,8 @@ namespace plyfrac
         std::vector<dealii::Point<dim>> unit_vertices;
         /// Reference vertex positions (mm), same order.
         std::vector<dealii::Point<dim>> vertices;
+        /// Its cell's shape values (shared by faces alike).
+        std::shared_ptr<const ShapeTable> shapes;
         /// Normal penalty (MPa/mm).
         double penalty;
         bool   impactor;
@@ -188,13 +202,20 @@ namespace plyfrac
       geometry::ContactFace<dim>
       deformed_face(const SurfaceFace &face, const VectorType &u) const;
 
-      /// Add the force @p force (N) at the face's reference point @p xi to
-      /// the cell's DoFs.
+      /// Add the force @p force (N) at the face's sample point @p q to the
+      /// cell's DoFs.
       void
       add_point_force(const SurfaceFace            &face,
-                      const dealii::Point<dim - 1> &xi,
+                      const unsigned int            q,
                       const dealii::Tensor<1, dim> &force,
                       dealii::Vector<double>       &cell_force) const;
+
+      /// The shape table of @p face (from the cache or computed).
+      std::shared_ptr<const ShapeTable>
+      shape_table(const SurfaceFace &face, const bool reversed);
+      std::map<std::tuple<unsigned int, unsigned int, bool>,
+               std::shared_ptr<const ShapeTable>>
+        shape_tables;
 
       /// Sample points (reference coordinates) of a face and their area
       /// weights (mm^2, in 2-D times the width) on its current geometry.
