@@ -60,6 +60,56 @@ namespace plyfrac
 
 
 
+    template <int dim>
+    bool
+    plane_crosses_cell(const typename Triangulation<dim>::cell_iterator &cell,
+                       const CrackPlane<dim>                            &plane)
+    {
+      const double tolerance = 1e-6 * cell->diameter();
+      bool         below = false, above = false;
+      for (const unsigned int v : cell->vertex_indices())
+        {
+          const double s = plane.normal * (cell->vertex(v) - plane.point);
+          below          = below || s < -tolerance;
+          above          = above || s > tolerance;
+        }
+      return below && above;
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    plane_face_mask(const typename Triangulation<dim>::cell_iterator &cell,
+                    const CrackPlane<dim>                            &plane)
+    {
+      const double tolerance = 1e-6 * cell->diameter();
+      const auto   positive  = [&](const Point<dim> &x) {
+        return plane.normal * (x - plane.point) > -tolerance;
+      };
+      const bool   own_side = positive(cell->center());
+      unsigned int mask     = 0;
+      for (const unsigned int f : cell->face_indices())
+        if (!cell->at_boundary(f) &&
+            positive(cell->neighbor(f)->center()) != own_side)
+          mask |= (1u << f);
+      return mask;
+    }
+
+
+
+    template bool
+    plane_crosses_cell<2>(const Triangulation<2>::cell_iterator &,
+                          const CrackPlane<2> &);
+    template bool
+    plane_crosses_cell<3>(const Triangulation<3>::cell_iterator &,
+                          const CrackPlane<3> &);
+    template unsigned int
+    plane_face_mask<2>(const Triangulation<2>::cell_iterator &,
+                       const CrackPlane<2> &);
+    template unsigned int
+    plane_face_mask<3>(const Triangulation<3>::cell_iterator &,
+                       const CrackPlane<3> &);
     template Tensor<1, 2>
     canonical_crack_normal(const Tensor<1, 2> &);
     template Tensor<1, 3>

@@ -90,6 +90,20 @@ namespace plyfrac
                         "tension, and never close again. false = cracks stay "
                         "smeared in their cells (the default: the bend "
                         "cases' published results are for it).");
+      prm.declare_entry(
+        "Crack tracking",
+        "true",
+        Patterns::Bool(),
+        "With Open faces of cracked cells: cracks grow as planes. A cracked "
+        "DE cell that touches no cracked cell of a ply with the same fibre "
+        "angle starts a crack: the plane through its centre normal to its "
+        "crack direction. A cracked cell that such a plane crosses continues "
+        "it; one that only touches a crack opens nothing. Each crack opens "
+        "the faces that separate the cells on either side of its plane: one "
+        "connected zig-zag along the crack direction whatever its angle to "
+        "the mesh (doc/crack_faces.md). false = each cracked cell opens its "
+        "faces within 45 degrees of its crack normal, wherever the smeared "
+        "band runs.");
       prm.enter_subsection("Interlaminar");
       prm.declare_entry("Law",
                         "intact",
@@ -181,6 +195,7 @@ namespace plyfrac
                                "must exceed Box min in every coordinate (mm)");
         }
       open_cracked_faces = prm.get_bool("Open faces of cracked cells");
+      track_cracks       = prm.get_bool("Crack tracking");
       prm.enter_subsection("Interlaminar");
       interlaminar_law               = prm.get("Law");
       interface.normal_strength      = prm.get_double("Normal strength");

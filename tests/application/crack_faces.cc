@@ -11,15 +11,14 @@
 //    direction, to 1e-6 in the cosine), and they form one straight crack
 //    along the fibres: one column of faces holds at least 15 of the 17
 //    rows.
-//  - 45 degree ply (fibres at 45 degrees to the mesh): every cracked cell
-//    opens an L of two faces, one with normal x and one with normal y, so
-//    the opened faces zig-zag (as many of each).
+//  - 45 degree ply (fibres at 45 degrees to the mesh): the cracks are
+//    tracked (Crack tracking, the default): each grows as a plane along
+//    the fibres from the cell that starts it, and opens the faces between
+//    the cells on either side of it, so the opened faces zig-zag (normals
+//    x and y only, in numbers within 20 %) and their principal axis lies
+//    within 10 degrees of the fibres (issue 4, item 10).
 //  - No opened face carries tension (normal traction <= 0).
-// Printed, not checked: the principal axis of the 45 degree ply's opened
-// faces. It lies at about 63 degrees, between the fibres (45) and the
-// normal to the load (90), not within 10 degrees of the fibres as issue 4
-// asks: the cells crack where the smeared band runs, and nothing yet makes
-// a crack grow from the tip of the opened faces (see the issue's note).
+// PLYFRAC_FIGURE_DATA=1 writes the opened faces for the doc's figure.
 #include <set>
 
 #include "../crack_plate.h"
@@ -89,6 +88,26 @@ namespace
     double angle = 0.5 * std::atan2(2. * sxy, sxx - syy) * 180. / M_PI;
     return angle < 0. ? angle + 180. : angle;
   }
+  /**
+   * With PLYFRAC_FIGURE_DATA set: the opened faces of the ply at @p angle
+   * as gnuplot line segments in seg<angle>.dat (x, y in mm; the data of
+   * doc/figures/crack_faces.gp).
+   */
+  void
+  write_segments(const std::vector<OpenedFace> &faces, const std::string &angle)
+  {
+    if (std::getenv("PLYFRAC_FIGURE_DATA") == nullptr)
+      return;
+    const double  h = 0.5 * 10. / n_cells;
+    std::ofstream out("seg" + angle + ".dat");
+    for (const auto &f : faces)
+      {
+        const bool   normal_x = std::abs(f.normal[0]) > 0.5;
+        const double dx = normal_x ? 0. : h, dy = normal_x ? h : 0.;
+        out << f.center[0] - dx << ' ' << f.center[1] - dy << '\n'
+            << f.center[0] + dx << ' ' << f.center[1] + dy << "\n\n";
+      }
+  }
 } // namespace
 
 int
@@ -101,6 +120,7 @@ main(int argc, char **argv)
   double max_tension = 0.;
   {
     const auto faces = run("90", max_tension);
+    write_segments(faces, "90");
     // Opened faces per column x (to 1e-6 mm) with their rows.
     std::map<long, std::set<long>> columns;
     unsigned int                   along = 0;
@@ -126,7 +146,8 @@ main(int argc, char **argv)
     check("90 degree ply: no opened face carries tension", max_tension <= 0.);
   }
   {
-    const auto   faces    = run("45", max_tension);
+    const auto faces = run("45", max_tension);
+    write_segments(faces, "45");
     unsigned int normal_x = 0, normal_y = 0;
     for (const auto &f : faces)
       {
@@ -138,10 +159,19 @@ main(int argc, char **argv)
               << " with normal y; principal axis of their centres at "
               << std::setprecision(2) << principal_angle(faces)
               << " degrees (fibres at 45)" << std::setprecision(4) << std::endl;
-    check("45 degree ply: the opened faces zig-zag (as many with normal x "
-          "as with normal y, no other)",
-          normal_x > 0 && normal_x == normal_y &&
-            normal_x + normal_y == faces.size());
+    // A staircase along 45 degrees has as many faces of each normal, less
+    // those at the plate's edges, where a cell has no neighbour to open.
+    check("45 degree ply: the opened faces zig-zag (only normals x and y, "
+          "their numbers within 20 % of each other)",
+          normal_x > 0 && normal_y > 0 && normal_x + normal_y == faces.size() &&
+            std::abs(double(normal_x) - double(normal_y)) <=
+              0.2 * std::max(normal_x, normal_y));
+    check_range("45 degree ply: principal axis of the opened faces (degrees; "
+                "the fibres at 45, issue 4 asks for 10)",
+                principal_angle(faces),
+                35.,
+                55.,
+                2);
     check("45 degree ply: no opened face carries tension", max_tension <= 0.);
   }
   return failures();

@@ -43,6 +43,45 @@ namespace plyfrac
     crack_face_mask(
       const typename dealii::Triangulation<dim>::cell_iterator &cell,
       const dealii::Tensor<1, dim>                             &crack_normal);
+
+    /**
+     * A tracked crack through a cell (doc/crack_faces.md): the plane
+     * through @p point (mm) with unit @p normal. Cells the plane crosses
+     * continue the crack; @p valid is false for a cell without one.
+     */
+    template <int dim>
+    struct CrackPlane
+    {
+      dealii::Point<dim>     point;
+      dealii::Tensor<1, dim> normal;
+      bool                   valid = false;
+    };
+
+    /**
+     * Whether @p plane passes through the interior of @p cell: vertices lie
+     * on both sides of it, farther than 1e-6 of the cell's diameter (a
+     * plane that only touches an edge or a vertex does not cross).
+     */
+    template <int dim>
+    bool
+    plane_crosses_cell(
+      const typename dealii::Triangulation<dim>::cell_iterator &cell,
+      const CrackPlane<dim>                                    &plane);
+
+    /**
+     * The faces of @p cell (bit f for face f) that a tracked crack @p plane
+     * opens: those to a neighbour whose centre lies on the other side of
+     * the plane than the cell's own centre (a centre on the plane, to 1e-6
+     * of the diameter, counts as the positive side). The faces chosen so
+     * by all cells the plane crosses separate the cells whose centres lie
+     * on either side of it: one connected staircase of faces along the
+     * crack, whatever its angle to the mesh. Boundary faces never open.
+     */
+    template <int dim>
+    unsigned int
+    plane_face_mask(
+      const typename dealii::Triangulation<dim>::cell_iterator &cell,
+      const CrackPlane<dim>                                    &plane);
   } // namespace discretization
 } // namespace plyfrac
 

@@ -62,6 +62,13 @@ namespace plyfrac
        */
       bool open_cracked_faces = false;
       /**
+       * With open_cracked_faces: cracks grow as planes from the cell that
+       * starts them through the cells they cross (crack tracking,
+       * discretization::CrackPlane), instead of each cracked cell opening
+       * the faces its own crack normal selects.
+       */
+      bool track_cracks = true;
+      /**
        * Pre-existing delamination (mm): interlaminar faces whose centre
        * lies in the box [initial_crack_min, initial_crack_max] start as
        * failed (contact and friction only), e.g. the starter crack a0 of a

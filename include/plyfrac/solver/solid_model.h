@@ -1,6 +1,7 @@
 #ifndef plyfrac_solver_solid_model_h
 #define plyfrac_solver_solid_model_h
 
+#include <plyfrac/discretization/crack_faces.h>
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/material_model.h>
@@ -18,6 +19,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -541,16 +543,43 @@ namespace plyfrac
        * faces stay open.
        */
       std::vector<unsigned int> crack_face_masks;
+      /// Per active cell (owned and ghost): its tracked crack plane, if any
+      /// (Crack tracking).
+      std::vector<discretization::CrackPlane<dim>> crack_planes;
+      /// The active cells at each vertex, built when first needed and
+      /// dropped with the masks when the mesh changes.
+      std::vector<
+        std::set<typename dealii::Triangulation<dim>::active_cell_iterator>>
+        crack_vertex_cells;
       /**
        * After a converged step: the DE cells of inelastic plies with a
-       * point past its crack limit open the faces that their crack normal
-       * (at their point of largest fracture indicator) selects; the masks
-       * go to the ghosts, and the canonical side of each selected face
-       * creates its record (failed, crack_law). Returns the number of faces
-       * opened now, all ranks.
+       * point past its crack limit open faces, either those that their
+       * crack normal (at their point of largest fracture indicator)
+       * selects, or, with crack tracking, those of the crack plane they
+       * start or continue (track_cracks()); the masks go to the ghosts, and
+       * the canonical side of each selected face creates its record
+       * (failed, crack_law). Returns the number of faces opened now, all
+       * ranks.
        */
       unsigned int
       open_cracked_faces();
+      /**
+       * Crack tracking for the owned cells with a crack normal in
+       * @p candidate_normal (zero where none) and fracture indicator in
+       * @p candidate_indicator (negative where none) that have no plane
+       * yet. Rounds, all ranks together, until nothing changes: first every
+       * candidate that the plane of a cracked vertex neighbour (same fibre
+       * angle) crosses continues it (the nearest such plane; its own crack
+       * normal, through the projection of its centre on that plane);
+       * then, once no more continue, a candidate that touches no cracked
+       * cell and has the largest indicator among its candidate neighbours
+       * (ties to the lower CellId) starts a plane through its centre.
+       * Planes and indicators go to the ghosts after each round. Returns
+       * the number of owned cells given a plane.
+       */
+      unsigned int
+      track_cracks(const std::vector<dealii::Tensor<1, dim>> &candidate_normal,
+                   std::vector<double> &candidate_indicator);
       /**
        * True if face @p f of the locally owned @p cell is evaluated from
        * this side: the finer side of a hanging face, else the side with the
