@@ -27,7 +27,10 @@ namespace plyfrac
                             model.max_eigenvalue_estimate(power_iterations) /
                             model.parameters.solver.mass_scaling;
       const double omega = std::sqrt(lambda);
-      const double xi    = 0.5 * model.parameters.solver.rayleigh_beta * omega;
+      // Stiffness-proportional damping and linear bulk viscosity (a
+      // damping ratio c_1 at the highest frequency).
+      const double xi = 0.5 * model.parameters.solver.rayleigh_beta * omega +
+                        model.parameters.solver.bulk_viscosity_linear;
       return 2. / omega * (std::sqrt(1. + xi * xi) - xi);
     }
 
@@ -336,10 +339,20 @@ namespace plyfrac
           compute_forces(t, step);
           // Damping force from the half-step velocity.
           f_damp = 0.;
+          if (prm.bulk_viscosity_linear > 0. ||
+              prm.bulk_viscosity_quadratic > 0.)
+            {
+              v.update_ghost_values();
+              model.bulk_viscosity_force(v,
+                                         f_damp,
+                                         prm.bulk_viscosity_linear,
+                                         prm.bulk_viscosity_quadratic);
+              v.zero_out_ghost_values();
+            }
           if (prm.rayleigh_alpha > 0. || prm.rayleigh_beta > 0.)
             {
               for (unsigned int k = 0; k < n_local; ++k)
-                f_damp.local_element(k) =
+                f_damp.local_element(k) +=
                   prm.rayleigh_alpha * M.local_element(k) * v.local_element(k);
               if (prm.rayleigh_beta > 0.)
                 {

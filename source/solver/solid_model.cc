@@ -887,6 +887,45 @@ namespace plyfrac
 
     template <int dim>
     void
+    SolidModel<dim>::bulk_viscosity_force(const VectorType &v,
+                                          VectorType       &f,
+                                          const double      linear,
+                                          const double      quadratic) const
+    {
+      f = 0.;
+      Vector<double> local_f;
+      for_each_point(
+        v,
+        nullptr,
+        [&](const unsigned int n) { local_f.reinit(n); },
+        [&](const PointData &p) {
+          const double rate = trace(p.strain);
+          if (!(rate < 0.))
+            return;
+          const unsigned int c   = p.cell->active_cell_index();
+          const double       rho = parameters.materials[p.material].density;
+          const SymmetricTensor<4, dim> &C =
+            point_stiffness[c * n_q_points + p.q];
+          double stiffest = 0.;
+          for (unsigned int i = 0; i < dim; ++i)
+            stiffest = std::max(stiffest, C[i][i][i][i]);
+          const double speed = std::sqrt(stiffest / rho);
+          const double l     = cell_size[c];
+          const double q =
+            rho * l * (quadratic * l * rate * rate - linear * speed * rate);
+          for (unsigned int i = 0; i < local_f.size(); ++i)
+            local_f(i) -= q * trace(p.sym_grad[i]) * p.JxW;
+        },
+        [&](const std::vector<types::global_dof_index> &dofs) {
+          hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+        });
+      f.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
     SolidModel<dim>::commit_material_state()
     {
       // Interface points that reached onset in the converged state start

@@ -148,6 +148,24 @@ namespace plyfrac
                         "0",
                         Patterns::Double(0.),
                         "Stiffness-proportional damping (s).");
+      prm.declare_entry(
+        "Bulk viscosity linear",
+        "0",
+        Patterns::Double(0.),
+        "Linear bulk viscosity c_1 (dimensionless; 0.06 is common): where a "
+        "point is compressed at the volumetric strain rate r < 0 (1/s) it "
+        "carries the pressure q = rho l (c_2 l r^2 - c_1 c r) (MPa), l the "
+        "cell's characteristic length (mm), c its material's fastest wave "
+        "speed (mm/s). It damps the ringing behind shock fronts, shortens "
+        "the stable step as a damping ratio c_1 does, and its work counts as "
+        "damping work (mJ). 0 = none.");
+      prm.declare_entry("Bulk viscosity quadratic",
+                        "0",
+                        Patterns::Double(0.),
+                        "Quadratic bulk viscosity c_2 (dimensionless; 1.5 is "
+                        "common; see Bulk viscosity linear). It acts in "
+                        "strong compression only and is not in the stable "
+                        "step estimate. 0 = none.");
       prm.declare_entry("Rotation warning",
                         "5",
                         Patterns::Double(0.),
@@ -279,13 +297,15 @@ namespace plyfrac
       refinement_levels    = prm.get_integer("Levels");
       prm.leave_subsection();
       prm.enter_subsection("Explicit");
-      time_step           = prm.get_double("Time step");
-      safety_factor       = prm.get_double("Safety factor");
-      power_iterations    = prm.get_integer("Power iterations");
-      rayleigh_alpha      = prm.get_double("Rayleigh alpha");
-      rayleigh_beta       = prm.get_double("Rayleigh beta");
-      rotation_warning    = prm.get_double("Rotation warning");
-      energy_growth_limit = prm.get_double("Energy growth limit");
+      time_step                = prm.get_double("Time step");
+      safety_factor            = prm.get_double("Safety factor");
+      power_iterations         = prm.get_integer("Power iterations");
+      rayleigh_alpha           = prm.get_double("Rayleigh alpha");
+      rayleigh_beta            = prm.get_double("Rayleigh beta");
+      bulk_viscosity_linear    = prm.get_double("Bulk viscosity linear");
+      bulk_viscosity_quadratic = prm.get_double("Bulk viscosity quadratic");
+      rotation_warning         = prm.get_double("Rotation warning");
+      energy_growth_limit      = prm.get_double("Energy growth limit");
       prm.enter_subsection("Quasi-static");
       mass_scaling = prm.get_double("Mass scaling");
       explicit_load_point_displacement =

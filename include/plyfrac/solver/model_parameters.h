@@ -65,6 +65,9 @@ namespace plyfrac
       /// Rayleigh damping C = alpha M + beta K (alpha in 1/s, beta in s).
       double rayleigh_alpha = 0.;
       double rayleigh_beta  = 0.;
+      /// Bulk viscosity coefficients c_1 (linear) and c_2 (quadratic),
+      /// dimensionless; 0 = none (SolidModel::bulk_viscosity_force()).
+      double bulk_viscosity_linear = 0., bulk_viscosity_quadratic = 0.;
       /// Warn when a cell rotates by more than this (degrees).
       double rotation_warning = 5.;
       /// Stop as unstable when the mechanical energy exceeds this factor

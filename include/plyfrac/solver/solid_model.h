@@ -115,6 +115,23 @@ namespace plyfrac
       void
       elastic_force(const VectorType &x, VectorType &f) const;
 
+      /**
+       * Bulk viscosity force (N) at the velocity @p v (mm/s, with ghost
+       * values) into @p f (zeroed first): at each point whose volumetric
+       * strain rate r = tr(eps(v)) (1/s) is negative, the pressure q =
+       * rho l (c_2 l r^2 - c_1 c r) (MPa) with l the cell's characteristic
+       * length (mm), c = sqrt(C_max / rho) its material's fastest wave
+       * speed (mm/s; C_max the largest diagonal entry of the rotated
+       * stiffness) and @p linear c_1, @p quadratic c_2 (dimensionless);
+       * stress -q I. It damps the ringing behind compressive fronts and
+       * does no work in expansion.
+       */
+      void
+      bulk_viscosity_force(const VectorType &v,
+                           VectorType       &f,
+                           const double      linear,
+                           const double      quadratic) const;
+
       /// Accept the trial material states of the last internal_force().
       void
       commit_material_state();
