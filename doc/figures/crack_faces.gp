@@ -70,7 +70,7 @@ do for [i=0:17] {
 set object 1 rect from 8*h,8*h to 9*h,9*h fc rgb "gold" fs solid 0.6 back
 set title "90° ply (fibres along y): opened faces after 0.1125 mm"
 plot "seg90.dat" with lines lc rgb "red" lw 3
-set title "45° ply: opened faces (principal axis 40°; fibres dotted)"
+set title "45° ply: opened faces (principal axis 48°; fibres dotted)"
 set samples 400
 plot for [c=-9:9] x + c dt 3 lc rgb "#7799cc" lw 1, \
      "seg45.dat" with lines lc rgb "red" lw 3

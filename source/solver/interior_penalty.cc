@@ -244,16 +244,31 @@ namespace plyfrac
                 inelastic[parameters.geometry.laminate
                             .plies[neighbor->material_id()]
                             .material];
-              double symmetry_weight = 1.;
+              double symmetry_weight = 1., consistency_weight = 1.;
+              if (inelastic_face && penalty_only_inelastic_faces)
+                {
+                  symmetry_weight    = 0.;
+                  consistency_weight = 0.;
+                }
               if (inelastic_face && (update_states || want_matrix))
                 {
                   if (!secant_face_symmetry)
                     symmetry_weight = 0.;
                   else if (cell_symmetry_weight.size() ==
                            triangulation.n_active_cells())
-                    symmetry_weight = std::min(
-                      cell_symmetry_weight[cell->active_cell_index()],
-                      cell_symmetry_weight[neighbor->active_cell_index()]);
+                    {
+                      // Explicit: with the smaller secant ratio w of the
+                      // two cells (1 while elastic), the symmetry term
+                      // scaled by w and the consistency flux by
+                      // min(1, 2 w): past half its strength a cell's faces
+                      // hand its load to the penalty
+                      // (use_secant_face_symmetry()).
+                      const double w = std::min(
+                        cell_symmetry_weight[cell->active_cell_index()],
+                        cell_symmetry_weight[neighbor->active_cell_index()]);
+                      symmetry_weight    = w;
+                      consistency_weight = std::min(1., 2. * w);
+                    }
                 }
 
               // Interlaminar faces with a law, and opened crack faces,
@@ -401,7 +416,7 @@ namespace plyfrac
                       const Tensor<1, dim> penalty = (eta / h) * (A * jump_u);
                       for (unsigned int i = 0; i < n; ++i)
                         local_f(i) +=
-                          (-traction_u * jumps[i] -
+                          (-consistency_weight * (traction_u * jumps[i]) -
                            symmetry_weight * (mean_traction[i] * jump_u) +
                            penalty * jumps[i]) *
                           JxW;
@@ -410,7 +425,8 @@ namespace plyfrac
                     for (unsigned int i = 0; i < n; ++i)
                       for (unsigned int j = 0; j < n; ++j)
                         local_K(i, j) +=
-                          (-consistency_traction[j] * jumps[i] -
+                          (-consistency_weight *
+                             (consistency_traction[j] * jumps[i]) -
                            symmetry_weight * (mean_traction[i] * jumps[j]) +
                            (eta / h) * ((A * jumps[j]) * jumps[i])) *
                           JxW;

@@ -2007,6 +2007,27 @@ namespace plyfrac
     double
     SolidModel<dim>::max_eigenvalue_estimate(const unsigned int n) const
     {
+      // Explicit runs couple the faces next to softening cells by the
+      // penalty alone: the larger of the two operators' eigenvalues.
+      const double lambda  = power_iteration(n);
+      bool inelastic_faces = secant_face_symmetry && has_discrete_region();
+      if (inelastic_faces)
+        inelastic_faces = std::find(inelastic.begin(), inelastic.end(), true) !=
+                          inelastic.end();
+      if (!inelastic_faces)
+        return lambda;
+      penalty_only_inelastic_faces = true;
+      const double penalty_lambda  = power_iteration(n);
+      penalty_only_inelastic_faces = false;
+      return std::max(lambda, penalty_lambda);
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::power_iteration(const unsigned int n) const
+    {
       // Power iteration on M^{-1} K restricted to the free DoFs, started
       // from a deterministic pseudo-random vector; returns the last
       // Rayleigh quotient x^T K x / x^T M x.

@@ -18,6 +18,9 @@
 //    x and y only, in numbers within 20 %) and their principal axis lies
 //    within 10 degrees of the fibres (issue 4, item 10).
 //  - No opened face carries tension (normal traction <= 0).
+//  - Energy: the internal work at the end is at least the energy the ply
+//    material and the interfaces dissipated (what is left is stored; it
+//    was 3 mJ short with the explicit face flux before, doc/user_guide.md).
 // PLYFRAC_FIGURE_DATA=1 writes the opened faces for the doc's figure.
 #include <set>
 
@@ -36,11 +39,17 @@ namespace
 
   /// Run the specimen; its opened crack faces (area-weighted centres).
   std::vector<OpenedFace>
-  run(const std::string &angle, double &max_tension)
+  run(const std::string &angle, double &max_tension, double &stored)
   {
     solver::SolidModel<3> model(model_from_text<3>(plate_text(angle)),
                                 MPI_COMM_WORLD);
-    run_plate(model);
+    model.setup();
+    Recorder<3> recorder(false);
+    solver::run_explicit(model, recorder);
+    // Internal work less the dissipated energy: what the faces and cells
+    // store at the end, never negative.
+    stored = recorder.reports.back().internal_energy -
+             recorder.reports.back().dissipated_energy;
 
     std::map<std::pair<unsigned int, unsigned int>, OpenedFace> faces;
     max_tension = -1e300;
@@ -117,9 +126,9 @@ main(int argc, char **argv)
   std::cout << std::setprecision(4);
   write_plate_mesh("plate.msh");
 
-  double max_tension = 0.;
+  double max_tension = 0., stored = 0.;
   {
-    const auto faces = run("90", max_tension);
+    const auto faces = run("90", max_tension, stored);
     write_segments(faces, "90");
     // Opened faces per column x (to 1e-6 mm) with their rows.
     std::map<long, std::set<long>> columns;
@@ -144,9 +153,15 @@ main(int argc, char **argv)
                 17,
                 2);
     check("90 degree ply: no opened face carries tension", max_tension <= 0.);
+    check_range("90 degree ply: internal work less dissipated energy at the "
+                "end (mJ; stored, >= 0)",
+                stored,
+                0.,
+                1e300,
+                2);
   }
   {
-    const auto faces = run("45", max_tension);
+    const auto faces = run("45", max_tension, stored);
     write_segments(faces, "45");
     unsigned int normal_x = 0, normal_y = 0;
     for (const auto &f : faces)
@@ -173,6 +188,12 @@ main(int argc, char **argv)
                 55.,
                 2);
     check("45 degree ply: no opened face carries tension", max_tension <= 0.);
+    check_range("45 degree ply: internal work less dissipated energy at the "
+                "end (mJ; stored, >= 0)",
+                stored,
+                0.,
+                1e300,
+                2);
   }
   return failures();
 }

@@ -271,9 +271,14 @@ namespace plyfrac
        * penalty, consistent, and the tangent stays exact). With @p secant
        * (explicit dynamics, which needs a symmetric operator: central
        * differences grow on the complex eigenvalues of an unsymmetric
-       * one) it is scaled by the smaller secant ratio of the two cells in
-       * the last step, so it is symmetric while elastic and fades as a
-       * cell softens.
+       * one) the symmetry term is scaled by the smaller secant ratio w of
+       * the two cells in the last step (1 while elastic) and the
+       * consistency flux by min(1, 2 w): past half its strength a cell's
+       * faces hand its load over to the penalty, and a fully softened
+       * cell's faces couple by the penalty alone. With the consistency
+       * flux kept in full, the internal work of an explicitly cracking ply
+       * fell below the energy it dissipated (energy came from nowhere;
+       * doc/user_guide.md, "Discrete elements").
        */
       void
       use_secant_face_symmetry(const bool secant)
@@ -350,7 +355,10 @@ namespace plyfrac
       dealii::Tensor<1, dim>
       applied_load(const double t) const;
 
-      /// Largest eigenvalue of M^{-1} K by @p n power iterations (1/s^2).
+      /// Largest eigenvalue of M^{-1} K by @p n power iterations (1/s^2);
+      /// in explicit runs with softening plies in a DE region the larger
+      /// of those of the operator with the full face coupling and with the
+      /// penalty alone on the faces next to those plies.
       double
       max_eigenvalue_estimate(const unsigned int n) const;
 
@@ -722,6 +730,14 @@ namespace plyfrac
        */
       std::vector<double> cell_symmetry_weight, trial_symmetry_weight;
       bool                secant_face_symmetry = false;
+      /// During the second pass of max_eigenvalue_estimate(): every face
+      /// next to an inelastic ply couples by the penalty alone (as it does
+      /// in explicit runs once a cell softens).
+      mutable bool penalty_only_inelastic_faces = false;
+      /// The power iteration of max_eigenvalue_estimate() on the current
+      /// face coupling.
+      double
+      power_iteration(const unsigned int n) const;
       /**
        * Its derivative per shape function of the cell (MPa per mm of the
        * DoF): the cell mean of (C - D) eps(phi_j) over the plastic points,
