@@ -860,25 +860,38 @@ namespace plyfrac
 
 
     template <int dim>
+    template <typename StressAt>
     void
-    SolidModel<dim>::elastic_force(const VectorType &u, VectorType &f) const
+    SolidModel<dim>::add_point_stress_forces(const VectorType &x,
+                                             VectorType       &f,
+                                             const StressAt   &stress_at) const
     {
-      f = 0.;
       Vector<double> local_f;
       for_each_point(
-        u,
+        x,
         nullptr,
         [&](const unsigned int n) { local_f.reinit(n); },
         [&](const PointData &p) {
-          const SymmetricTensor<2, dim> stress =
-            point_stiffness[p.cell->active_cell_index() * n_q_points + p.q] *
-            p.strain;
+          const SymmetricTensor<2, dim> stress = stress_at(p);
           for (unsigned int i = 0; i < local_f.size(); ++i)
             local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
         },
         [&](const std::vector<types::global_dof_index> &dofs) {
           hanging_constraints.distribute_local_to_global(local_f, dofs, f);
         });
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::elastic_force(const VectorType &u, VectorType &f) const
+    {
+      f = 0.;
+      add_point_stress_forces(u, f, [&](const PointData &p) {
+        return point_stiffness[p.cell->active_cell_index() * n_q_points + p.q] *
+               p.strain;
+      });
       interior_penalty(u, nullptr, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
@@ -893,32 +906,23 @@ namespace plyfrac
                                           const double      quadratic) const
     {
       f = 0.;
-      Vector<double> local_f;
-      for_each_point(
-        v,
-        nullptr,
-        [&](const unsigned int n) { local_f.reinit(n); },
-        [&](const PointData &p) {
-          const double rate = trace(p.strain);
-          if (!(rate < 0.))
-            return;
-          const unsigned int c   = p.cell->active_cell_index();
-          const double       rho = parameters.materials[p.material].density;
-          const SymmetricTensor<4, dim> &C =
-            point_stiffness[c * n_q_points + p.q];
-          double stiffest = 0.;
-          for (unsigned int i = 0; i < dim; ++i)
-            stiffest = std::max(stiffest, C[i][i][i][i]);
-          const double speed = std::sqrt(stiffest / rho);
-          const double l     = cell_size[c];
-          const double q =
-            rho * l * (quadratic * l * rate * rate - linear * speed * rate);
-          for (unsigned int i = 0; i < local_f.size(); ++i)
-            local_f(i) -= q * trace(p.sym_grad[i]) * p.JxW;
-        },
-        [&](const std::vector<types::global_dof_index> &dofs) {
-          hanging_constraints.distribute_local_to_global(local_f, dofs, f);
-        });
+      add_point_stress_forces(v, f, [&](const PointData &p) {
+        const double rate = trace(p.strain);
+        if (!(rate < 0.))
+          return SymmetricTensor<2, dim>();
+        const unsigned int c   = p.cell->active_cell_index();
+        const double       rho = parameters.materials[p.material].density;
+        const SymmetricTensor<4, dim> &C =
+          point_stiffness[c * n_q_points + p.q];
+        double stiffest = 0.;
+        for (unsigned int i = 0; i < dim; ++i)
+          stiffest = std::max(stiffest, C[i][i][i][i]);
+        const double speed = std::sqrt(stiffest / rho);
+        const double l     = cell_size[c];
+        const double q =
+          rho * l * (quadratic * l * rate * rate - linear * speed * rate);
+        return SymmetricTensor<2, dim>(-q * unit_symmetric_tensor<dim>());
+      });
       f.compress(VectorOperation::add);
     }
 

@@ -508,6 +508,15 @@ namespace plyfrac
        * start_cell(n) before the points of a cell with n shape functions,
        * point(PointData) at each point, finish_cell(dofs) after them.
        */
+      /// Add to @p f (N) the forces of the stress that @p stress_at gives
+      /// for each point (PointData of @p x; MPa): f_i += sigma : eps(phi_i)
+      /// JxW.
+      template <typename StressAt>
+      void
+      add_point_stress_forces(const VectorType &x,
+                              VectorType       &f,
+                              const StressAt   &stress_at) const;
+
       template <typename StartCell, typename Point, typename FinishCell>
       void
       for_each_point(const VectorType &u,
