@@ -73,9 +73,12 @@ namespace plyfrac
             inelastic[parameters.geometry.laminate.plies[cell->material_id()]
                         .material])
           {
-            const unsigned int c         = cell->active_cell_index();
-            int                largest   = -1;
-            double             indicator = -1.;
+            const unsigned int c = cell->active_cell_index();
+            // A cell on a tracked crack keeps its plane.
+            if (tracking && crack_planes[c].valid)
+              continue;
+            int    largest   = -1;
+            double indicator = -1.;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 const auto &state = history.committed_state(c, q);
@@ -246,6 +249,13 @@ namespace plyfrac
         candidate_indicator[c] = -1.;
       };
 
+      // The owned candidates, once: each round visits only them.
+      std::vector<typename Triangulation<dim>::active_cell_iterator> owned;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            candidate_indicator[cell->active_cell_index()] >= 0.)
+          owned.push_back(cell);
+
       exchange();
       unsigned int given = 0;
       while (true)
@@ -256,10 +266,10 @@ namespace plyfrac
             std::pair<typename Triangulation<dim>::active_cell_iterator,
                       discretization::CrackPlane<dim>>>
             decided;
-          for (const auto &cell : triangulation.active_cell_iterators())
+          for (const auto &cell : owned)
             {
               const unsigned int c = cell->active_cell_index();
-              if (!cell->is_locally_owned() || !is_candidate(c))
+              if (!is_candidate(c))
                 continue;
               double                          nearest = 1e300;
               discretization::CrackPlane<dim> plane;
@@ -289,10 +299,10 @@ namespace plyfrac
             Utilities::MPI::sum(static_cast<unsigned int>(decided.size()),
                                 comm) == 0;
           if (starting)
-            for (const auto &cell : triangulation.active_cell_iterators())
+            for (const auto &cell : owned)
               {
                 const unsigned int c = cell->active_cell_index();
-                if (!cell->is_locally_owned() || !is_candidate(c))
+                if (!is_candidate(c))
                   continue;
                 bool starts = true;
                 for_each_neighbor(cell, [&](const auto &neighbor) {
