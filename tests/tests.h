@@ -226,15 +226,19 @@ namespace plyfrac_tests
   inline std::string
   small_dcb_text(const double       end_time,
                  const unsigned int steps,
-                 const std::string &refined_plies = "")
+                 const std::string &refined_plies = "",
+                 const std::string &geometry      = "")
   {
-    return "set Dimension = 2\nset Plane assumption = plane strain\n"
-           "subsection Geometry\n  set Stacking sequence = 0/0\n"
-           "  set Ply thicknesses = 1\n  set Ply materials = IM7-8552\n"
-           "  set Cells per ply = 2\n  set Width = 1\n"
-           "  set End faces by ply = true\n"
-           "  subsection Laminate\n    set Length = 30\n"
-           "    set Cells along length = 120\n  end\nend\n"
+    return "set Dimension = 2\nset Plane assumption = plane strain\n" +
+           (geometry.empty()
+              ? std::string(
+                  "subsection Geometry\n  set Stacking sequence = 0/0\n"
+                  "  set Ply thicknesses = 1\n  set Ply materials = IM7-8552\n"
+                  "  set Cells per ply = 2\n  set Width = 1\n"
+                  "  set End faces by ply = true\n"
+                  "  subsection Laminate\n    set Length = 30\n"
+                  "    set Cells along length = 120\n  end\nend\n")
+              : geometry) +
            "subsection Materials\n  set Names = IM7-8552\n"
            "  subsection IM7-8552\n    set E11 = 171420\n    set E22 = 9080\n"
            "    set E33 = 9080\n    set G12 = 5290\n    set G13 = 5290\n"

@@ -112,6 +112,15 @@ namespace plyfrac
                         "Physical group tag of the cells of each ply of the "
                         "stacking sequence, in the same order. Physical "
                         "groups of boundary faces become boundary ids.");
+      prm.declare_entry("Polar frame",
+                        "false",
+                        dealii::Patterns::Bool(),
+                        "The plies follow circles about the origin (2-D; the "
+                        "z axis in 3-D), as in Type = bend: the laminate "
+                        "frame is polar (along the arc, radial; fibre angles "
+                        "from the arc direction) and all cell faces follow "
+                        "those circles (a polar manifold). The mesh's "
+                        "vertices should lie on the circles.");
       prm.leave_subsection();
       prm.leave_subsection();
     }
@@ -254,6 +263,7 @@ namespace plyfrac
       for (const int tag :
            string_to_int(split_string_list(prm.get("Ply physical groups"))))
         ply_physical_groups.push_back(tag);
+      polar_frame = prm.get_bool("Polar frame");
       prm.leave_subsection();
       prm.leave_subsection();
 

@@ -206,6 +206,14 @@ namespace plyfrac
                                  ", which belongs to no ply");
             cell->set_material_id(found - prm.ply_physical_groups.begin());
           }
+        if (prm.polar_frame)
+          {
+            tria.set_all_manifold_ids(0);
+            if (dim == 2)
+              tria.set_manifold(0, PolarManifold<dim>(Point<dim>()));
+            else
+              tria.set_manifold(0, CylindricalManifold<dim>(2));
+          }
       }
     } // namespace
 
@@ -246,7 +254,7 @@ namespace plyfrac
     {
       // Along-laminate direction e_l, width direction e_w, normal e_n.
       Tensor<1, 3> e_l, e_w, e_n;
-      if (parameters.type == GeometryType::bend)
+      if (parameters.type == GeometryType::bend || parameters.polar_frame)
         {
           const double theta = std::atan2(p[1], p[0]);
           e_l[0]             = -std::sin(theta);
@@ -286,7 +294,7 @@ namespace plyfrac
     bool
     is_curved(const GeometryParameters &parameters)
     {
-      return parameters.type == GeometryType::bend;
+      return parameters.type == GeometryType::bend || parameters.polar_frame;
     }
 
 

@@ -245,14 +245,10 @@ namespace plyfrac
         if (model.contact.active() &&
             model.solver.type != solver::SolverType::explicit_dynamics)
           throw InputError(
-            !model.contact.surfaces.empty() || !model.contact.tied.empty()
-              ? "Contact"
-              : "Contact/Impactor",
-            !model.contact.surfaces.empty() ? "Surfaces"
-            : !model.contact.tied.empty()   ? "Tied surfaces"
-                                            : "Radius",
+            !model.contact.surfaces.empty() ? "Contact" : "Contact/Impactor",
+            !model.contact.surfaces.empty() ? "Surfaces" : "Radius",
             "contact works with the explicit solver only (Solver/"
-            "Type = explicit)");
+            "Type = explicit; Tied surfaces work with both)");
         if (!model.contact.tied.empty() &&
             model.solver.refinement_threshold > 0.)
           throw InputError("Contact",

@@ -25,12 +25,18 @@ namespace plyfrac
       prm.declare_entry("Tied surfaces",
                         "",
                         Patterns::Anything(),
-                        "Pairs 'a:b' of boundary ids separated by ';': every "
-                        "Gauss point of a face of id a (of b) is bonded for "
-                        "the whole run to the closest point of the surface "
-                        "of id b (of a) found at t = 0, with the penalty "
-                        "below in every direction (independently meshed "
-                        "bodies that share no nodes). Explicit solver.");
+                        "Pairs 'a:b' of boundary ids separated by ';': "
+                        "independently meshed bodies that share no nodes, "
+                        "joined where these surfaces meet. Every Gauss point "
+                        "of the surface with the smaller faces is coupled, "
+                        "for the whole run, to the closest point of the "
+                        "other surface's cell found on the initial mesh "
+                        "(also on another rank), exactly like a face shared "
+                        "by the two cells: the interlaminar law of "
+                        "Discrete elements/Interlaminar where both cells are "
+                        "DE plies of different ids, else the unbreakable "
+                        "interior-penalty coupling of the DE faces (the FE-DE "
+                        "transition). Static and explicit solvers.");
       prm.declare_entry("Tie tolerance",
                         "1e-6",
                         Patterns::Double(0.),
@@ -138,7 +144,7 @@ namespace plyfrac
         parse_boundary_ids(prm.get("Surfaces"), impactor, "Surfaces");
       prm.leave_subsection();
       prm.leave_subsection();
-      if ((!surfaces.empty() || !tied.empty()) && !(penalty_factor > 0.))
+      if (!surfaces.empty() && !(penalty_factor > 0.))
         throw InputError(section,
                          "Penalty factor",
                          "must be positive when Surfaces are given");

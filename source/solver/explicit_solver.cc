@@ -267,6 +267,7 @@ namespace plyfrac
           r.cracked_area = model.cracked_area_by_ply();
         r.plastic_points = plastic_points;
         r.reactions      = model.reactions(residual);
+        r.tied_points    = model.n_tied_points();
         if (contact.active())
           {
             const ContactStatistics<dim> &c = contact.statistics();
@@ -280,7 +281,6 @@ namespace plyfrac
             r.late_contact_pairs            = c.n_late_pairs;
             r.contact_points                = c.n_points_in_contact;
             r.slipping_points               = c.n_slipping_points;
-            r.tied_points                   = c.n_tied_points;
           }
         if (observer.wants_fields() || r.last)
           {

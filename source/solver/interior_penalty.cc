@@ -1,5 +1,6 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/interface_values.h>
+#include <plyfrac/solver/face_coupling.h>
 #include <plyfrac/solver/face_history_transfer.h>
 #include <plyfrac/solver/solid_model.h>
 
@@ -11,31 +12,6 @@ namespace plyfrac
   namespace solver
   {
     using namespace dealii;
-
-    namespace
-    {
-      /// Acoustic tensor A_jk = n_i C_ijkl n_l (MPa) of a stiffness.
-      template <int dim>
-      Tensor<2, dim>
-      acoustic(const SymmetricTensor<4, dim> &C, const Tensor<1, dim> &n)
-      {
-        Tensor<2, dim> A;
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = 0; j < dim; ++j)
-            for (unsigned int k = 0; k < dim; ++k)
-              for (unsigned int l = 0; l < dim; ++l)
-                A[j][k] += n[i] * C[i][j][k][l] * n[l];
-        return A;
-      }
-
-      /// Thickness of @p cell across its face @p f: measure / face measure.
-      template <typename Iterator>
-      double
-      width_across(const Iterator &cell, const unsigned int f)
-      {
-        return cell->measure() / cell->face(f)->measure();
-      }
-    } // namespace
 
 
 
@@ -160,6 +136,103 @@ namespace plyfrac
 
     template <int dim>
     void
+    SolidModel<dim>::add_face_point(const FacePoint    &p,
+                                    FaceHistory        *record,
+                                    const unsigned int  q,
+                                    const bool          update_states,
+                                    Vector<double>     *local_f,
+                                    FullMatrix<double> *local_K) const
+    {
+      const auto &jumps = *p.jumps;
+      if (record)
+        {
+          // The law's frame: opening [[u]] = u_1 - u_0 = -jump, traction on
+          // side 0 positive in tension; the intact coupling carries
+          // {sigma} n + (eta/h) A [[u]].
+          Eigen::Vector3d n3 = Eigen::Vector3d::Zero(), j3, t3;
+          j3.setZero();
+          t3.setZero();
+          const Tensor<1, dim> intact =
+            p.traction_u - p.penalty * (p.A * p.jump_u);
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              n3[d] = p.normal[d];
+              j3[d] = -p.jump_u[d];
+              t3[d] = intact[d];
+            }
+          const Eigen::Matrix3d    R = material::interface_frame(n3, dim);
+          material::InterfaceState scratch;
+          // Onset is deferred to the converged state
+          // (commit_material_state()).
+          material::InterfaceState &state =
+            update_states ? record->trial[q] : scratch;
+          const material::InterfaceResponse r =
+            face_law(*record).update_with_onset_check(
+              R * j3,
+              R * t3,
+              record->committed[q],
+              state,
+              true,
+              branches_held ? record->held[q]
+                            : material::SofteningBranch::automatic);
+          // Full damage reached by a Newton iterate sticks for the rest of
+          // the step (the active-set check undoes it if the converged jump
+          // is short of it): Newton otherwise crossed the kink at lambda_f
+          // back and forth and crept with the line search.
+          if (update_states && branches_held &&
+              record->held[q] == material::SofteningBranch::loading &&
+              r.branch == material::SofteningBranch::failure)
+            record->held[q] = material::SofteningBranch::failure;
+          if (r.active)
+            {
+              const Eigen::Vector3d t  = R.transpose() * r.traction;
+              const Eigen::Matrix3d Dg = R.transpose() * r.tangent * R;
+              Tensor<1, dim>        traction;
+              Tensor<2, dim>        D;
+              for (unsigned int a = 0; a < dim; ++a)
+                {
+                  traction[a] = t[a];
+                  for (unsigned int b = 0; b < dim; ++b)
+                    D[a][b] = Dg(a, b);
+                }
+              // Virtual work t . [[phi]], [[phi]] = -jump.
+              if (local_f)
+                for (unsigned int i = 0; i < p.n; ++i)
+                  (*local_f)(i) -= (traction * jumps[i]) * p.JxW;
+              if (local_K)
+                for (unsigned int i = 0; i < p.n; ++i)
+                  for (unsigned int j = 0; j < p.n; ++j)
+                    (*local_K)(i, j) += (jumps[i] * (D * jumps[j])) * p.JxW;
+              return;
+            }
+        }
+
+      const auto &mean_traction        = *p.mean_traction;
+      const auto &consistency_traction = *p.consistency_traction;
+      if (local_f)
+        {
+          const Tensor<1, dim> penalty = p.penalty * (p.A * p.jump_u);
+          for (unsigned int i = 0; i < p.n; ++i)
+            (*local_f)(i) +=
+              (-p.consistency_weight * (p.traction_u * jumps[i]) -
+               p.symmetry_weight * (mean_traction[i] * p.jump_u) +
+               penalty * jumps[i]) *
+              p.JxW;
+        }
+      if (local_K)
+        for (unsigned int i = 0; i < p.n; ++i)
+          for (unsigned int j = 0; j < p.n; ++j)
+            (*local_K)(i, j) +=
+              (-p.consistency_weight * (consistency_traction[j] * jumps[i]) -
+               p.symmetry_weight * (mean_traction[i] * jumps[j]) +
+               p.penalty * ((p.A * jumps[j]) * jumps[i])) *
+              p.JxW;
+    }
+
+
+
+    template <int dim>
+    void
     SolidModel<dim>::interior_penalty(
       const VectorType                &u,
       const VectorType                *du,
@@ -186,7 +259,6 @@ namespace plyfrac
       // d({sigma} n)/du_j of the consistency term: the elastic traction
       // less the sides' plastic correction (cell_tangent_correction).
       std::vector<Tensor<1, dim>> consistency_traction;
-      material::InterfaceState    scratch;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f_no : cell->face_indices())
@@ -324,7 +396,8 @@ namespace plyfrac
                   const Tensor<1, dim> normal = s0.normal_vector(q);
                   const double         JxW    = s0.JxW(q) * thickness_scale();
                   const Tensor<2, dim> A =
-                    0.5 * (acoustic(*C[0], normal) + acoustic(*C[1], normal));
+                    0.5 * (acoustic_tensor(*C[0], normal) +
+                           acoustic_tensor(*C[1], normal));
                   Tensor<1, dim> jump_u, traction_u;
                   for (unsigned int i = 0; i < n; ++i)
                     {
@@ -344,92 +417,25 @@ namespace plyfrac
                     }
                   traction_u -= stress_correction * normal;
 
-                  if (interlaminar)
-                    {
-                      // The law's frame: opening [[u]] = u_1 - u_0 = -jump,
-                      // traction on side 0 positive in tension; the intact
-                      // coupling carries {sigma} n + (eta/h) A [[u]].
-                      Eigen::Vector3d n3 = Eigen::Vector3d::Zero(), j3, t3;
-                      j3.setZero();
-                      t3.setZero();
-                      const Tensor<1, dim> intact =
-                        traction_u - (eta / h) * (A * jump_u);
-                      for (unsigned int d = 0; d < dim; ++d)
-                        {
-                          n3[d] = normal[d];
-                          j3[d] = -jump_u[d];
-                          t3[d] = intact[d];
-                        }
-                      const Eigen::Matrix3d R =
-                        material::interface_frame(n3, dim);
-                      // Onset is deferred to the converged state
-                      // (commit_material_state()).
-                      material::InterfaceState &state =
-                        update_states ? record->trial[q] : scratch;
-                      const material::InterfaceResponse r =
-                        face_law(*record).update_with_onset_check(
-                          R * j3,
-                          R * t3,
-                          record->committed[q],
-                          state,
-                          true,
-                          branches_held ? record->held[q]
-                                        : material::SofteningBranch::automatic);
-                      // Full damage reached by a Newton iterate sticks for
-                      // the rest of the step (the active-set check undoes
-                      // it if the converged jump is short of it): Newton
-                      // otherwise crossed the kink at lambda_f back and
-                      // forth and crept with the line search.
-                      if (update_states && branches_held &&
-                          record->held[q] ==
-                            material::SofteningBranch::loading &&
-                          r.branch == material::SofteningBranch::failure)
-                        record->held[q] = material::SofteningBranch::failure;
-                      if (r.active)
-                        {
-                          const Eigen::Vector3d t = R.transpose() * r.traction;
-                          const Eigen::Matrix3d Dg =
-                            R.transpose() * r.tangent * R;
-                          Tensor<1, dim> traction;
-                          Tensor<2, dim> D;
-                          for (unsigned int a = 0; a < dim; ++a)
-                            {
-                              traction[a] = t[a];
-                              for (unsigned int b = 0; b < dim; ++b)
-                                D[a][b] = Dg(a, b);
-                            }
-                          // Virtual work t . [[phi]], [[phi]] = -jump.
-                          if (f && !du)
-                            for (unsigned int i = 0; i < n; ++i)
-                              local_f(i) -= (traction * jumps[i]) * JxW;
-                          if (want_matrix)
-                            for (unsigned int i = 0; i < n; ++i)
-                              for (unsigned int j = 0; j < n; ++j)
-                                local_K(i, j) +=
-                                  (jumps[i] * (D * jumps[j])) * JxW;
-                          continue;
-                        }
-                    }
-
-                  if (f && !du)
-                    {
-                      const Tensor<1, dim> penalty = (eta / h) * (A * jump_u);
-                      for (unsigned int i = 0; i < n; ++i)
-                        local_f(i) +=
-                          (-consistency_weight * (traction_u * jumps[i]) -
-                           symmetry_weight * (mean_traction[i] * jump_u) +
-                           penalty * jumps[i]) *
-                          JxW;
-                    }
-                  if (want_matrix)
-                    for (unsigned int i = 0; i < n; ++i)
-                      for (unsigned int j = 0; j < n; ++j)
-                        local_K(i, j) +=
-                          (-consistency_weight *
-                             (consistency_traction[j] * jumps[i]) -
-                           symmetry_weight * (mean_traction[i] * jumps[j]) +
-                           (eta / h) * ((A * jumps[j]) * jumps[i])) *
-                          JxW;
+                  FacePoint point;
+                  point.n                    = n;
+                  point.jumps                = &jumps;
+                  point.mean_traction        = &mean_traction;
+                  point.consistency_traction = &consistency_traction;
+                  point.normal               = normal;
+                  point.jump_u               = jump_u;
+                  point.traction_u           = traction_u;
+                  point.A                    = A;
+                  point.penalty              = eta / h;
+                  point.JxW                  = JxW;
+                  point.symmetry_weight      = symmetry_weight;
+                  point.consistency_weight   = consistency_weight;
+                  add_face_point(point,
+                                 interlaminar ? record : nullptr,
+                                 q,
+                                 update_states,
+                                 (f && !du) ? &local_f : nullptr,
+                                 want_matrix ? &local_K : nullptr);
                 }
               if (f && du)
                 local_K.vmult(local_f, local_du);
@@ -462,6 +468,9 @@ namespace plyfrac
         if (cell->is_locally_owned())
           for (const unsigned int f_no : cell->face_indices())
             {
+              // (Tied faces at the boundary: add_tie_opening().)
+              if (cell->at_boundary(f_no))
+                continue;
               const auto record =
                 face_history.find({cell->active_cell_index(), f_no});
               if (record == face_history.end())
@@ -510,6 +519,7 @@ namespace plyfrac
               hanging_constraints.distribute_local_to_global(
                 local_c, face.joint_dof_indices(), c);
             }
+      add_tie_opening(c, area, range);
       c.compress(VectorOperation::add);
       area  = Utilities::MPI::sum(area, comm);
       range = Utilities::MPI::sum(range, comm);

@@ -193,6 +193,7 @@ namespace plyfrac
       setup_dirichlet_dofs();
       setup_dof_lists();
       setup_loads();
+      setup_ties();
     }
 
 
@@ -326,12 +327,12 @@ namespace plyfrac
           }
 
       // Stiffness at the cell centres (owned and ghost cells), for the
-      // interior-penalty face terms.
-      cell_stiffness.assign(has_discrete_region()
-                              ? triangulation.n_active_cells()
-                              : 0,
+      // interior-penalty face terms and the tied faces.
+      const bool face_terms =
+        has_discrete_region() || !parameters.contact.tied.empty();
+      cell_stiffness.assign(face_terms ? triangulation.n_active_cells() : 0,
                             SymmetricTensor<4, dim>());
-      if (has_discrete_region())
+      if (face_terms)
         for (const auto &cell : triangulation.active_cell_iterators())
           if (cell->is_locally_owned() || cell->is_ghost())
             {
@@ -828,6 +829,7 @@ namespace plyfrac
           });
 
       interior_penalty(u, nullptr, &f, nullptr, nullptr, true);
+      tie_forces(u, nullptr, &f, nullptr, nullptr, true);
       f.compress(VectorOperation::add);
 
       if (has_material_history())
@@ -893,6 +895,7 @@ namespace plyfrac
                p.strain;
       });
       interior_penalty(u, nullptr, &f, nullptr, nullptr, false);
+      tie_forces(u, nullptr, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
 
@@ -1202,6 +1205,7 @@ namespace plyfrac
       if (track)
         exchange_tangent_correction();
       interior_penalty(u, &du, &f, nullptr, nullptr, false);
+      tie_forces(u, &du, &f, nullptr, nullptr, false);
       f.compress(VectorOperation::add);
     }
 
@@ -1455,7 +1459,14 @@ namespace plyfrac
     {
       if (K.m() == 0)
         {
-          DynamicSparsityPattern dsp(space->locally_relevant_dofs);
+          // Rows: the relevant DoFs, and those of tied partner cells.
+          IndexSet rows = space->locally_relevant_dofs;
+          if (tie_partitioner)
+            {
+              rows = space->locally_owned_dofs;
+              rows.add_indices(tie_partitioner->ghost_indices());
+            }
+          DynamicSparsityPattern dsp(rows);
           if (has_discrete_region())
             DoFTools::make_flux_sparsity_pattern(space->dof_handler,
                                                  dsp,
@@ -1466,8 +1477,11 @@ namespace plyfrac
                                             dsp,
                                             constraints,
                                             false);
-          SparsityTools::distribute_sparsity_pattern(
-            dsp, space->locally_owned_dofs, comm, space->locally_relevant_dofs);
+          add_tie_sparsity(constraints, dsp);
+          SparsityTools::distribute_sparsity_pattern(dsp,
+                                                     space->locally_owned_dofs,
+                                                     comm,
+                                                     rows);
           K.reinit(space->locally_owned_dofs,
                    space->locally_owned_dofs,
                    dsp,
@@ -1510,6 +1524,7 @@ namespace plyfrac
       if (track)
         exchange_tangent_correction();
       interior_penalty(u, nullptr, nullptr, &constraints, &K, false);
+      tie_forces(u, nullptr, nullptr, &constraints, &K, false);
       K.compress(VectorOperation::add);
     }
 

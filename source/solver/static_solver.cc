@@ -577,6 +577,7 @@ namespace plyfrac
         r.time                = t;
         r.internal_energy     = W_int;
         r.dissipated_energy   = model.dissipated_energy();
+        r.tied_points         = model.n_tied_points();
         const auto interfaces = model.interface_statistics();
         r.delaminated_area    = interfaces[1];
         r.opened_crack_area   = interfaces[3];

@@ -62,32 +62,6 @@ namespace plyfrac
 
 
 
-      /// Whether boundary ids a and b are a tied pair (either order).
-      template <int dim>
-      bool
-      tied_pair(const ContactParameters<dim> &prm,
-                const types::boundary_id      a,
-                const types::boundary_id      b)
-      {
-        for (const auto &pair : prm.tied)
-          if ((pair.first == a && pair.second == b) ||
-              (pair.first == b && pair.second == a))
-            return true;
-        return false;
-      }
-
-
-
-      /// Whether boundary id a belongs to a tied pair.
-      template <int dim>
-      bool
-      is_tied(const ContactParameters<dim> &prm, const types::boundary_id a)
-      {
-        for (const auto &pair : prm.tied)
-          if (pair.first == a || pair.second == a)
-            return true;
-        return false;
-      }
     } // namespace
 
 
@@ -128,8 +102,7 @@ namespace plyfrac
               {
                 const types::boundary_id id = cell->face(f)->boundary_id();
                 SurfaceFace              face;
-                face.search =
-                  contains(parameters.surfaces, id) || is_tied(parameters, id);
+                face.search   = contains(parameters.surfaces, id);
                 face.impactor = parameters.impactor_radius > 0. &&
                                 contains(parameters.impactor_surfaces, id);
                 if (!face.search && !face.impactor)
@@ -179,10 +152,7 @@ namespace plyfrac
       narrowest = Utilities::MPI::min(narrowest, model.comm);
       for (const unsigned int k : searched)
         faces[k].penalty = parameters.penalty_factor * modulus / narrowest;
-      tie_anchors.clear();
-      ties_made = false;
-      if (!searched.empty() || !parameters.surfaces.empty() ||
-          !parameters.tied.empty())
+      if (!searched.empty() || !parameters.surfaces.empty())
         {
           typename geometry::ContactSearch<dim>::AdditionalData data;
           data.safety_fraction = parameters.safety_fraction;
@@ -194,15 +164,6 @@ namespace plyfrac
           search = std::make_unique<geometry::ContactSearch<dim>>(model.comm,
                                                                   buffer,
                                                                   data);
-          // Contact surfaces meet each other; tied ids their partner only.
-          const ContactParameters<dim> &prm = parameters;
-          search->set_exclusion([&prm](const geometry::ContactFace<dim> &a,
-                                       const geometry::ContactFace<dim> &b) {
-            const types::boundary_id ia = a.body, ib = b.body;
-            if (is_tied(prm, ia) || is_tied(prm, ib))
-              return !tied_pair(prm, ia, ib);
-            return ia == ib;
-          });
         }
       current.clear();
     }
@@ -337,91 +298,6 @@ namespace plyfrac
 
     template <int dim>
     void
-    SurfaceContact<dim>::tie_face(
-      const SurfaceFace                            &face,
-      const geometry::ContactFace<dim>             &own,
-      const std::vector<double>                    &w,
-      const std::size_t                             begin,
-      const std::size_t                             end,
-      Vector<double>                               &cell_force,
-      double                                       &stored,
-      std::map<types::boundary_id, Tensor<1, dim>> &surface_force)
-    {
-      const auto &pairs = search->pairs();
-      for (unsigned int q = 0; q < w.size(); ++q)
-        {
-          const Point<dim> x   = own.point(sample_quadrature.point(q));
-          const auto       key = std::make_pair(own.id, q);
-          auto             it  = tie_anchors.find(key);
-          if (it == tie_anchors.end())
-            {
-              if (ties_made)
-                continue; // had no partner at t = 0 (reported then)
-              // At t = 0: the closest point of the partner surface.
-              geometry::Projection<dim> best;
-              geometry::FaceId          partner_id = geometry::invalid_face_id;
-              for (std::size_t k = begin; k < end; ++k)
-                {
-                  const auto &other = search->partner(pairs[k]);
-                  const auto  pr    = geometry::project_point(x, other);
-                  if (pr.distance < best.distance)
-                    {
-                      best       = pr;
-                      partner_id = other.id;
-                    }
-                }
-              if (!(best.distance <= parameters.tie_tolerance))
-                continue; // counted by check_ties()
-              it = tie_anchors
-                     .emplace(key,
-                              std::make_pair(partner_id, best.reference_point))
-                     .first;
-            }
-          const geometry::ContactFace<dim> *partner = nullptr;
-          for (std::size_t k = begin; k < end && partner == nullptr; ++k)
-            if (pairs[k].partner_id == it->second.first)
-              partner = &search->partner(pairs[k]);
-          if (partner == nullptr)
-            continue; // lost: counted against the anchors after the loop
-          ++tied_points_used;
-          const Tensor<1, dim> g     = x - partner->point(it->second.second);
-          const Tensor<1, dim> force = -face.penalty * w[q] * g;
-          stored += 0.25 * face.penalty * g.norm_square() * w[q];
-          surface_force[face.boundary] += force;
-          add_point_force(face, q, force, cell_force);
-        }
-    }
-
-
-
-    template <int dim>
-    void
-    SurfaceContact<dim>::check_ties()
-    {
-      ties_made              = true;
-      std::uint64_t expected = 0;
-      for (const unsigned int k : searched)
-        if (is_tied(parameters, faces[k].boundary))
-          expected += sample_quadrature.size();
-      const std::uint64_t missing =
-        Utilities::MPI::sum<std::uint64_t>(expected - tie_anchors.size(),
-                                           model.comm);
-      if (missing > 0)
-        throw InputError("Contact",
-                         "Tie tolerance",
-                         std::to_string(missing) +
-                           " Gauss point(s) of the tied surfaces lie farther "
-                           "than " +
-                           std::to_string(parameters.tie_tolerance) +
-                           " mm from their partner surface at t = 0");
-      stats.n_tied_points =
-        Utilities::MPI::sum<std::uint64_t>(tie_anchors.size(), model.comm);
-    }
-
-
-
-    template <int dim>
-    void
     SurfaceContact<dim>::forces(const VectorType &u, VectorType &f)
     {
       f                         = 0.;
@@ -460,8 +336,7 @@ namespace plyfrac
             search->update_partner_vertices(current);
 
           decltype(anchors) kept;
-          tied_points_used  = 0;
-          const auto &pairs = search->pairs();
+          const auto       &pairs = search->pairs();
           for (std::size_t begin = 0; begin < pairs.size();)
             {
               std::size_t end = begin;
@@ -476,20 +351,6 @@ namespace plyfrac
               const double eps_t = parameters.tangential_ratio * eps;
               cell_force.reinit(face.cell->get_fe().n_dofs_per_cell());
               bool touched = false;
-              if (is_tied(parameters, face.boundary))
-                {
-                  tie_face(face,
-                           own,
-                           w,
-                           begin,
-                           end,
-                           cell_force,
-                           stored,
-                           surface_force);
-                  distribute(face);
-                  begin = end;
-                  continue;
-                }
               for (unsigned int q = 0; q < w.size(); ++q)
                 {
                   const Point<dim> x = own.point(sample_quadrature.point(q));
@@ -553,22 +414,6 @@ namespace plyfrac
               begin = end;
             }
           anchors.swap(kept);
-          if (!ties_made)
-            check_ties();
-          else if (!tie_anchors.empty() || !parameters.tied.empty())
-            {
-              // Every anchored point must have found its partner face among
-              // the pairs (all ranks decide together).
-              const std::uint64_t lost = Utilities::MPI::sum<std::uint64_t>(
-                tie_anchors.size() - tied_points_used, model.comm);
-              if (lost > 0)
-                throw RunError(
-                  std::to_string(lost) +
-                  " tied Gauss point(s) lost their partner face in the "
-                  "contact search (the bodies moved apart by more than the "
-                  "buffer): raise Contact/Search buffer. Nothing of this "
-                  "step was written.");
-            }
           stats.n_faces = search->statistics().n_faces;
           stats.n_pairs = search->statistics().n_pairs;
         }

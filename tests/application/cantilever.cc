@@ -16,8 +16,10 @@
 //  quadrature of that formula.
 // Tolerance 1 % on bending + shear (issue 2); the 3-D strip must lie between
 // the narrow-beam value 1.0428 and the plane-stress value 1.0449 (plus shear),
-// widened by the same 1 % discretisation allowance.
-#include "../tests.h"
+// widened by the same 1 % discretisation allowance. The 2-D plane stress
+// case is also run as an FE mesh tied to an independent DE mesh
+// (tied_text()), which must match the single mesh within 1 % (issue 5).
+#include "../contact_blocks.h"
 
 using namespace plyfrac_tests;
 
@@ -95,12 +97,62 @@ namespace
            "end\n";
   }
 
+  /**
+   * The 2-D plane stress cantilever as two meshes that share no nodes
+   * (issue 5, item 2): an FE mesh for x < 50 mm (50 x 6 Q2 cells, 1 x 0.5
+   * mm) and a DE mesh for x > 50 mm (29 x 3 cells, 1.72 x 1 mm; Discrete
+   * elements/Region = box), their faces at x = 50 mm tied (the finer FE
+   * side carries the points): a transition interface between
+   * independently meshed FE and DE regions.
+   */
+  std::string
+  tied_text()
+  {
+    write_grid_mesh("cantilever_tied.msh",
+                    {{50,
+                      6,
+                      [](double s, double t) {
+                        return dealii::Point<2>(50. * s, 3. * t);
+                      },
+                      {1, 1, 2, 2, 3, 3},
+                      10,
+                      21,
+                      0,
+                      0},
+                     {29,
+                      3,
+                      [](double s, double t) {
+                        return dealii::Point<2>(50. + 50. * s, 3. * t);
+                      },
+                      {1, 2, 3},
+                      22,
+                      11,
+                      0,
+                      0}});
+    return "set Dimension = 2\nset Plane assumption = plane stress\n"
+           "subsection Geometry\n  set Type = gmsh\n"
+           "  set Stacking sequence = 0/90/0\n  set Ply thicknesses = 1\n"
+           "  set Width = 10\n"
+           "  subsection Gmsh\n    set Mesh file = cantilever_tied.msh\n"
+           "    set Ply physical groups = 1, 2, 3\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = 2\nend\n"
+           "subsection Discrete elements\n  set Region = box\n"
+           "  set Box min = 50, -1\n  set Box max = 101, 4\nend\n"
+           "subsection Contact\n  set Tied surfaces = 21:22\nend\n"
+           "subsection Boundary conditions\n  set Clamped = 10\nend\n"
+           "subsection Loads\n  subsection Patch load\n"
+           "    set Boundary id = 11\n    set Total force = 0, -10\n"
+           "  end\nend\n"
+           "subsection Output\n  set Probe points = 100, 1.5\nend\n";
+  }
+
   template <int dim>
   double
-  tip_deflection(const std::string &assumption)
+  tip_deflection(const std::string &assumption, const std::string &text = "")
   {
     solver::SolidModel<dim> model(
-      model_from_text<dim>(case_text(dim, assumption)), MPI_COMM_WORLD);
+      model_from_text<dim>(text.empty() ? case_text(dim, assumption) : text),
+      MPI_COMM_WORLD);
     model.setup();
     Recorder<dim> recorder;
     solver::run_static(model, recorder);
@@ -122,10 +174,17 @@ main(int argc, char **argv)
               << "plane strain: bending " << strain.first << " mm + shear "
               << strain.second << " mm" << std::endl;
 
+  const double single = tip_deflection<2>("plane stress");
   check_relative("2-D plane stress tip deflection (mm)",
-                 tip_deflection<2>("plane stress"),
+                 single,
                  stress.first + stress.second,
                  0.01);
+  check_relative("2-D plane stress, FE mesh tied to a DE mesh: tip "
+                 "deflection (mm; reference: the single mesh)",
+                 tip_deflection<2>("plane stress", tied_text()),
+                 single,
+                 0.01,
+                 6);
   check_relative("2-D plane strain tip deflection (mm)",
                  tip_deflection<2>("plane strain"),
                  strain.first + strain.second,

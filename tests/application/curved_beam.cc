@@ -39,7 +39,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "../tests.h"
+#include "../contact_blocks.h"
 
 using namespace plyfrac_tests;
 
@@ -273,17 +273,69 @@ namespace
     }
   };
 
+  /// The bend as one mesh (Geometry/Type = bend).
+  const std::string bend_geometry =
+    "subsection Geometry\n  set Type = bend\n"
+    "  set Stacking sequence = [0_4/90_4/0_4]\n"
+    "  set Ply thicknesses = 0.25\n  set Cells per ply = 1\n"
+    "  set Width = 10\n  subsection Bend\n"
+    "    set Inner radius = 10\n    set Arc angle = 120\n"
+    "    set Cells along arc = 48\n  end\nend\n";
+
+  /**
+   * The bend as two concentric meshes that share no nodes (Gmsh, polar
+   * frame): the inner 0_4 group (r = 10 ... 11 mm, 48 cells along the
+   * arc) and the 90_4/0_4 groups (r = 11 ... 13 mm, 27 cells along the
+   * arc, 1.78 times longer), one cell per ply, tied at r = 11 mm where
+   * sigma_r is largest (Contact/Tied surfaces = 21:22). Boundary ids as
+   * the bend's: 0 at theta = 0 (the default id of faces without a
+   * group), 1 at theta = 120 degrees, 2 inside, 3 outside.
+   */
   std::string
-  case_text(const std::string &traction, const bool discrete)
+  tied_geometry(const bool tied = true)
   {
-    return "set Dimension = 2\nset Plane assumption = plane strain\n"
-           "subsection Geometry\n  set Type = bend\n"
+    const double arc    = 120. * dealii::numbers::PI / 180.;
+    const auto   sector = [arc](const double r0, const double r1) {
+      return [arc, r0, r1](const double s, const double t) {
+        const double r = r0 + (r1 - r0) * t, theta = arc * s;
+        return dealii::Point<2>(r * std::cos(theta), r * std::sin(theta));
+      };
+    };
+    if (tied)
+      write_grid_mesh(
+        "curved_beam_tied.msh",
+        {{48, 4, sector(10., 11.), {1, 2, 3, 4}, 0, 1, 2, 21},
+         {27, 8, sector(11., 13.), {5, 6, 7, 8, 9, 10, 11, 12}, 0, 1, 22, 3}});
+    else
+      write_grid_mesh("curved_beam_tied.msh",
+                      {{48,
+                        12,
+                        sector(10., 13.),
+                        {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12},
+                        0,
+                        1,
+                        2,
+                        3}});
+    return "subsection Geometry\n  set Type = gmsh\n"
            "  set Stacking sequence = [0_4/90_4/0_4]\n"
-           "  set Ply thicknesses = 0.25\n  set Cells per ply = 1\n"
-           "  set Width = 10\n  subsection Bend\n"
-           "    set Inner radius = 10\n    set Arc angle = 120\n"
-           "    set Cells along arc = 48\n  end\nend\n"
-           "subsection Finite elements\n  set Degree = 2\nend\n" +
+           "  set Ply thicknesses = 0.25\n  set Width = 10\n"
+           "  subsection Gmsh\n    set Mesh file = curved_beam_tied.msh\n"
+           "    set Ply physical groups = 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, "
+           "12\n"
+           "    set Polar frame = true\n  end\nend\n" +
+           std::string(tied
+                         ? "subsection Contact\n  set Tied surfaces = 21:22\n"
+                           "  set Tie tolerance = 0.02\nend\n"
+                         : "");
+  }
+
+  std::string
+  case_text(const std::string &geometry,
+            const std::string &traction,
+            const bool         discrete)
+  {
+    return "set Dimension = 2\nset Plane assumption = plane strain\n" +
+           geometry + "subsection Finite elements\n  set Degree = 2\nend\n" +
            std::string(discrete ? "subsection Discrete elements\n"
                                   "  set Region = all\nend\n"
                                 : "") +
@@ -316,11 +368,15 @@ namespace
 
   void
   check_radial_stress(const LayeredCurvedBeam &exact,
+                      const std::string       &name,
+                      const std::string       &geometry,
                       const std::string       &traction,
-                      const bool               discrete)
+                      const bool               discrete,
+                      const unsigned int       expected_cells)
   {
-    solver::SolidModel<2> model(
-      model_from_text<2>(case_text(traction, discrete)), MPI_COMM_WORLD);
+    solver::SolidModel<2> model(model_from_text<2>(
+                                  case_text(geometry, traction, discrete)),
+                                MPI_COMM_WORLD);
     model.setup();
     LastState state;
     solver::run_static(model, state);
@@ -352,9 +408,9 @@ namespace
         largest_exact          = std::max(largest_exact, std::abs(reference));
         ++n_cells;
       }
-    const std::string name = discrete ? "discrete elements" : "finite elements";
-    check(name + ": 16 x 12 cells in the middle third of the arc",
-          n_cells == 16 * 12);
+    check(name + ": " + std::to_string(expected_cells) +
+            " cells in the middle third of the arc",
+          n_cells == expected_cells);
     check_relative(name + ": largest cell-mean |sigma_r| (MPa)",
                    largest,
                    largest_exact,
@@ -405,7 +461,23 @@ main(int argc, char **argv)
   std::ostringstream traction;
   traction << std::setprecision(17) << "(" << -std::sin(arc) << ")*(" << s
            << "); (" << std::cos(arc) << ")*(" << s << ")";
-  check_radial_stress(exact, traction.str(), false);
-  check_radial_stress(exact, traction.str(), true);
+  check_radial_stress(
+    exact, "finite elements", bend_geometry, traction.str(), false, 16 * 12);
+  check_radial_stress(
+    exact, "discrete elements", bend_geometry, traction.str(), true, 16 * 12);
+  check_radial_stress(exact,
+                      "Gmsh mesh, polar frame, finite elements",
+                      tied_geometry(false),
+                      traction.str(),
+                      false,
+                      16 * 12);
+  // Two concentric meshes tied at r = 11 mm (issue 5, item 2): 16 x 4
+  // inner and 9 x 8 outer cells in the middle third.
+  check_radial_stress(exact,
+                      "tied meshes, finite elements",
+                      tied_geometry(),
+                      traction.str(),
+                      false,
+                      16 * 4 + 9 * 8);
   return failures();
 }

@@ -7,15 +7,16 @@
 // 0.01 mm (smoothstep over 2 us) is prescribed at x = 0, as in
 // application/explicit_dynamics.
 // Checked:
-//  - every Gauss point of the two tied faces found its partner at t = 0;
+//  - every Gauss point of the finer tied surface found its partner at
+//    t = 0 (the tie couples the two cells like a shared FE-DE face);
 //  - the wave crosses the tie: the bar speed from the half-amplitude
 //    arrivals at x = 50 and x = 150 mm equals sqrt(E1 / rho) =
 //    9.7319e6 mm/s within 0.3 % (the single-mesh tolerance);
 //  - it crosses undisturbed: at x = 150 mm the displacement behind the
 //    front (t = 20 us, before the reflection from the free end returns)
 //    is the prescribed 0.01 mm within 1 %;
-//  - the energy balance (kinetic + internal + tie energy - work of the
-//    support) within 0.5 % of the largest energy.
+//  - the energy balance (kinetic + internal energy, the tie's included, -
+//    work of the support) within 0.5 % of the largest energy.
 // On 1 and 2 ranks.
 #include <cmath>
 
@@ -48,11 +49,11 @@ main(int argc, char **argv)
   solver::run_explicit(model, recorder);
 
   const auto &end = recorder.reports.back();
-  // 2 x 2 Gauss points per 0.5 mm face on the left, 2 on the 1 mm face on
-  // the right.
-  check("all Gauss points of the tied faces tied (" +
+  // The finer surface (two 0.5 mm faces on the left, 2 Gauss points each)
+  // carries the tied points.
+  check("all Gauss points of the finer tied surface tied (" +
           std::to_string(end.tied_points) + ")",
-        end.tied_points == 2 * 2 + 2);
+        end.tied_points == 2 * 2);
   const double speed = 100. / (arrival(recorder, 1) - arrival(recorder, 0));
   check_relative("bar speed across the tie (mm/s)",
                  speed,

@@ -64,6 +64,8 @@ namespace plyfrac
       // Gmsh.
       std::string               mesh_file;
       std::vector<unsigned int> ply_physical_groups;
+      /// Plies along circles about the origin (Gmsh/Polar frame).
+      bool polar_frame = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

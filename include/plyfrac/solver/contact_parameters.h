@@ -52,11 +52,12 @@ namespace plyfrac
       dealii::Tensor<1, dim>                  impactor_velocity;
       std::vector<dealii::types::boundary_id> impactor_surfaces;
 
-      /// Whether any contact (surfaces or impactor) is defined.
+      /// Whether any contact (surfaces or impactor) is defined (tied
+      /// surfaces are part of the model, SolidModel::setup_ties()).
       bool
       active() const
       {
-        return !surfaces.empty() || !tied.empty() || impactor_radius > 0.;
+        return !surfaces.empty() || impactor_radius > 0.;
       }
 
       static void

@@ -14,8 +14,11 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include <map>
 #include <memory>
@@ -479,6 +482,13 @@ namespace plyfrac
       process_zone_strain(VectorType &c, double *strain_scale = nullptr) const;
 
       /// True if some cells carry FE_DGQ (a DE region exists).
+      /// Tied Gauss points (Contact/Tied surfaces) over all ranks.
+      std::uint64_t
+      n_tied_points() const
+      {
+        return n_tied;
+      }
+
       bool
       has_discrete_region() const
       {
@@ -571,6 +581,135 @@ namespace plyfrac
       {
         return record.crack ? *crack_law : *interlaminar_law;
       }
+      /// The terms of one quadrature point of a coupled face (a DE face or
+      /// a tied point), side 0 and side 1 shape functions together.
+      struct FacePoint
+      {
+        unsigned int n = 0;
+        /// Per shape function: jump phi_0 - phi_1, mean elastic traction
+        /// 1/2 C eps(phi) n (MPa per mm), and the consistency traction's
+        /// derivative (the mean traction less the plastic correction).
+        const std::vector<dealii::Tensor<1, dim>> *jumps         = nullptr,
+                                                  *mean_traction = nullptr,
+                                                  *consistency_traction =
+                                                    nullptr;
+        /// Unit normal of side 0; jump of u (mm) and the consistency flux
+        /// {sigma} n (MPa) at the point.
+        dealii::Tensor<1, dim> normal, jump_u, traction_u;
+        /// Mean acoustic tensor (MPa) and eta / h (1/mm).
+        dealii::Tensor<2, dim> A;
+        double                 penalty = 0.;
+        /// Weight (mm^2).
+        double JxW                = 0.;
+        double symmetry_weight    = 1.;
+        double consistency_weight = 1.;
+      };
+      /**
+       * Add the force (if @p local_f) and tangent (if @p local_K) of one
+       * face point: with an interface @p record (point @p q), its law
+       * once active (design.md section 4, eqs. 9-12), else the symmetric
+       * interior-penalty coupling {sigma} n . [[phi]] + {C eps(phi)} n .
+       * [[u]] + (eta / h) A [[u]] . [[phi]] with the point's weights.
+       */
+      void
+      add_face_point(const FacePoint            &point,
+                     FaceHistory                *record,
+                     const unsigned int          q,
+                     const bool                  update_states,
+                     dealii::Vector<double>     *local_f,
+                     dealii::FullMatrix<double> *local_K) const;
+
+      /// One tied Gauss point (Contact/Tied surfaces): its side 0 is a
+      /// face of the finer tied surface, side 1 the closest point of the
+      /// partner's cell found at setup (possibly on another rank).
+      struct TiePoint
+      {
+        /// DoFs of side 0's cell, then side 1's (global indices).
+        std::vector<dealii::types::global_dof_index> dofs;
+        unsigned int                                 n_side0 = 0;
+        /// Per DoF: the vector shape function value and its symmetric
+        /// gradient (1/mm) at the point.
+        std::vector<dealii::Tensor<1, dim>>          values;
+        std::vector<dealii::SymmetricTensor<2, dim>> strains;
+        /// Elastic stiffness (MPa) of the side 1 cell and its ply.
+        dealii::SymmetricTensor<4, dim> partner_stiffness;
+        unsigned int                    partner_ply = 0;
+        /// Smaller width across the face of the two cells (mm).
+        double h = 0.;
+        /// Outward unit normal of side 0 and the point's weight (mm^2).
+        dealii::Tensor<1, dim> normal;
+        double                 JxW = 0.;
+      };
+      /// The tied points of one face of side 0.
+      struct TiedFace
+      {
+        typename dealii::DoFHandler<dim>::active_cell_iterator cell;
+        unsigned int                                           face_no = 0;
+        std::vector<TiePoint>                                  points;
+        /// Whether the face carries the interlaminar law (DE plies of
+        /// different ids), else the intact coupling.
+        bool bonded = false;
+      };
+      std::vector<TiedFace> tied_faces;
+      /// Ghosts of the tie vectors: the locally relevant DoFs and the DoFs
+      /// (and their constraint masters) of the partner cells.
+      std::shared_ptr<const dealii::Utilities::MPI::Partitioner>
+                         tie_partitioner;
+      mutable VectorType tie_u, tie_du, tie_f;
+      /// Hanging-node constraints on the tie ghosts, and the partner DoFs'
+      /// lines: hanging entries and whether the DoF is a Dirichlet DoF.
+      dealii::AffineConstraints<double> tie_hanging;
+      struct RemoteConstraint
+      {
+        dealii::types::global_dof_index dof;
+        bool                            dirichlet;
+        std::vector<std::pair<dealii::types::global_dof_index, double>> entries;
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &dof &dirichlet &entries;
+        }
+      };
+      std::vector<RemoteConstraint> tie_remote_constraints;
+      /// Tied points over all ranks.
+      std::uint64_t n_tied = 0;
+      /**
+       * Find every tied point's partner (the contact search on the
+       * reference configuration, then the closest point of the partner
+       * faces; the partner rank returns its cell's shape functions at the
+       * point) and build the tie vectors and constraints. InputError if a
+       * point lies farther than Contact/Tie tolerance from the partner.
+       */
+      void
+      setup_ties();
+      /**
+       * The tied points' terms (see interior_penalty(), same arguments):
+       * each point couples its two cells like a DE face, with the
+       * interlaminar law where both sides are DE plies of different ids.
+       */
+      void
+      tie_forces(const VectorType                        &u,
+                 const VectorType                        *du,
+                 VectorType                              *f,
+                 const dealii::AffineConstraints<double> *constraints,
+                 dealii::TrilinosWrappers::SparseMatrix  *K,
+                 const bool                               update_states) const;
+      /// @p constraints extended by the partner DoFs' lines, on the tie
+      /// ghosts.
+      dealii::AffineConstraints<double>
+      tie_constraints(
+        const dealii::AffineConstraints<double> &constraints) const;
+      /// The tie couplings in the sparsity pattern @p dsp (rows: the tie
+      /// ghosts).
+      void
+      add_tie_sparsity(const dealii::AffineConstraints<double> &constraints,
+                       dealii::DynamicSparsityPattern          &dsp) const;
+      /// The tied points' part of process_zone_opening(): adds to @p c
+      /// (owned entries), the area and the softening range.
+      void
+      add_tie_opening(VectorType &c, double &area, double &range) const;
+
       /**
        * Per active cell (owned and ghost): the faces its cracked points
        * opened (bit f for face f, discretization::crack_face_mask()); the

@@ -24,8 +24,6 @@ namespace plyfrac
       unsigned int  n_searches = 0;
       /// Sample points in contact, and of them slipping.
       std::uint64_t n_points_in_contact = 0, n_slipping_points = 0;
-      /// Gauss points tied (Contact/Tied surfaces), all ranks.
-      std::uint64_t n_tied_points = 0;
       /// Contact force (N) on the faces of each contact surface id.
       std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> force;
       /// Energy dissipated by friction so far (mJ).
@@ -165,32 +163,6 @@ namespace plyfrac
                Anchor>
                              anchors;
       ContactStatistics<dim> stats;
-      /// Tied Gauss points: (face id, point) -> (partner face id, its
-      /// reference point), set at the first force evaluation.
-      std::map<std::pair<geometry::FaceId, unsigned int>,
-               std::pair<geometry::FaceId, dealii::Point<dim - 1>>>
-           tie_anchors;
-      bool ties_made = false;
-      /// Anchored points that found their partner in this evaluation.
-      std::uint64_t tied_points_used = 0;
-
-      /// Tied traction -eps (x - x_anchor) at the points of a tied face;
-      /// the anchors are made at the first call.
-      void
-      tie_face(const SurfaceFace                &face,
-               const geometry::ContactFace<dim> &own,
-               const std::vector<double>        &w,
-               const std::size_t                 begin,
-               const std::size_t                 end,
-               dealii::Vector<double>           &cell_force,
-               double                           &stored,
-               std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>>
-                 &surface_force);
-
-      /// After the first force evaluation: every tied Gauss point found its
-      /// partner within Contact/Tie tolerance, else InputError. Collective.
-      void
-      check_ties();
 
       dealii::Point<dim>     impactor_center;
       dealii::Tensor<1, dim> impactor_velocity, impactor_acceleration;

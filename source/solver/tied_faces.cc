@@ -1,0 +1,695 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/geometry/contact_search.h>
+#include <plyfrac/solver/face_coupling.h>
+#include <plyfrac/solver/solid_model.h>
+
+#include <deal.II/base/geometry_info.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/sparsity_tools.h>
+
+#include <algorithm>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
+#include <map>
+#include <set>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// A tied point's question to the rank that owns its partner face.
+      template <int dim>
+      struct TieRequest
+      {
+        geometry::FaceId face;
+        double           x[dim];
+        unsigned int     point;
+
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &face &x &point;
+        }
+      };
+
+      /// The partner cell's answer: its DoFs and shape functions at the
+      /// closest point.
+      template <int dim>
+      struct TieReply
+      {
+        unsigned int                         point = 0;
+        std::vector<types::global_dof_index> dofs;
+        std::vector<Tensor<1, dim>>          values;
+        std::vector<SymmetricTensor<2, dim>> strains;
+        SymmetricTensor<4, dim>              stiffness;
+        double                               width    = 0.;
+        unsigned int                         ply      = 0;
+        bool                                 discrete = false;
+
+        template <class Archive>
+        void
+        serialize(Archive &ar, const unsigned int)
+        {
+          ar &point &dofs &values &strains &stiffness &width &ply &discrete;
+        }
+      };
+
+      /// Whether boundary ids a and b are a tied pair (either order).
+      bool
+      tied_pair(
+        const std::vector<std::pair<types::boundary_id, types::boundary_id>>
+                                &pairs,
+        const types::boundary_id a,
+        const types::boundary_id b)
+      {
+        for (const auto &pair : pairs)
+          if ((pair.first == a && pair.second == b) ||
+              (pair.first == b && pair.second == a))
+            return true;
+        return false;
+      }
+
+      /// The unit point of @p x in @p cell, on its face @p f.
+      template <int dim, typename Iterator>
+      Point<dim>
+      unit_point_on_face(const Mapping<dim> &mapping,
+                         const Iterator     &cell,
+                         const unsigned int  f,
+                         const Point<dim>   &x)
+      {
+        Point<dim> p;
+        try
+          {
+            p = mapping.transform_real_to_unit_cell(cell, x);
+          }
+        catch (const typename Mapping<dim>::ExcTransformationFailed &)
+          {
+            p = StaticMappingQ1<dim>::mapping.transform_real_to_unit_cell(cell,
+                                                                          x);
+          }
+        for (unsigned int d = 0; d < dim; ++d)
+          p[d] = std::clamp(p[d], 0., 1.);
+        p[f / 2] = (f % 2 == 0 ? 0. : 1.);
+        return p;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_ties()
+    {
+      tied_faces.clear();
+      tie_remote_constraints.clear();
+      tie_partitioner.reset();
+      n_tied                 = 0;
+      const auto &tied_pairs = parameters.contact.tied;
+      if (tied_pairs.empty())
+        return;
+
+      // The finer surface of each pair (smaller mean face measure, all
+      // ranks) carries the tied points.
+      std::map<types::boundary_id, std::array<double, 2>> measure;
+      for (const auto &pair : tied_pairs)
+        {
+          measure[pair.first]  = {{0., 0.}};
+          measure[pair.second] = {{0., 0.}};
+        }
+      double largest = 0.;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->at_boundary(f) &&
+                measure.count(cell->face(f)->boundary_id()) != 0)
+              {
+                auto &m = measure[cell->face(f)->boundary_id()];
+                m[0] += cell->face(f)->measure();
+                m[1] += 1.;
+                largest = std::max(largest, cell->face(f)->diameter());
+              }
+      for (auto &[id, m] : measure)
+        {
+          m[0] = Utilities::MPI::sum(m[0], comm);
+          m[1] = Utilities::MPI::sum(m[1], comm);
+          if (m[1] == 0.)
+            throw InputError("Contact",
+                             "Tied surfaces",
+                             "boundary id " + std::to_string(id) +
+                               " has no boundary faces");
+        }
+      largest = Utilities::MPI::max(largest, comm);
+      std::set<types::boundary_id> side0_ids;
+      for (const auto &pair : tied_pairs)
+        {
+          const auto &a = measure[pair.first], &b = measure[pair.second];
+          side0_ids.insert(a[0] / a[1] <= b[0] / b[1] ? pair.first
+                                                      : pair.second);
+        }
+
+      // The tied faces on the reference configuration.
+      std::vector<geometry::ContactFace<dim>> faces;
+      std::map<types::global_cell_index,
+               typename DoFHandler<dim>::active_cell_iterator>
+        owned_cells;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->at_boundary(f) &&
+                measure.count(cell->face(f)->boundary_id()) != 0)
+              {
+                std::vector<Point<dim>> vertices;
+                for (unsigned int v = 0;
+                     v < GeometryInfo<dim>::vertices_per_face;
+                     ++v)
+                  vertices.push_back(cell->vertex(
+                    GeometryInfo<dim>::face_to_cell_vertices(f, v)));
+                geometry::ContactFace<dim> face(
+                  cell->global_active_cell_index() * 2 * dim + f,
+                  cell->face(f)->boundary_id(),
+                  vertices);
+                face.orient(cell->face(f)->center() - cell->center());
+                faces.push_back(face);
+                owned_cells[cell->global_active_cell_index()] = cell;
+              }
+      typename geometry::ContactSearch<dim>::AdditionalData data;
+      data.both_sides                        = true;
+      const double                 tolerance = parameters.contact.tie_tolerance;
+      geometry::ContactSearch<dim> search(
+        comm, std::max(2. * tolerance, 1e-3 * largest), data);
+      search.set_exclusion([&tied_pairs](const geometry::ContactFace<dim> &a,
+                                         const geometry::ContactFace<dim> &b) {
+        return !tied_pair(tied_pairs, a.body, b.body);
+      });
+      search.search(faces);
+
+      // Side 0: every Gauss point of the finer surface asks the owner of
+      // the closest partner face for its cell's shape functions there.
+      const FEValuesExtractors::Vector                     displacement(0);
+      std::map<unsigned int, std::vector<TieRequest<dim>>> requests;
+      std::vector<std::pair<unsigned int, unsigned int>>   point_address;
+      std::uint64_t                                        missing = 0;
+      const auto &pairs = search.pairs();
+      for (std::size_t begin = 0; begin < pairs.size();)
+        {
+          std::size_t end = begin;
+          while (end < pairs.size() &&
+                 pairs[end].local_face == pairs[begin].local_face)
+            ++end;
+          const geometry::ContactFace<dim> &own =
+            faces[pairs[begin].local_face];
+          if (side0_ids.count(own.body) == 0)
+            {
+              begin = end;
+              continue;
+            }
+          TiedFace tied;
+          tied.cell                   = owned_cells.at(own.id / (2 * dim));
+          tied.face_no                = own.id % (2 * dim);
+          const unsigned int fe_index = tied.cell->active_fe_index();
+          FEFaceValues<dim>  side(space->mapping[fe_index],
+                                 space->fe[fe_index],
+                                 space->face_quadrature[fe_index],
+                                 update_values | update_gradients |
+                                   update_quadrature_points |
+                                   update_JxW_values | update_normal_vectors);
+          side.reinit(tied.cell, tied.face_no);
+          const unsigned int n0 = space->fe[fe_index].n_dofs_per_cell();
+          std::vector<types::global_dof_index> dofs(n0);
+          tied.cell->get_dof_indices(dofs);
+          for (unsigned int q = 0; q < side.n_quadrature_points; ++q)
+            {
+              const Point<dim>          x = side.quadrature_point(q);
+              geometry::Projection<dim> best;
+              std::size_t               partner = end;
+              for (std::size_t k = begin; k < end; ++k)
+                {
+                  const auto projection =
+                    geometry::project_point(x, search.partner(pairs[k]));
+                  if (projection.distance < best.distance)
+                    {
+                      best    = projection;
+                      partner = k;
+                    }
+                }
+              if (!(best.distance <= tolerance))
+                {
+                  ++missing;
+                  continue;
+                }
+              TiePoint point;
+              point.dofs    = dofs;
+              point.n_side0 = n0;
+              for (unsigned int i = 0; i < n0; ++i)
+                {
+                  point.values.push_back(side[displacement].value(i, q));
+                  point.strains.push_back(
+                    side[displacement].symmetric_gradient(i, q));
+                }
+              point.h      = width_across(tied.cell, tied.face_no);
+              point.normal = side.normal_vector(q);
+              point.JxW    = side.JxW(q) * thickness_scale();
+              TieRequest<dim> request;
+              request.face = pairs[partner].partner_id;
+              for (unsigned int d = 0; d < dim; ++d)
+                request.x[d] = x[d];
+              request.point = point_address.size();
+              requests[pairs[partner].partner_rank].push_back(request);
+              point_address.emplace_back(tied_faces.size(), tied.points.size());
+              tied.points.push_back(point);
+            }
+          tied_faces.push_back(tied);
+          begin = end;
+        }
+      // Points of side 0 faces without any partner face in the search.
+      std::set<geometry::FaceId> with_pairs;
+      for (const auto &pair : pairs)
+        with_pairs.insert(pair.local_id);
+      for (const auto &face : faces)
+        if (side0_ids.count(face.body) != 0 && with_pairs.count(face.id) == 0)
+          {
+            const auto &cell = owned_cells.at(face.id / (2 * dim));
+            missing += space->face_quadrature[cell->active_fe_index()].size();
+          }
+      missing = Utilities::MPI::sum(missing, comm);
+      if (missing > 0)
+        throw InputError("Contact",
+                         "Tie tolerance",
+                         std::to_string(missing) +
+                           " Gauss point(s) of the tied surfaces lie farther "
+                           "than " +
+                           std::to_string(tolerance) +
+                           " mm from their partner surface");
+
+      // Side 1: the partner cells answer with their DoFs, shape functions
+      // at the closest point, stiffness, and the constraints of their DoFs.
+      using Reply =
+        std::pair<std::vector<TieReply<dim>>, std::vector<RemoteConstraint>>;
+      const auto incoming = Utilities::MPI::some_to_some(comm, requests);
+      std::map<unsigned int, Reply> replies;
+      for (const auto &[rank, list] : incoming)
+        {
+          Reply                            &reply = replies[rank];
+          std::set<types::global_dof_index> sent;
+          for (const TieRequest<dim> &request : list)
+            {
+              const auto &cell     = owned_cells.at(request.face / (2 * dim));
+              const unsigned int f = request.face % (2 * dim);
+              Point<dim>         x;
+              for (unsigned int d = 0; d < dim; ++d)
+                x[d] = request.x[d];
+              const auto &mapping = space->mapping[cell->active_fe_index()];
+              const Point<dim> p  = unit_point_on_face(mapping, cell, f, x);
+              FEValues<dim>    values(mapping,
+                                   cell->get_fe(),
+                                   Quadrature<dim>(p),
+                                   update_values | update_gradients);
+              values.reinit(cell);
+              TieReply<dim> answer;
+              answer.point = request.point;
+              answer.dofs.resize(cell->get_fe().n_dofs_per_cell());
+              cell->get_dof_indices(answer.dofs);
+              for (unsigned int i = 0; i < answer.dofs.size(); ++i)
+                {
+                  answer.values.push_back(values[displacement].value(i, 0));
+                  answer.strains.push_back(
+                    values[displacement].symmetric_gradient(i, 0));
+                }
+              answer.stiffness = cell_stiffness[cell->active_cell_index()];
+              answer.width     = width_across(cell, f);
+              answer.ply       = cell->material_id();
+              answer.discrete  = space->discrete(cell);
+              // The constraints of its DoFs and of their masters.
+              std::vector<types::global_dof_index> todo = answer.dofs;
+              for (const auto dof : answer.dofs)
+                if (const auto *entries =
+                      hanging_constraints.get_constraint_entries(dof))
+                  for (const auto &entry : *entries)
+                    todo.push_back(entry.first);
+              for (const auto dof : todo)
+                if (sent.insert(dof).second)
+                  {
+                    RemoteConstraint line;
+                    line.dof       = dof;
+                    line.dirichlet = dirichlet_dofs.count(dof) != 0;
+                    if (const auto *entries =
+                          hanging_constraints.get_constraint_entries(dof))
+                      line.entries = *entries;
+                    reply.second.push_back(line);
+                  }
+              reply.first.push_back(std::move(answer));
+            }
+        }
+      const auto answers = Utilities::MPI::some_to_some(comm, replies);
+
+      // The partner halves of the points, the tie ghosts and constraints.
+      IndexSet ghosts = space->locally_relevant_dofs;
+      for (const auto &[rank, reply] : answers)
+        {
+          for (const TieReply<dim> &answer : reply.first)
+            {
+              const auto &address = point_address[answer.point];
+              TiedFace   &tied    = tied_faces[address.first];
+              TiePoint   &point   = tied.points[address.second];
+              point.dofs.insert(point.dofs.end(),
+                                answer.dofs.begin(),
+                                answer.dofs.end());
+              point.values.insert(point.values.end(),
+                                  answer.values.begin(),
+                                  answer.values.end());
+              point.strains.insert(point.strains.end(),
+                                   answer.strains.begin(),
+                                   answer.strains.end());
+              point.partner_stiffness = answer.stiffness;
+              point.partner_ply       = answer.ply;
+              point.h                 = std::min(point.h, answer.width);
+              tied.bonded = interlaminar_law && space->discrete(tied.cell) &&
+                            answer.discrete &&
+                            answer.ply != tied.cell->material_id();
+            }
+          for (const RemoteConstraint &line : reply.second)
+            {
+              tie_remote_constraints.push_back(line);
+              ghosts.add_index(line.dof);
+              for (const auto &entry : line.entries)
+                ghosts.add_index(entry.first);
+            }
+        }
+      ghosts.compress();
+      tie_partitioner =
+        std::make_shared<Utilities::MPI::Partitioner>(space->locally_owned_dofs,
+                                                      ghosts,
+                                                      comm);
+      tie_u.reinit(tie_partitioner);
+      tie_du.reinit(tie_partitioner);
+      tie_f.reinit(tie_partitioner);
+
+      tie_hanging.clear();
+      tie_hanging.reinit(ghosts);
+      for (const auto &line : hanging_constraints.get_lines())
+        {
+          tie_hanging.add_line(line.index);
+          tie_hanging.add_entries(line.index, line.entries);
+        }
+      for (const RemoteConstraint &line : tie_remote_constraints)
+        if (!line.entries.empty() && !tie_hanging.is_constrained(line.dof))
+          {
+            tie_hanging.add_line(line.dof);
+            tie_hanging.add_entries(line.dof, line.entries);
+          }
+      tie_hanging.close();
+
+      // The bonded faces' interface records, like those of shared faces.
+      std::uint64_t n_points = 0;
+      for (const TiedFace &tied : tied_faces)
+        {
+          n_points += tied.points.size();
+          if (!tied.bonded)
+            continue;
+          const unsigned int fe_index = tied.cell->active_fe_index();
+          FEFaceValues<dim>  side(space->mapping[fe_index],
+                                 space->fe[fe_index],
+                                 space->face_quadrature[fe_index],
+                                 update_quadrature_points | update_JxW_values |
+                                   update_normal_vectors);
+          side.reinit(tied.cell, tied.face_no);
+          FaceHistory record;
+          const bool  precracked = parameters.discrete.in_initial_crack(
+            tied.cell->face(tied.face_no)->center());
+          record.committed.assign(side.n_quadrature_points,
+                                  precracked
+                                    ? interlaminar_law->failed_state()
+                                    : interlaminar_law->initial_state());
+          fill_face_record(record, side);
+          face_history[{tied.cell->active_cell_index(), tied.face_no}] =
+            std::move(record);
+        }
+      n_tied = Utilities::MPI::sum(n_points, comm);
+    }
+
+
+
+    template <int dim>
+    AffineConstraints<double>
+    SolidModel<dim>::tie_constraints(
+      const AffineConstraints<double> &constraints) const
+    {
+      IndexSet lines = tie_partitioner->locally_owned_range();
+      lines.add_indices(tie_partitioner->ghost_indices());
+      AffineConstraints<double> extended(lines);
+      for (const auto &line : constraints.get_lines())
+        {
+          extended.add_line(line.index);
+          extended.add_entries(line.index, line.entries);
+          extended.set_inhomogeneity(line.index, line.inhomogeneity);
+        }
+      // The partner DoFs' lines (homogeneous, as the Newton constraints).
+      for (const RemoteConstraint &line : tie_remote_constraints)
+        if (!extended.is_constrained(line.dof) &&
+            (line.dirichlet || !line.entries.empty()))
+          {
+            extended.add_line(line.dof);
+            if (!line.dirichlet)
+              extended.add_entries(line.dof, line.entries);
+          }
+      extended.close();
+      return extended;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::add_tie_sparsity(
+      const AffineConstraints<double> &constraints,
+      DynamicSparsityPattern          &dsp) const
+    {
+      if (!tie_partitioner)
+        return;
+      const AffineConstraints<double> extended = tie_constraints(constraints);
+      for (const TiedFace &tied : tied_faces)
+        for (const TiePoint &point : tied.points)
+          {
+            std::vector<types::global_dof_index> dofs = point.dofs;
+            extended.add_entries_local_to_global(dofs, dsp, false);
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::tie_forces(const VectorType                &u,
+                                const VectorType                *du,
+                                VectorType                      *f,
+                                const AffineConstraints<double> *constraints,
+                                TrilinosWrappers::SparseMatrix  *K,
+                                const bool update_states) const
+    {
+      if (!tie_partitioner)
+        return;
+      tie_u.copy_locally_owned_data_from(u);
+      tie_u.update_ghost_values();
+      if (du)
+        {
+          tie_du.copy_locally_owned_data_from(*du);
+          tie_du.update_ghost_values();
+        }
+      if (f)
+        tie_f = 0.;
+      AffineConstraints<double> extended;
+      if (K)
+        extended = tie_constraints(*constraints);
+      const bool   want_matrix = (K || du);
+      const double eta = parameters.discrete.penalty_factor(parameters.degree);
+      const auto  &plies = parameters.geometry.laminate.plies;
+      Vector<double>              local_u, local_du, local_f;
+      FullMatrix<double>          local_K;
+      std::vector<Tensor<1, dim>> jumps, mean_traction;
+      for (const TiedFace &tied : tied_faces)
+        {
+          const unsigned int cell_index = tied.cell->active_cell_index();
+          FaceHistory       *record     = tied.bonded
+                                            ? &face_history.at({cell_index, tied.face_no})
+                                            : nullptr;
+          for (unsigned int q = 0; q < tied.points.size(); ++q)
+            {
+              const TiePoint                &tie  = tied.points[q];
+              const unsigned int             n    = tie.dofs.size();
+              const Tensor<1, dim>          &unit = tie.normal;
+              const SymmetricTensor<4, dim> &C0   = cell_stiffness[cell_index];
+              const SymmetricTensor<4, dim> &C1   = tie.partner_stiffness;
+              local_u.reinit(n);
+              local_du.reinit(n);
+              jumps.resize(n);
+              mean_traction.resize(n);
+              Tensor<1, dim> jump_u, traction_u;
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const bool side0 = i < tie.n_side0;
+                  local_u(i)       = tie_u(tie.dofs[i]);
+                  if (du)
+                    local_du(i) = tie_du(tie.dofs[i]);
+                  jumps[i] = side0 ? tie.values[i] : -tie.values[i];
+                  mean_traction[i] =
+                    0.5 * ((side0 ? C0 : C1) * tie.strains[i]) * unit;
+                  jump_u += local_u(i) * jumps[i];
+                  traction_u += local_u(i) * mean_traction[i];
+                }
+              FacePoint point;
+              point.n                    = n;
+              point.jumps                = &jumps;
+              point.mean_traction        = &mean_traction;
+              point.consistency_traction = &mean_traction;
+              point.normal               = unit;
+              point.jump_u               = jump_u;
+              point.traction_u           = traction_u;
+              point.A =
+                0.5 * (acoustic_tensor(C0, unit) + acoustic_tensor(C1, unit));
+              point.penalty = eta / tie.h;
+              point.JxW     = tie.JxW;
+              // Next to inelastic plies: as on DE faces (the tie's flux
+              // is the elastic one of both cells).
+              const bool inelastic_face =
+                inelastic[plies[tied.cell->material_id()].material] ||
+                inelastic[plies[tie.partner_ply].material];
+              if (inelastic_face && penalty_only_inelastic_faces)
+                {
+                  point.symmetry_weight    = 0.;
+                  point.consistency_weight = 0.;
+                }
+              else if (inelastic_face && (update_states || want_matrix))
+                {
+                  if (!secant_face_symmetry)
+                    point.symmetry_weight = 0.;
+                  else if (cell_symmetry_weight.size() ==
+                           triangulation.n_active_cells())
+                    {
+                      const double w        = cell_symmetry_weight[cell_index];
+                      point.symmetry_weight = w;
+                      point.consistency_weight = std::min(1., 2. * w);
+                    }
+                }
+              if (f)
+                local_f.reinit(n);
+              if (want_matrix)
+                local_K.reinit(n, n);
+              add_face_point(point,
+                             record,
+                             q,
+                             update_states,
+                             (f && !du) ? &local_f : nullptr,
+                             want_matrix ? &local_K : nullptr);
+              if (f && du)
+                local_K.vmult(local_f, local_du);
+              if (f)
+                tie_hanging.distribute_local_to_global(local_f,
+                                                       tie.dofs,
+                                                       tie_f);
+              if (K)
+                extended.distribute_local_to_global(local_K, tie.dofs, *K);
+            }
+        }
+      if (f)
+        {
+          tie_f.compress(VectorOperation::add);
+          for (unsigned int i = 0; i < tie_f.locally_owned_size(); ++i)
+            f->local_element(i) += tie_f.local_element(i);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::add_tie_opening(VectorType &c,
+                                     double     &area,
+                                     double     &range) const
+    {
+      if (!tie_partitioner)
+        return;
+      tie_f = 0.;
+      Vector<double> local_c;
+      for (const TiedFace &tied : tied_faces)
+        {
+          if (!tied.bonded)
+            continue;
+          const FaceHistory &record =
+            face_history.at({tied.cell->active_cell_index(), tied.face_no});
+          for (unsigned int q = 0; q < tied.points.size(); ++q)
+            {
+              const material::InterfaceState &state = record.committed[q];
+              if (state.status != material::InterfaceStatus::softening)
+                continue;
+              const TiePoint      &tie    = tied.points[q];
+              const Tensor<1, dim> normal = record.normal[q];
+              Eigen::Vector3d      n3     = Eigen::Vector3d::Zero();
+              for (unsigned int d = 0; d < dim; ++d)
+                n3[d] = normal[d];
+              const Eigen::Vector3d global =
+                material::interface_frame(n3, dim).transpose() *
+                (state.jump - interlaminar_law->origin(state));
+              Tensor<1, dim> m = normal;
+              if (global.norm() > 0.)
+                for (unsigned int d = 0; d < dim; ++d)
+                  m[d] = global[d] / global.norm();
+              const double weight = record.area[q];
+              area += weight;
+              range += weight * (state.final_opening - state.onset_opening);
+              // Opening [[u]] = u_1 - u_0.
+              local_c.reinit(tie.dofs.size());
+              for (unsigned int i = 0; i < tie.dofs.size(); ++i)
+                local_c(i) =
+                  (i < tie.n_side0 ? -weight : weight) * (tie.values[i] * m);
+              tie_hanging.distribute_local_to_global(local_c, tie.dofs, tie_f);
+            }
+        }
+      tie_f.compress(VectorOperation::add);
+      for (unsigned int i = 0; i < tie_f.locally_owned_size(); ++i)
+        c.local_element(i) += tie_f.local_element(i);
+    }
+
+
+
+    template void
+    SolidModel<2>::setup_ties();
+    template void
+    SolidModel<3>::setup_ties();
+    template AffineConstraints<double>
+    SolidModel<2>::tie_constraints(const AffineConstraints<double> &) const;
+    template AffineConstraints<double>
+    SolidModel<3>::tie_constraints(const AffineConstraints<double> &) const;
+    template void
+    SolidModel<2>::add_tie_sparsity(const AffineConstraints<double> &,
+                                    DynamicSparsityPattern &) const;
+    template void
+    SolidModel<3>::add_tie_sparsity(const AffineConstraints<double> &,
+                                    DynamicSparsityPattern &) const;
+    template void
+    SolidModel<2>::tie_forces(const VectorType &,
+                              const VectorType *,
+                              VectorType *,
+                              const AffineConstraints<double> *,
+                              TrilinosWrappers::SparseMatrix *,
+                              const bool) const;
+    template void
+    SolidModel<3>::tie_forces(const VectorType &,
+                              const VectorType *,
+                              VectorType *,
+                              const AffineConstraints<double> *,
+                              TrilinosWrappers::SparseMatrix *,
+                              const bool) const;
+    template void
+    SolidModel<2>::add_tie_opening(VectorType &, double &, double &) const;
+    template void
+    SolidModel<3>::add_tie_opening(VectorType &, double &, double &) const;
+  } // namespace solver
+} // namespace plyfrac
