@@ -112,6 +112,7 @@ namespace plyfrac
       tie_remote_constraints.clear();
       tie_partitioner.reset();
       n_tied                 = 0;
+      n_tied_remote          = 0;
       const auto &tied_pairs = parameters.contact.tied;
       if (tied_pairs.empty())
         return;
@@ -197,6 +198,7 @@ namespace plyfrac
       std::map<unsigned int, std::vector<TieRequest<dim>>> requests;
       std::vector<std::pair<unsigned int, unsigned int>>   point_address;
       std::uint64_t                                        missing = 0;
+      std::uint64_t n_remote = 0;
       const auto &pairs = search.pairs();
       for (std::size_t begin = 0; begin < pairs.size();)
         {
@@ -263,6 +265,9 @@ namespace plyfrac
                 request.x[d] = x[d];
               request.point = point_address.size();
               requests[pairs[partner].partner_rank].push_back(request);
+              if (pairs[partner].partner_rank !=
+                  Utilities::MPI::this_mpi_process(comm))
+                ++n_remote;
               point_address.emplace_back(tied_faces.size(), tied.points.size());
               tied.points.push_back(point);
             }
@@ -433,6 +438,7 @@ namespace plyfrac
             std::move(record);
         }
       n_tied = Utilities::MPI::sum(n_points, comm);
+      n_tied_remote = Utilities::MPI::sum(n_remote, comm);
     }
 
 

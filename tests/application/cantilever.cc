@@ -17,9 +17,11 @@
 // Tolerance 1 % on bending + shear (issue 2); the 3-D strip must lie between
 // the narrow-beam value 1.0428 and the plane-stress value 1.0449 (plus shear),
 // widened by the same 1 % discretisation allowance. The 2-D plane stress
-// case is also run as an FE mesh tied to an independent DE mesh
-// (tied_text()), which must match the single mesh within 1 % (issue 5).
+// case and the 3-D strip are also run as an FE mesh tied to an independent
+// DE mesh (tied_text()), which must match the single mesh within 1 %
+// (issue 5).
 #include "../contact_blocks.h"
+#include "../hex_blocks.h"
 
 using namespace plyfrac_tests;
 
@@ -98,52 +100,72 @@ namespace
   }
 
   /**
-   * The 2-D plane stress cantilever as two meshes that share no nodes
-   * (issue 5, item 2): an FE mesh for x < 50 mm (50 x 6 Q2 cells, 1 x 0.5
-   * mm) and a DE mesh for x > 50 mm (29 x 3 cells, 1.72 x 1 mm; Discrete
+   * The cantilever as two meshes that share no nodes (issue 5, item 2): an
+   * FE mesh for x < 50 mm and a DE mesh for x > 50 mm (Discrete
    * elements/Region = box), their faces at x = 50 mm tied (the finer FE
    * side carries the points): a transition interface between
-   * independently meshed FE and DE regions.
+   * independently meshed FE and DE regions. 2-D: 50 x 6 Q2 cells (1 x 0.5
+   * mm) and 29 x 3 (1.72 x 1 mm); 3-D: 25 x 4 x 3 (2 x 2.5 x 1 mm) and 15 x
+   * 3 x 3 (3.33 x 3.33 x 1 mm).
    */
   std::string
-  tied_text()
+  tied_text(const unsigned int dim)
   {
-    write_grid_mesh("cantilever_tied.msh",
-                    {{50,
-                      6,
-                      [](double s, double t) {
-                        return dealii::Point<2>(50. * s, 3. * t);
-                      },
-                      {1, 1, 2, 2, 3, 3},
-                      10,
-                      21,
-                      0,
-                      0},
-                     {29,
-                      3,
-                      [](double s, double t) {
-                        return dealii::Point<2>(50. + 50. * s, 3. * t);
-                      },
-                      {1, 2, 3},
-                      22,
-                      11,
-                      0,
-                      0}});
-    return "set Dimension = 2\nset Plane assumption = plane stress\n"
+    if (dim == 2)
+      write_grid_mesh("cantilever_tied.msh",
+                      {{50,
+                        6,
+                        [](double s, double t) {
+                          return dealii::Point<2>(50. * s, 3. * t);
+                        },
+                        {1, 1, 2, 2, 3, 3},
+                        10,
+                        21,
+                        0,
+                        0},
+                       {29,
+                        3,
+                        [](double s, double t) {
+                          return dealii::Point<2>(50. + 50. * s, 3. * t);
+                        },
+                        {1, 2, 3},
+                        22,
+                        11,
+                        0,
+                        0}});
+    else
+      write_hex_mesh("cantilever_tied.msh",
+                     {{{{0., 0., 0.}},
+                       {{50., 10., 3.}},
+                       {{25, 4, 3}},
+                       {1, 2, 3},
+                       {{10, 21, 0, 0, 0, 0}}},
+                      {{{50., 0., 0.}},
+                       {{100., 10., 3.}},
+                       {{15, 3, 3}},
+                       {1, 2, 3},
+                       {{22, 11, 0, 0, 0, 0}}}});
+    return "set Dimension = " + std::to_string(dim) +
+           "\nset Plane assumption = plane stress\n"
            "subsection Geometry\n  set Type = gmsh\n"
            "  set Stacking sequence = 0/90/0\n  set Ply thicknesses = 1\n"
            "  set Width = 10\n"
            "  subsection Gmsh\n    set Mesh file = cantilever_tied.msh\n"
            "    set Ply physical groups = 1, 2, 3\n  end\nend\n"
            "subsection Finite elements\n  set Degree = 2\nend\n"
-           "subsection Discrete elements\n  set Region = box\n"
-           "  set Box min = 50, -1\n  set Box max = 101, 4\nend\n"
+           "subsection Discrete elements\n  set Region = box\n" +
+           (dim == 2 ? "  set Box min = 50, -1\n  set Box max = 101, 4\n"
+                     : "  set Box min = 50, -1, -1\n"
+                       "  set Box max = 101, 11, 4\n") +
+           "end\n"
            "subsection Contact\n  set Tied surfaces = 21:22\nend\n"
            "subsection Boundary conditions\n  set Clamped = 10\nend\n"
            "subsection Loads\n  subsection Patch load\n"
-           "    set Boundary id = 11\n    set Total force = 0, -10\n"
-           "  end\nend\n"
-           "subsection Output\n  set Probe points = 100, 1.5\nend\n";
+           "    set Boundary id = 11\n    set Total force = " +
+           (dim == 2 ? "0, -10" : "0, 0, -10") +
+           "\n  end\nend\n"
+           "subsection Output\n  set Probe points = " +
+           (dim == 2 ? "100, 1.5" : "100, 5, 1.5") + "\nend\n";
   }
 
   template <int dim>
@@ -181,7 +203,7 @@ main(int argc, char **argv)
                  0.01);
   check_relative("2-D plane stress, FE mesh tied to a DE mesh: tip "
                  "deflection (mm; reference: the single mesh)",
-                 tip_deflection<2>("plane stress", tied_text()),
+                 tip_deflection<2>("plane stress", tied_text(2)),
                  single,
                  0.01,
                  6);
@@ -189,9 +211,16 @@ main(int argc, char **argv)
                  tip_deflection<2>("plane strain"),
                  strain.first + strain.second,
                  0.01);
+  const double strip = tip_deflection<3>("plane stress");
   check_range("3-D strip tip deflection (mm)",
-              tip_deflection<3>("plane stress"),
+              strip,
               0.99 * (1.0428 + stress.second),
               1.01 * (1.0449 + stress.second));
+  check_relative("3-D strip, FE mesh tied to a DE mesh: tip deflection "
+                 "(mm; reference: the single mesh)",
+                 tip_deflection<3>("plane stress", tied_text(3)),
+                 strip,
+                 0.01,
+                 6);
   return failures();
 }

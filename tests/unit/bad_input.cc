@@ -170,6 +170,12 @@ main(int argc, char **argv)
   expect_error("tied surfaces that are not a pair",
                good + "subsection Contact\n  set Tied surfaces = 2\nend\n",
                "Tied surfaces");
+  expect_error("tied surfaces farther apart than the tie tolerance",
+               good + "subsection Contact\n  set Tied surfaces = 2:3\nend\n",
+               "Tie tolerance");
+  expect_error("a tied surface id without faces",
+               good + "subsection Contact\n  set Tied surfaces = 2:7\nend\n",
+               "Tied surfaces");
   expect_error("initial velocity of the wrong dimension",
                good + "subsection Initial conditions\n"
                       "  set Velocity = 1000\nend\n",

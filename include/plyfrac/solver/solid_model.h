@@ -489,6 +489,13 @@ namespace plyfrac
         return n_tied;
       }
 
+      /// Tied Gauss points whose partner cell is owned by another rank.
+      std::uint64_t
+      n_remote_tied_points() const
+      {
+        return n_tied_remote;
+      }
+
       bool
       has_discrete_region() const
       {
@@ -672,8 +679,9 @@ namespace plyfrac
         }
       };
       std::vector<RemoteConstraint> tie_remote_constraints;
-      /// Tied points over all ranks.
-      std::uint64_t n_tied = 0;
+      /// Tied points over all ranks, and those whose partner cell is on
+      /// another rank.
+      std::uint64_t n_tied = 0, n_tied_remote = 0;
       /**
        * Find every tied point's partner (the contact search on the
        * reference configuration, then the closest point of the partner
