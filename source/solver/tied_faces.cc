@@ -197,8 +197,8 @@ namespace plyfrac
       const FEValuesExtractors::Vector                     displacement(0);
       std::map<unsigned int, std::vector<TieRequest<dim>>> requests;
       std::vector<std::pair<unsigned int, unsigned int>>   point_address;
-      std::uint64_t                                        missing = 0;
-      std::uint64_t n_remote = 0;
+      std::uint64_t                                        missing  = 0;
+      std::uint64_t                                        n_remote = 0;
       const auto &pairs = search.pairs();
       for (std::size_t begin = 0; begin < pairs.size();)
         {
@@ -437,7 +437,7 @@ namespace plyfrac
           face_history[{tied.cell->active_cell_index(), tied.face_no}] =
             std::move(record);
         }
-      n_tied = Utilities::MPI::sum(n_points, comm);
+      n_tied        = Utilities::MPI::sum(n_points, comm);
       n_tied_remote = Utilities::MPI::sum(n_remote, comm);
     }
 

@@ -27,7 +27,7 @@ namespace
   struct DcbResult
   {
     double        stiffness = 0., peak = 0., dissipated = 0.;
-    std::uint64_t tied = 0;
+    std::uint64_t tied = 0, remote = 0;
   };
 
   DcbResult
@@ -36,9 +36,10 @@ namespace
     solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder(true);
+    DcbResult   result;
+    result.remote = model.n_remote_tied_points();
     solver::run_static(model, recorder);
-    DcbResult result;
-    double    delta_elastic = 0.;
+    double delta_elastic = 0.;
     for (const auto &r : recorder.reports)
       {
         const double delta = 2. * r.time, P = r.reactions.at(12)[1];
@@ -81,6 +82,13 @@ main(int argc, char **argv)
   check("every Gauss point of the finer arm's top tied (" +
           std::to_string(tied.tied) + ")",
         tied.tied == 120 * 3);
+  // On 2 ranks the partner halves mostly lie on the other rank (the lower
+  // arm's cells come first in the partition).
+  const bool one_rank =
+    dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1;
+  check(std::string("tied points with the partner cell on another rank: ") +
+          (one_rank ? "none on 1 rank" : "some on 2 ranks"),
+        one_rank == (tied.remote == 0));
   check_relative("tied elastic stiffness (N/mm; reference: the single mesh)",
                  tied.stiffness,
                  shared.stiffness,
