@@ -1,5 +1,6 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/io/application.h>
+#include <plyfrac/io/input_location.h>
 #include <plyfrac/io/output_writer.h>
 #include <plyfrac/io/parameter_reader.h>
 #include <plyfrac/solver/explicit_solver.h>
@@ -232,9 +233,14 @@ namespace plyfrac
           }
         catch (const InputError &e)
           {
+            // Errors found while building the model (e.g. tied surfaces
+            // without partners): the entry's line, if the file sets it.
+            const unsigned int line =
+              locate_entry(run.input_text, e.subsection, e.entry);
             if (root)
-              err << "plyfrac: error in " << run.input_file << ", entry '"
-                  << e.path() << "': " << e.what() << std::endl;
+              err << "plyfrac: error in " << run.input_file
+                  << (line > 0 ? ", line " + std::to_string(line) : "")
+                  << ", entry '" << e.path() << "': " << e.what() << std::endl;
             return 1;
           }
         catch (const RunError &e)

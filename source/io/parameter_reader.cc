@@ -1,4 +1,5 @@
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/io/input_location.h>
 #include <plyfrac/io/parameter_reader.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -142,42 +143,6 @@ namespace plyfrac
           return match[2].str() + ", line " + match[1].str() + ": " +
                  match[3].str();
         return out;
-      }
-
-
-
-      /// Line (1-based) of "set entry" inside subsection path, or 0.
-      unsigned int
-      locate_entry(const std::string &text,
-                   const std::string &subsection,
-                   const std::string &entry)
-      {
-        const std::vector<std::string> path =
-          subsection.empty() ? std::vector<std::string>()
-                             : Utilities::split_string_list(subsection, '/');
-        std::vector<std::string> stack;
-        std::istringstream       in(text);
-        std::string              line;
-        unsigned int             number = 0;
-        while (std::getline(in, line))
-          {
-            ++number;
-            std::string l = line.substr(0, line.find('#'));
-            l             = Utilities::trim(l);
-            if (l.rfind("subsection ", 0) == 0)
-              stack.push_back(Utilities::trim(l.substr(11)));
-            else if (l == "end" && !stack.empty())
-              stack.pop_back();
-            else if (l.rfind("set ", 0) == 0)
-              {
-                const std::size_t eq   = l.find('=');
-                const std::string name = Utilities::trim(l.substr(
-                  4, eq == std::string::npos ? std::string::npos : eq - 4));
-                if (name == entry && stack == path)
-                  return number;
-              }
-          }
-        return 0;
       }
 
 
@@ -396,5 +361,41 @@ namespace plyfrac
       prm.print_parameters(out, ParameterHandler::PRM);
       return out.str();
     }
+
+
+    unsigned int
+    locate_entry(const std::string &text,
+                 const std::string &subsection,
+                 const std::string &entry)
+    {
+      const std::vector<std::string> path =
+        subsection.empty() ? std::vector<std::string>()
+                           : Utilities::split_string_list(subsection, '/');
+      std::vector<std::string> stack;
+      std::istringstream       in(text);
+      std::string              line;
+      unsigned int             number = 0;
+      while (std::getline(in, line))
+        {
+          ++number;
+          std::string l = line.substr(0, line.find('#'));
+          l             = Utilities::trim(l);
+          if (l.rfind("subsection ", 0) == 0)
+            stack.push_back(Utilities::trim(l.substr(11)));
+          else if (l == "end" && !stack.empty())
+            stack.pop_back();
+          else if (l.rfind("set ", 0) == 0)
+            {
+              const std::size_t eq   = l.find('=');
+              const std::string name = Utilities::trim(
+                l.substr(4,
+                         eq == std::string::npos ? std::string::npos : eq - 4));
+              if (name == entry && stack == path)
+                return number;
+            }
+        }
+      return 0;
+    }
+
   } // namespace io
 } // namespace plyfrac
