@@ -22,6 +22,19 @@ namespace plyfrac
                         "(explicit solver): every face of these ids may touch "
                         "every face of another id, wherever the bodies move; "
                         "the pairs come from the global search. Empty = none.");
+      prm.declare_entry(
+        "Opened DE faces",
+        "false",
+        Patterns::Bool(),
+        "Explicit solver: the faces of the DE region that have opened (crack "
+        "faces, and interlaminar faces all of whose points have failed) join "
+        "the global search with both of their sides, from the step after "
+        "they open: they meet each other and the Surfaces wherever the "
+        "fragments move, with the penalty and friction below (in the "
+        "statistics under the boundary id 200 + the ply's index). Faces of cells that share a vertex do not "
+        "meet, except the two sides of one face. An opened face's own law "
+        "then no longer acts. False: opened faces touch only their own "
+        "partner, through the failed state of their law (small sliding).");
       prm.declare_entry("Tied surfaces",
                         "",
                         Patterns::Anything(),
@@ -108,6 +121,7 @@ namespace plyfrac
       const std::string section = "Contact";
       prm.enter_subsection(section);
       surfaces = parse_boundary_ids(prm.get("Surfaces"), section, "Surfaces");
+      opened_faces = prm.get_bool("Opened DE faces");
       tied.clear();
       for (const std::string &item :
            Utilities::split_string_list(prm.get("Tied surfaces"), ';'))
@@ -144,7 +158,7 @@ namespace plyfrac
         parse_boundary_ids(prm.get("Surfaces"), impactor, "Surfaces");
       prm.leave_subsection();
       prm.leave_subsection();
-      if (!surfaces.empty() && !(penalty_factor > 0.))
+      if ((!surfaces.empty() || opened_faces) && !(penalty_factor > 0.))
         throw InputError(section,
                          "Penalty factor",
                          "must be positive when Surfaces are given");

@@ -4,6 +4,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <algorithm>
+
 namespace plyfrac
 {
   namespace solver
@@ -337,6 +339,66 @@ namespace plyfrac
 
 
 
+    template <int dim>
+    std::vector<unsigned int>
+    SolidModel<dim>::opened_face_masks() const
+    {
+      // The canonical side's bits, then on the ghosts.
+      std::vector<unsigned int> canonical(triangulation.n_active_cells(), 0);
+      for (const auto &[key, record] : face_history)
+        if (record.open)
+          canonical[key.first] |= 1u << key.second;
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+        GridTools::exchange_cell_data_to_ghosts<
+          unsigned int,
+          parallel::distributed::Triangulation<dim>>(
+          triangulation,
+          [&](const auto &cell) {
+            return canonical[cell->active_cell_index()];
+          },
+          [&](const auto &cell, const unsigned int &value) {
+            canonical[cell->active_cell_index()] = value;
+          });
+      // The other side of each: the neighbour's bit on the facing face.
+      std::vector<unsigned int> masks = canonical;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            {
+              if (cell->at_boundary(f))
+                continue;
+              const auto neighbor = cell->neighbor(f);
+              bool       open     = false;
+              if (neighbor->has_children())
+                for (unsigned int sf = 0; sf < cell->face(f)->n_children();
+                     ++sf)
+                  open =
+                    open || (canonical[cell->neighbor_child_on_subface(f, sf)
+                                         ->active_cell_index()] &
+                             (1u << cell->neighbor_of_neighbor(f)));
+              else
+                open = canonical[neighbor->active_cell_index()] &
+                       (1u << face_number_on_neighbor(cell, f));
+              if (open)
+                masks[cell->active_cell_index()] |= 1u << f;
+            }
+      return masks;
+    }
+
+
+
+    template <int dim>
+    std::uint64_t
+    SolidModel<dim>::n_opened_faces() const
+    {
+      std::uint64_t n = 0;
+      for (const auto &face : face_history)
+        n += face.second.open ? 1 : 0;
+      return Utilities::MPI::sum(n, comm);
+    }
+
+
+
     template unsigned int
     SolidModel<2>::open_cracked_faces();
     template unsigned int
@@ -351,5 +413,13 @@ namespace plyfrac
     SolidModel<2>::crack_alignment_by_ply(const double) const;
     template std::vector<std::pair<double, double>>
     SolidModel<3>::crack_alignment_by_ply(const double) const;
+    template std::vector<unsigned int>
+    SolidModel<2>::opened_face_masks() const;
+    template std::vector<unsigned int>
+    SolidModel<3>::opened_face_masks() const;
+    template std::uint64_t
+    SolidModel<2>::n_opened_faces() const;
+    template std::uint64_t
+    SolidModel<3>::n_opened_faces() const;
   } // namespace solver
 } // namespace plyfrac

@@ -41,18 +41,30 @@ namespace plyfrac
     /// scaled).
     template <int dim>
     double
-    estimate_critical_time_step(const SolidModel<dim>     &model,
-                                const SurfaceContact<dim> &contact,
-                                const VectorType          &mass)
+    with_contact(const double               dt,
+                 const SurfaceContact<dim> &contact,
+                 const VectorType          &mass)
     {
-      const double dt =
-        estimate_critical_time_step(model,
-                                    model.parameters.solver.power_iterations);
       if (!contact.active())
         return dt;
       const double lambda_k = 4. / (dt * dt);
       const double lambda_c = contact.max_eigenvalue(mass);
       return dt * std::sqrt(lambda_k / (lambda_k + lambda_c));
+    }
+
+
+
+    template <int dim>
+    double
+    estimate_critical_time_step(const SolidModel<dim>     &model,
+                                const SurfaceContact<dim> &contact,
+                                const VectorType          &mass,
+                                double                    &without_contact)
+    {
+      without_contact =
+        estimate_critical_time_step(model,
+                                    model.parameters.solver.power_iterations);
+      return with_contact(without_contact, contact, mass);
     }
 
 
@@ -68,11 +80,15 @@ namespace plyfrac
       M *= prm.mass_scaling;
       SurfaceContact<dim> contact(model);
       contact.reinit();
+      // The stable step of the model alone: the contact part is added
+      // again when opened DE faces join the search.
+      double model_critical = 0.;
       summary.estimated_critical_time_step =
-        estimate_critical_time_step(model, contact, M);
-      double dt = prm.time_step > 0.
-                    ? prm.time_step
-                    : prm.safety_factor * summary.estimated_critical_time_step;
+        estimate_critical_time_step(model, contact, M, model_critical);
+      bool   opened_faces_changed = false;
+      double dt                   = prm.time_step > 0.
+                                      ? prm.time_step
+                                      : prm.safety_factor * summary.estimated_critical_time_step;
       if (prm.time_step > summary.estimated_critical_time_step)
         {
           std::ostringstream s;
@@ -135,6 +151,8 @@ namespace plyfrac
             throw RunError(s.str());
           }
         model.commit_material_state();
+        if (contact.update_opened_faces())
+          opened_faces_changed = true;
         plastic_points = statistics.n_plastic;
         model.external_force(control.active() ? 0. : time, f_ext);
         if (contact.active())
@@ -310,6 +328,21 @@ namespace plyfrac
           full_report(r0);
       }
 
+      // After a change of the stable step to @p critical (s) at @p step:
+      // the remaining steps, equal and no longer than before.
+      const auto renew_time_step = [&](const double       critical,
+                                       const unsigned int step) {
+        summary.estimated_critical_time_step =
+          std::min(summary.estimated_critical_time_step, critical);
+        const double dt_new =
+          prm.time_step > 0. ? prm.time_step : prm.safety_factor * critical;
+        const unsigned int left = std::max<unsigned int>(
+          1, std::ceil((prm.end_time - t) / std::min(dt, dt_new) - 1e-9));
+        n_steps           = step + left;
+        dt                = (prm.end_time - t) / left;
+        summary.time_step = std::min(summary.time_step, dt);
+      };
+
       // Largest load factor so far (load-point control).
       double peak_factor = 0.;
       // Load factor after the low-pass filter of the quasi-static control.
@@ -472,6 +505,13 @@ namespace plyfrac
               n_steps = step;
               break;
             }
+          // Opened DE faces joined the search: the stable step with their
+          // contact penalty (the next step on).
+          if (!last && opened_faces_changed)
+            {
+              opened_faces_changed = false;
+              renew_time_step(with_contact(model_critical, contact, M), step);
+            }
           // Split cells ahead of cracks: u and v move to the new mesh, the
           // forces and the stable step are computed again.
           if (!last && model.refine_ahead_of_cracks(step, {&u, &v}))
@@ -485,18 +525,9 @@ namespace plyfrac
               M *= prm.mass_scaling;
               control.setup(M, 1.);
               contact.reinit();
-              const double critical =
-                estimate_critical_time_step(model, contact, M);
-              summary.estimated_critical_time_step =
-                std::min(summary.estimated_critical_time_step, critical);
-              const double       dt_new = prm.time_step > 0.
-                                            ? prm.time_step
-                                            : prm.safety_factor * critical;
-              const unsigned int left   = std::max<unsigned int>(
-                1, std::ceil((prm.end_time - t) / std::min(dt, dt_new) - 1e-9));
-              n_steps           = step + left;
-              dt                = (prm.end_time - t) / left;
-              summary.time_step = std::min(summary.time_step, dt);
+              renew_time_step(
+                estimate_critical_time_step(model, contact, M, model_critical),
+                step);
               compute_forces(t, step);
               compute_acceleration();
               ++summary.refinements;

@@ -316,32 +316,20 @@ namespace plyfrac
                 inelastic[parameters.geometry.laminate
                             .plies[neighbor->material_id()]
                             .material];
-              double symmetry_weight = 1., consistency_weight = 1.;
-              if (inelastic_face && penalty_only_inelastic_faces)
-                {
-                  symmetry_weight    = 0.;
-                  consistency_weight = 0.;
-                }
-              if (inelastic_face && (update_states || want_matrix))
-                {
-                  if (!secant_face_symmetry)
-                    symmetry_weight = 0.;
-                  else if (cell_symmetry_weight.size() ==
-                           triangulation.n_active_cells())
-                    {
-                      // Explicit: with the smaller secant ratio w of the
-                      // two cells (1 while elastic), the symmetry term
-                      // scaled by w and the consistency flux by
-                      // min(1, 2 w): past half its strength a cell's faces
-                      // hand its load to the penalty
-                      // (use_secant_face_symmetry()).
-                      const double w = std::min(
-                        cell_symmetry_weight[cell->active_cell_index()],
-                        cell_symmetry_weight[neighbor->active_cell_index()]);
-                      symmetry_weight    = w;
-                      consistency_weight = std::min(1., 2. * w);
-                    }
-                }
+              // Explicit: the smaller secant ratio w of the two cells (1
+              // while elastic).
+              const bool secant_known =
+                cell_symmetry_weight.size() == triangulation.n_active_cells();
+              const FaceTermWeights weights = face_term_weights(
+                inelastic_face,
+                penalty_only_inelastic_faces,
+                update_states || want_matrix,
+                secant_face_symmetry,
+                secant_known
+                  ? std::min(
+                      cell_symmetry_weight[cell->active_cell_index()],
+                      cell_symmetry_weight[neighbor->active_cell_index()])
+                  : -1.);
 
               // Interlaminar faces with a law, and opened crack faces,
               // carry a history per point.
@@ -354,6 +342,11 @@ namespace plyfrac
                           space->discrete(neighbor) &&
                           cell->material_id() != neighbor->material_id());
               FaceHistory *record = nullptr;
+              // An opened face meets its partner through the contact
+              // search (Contact/Opened DE faces): no coupling here.
+              if (opened != face_history.end() && opened->second.open &&
+                  parameters.contact.opened_faces)
+                continue;
               if (interlaminar)
                 {
                   record = &face_history[{cell->active_cell_index(), f_no}];
@@ -428,8 +421,8 @@ namespace plyfrac
                   point.A                    = A;
                   point.penalty              = eta / h;
                   point.JxW                  = JxW;
-                  point.symmetry_weight      = symmetry_weight;
-                  point.consistency_weight   = consistency_weight;
+                  point.symmetry_weight      = weights.symmetry;
+                  point.consistency_weight   = weights.consistency;
                   add_face_point(point,
                                  interlaminar ? record : nullptr,
                                  q,
@@ -493,22 +486,10 @@ namespace plyfrac
                   const material::InterfaceState &state = history.committed[q];
                   if (state.status != material::InterfaceStatus::softening)
                     continue;
-                  // Direction of the law's opening (the committed jump
-                  // from the law's origin; at onset K^-1 t0, which is well
-                  // defined where the jump itself is still at the level of
-                  // the intact coupling and may point either way), in the
-                  // global frame.
-                  const Tensor<1, dim> normal = s0.normal_vector(q);
-                  Eigen::Vector3d      n3     = Eigen::Vector3d::Zero();
-                  for (unsigned int d = 0; d < dim; ++d)
-                    n3[d] = normal[d];
-                  const Eigen::Vector3d global =
-                    material::interface_frame(n3, dim).transpose() *
-                    (state.jump - interlaminar_law->origin(state));
-                  Tensor<1, dim> m = normal;
-                  if (global.norm() > 0.)
-                    for (unsigned int d = 0; d < dim; ++d)
-                      m[d] = global[d] / global.norm();
+                  const Tensor<1, dim> m =
+                    opening_direction(s0.normal_vector(q),
+                                      state,
+                                      *interlaminar_law);
                   const double weight = history.area[q];
                   area += weight;
                   range += weight * (state.final_opening - state.onset_opening);

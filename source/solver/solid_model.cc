@@ -943,6 +943,14 @@ namespace plyfrac
             face_law(face.second).initiate_pending(state);
           face.second.committed = face.second.trial;
           restore_held_branches(face.second);
+          FaceHistory &record = face.second;
+          record.open =
+            !record.tied &&
+            (record.crack || std::all_of(record.committed.begin(),
+                                         record.committed.end(),
+                                         [](const material::InterfaceState &s) {
+                                           return s.failed();
+                                         }));
         }
       if (has_material_history())
         history.commit();

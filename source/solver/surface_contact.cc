@@ -3,6 +3,7 @@
 
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
 #include <cmath>
@@ -95,64 +96,70 @@ namespace plyfrac
       const double modulus      = largest_modulus(model.parameters.materials);
       double       largest_face = 0.;
       double       narrowest    = std::numeric_limits<double>::max();
+      const auto   add_face     = [&](const auto              &cell,
+                                const unsigned int       f,
+                                const types::boundary_id id,
+                                const bool               search_face,
+                                const bool               impactor_face) {
+        SurfaceFace face;
+        face.search   = search_face;
+        face.impactor = impactor_face;
+        face.cell     = cell;
+        face.face_no  = f;
+        face.boundary = id;
+        for (unsigned int v = 0; v < GeometryInfo<dim>::vertices_per_face; ++v)
+          {
+            const unsigned int cv =
+              GeometryInfo<dim>::face_to_cell_vertices(f, v);
+            face.unit_vertices.push_back(
+              GeometryInfo<dim>::unit_cell_vertex(cv));
+            face.vertices.push_back(cell->vertex(cv));
+          }
+        // Vertex order with the outward normal (as ContactFace::orient()).
+        const geometry::ContactFace<dim> plain(0, 0, face.vertices);
+        if (plain.normal(plain.reference_center()) *
+              (cell->face(f)->center() - cell->center()) <
+            0.)
+          {
+            const unsigned int a = (dim == 2 ? 0 : 1), b = (dim == 2 ? 1 : 2);
+            std::swap(face.unit_vertices[a], face.unit_vertices[b]);
+            std::swap(face.vertices[a], face.vertices[b]);
+            face.shapes = shape_table(face, true);
+          }
+        else
+          face.shapes = shape_table(face, false);
+        const double width = cell->measure() / cell->face(f)->measure();
+        face.penalty       = parameters.penalty_factor * modulus / width;
+        largest_face = std::max(largest_face, cell->face(f)->diameter());
+        if (face.search)
+          {
+            searched.push_back(faces.size());
+            narrowest = std::min(narrowest, width);
+          }
+        faces.push_back(face);
+      };
       for (const auto &cell : model.space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f : GeometryInfo<dim>::face_indices())
             if (cell->face(f)->at_boundary())
               {
                 const types::boundary_id id = cell->face(f)->boundary_id();
-                SurfaceFace              face;
-                face.search   = contains(parameters.surfaces, id);
-                face.impactor = parameters.impactor_radius > 0. &&
-                                contains(parameters.impactor_surfaces, id);
-                if (!face.search && !face.impactor)
-                  continue;
-                face.cell     = cell;
-                face.face_no  = f;
-                face.boundary = id;
-                for (unsigned int v = 0;
-                     v < GeometryInfo<dim>::vertices_per_face;
-                     ++v)
-                  {
-                    const unsigned int cv =
-                      GeometryInfo<dim>::face_to_cell_vertices(f, v);
-                    face.unit_vertices.push_back(
-                      GeometryInfo<dim>::unit_cell_vertex(cv));
-                    face.vertices.push_back(cell->vertex(cv));
-                  }
-                // Vertex order with the outward normal (as
-                // ContactFace::orient()).
-                const geometry::ContactFace<dim> plain(0, 0, face.vertices);
-                if (plain.normal(plain.reference_center()) *
-                      (cell->face(f)->center() - cell->center()) <
-                    0.)
-                  {
-                    const unsigned int a = (dim == 2 ? 0 : 1),
-                                       b = (dim == 2 ? 1 : 2);
-                    std::swap(face.unit_vertices[a], face.unit_vertices[b]);
-                    std::swap(face.vertices[a], face.vertices[b]);
-                    face.shapes = shape_table(face, true);
-                  }
-                else
-                  face.shapes = shape_table(face, false);
-                const double width = cell->measure() / cell->face(f)->measure();
-                face.penalty = parameters.penalty_factor * modulus / width;
-                largest_face =
-                  std::max(largest_face, cell->face(f)->diameter());
-                if (face.search)
-                  {
-                    searched.push_back(faces.size());
-                    narrowest = std::min(narrowest, width);
-                  }
-                faces.push_back(face);
+                const bool search_face      = contains(parameters.surfaces, id);
+                const bool impactor_face =
+                  parameters.impactor_radius > 0. &&
+                  contains(parameters.impactor_surfaces, id);
+                if (search_face || impactor_face)
+                  add_face(cell, f, id, search_face, impactor_face);
               }
+      add_opened_faces(add_face);
       // The faces of the search share one penalty, from the narrowest of
       // their cells (all ranks): the two passes of a pair then give equal
       // and opposite forces also where the meshes differ.
       narrowest = Utilities::MPI::min(narrowest, model.comm);
       for (const unsigned int k : searched)
         faces[k].penalty = parameters.penalty_factor * modulus / narrowest;
-      if (!searched.empty() || !parameters.surfaces.empty())
+      if (!searched.empty() || !parameters.surfaces.empty() ||
+          parameters.opened_faces)
         {
           typename geometry::ContactSearch<dim>::AdditionalData data;
           data.safety_fraction = parameters.safety_fraction;
@@ -164,8 +171,92 @@ namespace plyfrac
           search = std::make_unique<geometry::ContactSearch<dim>>(model.comm,
                                                                   buffer,
                                                                   data);
+          if (parameters.opened_faces)
+            search->set_exclusion([this](const geometry::ContactFace<dim> &a,
+                                         const geometry::ContactFace<dim> &b) {
+              return excluded(a, b);
+            });
         }
       current.clear();
+    }
+
+
+
+    template <int dim>
+    template <typename AddFace>
+    void
+    SurfaceContact<dim>::add_opened_faces(const AddFace &add_face)
+    {
+      opened_neighbors.clear();
+      n_opened = 0;
+      if (!parameters.opened_faces)
+        return;
+      n_opened                              = model.n_opened_faces();
+      const std::vector<unsigned int> masks = model.opened_face_masks();
+      const auto                      vertex_cells =
+        GridTools::vertex_to_cell_map(model.triangulation);
+      for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && masks[cell->active_cell_index()] != 0)
+          for (const unsigned int f : GeometryInfo<dim>::face_indices())
+            if (masks[cell->active_cell_index()] & (1u << f))
+              {
+                add_face(
+                  cell, f, opened_face_id + cell->material_id(), true, false);
+                OpenedNeighbors &info =
+                  opened_neighbors[face_id(cell->global_active_cell_index(),
+                                           f)];
+                for (const unsigned int v : cell->vertex_indices())
+                  for (const auto &other : vertex_cells[cell->vertex_index(v)])
+                    info.cells.insert(other->global_active_cell_index());
+                // The other side(s) of the face itself.
+                const auto neighbor = cell->neighbor(f);
+                if (neighbor->has_children())
+                  for (unsigned int sf = 0; sf < cell->face(f)->n_children();
+                       ++sf)
+                    info.partners.insert(
+                      face_id(cell->neighbor_child_on_subface(f, sf)
+                                ->global_active_cell_index(),
+                              cell->neighbor_of_neighbor(f)));
+                else
+                  info.partners.insert(
+                    face_id(neighbor->global_active_cell_index(),
+                            cell->neighbor_is_coarser(f)
+                              ? cell->neighbor_of_coarser_neighbor(f).first
+                              : cell->neighbor_of_neighbor(f)));
+              }
+    }
+
+
+
+    template <int dim>
+    bool
+    SurfaceContact<dim>::excluded(const geometry::ContactFace<dim> &local,
+                                  const geometry::ContactFace<dim> &other) const
+    {
+      const bool local_opened = is_opened(local.body),
+                 other_opened = is_opened(other.body);
+      if (local_opened && other_opened)
+        {
+          const OpenedNeighbors &info = opened_neighbors.at(local.id);
+          if (info.partners.count(other.id) != 0)
+            return false;
+          return info.cells.count(other.id / (2 * dim)) != 0;
+        }
+      // An opened face meets every contact surface; those meet the other
+      // surface ids.
+      return !local_opened && !other_opened && local.body == other.body;
+    }
+
+
+
+    template <int dim>
+    bool
+    SurfaceContact<dim>::update_opened_faces()
+    {
+      if (!parameters.opened_faces || model.n_opened_faces() == n_opened)
+        return false;
+      reinit();
+      return true;
     }
 
 
@@ -184,7 +275,7 @@ namespace plyfrac
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
           x[v][shapes.component[i]] += values[i] * shapes.at_vertices[v][i];
       const geometry::FaceId id =
-        face.cell->global_active_cell_index() * 2 * dim + face.face_no;
+        face_id(face.cell->global_active_cell_index(), face.face_no);
       return geometry::ContactFace<dim>(id, face.boundary, x);
     }
 
@@ -307,6 +398,12 @@ namespace plyfrac
       std::map<types::boundary_id, Tensor<1, dim>> surface_force;
       for (const types::boundary_id id : parameters.surfaces)
         surface_force[id] = Tensor<1, dim>();
+      // The same keys on every rank (their sums are collective).
+      if (parameters.opened_faces)
+        for (unsigned int k = 0;
+             k < model.parameters.geometry.laminate.plies.size();
+             ++k)
+          surface_force[opened_face_id + k] = Tensor<1, dim>();
       Tensor<1, dim> impactor_force;
 
       std::vector<types::global_dof_index> dofs;

@@ -427,7 +427,8 @@ namespace plyfrac
                                    update_normal_vectors);
           side.reinit(tied.cell, tied.face_no);
           FaceHistory record;
-          const bool  precracked = parameters.discrete.in_initial_crack(
+          record.tied           = true;
+          const bool precracked = parameters.discrete.in_initial_crack(
             tied.cell->face(tied.face_no)->center());
           record.committed.assign(side.n_quadrature_points,
                                   precracked
@@ -567,23 +568,18 @@ namespace plyfrac
               const bool inelastic_face =
                 inelastic[plies[tied.cell->material_id()].material] ||
                 inelastic[plies[tie.partner_ply].material];
-              if (inelastic_face && penalty_only_inelastic_faces)
-                {
-                  point.symmetry_weight    = 0.;
-                  point.consistency_weight = 0.;
-                }
-              else if (inelastic_face && (update_states || want_matrix))
-                {
-                  if (!secant_face_symmetry)
-                    point.symmetry_weight = 0.;
-                  else if (cell_symmetry_weight.size() ==
-                           triangulation.n_active_cells())
-                    {
-                      const double w        = cell_symmetry_weight[cell_index];
-                      point.symmetry_weight = w;
-                      point.consistency_weight = std::min(1., 2. * w);
-                    }
-                }
+              const bool secant_known =
+                cell_symmetry_weight.size() == triangulation.n_active_cells();
+              const FaceTermWeights weights =
+                face_term_weights(inelastic_face,
+                                  penalty_only_inelastic_faces,
+                                  update_states || want_matrix,
+                                  secant_face_symmetry,
+                                  secant_known
+                                    ? cell_symmetry_weight[cell_index]
+                                    : -1.);
+              point.symmetry_weight    = weights.symmetry;
+              point.consistency_weight = weights.consistency;
               if (f)
                 local_f.reinit(n);
               if (want_matrix)
@@ -635,18 +631,9 @@ namespace plyfrac
               const material::InterfaceState &state = record.committed[q];
               if (state.status != material::InterfaceStatus::softening)
                 continue;
-              const TiePoint      &tie    = tied.points[q];
-              const Tensor<1, dim> normal = record.normal[q];
-              Eigen::Vector3d      n3     = Eigen::Vector3d::Zero();
-              for (unsigned int d = 0; d < dim; ++d)
-                n3[d] = normal[d];
-              const Eigen::Vector3d global =
-                material::interface_frame(n3, dim).transpose() *
-                (state.jump - interlaminar_law->origin(state));
-              Tensor<1, dim> m = normal;
-              if (global.norm() > 0.)
-                for (unsigned int d = 0; d < dim; ++d)
-                  m[d] = global[d] / global.norm();
+              const TiePoint      &tie = tied.points[q];
+              const Tensor<1, dim> m =
+                opening_direction(record.normal[q], state, *interlaminar_law);
               const double weight = record.area[q];
               area += weight;
               range += weight * (state.final_opening - state.onset_opening);

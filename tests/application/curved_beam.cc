@@ -366,7 +366,9 @@ namespace
     solver::VectorType displacement;
   };
 
-  void
+  /// Runs the case and checks it; returns the largest cell-mean |sigma_r|
+  /// (MPa).
+  double
   check_radial_stress(const LayeredCurvedBeam &exact,
                       const std::string       &name,
                       const std::string       &geometry,
@@ -421,6 +423,7 @@ namespace
                 0.,
                 0.02,
                 2);
+    return largest;
   }
 } // namespace
 
@@ -465,19 +468,26 @@ main(int argc, char **argv)
     exact, "finite elements", bend_geometry, traction.str(), false, 16 * 12);
   check_radial_stress(
     exact, "discrete elements", bend_geometry, traction.str(), true, 16 * 12);
-  check_radial_stress(exact,
-                      "Gmsh mesh, polar frame, finite elements",
-                      tied_geometry(false),
-                      traction.str(),
-                      false,
-                      16 * 12);
+  const double single =
+    check_radial_stress(exact,
+                        "Gmsh mesh, polar frame, finite elements",
+                        tied_geometry(false),
+                        traction.str(),
+                        false,
+                        16 * 12);
   // Two concentric meshes tied at r = 11 mm (issue 5, item 2): 16 x 4
   // inner and 9 x 8 outer cells in the middle third.
-  check_radial_stress(exact,
-                      "tied meshes, finite elements",
-                      tied_geometry(),
-                      traction.str(),
-                      false,
-                      16 * 4 + 9 * 8);
+  const double tied = check_radial_stress(exact,
+                                          "tied meshes, finite elements",
+                                          tied_geometry(),
+                                          traction.str(),
+                                          false,
+                                          16 * 4 + 9 * 8);
+  check_relative("tied meshes: largest cell-mean |sigma_r| (MPa; reference: "
+                 "the single Gmsh mesh)",
+                 tied,
+                 single,
+                 0.02,
+                 4);
   return failures();
 }

@@ -24,6 +24,8 @@ namespace plyfrac
       /// Boundary ids of the contact surfaces; faces of the same id never
       /// pair with each other. Empty = no surface contact.
       std::vector<dealii::types::boundary_id> surfaces;
+      /// Whether the opened DE faces join the contact search.
+      bool opened_faces = false;
       /// Tied pairs of boundary ids: each Gauss point of a face of one id
       /// is bonded, for the whole run, to the closest point of the other
       /// id's surface found at t = 0 (independently meshed bodies).
@@ -57,7 +59,7 @@ namespace plyfrac
       bool
       active() const
       {
-        return !surfaces.empty() || impactor_radius > 0.;
+        return !surfaces.empty() || opened_faces || impactor_radius > 0.;
       }
 
       static void

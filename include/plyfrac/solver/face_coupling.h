@@ -1,8 +1,12 @@
 #ifndef plyfrac_solver_face_coupling_h
 #define plyfrac_solver_face_coupling_h
 
+#include <plyfrac/material/interface_law.h>
+
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
+
+#include <algorithm>
 
 namespace plyfrac
 {
@@ -36,6 +40,80 @@ namespace plyfrac
     width_across(const Iterator &cell, const unsigned int f)
     {
       return cell->measure() / cell->face(f)->measure();
+    }
+
+
+
+    /// Weights of the symmetry term and of the consistency flux of a
+    /// coupled face (SolidModel::use_secant_face_symmetry()).
+    struct FaceTermWeights
+    {
+      double symmetry    = 1.;
+      double consistency = 1.;
+    };
+
+
+
+    /**
+     * The weights of a face next to an inelastic ply (@p inelastic_face;
+     * else 1 and 1): both 0 with @p penalty_only (the stable-step estimate
+     * of explicit runs); in the residual and tangent (@p evaluating), the
+     * symmetry term dropped (implicit), or with @p secant the symmetry
+     * term scaled by the secant ratio @p w of the cells and the
+     * consistency flux by min(1, 2 w) (explicit; @p w < 0: not known yet,
+     * both 1).
+     */
+    inline FaceTermWeights
+    face_term_weights(const bool   inelastic_face,
+                      const bool   penalty_only,
+                      const bool   evaluating,
+                      const bool   secant,
+                      const double w)
+    {
+      FaceTermWeights weights;
+      if (!inelastic_face)
+        return weights;
+      if (penalty_only)
+        {
+          weights.symmetry    = 0.;
+          weights.consistency = 0.;
+        }
+      else if (evaluating && !secant)
+        weights.symmetry = 0.;
+      else if (evaluating && w >= 0.)
+        {
+          weights.symmetry    = w;
+          weights.consistency = std::min(1., 2. * w);
+        }
+      return weights;
+    }
+
+
+
+    /**
+     * Unit direction (global frame) of the committed opening of a
+     * softening interface point with unit normal @p normal: its jump from
+     * the law's origin (at onset K^-1 t0, well defined where the jump is
+     * still at the level of the intact coupling), or the normal if that is
+     * zero. Path following by crack opening measures the opening along it.
+     */
+    template <int dim>
+    dealii::Tensor<1, dim>
+    opening_direction(const dealii::Tensor<1, dim>   &normal,
+                      const material::InterfaceState &state,
+                      const material::InterfaceLaw   &law)
+    {
+      Eigen::Vector3d n3 = Eigen::Vector3d::Zero();
+      for (unsigned int d = 0; d < dim; ++d)
+        n3[d] = normal[d];
+      const Eigen::Vector3d global =
+        material::interface_frame(n3, dim).transpose() *
+        (state.jump - law.origin(state));
+      dealii::Tensor<1, dim> m = normal;
+      if (global.norm() > 0.)
+        for (unsigned int d = 0; d < dim; ++d)
+          m[d] = global[d] / global.norm();
+      return m;
     }
   } // namespace solver
 } // namespace plyfrac

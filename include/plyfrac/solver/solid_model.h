@@ -482,6 +482,21 @@ namespace plyfrac
       process_zone_strain(VectorType &c, double *strain_scale = nullptr) const;
 
       /// True if some cells carry FE_DGQ (a DE region exists).
+      /**
+       * Per active cell: bit f set if face f of the (locally owned) cell is
+       * an opened DE face, a crack face or an interlaminar face all of
+       * whose points have failed in the committed state (tied faces are
+       * not). Both sides of such a face have the bit. Entries of other
+       * cells are unspecified. Collective.
+       */
+      std::vector<unsigned int>
+      opened_face_masks() const;
+
+      /// Number of opened DE faces (see opened_face_masks()), counted once
+      /// per face, over all ranks. Collective.
+      std::uint64_t
+      n_opened_faces() const;
+
       /// Tied Gauss points (Contact/Tied surfaces) over all ranks.
       std::uint64_t
       n_tied_points() const
@@ -575,6 +590,12 @@ namespace plyfrac
         /// An intra-ply face opened by a crack (open_cracked_faces()): its
         /// points start failed and follow crack_law.
         bool crack = false;
+        /// A tied face (setup_ties()), not a face the cells share.
+        bool tied = false;
+        /// Open in the committed state (a crack face, or all points
+        /// failed; not tied): with Contact/Opened DE faces its contact
+        /// comes from the search, not from its law.
+        bool open = false;
       };
       /// Keyed by (active cell index, face number) of the canonical side.
       mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>

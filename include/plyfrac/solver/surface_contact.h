@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -113,6 +114,27 @@ namespace plyfrac
         return stats;
       }
 
+      /**
+       * With Contact/Opened DE faces: if the number of opened DE faces
+       * changed since the last reinit(), reinit() (the new faces join the
+       * search; friction anchors start again) and return true (the caller
+       * then renews the stable time step). Collective.
+       */
+      bool
+      update_opened_faces();
+
+      /// The opened DE faces of ply k appear under the boundary id
+      /// opened_face_id + k (in the statistics' forces).
+      static constexpr dealii::types::boundary_id opened_face_id = 200;
+
+      /// Whether @p body is that of an opened DE face.
+      static bool
+      is_opened(const std::uint64_t body)
+      {
+        return body >= opened_face_id &&
+               body < dealii::numbers::internal_face_boundary_id;
+      }
+
     private:
       /// Shape values of one element at the vertices and the sample points
       /// of one of its faces (in ContactFace order), computed once per
@@ -143,6 +165,40 @@ namespace plyfrac
         bool   impactor;
         bool   search;
       };
+
+      /// Globally unique id of face @p f of the cell with global active
+      /// index @p cell.
+      static geometry::FaceId
+      face_id(const dealii::types::global_cell_index cell, const unsigned int f)
+      {
+        return cell * 2 * dim + f;
+      }
+
+      /// Of an opened face: the cells that share a vertex with its cell
+      /// (global active indices), and the faces on its other side.
+      struct OpenedNeighbors
+      {
+        std::set<dealii::types::global_cell_index> cells;
+        std::set<geometry::FaceId>                 partners;
+      };
+      /// By face id, for the locally owned opened faces.
+      std::map<geometry::FaceId, OpenedNeighbors> opened_neighbors;
+      /// Opened faces at the last reinit(), all ranks.
+      std::uint64_t n_opened = 0;
+
+      /// Add the opened DE faces of the locally owned cells with
+      /// @p add_face(cell, face, id, search, impactor). Collective.
+      template <typename AddFace>
+      void
+      add_opened_faces(const AddFace &add_face);
+
+      /// The search's exclusion with opened faces: two opened faces meet
+      /// unless their cells share a vertex (the two sides of one face do
+      /// meet); an opened face meets every contact surface; contact
+      /// surfaces meet other ids.
+      bool
+      excluded(const geometry::ContactFace<dim> &local,
+               const geometry::ContactFace<dim> &other) const;
 
       /// Stick state of one sample point against one partner face.
       struct Anchor
