@@ -1810,8 +1810,11 @@ namespace plyfrac
           ProbeLocation location;
           try
             {
+              // One mapping (the collection's are alike): the hp variant
+              // asks artificial cells for their element, which only owned
+              // and ghost cells know (a Debug assertion on 2 ranks).
               const auto found =
-                GridTools::find_active_cell_around_point(space->mapping,
+                GridTools::find_active_cell_around_point(space->mapping[0],
                                                          space->dof_handler,
                                                          p);
               if (found.first.state() == IteratorState::valid &&
