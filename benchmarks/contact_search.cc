@@ -9,7 +9,7 @@
 // Usage: [mpirun -np 2] benchmark_contact_search [largest N, default 1e6]
 // (as root: OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
 
-#include <plyfrac/geometry/contact_search.h>
+#include <plyfrac/contact/contact_search.h>
 
 #include <deal.II/base/mpi.h>
 

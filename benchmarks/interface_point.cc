@@ -4,7 +4,7 @@
 // and contact after failure in stick and in slip.
 // Usage: benchmark_interface_point [n_updates]   (default 1000000)
 
-#include <plyfrac/material/interface_law.h>
+#include <plyfrac/interface/interface_law.h>
 
 #include <chrono>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-using namespace plyfrac::material;
+using namespace plyfrac::interface;
 
 namespace
 {

@@ -117,7 +117,7 @@ namespace plyfrac
                         "(the seed's law: penalty springs Kn, Ks up to onset). "
                         "After failure: penalty contact and Coulomb "
                         "friction, never re-bonding.");
-      const material::InterfaceParameters                            d;
+      const interface::InterfaceParameters                            d;
       const std::pair<const char *, std::pair<double, const char *>> entries[] =
         {{"Normal strength", {d.normal_strength, "MPa"}},
          {"Shear strength", {d.shear_strength, "MPa"}},

@@ -103,7 +103,7 @@ namespace plyfrac
               f.normal_traction += a * s.traction[0];
               f.status =
                 std::max(f.status, static_cast<unsigned int>(s.status));
-              if (s.failed() && s.contact == material::ContactStatus::open)
+              if (s.failed() && s.contact == interface::ContactStatus::open)
                 f.open = 1;
             }
           f.area = total;

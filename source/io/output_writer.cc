@@ -276,7 +276,7 @@ namespace plyfrac
       // points that have passed their onset.
       std::vector<double> rows;
       for (const auto &p : model.interface_points())
-        if (!p.crack && p.state.status != material::InterfaceStatus::bonded)
+        if (!p.crack && p.state.status != interface::InterfaceStatus::bonded)
           {
             for (unsigned int d = 0; d < dim; ++d)
               rows.push_back(p.location[d]);

@@ -107,7 +107,7 @@ namespace plyfrac
         material::MaterialParameters::declare_parameters(prm, names);
         solver::LoadingParameters<3>::declare_parameters(prm);
         solver::SolverParameters::declare_parameters(prm);
-        solver::ContactParameters<3>::declare_parameters(prm);
+        contact::ContactParameters<3>::declare_parameters(prm);
         discretization::DiscreteRegionParameters::declare_parameters(prm);
       }
 

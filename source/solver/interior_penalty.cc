@@ -1,7 +1,7 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/interface_values.h>
-#include <plyfrac/solver/face_coupling.h>
-#include <plyfrac/solver/face_history_transfer.h>
+#include <plyfrac/interface/face_point_kernel.h>
+#include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/lac/full_matrix.h>
@@ -38,7 +38,7 @@ namespace plyfrac
     template <int dim>
     void
     SolidModel<dim>::rebuild_face_history(
-      const FaceHistoryTransfer<dim> &transfer)
+      const interface::FaceHistoryTransfer<dim> &transfer)
     {
       face_history.clear();
       discretization::InterfaceValues<dim> face(*space,
@@ -65,8 +65,8 @@ namespace plyfrac
               // The old points of this face lie in its plane, the opposite
               // faces of its cells at least a cell width away.
               const double tolerance =
-                0.25 * std::min(width_across(cell, f_no),
-                                width_across(neighbor, neighbor_face));
+                0.25 * std::min(interface::width_across(cell, f_no),
+                                interface::width_across(neighbor, neighbor_face));
               const double radius = 2. * cell->face(f_no)->diameter();
               FaceHistory  record;
               record.crack           = same_ply;
@@ -160,13 +160,13 @@ namespace plyfrac
               j3[d] = -p.jump_u[d];
               t3[d] = intact[d];
             }
-          const Eigen::Matrix3d    R = material::interface_frame(n3, dim);
-          material::InterfaceState scratch;
+          const Eigen::Matrix3d    R = interface::interface_frame(n3, dim);
+          interface::InterfaceState scratch;
           // Onset is deferred to the converged state
           // (commit_material_state()).
-          material::InterfaceState &state =
+          interface::InterfaceState &state =
             update_states ? record->trial[q] : scratch;
-          const material::InterfaceResponse r =
+          const interface::InterfaceResponse r =
             face_law(*record).update_with_onset_check(
               R * j3,
               R * t3,
@@ -174,15 +174,15 @@ namespace plyfrac
               state,
               true,
               branches_held ? record->held[q]
-                            : material::SofteningBranch::automatic);
+                            : interface::SofteningBranch::automatic);
           // Full damage reached by a Newton iterate sticks for the rest of
           // the step (the active-set check undoes it if the converged jump
           // is short of it): Newton otherwise crossed the kink at lambda_f
           // back and forth and crept with the line search.
           if (update_states && branches_held &&
-              record->held[q] == material::SofteningBranch::loading &&
-              r.branch == material::SofteningBranch::failure)
-            record->held[q] = material::SofteningBranch::failure;
+              record->held[q] == interface::SofteningBranch::loading &&
+              r.branch == interface::SofteningBranch::failure)
+            record->held[q] = interface::SofteningBranch::failure;
           if (r.active)
             {
               const Eigen::Vector3d t  = R.transpose() * r.traction;
@@ -295,8 +295,8 @@ namespace plyfrac
                 &cell_stiffness[neighbor->active_cell_index()]};
               const unsigned int neighbor_face =
                 face_number_on_neighbor(cell, f_no);
-              const double h = std::min(width_across(cell, f_no),
-                                        width_across(neighbor, neighbor_face));
+              const double h = std::min(interface::width_across(cell, f_no),
+                                        interface::width_across(neighbor, neighbor_face));
               // The residual of internal_force() (update_states) uses the
               // material stress in the consistency flux: the sides' mean
               // plastic correction is removed (its derivative enters the
@@ -320,7 +320,7 @@ namespace plyfrac
               // while elastic).
               const bool secant_known =
                 cell_symmetry_weight.size() == triangulation.n_active_cells();
-              const FaceTermWeights weights = face_term_weights(
+              const interface::FaceTermWeights weights = interface::face_term_weights(
                 inelastic_face,
                 penalty_only_inelastic_faces,
                 update_states || want_matrix,
@@ -389,8 +389,8 @@ namespace plyfrac
                   const Tensor<1, dim> normal = s0.normal_vector(q);
                   const double         JxW    = s0.JxW(q) * thickness_scale();
                   const Tensor<2, dim> A =
-                    0.5 * (acoustic_tensor(*C[0], normal) +
-                           acoustic_tensor(*C[1], normal));
+                    0.5 * (interface::acoustic_tensor(*C[0], normal) +
+                           interface::acoustic_tensor(*C[1], normal));
                   Tensor<1, dim> jump_u, traction_u;
                   for (unsigned int i = 0; i < n; ++i)
                     {
@@ -474,7 +474,7 @@ namespace plyfrac
               bool any = false;
               for (const auto &state : history.committed)
                 any =
-                  any || state.status == material::InterfaceStatus::softening;
+                  any || state.status == interface::InterfaceStatus::softening;
               if (!any)
                 continue;
               face.reinit(cell, f_no);
@@ -483,11 +483,11 @@ namespace plyfrac
               local_c.reinit(n);
               for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
                 {
-                  const material::InterfaceState &state = history.committed[q];
-                  if (state.status != material::InterfaceStatus::softening)
+                  const interface::InterfaceState &state = history.committed[q];
+                  if (state.status != interface::InterfaceStatus::softening)
                     continue;
                   const Tensor<1, dim> m =
-                    opening_direction(s0.normal_vector(q),
+                    interface::opening_direction(s0.normal_vector(q),
                                       state,
                                       *interlaminar_law);
                   const double weight = history.area[q];
@@ -546,7 +546,7 @@ namespace plyfrac
             local[0] += 1.;
             if (face.second.crack)
               local[3] += face.second.area[q];
-            else if (state.status != material::InterfaceStatus::bonded)
+            else if (state.status != interface::InterfaceStatus::bonded)
               local[1] += face.second.area[q];
             // Extrinsic laws book the energy of a fictitious penalty spring
             // at onset (onset_energy) that the intact coupling never
@@ -586,9 +586,9 @@ namespace plyfrac
     template std::array<double, 4>
     SolidModel<3>::interface_statistics() const;
     template void
-    SolidModel<2>::rebuild_face_history(const FaceHistoryTransfer<2> &);
+    SolidModel<2>::rebuild_face_history(const interface::FaceHistoryTransfer<2> &);
     template void
-    SolidModel<3>::rebuild_face_history(const FaceHistoryTransfer<3> &);
+    SolidModel<3>::rebuild_face_history(const interface::FaceHistoryTransfer<3> &);
     template unsigned int
     SolidModel<2>::face_number_on_neighbor(
       const DoFHandler<2>::active_cell_iterator &,

@@ -2,7 +2,7 @@
 #include <plyfrac/geometry/mesh_builder.h>
 #include <plyfrac/material/frame_rotation.h>
 #include <plyfrac/material/plane_reduction.h>
-#include <plyfrac/solver/face_history_transfer.h>
+#include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/base/mpi.h>
@@ -36,9 +36,9 @@ namespace plyfrac
                 const material::PlaneAssumption assumption)
       {
         if (dim == 2)
-          return tensor_from_voigt<dim>(
+          return material::tensor_from_voigt<dim>(
             material::reduce_to_plane(C, assumption));
-        return tensor_from_voigt<dim>(C);
+        return material::tensor_from_voigt<dim>(C);
       }
 
       /// sqrt(2/3 e:e) of a Voigt strain with engineering shear.
@@ -158,15 +158,15 @@ namespace plyfrac
       interlaminar_law.reset();
       if (has_discrete_region() &&
           parameters.discrete.interlaminar_law != "intact")
-        interlaminar_law = material::create_interface_law(
-          material::interface_law_type_from_name(
+        interlaminar_law = interface::create_interface_law(
+          interface::interface_law_type_from_name(
             parameters.discrete.interlaminar_law),
           parameters.discrete.interface);
       crack_law.reset();
       crack_face_masks.clear();
       if (has_discrete_region() && parameters.discrete.open_cracked_faces)
         crack_law =
-          material::create_interface_law(material::InterfaceLawType::brittle,
+          interface::create_interface_law(interface::InterfaceLawType::brittle,
                                          parameters.discrete.interface);
       if (has_discrete_region())
         space->is_discrete =
@@ -297,7 +297,7 @@ namespace plyfrac
       point_rotation.assign(has_material_history()
                               ? triangulation.n_active_cells() * n_q_points
                               : 0,
-                            PointFrame());
+                            material::PointFrame());
       hp::FEValues<dim> hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
@@ -318,7 +318,7 @@ namespace plyfrac
                                            values.quadrature_point(q));
                 point_frame[base + q] = R;
                 if (has_material_history())
-                  point_rotation[base + q] = PointFrame(to_eigen(R));
+                  point_rotation[base + q] = material::PointFrame(to_eigen(R));
                 point_stiffness[base + q] =
                   to_tensor<dim>(material::rotate_stiffness_to_global(
                                    ply_stiffness[ply.material], to_eigen(R)),
@@ -615,7 +615,7 @@ namespace plyfrac
       const material::MaterialState &old_state =
         history.committed_state(cell_index, q);
       const auto evaluate = [&](const double h) {
-        return evaluate_material_point<dim>(
+        return material::evaluate_material_point<dim>(
           *models[material_index],
           parameters.materials[material_index].crack_direction,
           point_rotation[k],
@@ -633,7 +633,7 @@ namespace plyfrac
       const double       h = old_state.band_width > 0. ? old_state.band_width
                              : frozen > 0.             ? frozen
                                                        : cell_size[cell_index];
-      PointResponse<dim> r = evaluate(h);
+      material::PointResponse<dim> r = evaluate(h);
       if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
           frozen > 0.)
         new_state.band_width = frozen;
@@ -948,7 +948,7 @@ namespace plyfrac
             !record.tied &&
             (record.crack || std::all_of(record.committed.begin(),
                                          record.committed.end(),
-                                         [](const material::InterfaceState &s) {
+                                         [](const interface::InterfaceState &s) {
                                            return s.failed();
                                          }));
         }
@@ -985,9 +985,9 @@ namespace plyfrac
       record.changes.assign(record.committed.size(), 0);
       for (unsigned int q = 0; q < record.committed.size(); ++q)
         record.held[q] =
-          (record.committed[q].status == material::InterfaceStatus::softening
+          (record.committed[q].status == interface::InterfaceStatus::softening
              ? record.committed[q].branch
-             : material::SofteningBranch::automatic);
+             : interface::SofteningBranch::automatic);
     }
 
 
@@ -1022,7 +1022,7 @@ namespace plyfrac
               {
                 if (record.changes[q] == frozen)
                   continue;
-                material::SofteningBranch law_choice =
+                interface::SofteningBranch law_choice =
                   face_law(record).branch_of(record.trial[q].jump,
                                              record.committed[q],
                                              record.held[q],
@@ -1032,7 +1032,7 @@ namespace plyfrac
                 if (++record.changes[q] > max_changes)
                   {
                     record.changes[q] = frozen;
-                    law_choice        = material::SofteningBranch::unloading;
+                    law_choice        = interface::SofteningBranch::unloading;
                     if (debug)
                       std::cerr << "  interface point at " << record.location[q]
                                 << " held on unloading for this step"
@@ -1115,12 +1115,12 @@ namespace plyfrac
       if (has_material_history())
         history.prepare_for_refinement(triangulation);
       // Interface points go with the canonical cell of their face.
-      FaceHistoryTransfer<dim> face_transfer;
+      interface::FaceHistoryTransfer<dim> face_transfer;
       const bool               move_faces =
         Utilities::MPI::logical_or(!face_history.empty(), comm);
       if (move_faces)
         {
-          std::vector<std::vector<typename FaceHistoryTransfer<dim>::FacePoint>>
+          std::vector<std::vector<typename interface::FaceHistoryTransfer<dim>::FacePoint>>
             points(triangulation.n_active_cells());
           for (const auto &face : face_history)
             for (unsigned int q = 0; q < face.second.committed.size(); ++q)
@@ -2001,7 +2001,7 @@ namespace plyfrac
                     parameters.assumption,
                     Eigen::Vector3d(e[0][0], e[1][1], 2. * e[0][1]));
                 else
-                  eps = voigt_strain<dim>(e);
+                  eps = material::voigt_strain<dim>(e);
                 const material::Vector6 sigma = C * eps;
                 const material::Vector6 sigma_ply =
                   material::stress_to_global(R.transpose()) * sigma;

@@ -18,7 +18,7 @@ namespace plyfrac
     namespace
     {
       /// Bilinear (linear in 2-D) weights of the face vertices at xi, in the
-      /// lexicographic order of geometry::ContactFace.
+      /// lexicographic order of contact::ContactFace.
       template <int dim>
       std::array<double, GeometryInfo<dim>::vertices_per_face>
       vertex_weights(const Point<dim - 1> &xi)
@@ -116,7 +116,7 @@ namespace plyfrac
             face.vertices.push_back(cell->vertex(cv));
           }
         // Vertex order with the outward normal (as ContactFace::orient()).
-        const geometry::ContactFace<dim> plain(0, 0, face.vertices);
+        const contact::ContactFace<dim> plain(0, 0, face.vertices);
         if (plain.normal(plain.reference_center()) *
               (cell->face(f)->center() - cell->center()) <
             0.)
@@ -161,19 +161,19 @@ namespace plyfrac
       if (!searched.empty() || !parameters.surfaces.empty() ||
           parameters.opened_faces)
         {
-          typename geometry::ContactSearch<dim>::AdditionalData data;
+          typename contact::ContactSearch<dim>::AdditionalData data;
           data.safety_fraction = parameters.safety_fraction;
           data.both_sides      = true;
           const double buffer =
             parameters.buffer > 0.
               ? parameters.buffer
               : Utilities::MPI::max(largest_face, model.comm);
-          search = std::make_unique<geometry::ContactSearch<dim>>(model.comm,
+          search = std::make_unique<contact::ContactSearch<dim>>(model.comm,
                                                                   buffer,
                                                                   data);
           if (parameters.opened_faces)
-            search->set_exclusion([this](const geometry::ContactFace<dim> &a,
-                                         const geometry::ContactFace<dim> &b) {
+            search->set_exclusion([this](const contact::ContactFace<dim> &a,
+                                         const contact::ContactFace<dim> &b) {
               return excluded(a, b);
             });
         }
@@ -230,8 +230,8 @@ namespace plyfrac
 
     template <int dim>
     bool
-    SurfaceContact<dim>::excluded(const geometry::ContactFace<dim> &local,
-                                  const geometry::ContactFace<dim> &other) const
+    SurfaceContact<dim>::excluded(const contact::ContactFace<dim> &local,
+                                  const contact::ContactFace<dim> &other) const
     {
       const bool local_opened = is_opened(local.body),
                  other_opened = is_opened(other.body);
@@ -262,7 +262,7 @@ namespace plyfrac
 
 
     template <int dim>
-    geometry::ContactFace<dim>
+    contact::ContactFace<dim>
     SurfaceContact<dim>::deformed_face(const SurfaceFace &face,
                                        const VectorType  &u) const
     {
@@ -274,9 +274,9 @@ namespace plyfrac
       for (unsigned int v = 0; v < x.size(); ++v)
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
           x[v][shapes.component[i]] += values[i] * shapes.at_vertices[v][i];
-      const geometry::FaceId id =
+      const contact::FaceId id =
         face_id(face.cell->global_active_cell_index(), face.face_no);
-      return geometry::ContactFace<dim>(id, face.boundary, x);
+      return contact::ContactFace<dim>(id, face.boundary, x);
     }
 
 
@@ -334,7 +334,7 @@ namespace plyfrac
     template <int dim>
     std::vector<double>
     SurfaceContact<dim>::sample_weights(
-      const geometry::ContactFace<dim> &face) const
+      const contact::ContactFace<dim> &face) const
     {
       std::vector<double> w(sample_quadrature.size());
       for (unsigned int q = 0; q < w.size(); ++q)
@@ -442,7 +442,7 @@ namespace plyfrac
                 ++end;
               const unsigned int                local = pairs[begin].local_face;
               const SurfaceFace                &face  = faces[searched[local]];
-              const geometry::ContactFace<dim> &own   = current[local];
+              const contact::ContactFace<dim> &own   = current[local];
               const std::vector<double>         w     = sample_weights(own);
               const double                      eps   = face.penalty;
               const double eps_t = parameters.tangential_ratio * eps;
@@ -452,12 +452,12 @@ namespace plyfrac
                 {
                   const Point<dim> x = own.point(sample_quadrature.point(q));
                   // The nearest partner face the point penetrates.
-                  const geometry::ContactFace<dim> *partner = nullptr;
-                  geometry::Projection<dim>         best;
+                  const contact::ContactFace<dim> *partner = nullptr;
+                  contact::Projection<dim>         best;
                   for (std::size_t k = begin; k < end; ++k)
                     {
                       const auto &other = search->partner(pairs[k]);
-                      const auto  pr    = geometry::project_point(x, other);
+                      const auto  pr    = contact::project_point(x, other);
                       if (pr.inside && pr.gap < 0. &&
                           pr.distance < best.distance)
                         {
@@ -494,7 +494,7 @@ namespace plyfrac
                           // The anchor follows: g_T = -t / eps_t.
                           const Point<dim> moved = x + t / eps_t;
                           const auto       pr =
-                            geometry::project_point(moved, *partner);
+                            contact::project_point(moved, *partner);
                           dissipation +=
                             0.5 * limit * pr.point.distance(a) * w[q];
                           anchor.reference_point = pr.reference_point;
@@ -523,7 +523,7 @@ namespace plyfrac
             {
               if (!face.impactor)
                 continue;
-              const geometry::ContactFace<dim> own  = deformed_face(face, u);
+              const contact::ContactFace<dim> own  = deformed_face(face, u);
               BoundingBox<dim>                 box  = own.bounding_box();
               bool                             near = true;
               for (unsigned int d = 0; d < dim; ++d)
@@ -590,7 +590,7 @@ namespace plyfrac
         {
           const auto                      &fe = face.cell->get_fe();
           Vector<double>                   cell_k(fe.n_dofs_per_cell());
-          const geometry::ContactFace<dim> reference(0, 0, face.vertices);
+          const contact::ContactFace<dim> reference(0, 0, face.vertices);
           const std::vector<double>        w = sample_weights(reference);
           // A pair couples both faces' points: twice the own stiffness.
           const double scale = face.penalty * (face.search ? 2. * ratio : 1.);

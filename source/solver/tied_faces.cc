@@ -1,6 +1,6 @@
 #include <plyfrac/base/input_error.h>
-#include <plyfrac/geometry/contact_search.h>
-#include <plyfrac/solver/face_coupling.h>
+#include <plyfrac/contact/contact_search.h>
+#include <plyfrac/interface/face_point_kernel.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/base/geometry_info.h>
@@ -28,7 +28,7 @@ namespace plyfrac
       template <int dim>
       struct TieRequest
       {
-        geometry::FaceId face;
+        contact::FaceId face;
         double           x[dim];
         unsigned int     point;
 
@@ -157,7 +157,7 @@ namespace plyfrac
         }
 
       // The tied faces on the reference configuration.
-      std::vector<geometry::ContactFace<dim>> faces;
+      std::vector<contact::ContactFace<dim>> faces;
       std::map<types::global_cell_index,
                typename DoFHandler<dim>::active_cell_iterator>
         owned_cells;
@@ -173,7 +173,7 @@ namespace plyfrac
                      ++v)
                   vertices.push_back(cell->vertex(
                     GeometryInfo<dim>::face_to_cell_vertices(f, v)));
-                geometry::ContactFace<dim> face(
+                contact::ContactFace<dim> face(
                   cell->global_active_cell_index() * 2 * dim + f,
                   cell->face(f)->boundary_id(),
                   vertices);
@@ -181,13 +181,13 @@ namespace plyfrac
                 faces.push_back(face);
                 owned_cells[cell->global_active_cell_index()] = cell;
               }
-      typename geometry::ContactSearch<dim>::AdditionalData data;
+      typename contact::ContactSearch<dim>::AdditionalData data;
       data.both_sides                        = true;
       const double                 tolerance = parameters.contact.tie_tolerance;
-      geometry::ContactSearch<dim> search(
+      contact::ContactSearch<dim> search(
         comm, std::max(2. * tolerance, 1e-3 * largest), data);
-      search.set_exclusion([&tied_pairs](const geometry::ContactFace<dim> &a,
-                                         const geometry::ContactFace<dim> &b) {
+      search.set_exclusion([&tied_pairs](const contact::ContactFace<dim> &a,
+                                         const contact::ContactFace<dim> &b) {
         return !tied_pair(tied_pairs, a.body, b.body);
       });
       search.search(faces);
@@ -206,7 +206,7 @@ namespace plyfrac
           while (end < pairs.size() &&
                  pairs[end].local_face == pairs[begin].local_face)
             ++end;
-          const geometry::ContactFace<dim> &own =
+          const contact::ContactFace<dim> &own =
             faces[pairs[begin].local_face];
           if (side0_ids.count(own.body) == 0)
             {
@@ -230,12 +230,12 @@ namespace plyfrac
           for (unsigned int q = 0; q < side.n_quadrature_points; ++q)
             {
               const Point<dim>          x = side.quadrature_point(q);
-              geometry::Projection<dim> best;
+              contact::Projection<dim> best;
               std::size_t               partner = end;
               for (std::size_t k = begin; k < end; ++k)
                 {
                   const auto projection =
-                    geometry::project_point(x, search.partner(pairs[k]));
+                    contact::project_point(x, search.partner(pairs[k]));
                   if (projection.distance < best.distance)
                     {
                       best    = projection;
@@ -256,7 +256,7 @@ namespace plyfrac
                   point.strains.push_back(
                     side[displacement].symmetric_gradient(i, q));
                 }
-              point.h      = width_across(tied.cell, tied.face_no);
+              point.h      = interface::width_across(tied.cell, tied.face_no);
               point.normal = side.normal_vector(q);
               point.JxW    = side.JxW(q) * thickness_scale();
               TieRequest<dim> request;
@@ -275,7 +275,7 @@ namespace plyfrac
           begin = end;
         }
       // Points of side 0 faces without any partner face in the search.
-      std::set<geometry::FaceId> with_pairs;
+      std::set<contact::FaceId> with_pairs;
       for (const auto &pair : pairs)
         with_pairs.insert(pair.local_id);
       for (const auto &face : faces)
@@ -329,7 +329,7 @@ namespace plyfrac
                     values[displacement].symmetric_gradient(i, 0));
                 }
               answer.stiffness = cell_stiffness[cell->active_cell_index()];
-              answer.width     = width_across(cell, f);
+              answer.width     = interface::width_across(cell, f);
               answer.ply       = cell->material_id();
               answer.discrete  = space->discrete(cell);
               // The constraints of its DoFs and of their masters.
@@ -560,7 +560,7 @@ namespace plyfrac
               point.jump_u               = jump_u;
               point.traction_u           = traction_u;
               point.A =
-                0.5 * (acoustic_tensor(C0, unit) + acoustic_tensor(C1, unit));
+                0.5 * (interface::acoustic_tensor(C0, unit) + interface::acoustic_tensor(C1, unit));
               point.penalty = eta / tie.h;
               point.JxW     = tie.JxW;
               // Next to inelastic plies: as on DE faces (the tie's flux
@@ -570,8 +570,8 @@ namespace plyfrac
                 inelastic[plies[tie.partner_ply].material];
               const bool secant_known =
                 cell_symmetry_weight.size() == triangulation.n_active_cells();
-              const FaceTermWeights weights =
-                face_term_weights(inelastic_face,
+              const interface::FaceTermWeights weights =
+                interface::face_term_weights(inelastic_face,
                                   penalty_only_inelastic_faces,
                                   update_states || want_matrix,
                                   secant_face_symmetry,
@@ -628,12 +628,12 @@ namespace plyfrac
             face_history.at({tied.cell->active_cell_index(), tied.face_no});
           for (unsigned int q = 0; q < tied.points.size(); ++q)
             {
-              const material::InterfaceState &state = record.committed[q];
-              if (state.status != material::InterfaceStatus::softening)
+              const interface::InterfaceState &state = record.committed[q];
+              if (state.status != interface::InterfaceStatus::softening)
                 continue;
               const TiePoint      &tie = tied.points[q];
               const Tensor<1, dim> m =
-                opening_direction(record.normal[q], state, *interlaminar_law);
+                interface::opening_direction(record.normal[q], state, *interlaminar_law);
               const double weight = record.area[q];
               area += weight;
               range += weight * (state.final_opening - state.onset_opening);

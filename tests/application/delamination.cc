@@ -55,7 +55,7 @@ namespace
           onset_traction += p.area * p.state.onset_traction;
           area += p.area;
           softening =
-            softening && p.state.status == material::InterfaceStatus::softening;
+            softening && p.state.status == interface::InterfaceStatus::softening;
         }
       if (area > 0.)
         for (Eigen::Vector3d *x :

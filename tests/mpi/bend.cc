@@ -63,7 +63,7 @@ main(int argc, char **argv)
   // degrees, as a fingerprint of the set).
   double failed = 0., angles = 0.;
   for (const auto &p : model.interface_points())
-    if (p.state.status != material::InterfaceStatus::bonded)
+    if (p.state.status != interface::InterfaceStatus::bonded)
       {
         failed += 1.;
         angles += std::atan2(p.location[1], p.location[0]) * 180. / M_PI;

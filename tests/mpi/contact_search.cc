@@ -25,7 +25,7 @@
 //    projection is orthogonal to both tangents and no farther than the
 //    nearest of 10^6 sample points.
 // Printed counts do not depend on the number of ranks.
-#include <plyfrac/geometry/contact_search.h>
+#include <plyfrac/contact/contact_search.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>

@@ -48,7 +48,7 @@ namespace
     // Locations of the failed interface points, from every rank, sorted.
     std::vector<std::array<double, dim>> failed;
     for (const auto &p : model.interface_points())
-      if (p.state.status == material::InterfaceStatus::failed)
+      if (p.state.status == interface::InterfaceStatus::failed)
         {
           std::array<double, dim> x;
           for (unsigned int d = 0; d < dim; ++d)

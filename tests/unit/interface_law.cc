@@ -32,7 +32,7 @@
 //   also beyond it, both smooth there; a point held on failure still
 //   dissipates G_c in all.
 
-#include <plyfrac/material/interface_law.h>
+#include <plyfrac/interface/interface_law.h>
 
 #include <random>
 #include <sstream>
@@ -40,7 +40,7 @@
 #include "../tests.h"
 
 using namespace plyfrac_tests;
-using namespace plyfrac::material;
+using namespace plyfrac::interface;
 using Vec3 = Eigen::Vector3d;
 
 namespace

@@ -1,7 +1,7 @@
 #ifndef plyfrac_discretization_discrete_region_h
 #define plyfrac_discretization_discrete_region_h
 
-#include <plyfrac/material/interface_law.h>
+#include <plyfrac/interface/interface_law.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
@@ -84,7 +84,7 @@ namespace plyfrac
       in_initial_crack(const dealii::Point<dim> &center) const;
 
       /// Strengths (MPa), energies (N/mm), penalties (N/mm^3), friction.
-      material::InterfaceParameters interface;
+      interface::InterfaceParameters interface;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -5,7 +5,7 @@
 #include <plyfrac/geometry/geometry_parameters.h>
 #include <plyfrac/material/material_parameters.h>
 #include <plyfrac/material/plane_reduction.h>
-#include <plyfrac/solver/contact_parameters.h>
+#include <plyfrac/contact/contact_parameters.h>
 #include <plyfrac/solver/loading.h>
 
 #include <deal.II/base/point.h>
@@ -122,7 +122,7 @@ namespace plyfrac
       LoadingParameters<dim>                    loading;
       SolverParameters                          solver;
       discretization::DiscreteRegionParameters  discrete;
-      ContactParameters<dim>                    contact;
+      contact::ContactParameters<dim>           contact;
       unsigned int                              degree             = 1;
       unsigned int                              global_refinements = 0;
       /// Plies refined once more after the global refinements.

@@ -5,9 +5,9 @@
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/material_model.h>
-#include <plyfrac/solver/material_history.h>
+#include <plyfrac/discretization/material_history.h>
 #include <plyfrac/solver/model_parameters.h>
-#include <plyfrac/solver/point_material.h>
+#include <plyfrac/material/point_material.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
@@ -28,10 +28,14 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace interface
   {
     template <int dim>
     class FaceHistoryTransfer;
+  }
+
+  namespace solver
+  {
     using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
 
     /// Cell-averaged fields for output (one entry per active cell).
@@ -145,7 +149,7 @@ namespace plyfrac
 
       /**
        * Hold the softening interface points on a branch within a load step
-       * (material::SofteningBranch; static solver): from the next
+       * (interface::SofteningBranch; static solver): from the next
        * internal_force() on, a point that is softening in its committed
        * state keeps the branch of its last converged update until
        * update_held_branches() changes it. Off (the law's own choice at
@@ -442,7 +446,7 @@ namespace plyfrac
         bool crack;
         /// Converged state: status, damage, contact, local jump (mm; normal
         /// gap first, then slip), traction (MPa), energies (mJ/mm^2).
-        material::InterfaceState state;
+        interface::InterfaceState state;
       };
 
       /// The committed state of every locally owned interface point
@@ -579,9 +583,9 @@ namespace plyfrac
       /// stands for.
       struct FaceHistory
       {
-        std::vector<material::InterfaceState> committed, trial;
+        std::vector<interface::InterfaceState> committed, trial;
         /// Branch held in the current load step (hold_softening_branches()).
-        std::vector<material::SofteningBranch> held;
+        std::vector<interface::SofteningBranch> held;
         /// Branch changes of each point in the current step.
         std::vector<unsigned char>          changes;
         std::vector<double>                 area;
@@ -600,11 +604,11 @@ namespace plyfrac
       /// Keyed by (active cell index, face number) of the canonical side.
       mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>
                                                     face_history;
-      std::unique_ptr<const material::InterfaceLaw> interlaminar_law;
+      std::unique_ptr<const interface::InterfaceLaw> interlaminar_law;
       /// Contact and friction of opened crack faces (its failed state).
-      std::unique_ptr<const material::InterfaceLaw> crack_law;
+      std::unique_ptr<const interface::InterfaceLaw> crack_law;
       /// The law of a face with a history.
-      const material::InterfaceLaw &
+      const interface::InterfaceLaw &
       face_law(const FaceHistory &record) const
       {
         return record.crack ? *crack_law : *interlaminar_law;
@@ -796,11 +800,11 @@ namespace plyfrac
       /**
        * After a refinement: the records of the faces with a history, each
        * point with the state of the nearest old point of its face plane
-       * (FaceHistoryTransfer); intra-ply faces only where a crack had
+       * (interface::FaceHistoryTransfer); intra-ply faces only where a crack had
        * opened.
        */
       void
-      rebuild_face_history(const FaceHistoryTransfer<dim> &transfer);
+      rebuild_face_history(const interface::FaceHistoryTransfer<dim> &transfer);
       /// Number of the face of @p cell's neighbour across its face @p f.
       static unsigned int
       face_number_on_neighbor(
@@ -884,9 +888,9 @@ namespace plyfrac
       /// One model per ply material, and whether it has history.
       std::vector<std::shared_ptr<const material::MaterialModel>> models;
       std::vector<bool>                                           inelastic;
-      MaterialHistory<dim>                                        history;
+      discretization::MaterialHistory<dim>                                        history;
       /// Ply frames of the points of cells with history.
-      std::vector<PointFrame> point_rotation;
+      std::vector<material::PointFrame> point_rotation;
       /// Elastic stiffness at the centre of every owned and ghost cell, for
       /// the face terms.
       std::vector<dealii::SymmetricTensor<4, dim>> cell_stiffness;

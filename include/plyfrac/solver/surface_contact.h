@@ -1,7 +1,7 @@
 #ifndef plyfrac_solver_surface_contact_h
 #define plyfrac_solver_surface_contact_h
 
-#include <plyfrac/geometry/contact_search.h>
+#include <plyfrac/contact/contact_search.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <map>
@@ -44,7 +44,7 @@ namespace plyfrac
      * Surfaces and a rigid sphere; explicit dynamics.
      *
      * The faces take part at their current positions x = X + u at their
-     * vertices (bilinear faces); the global search (geometry::ContactSearch,
+     * vertices (bilinear faces); the global search (contact::ContactSearch,
      * pairs on both sides) pairs them, and is redone when a face has moved
      * by Safety fraction x Search buffer since the last search. Every face
      * pushes its own sample points (Gauss points, degree + 1 per direction)
@@ -168,7 +168,7 @@ namespace plyfrac
 
       /// Globally unique id of face @p f of the cell with global active
       /// index @p cell.
-      static geometry::FaceId
+      static contact::FaceId
       face_id(const dealii::types::global_cell_index cell, const unsigned int f)
       {
         return cell * 2 * dim + f;
@@ -179,10 +179,10 @@ namespace plyfrac
       struct OpenedNeighbors
       {
         std::set<dealii::types::global_cell_index> cells;
-        std::set<geometry::FaceId>                 partners;
+        std::set<contact::FaceId>                 partners;
       };
       /// By face id, for the locally owned opened faces.
-      std::map<geometry::FaceId, OpenedNeighbors> opened_neighbors;
+      std::map<contact::FaceId, OpenedNeighbors> opened_neighbors;
       /// Opened faces at the last reinit(), all ranks.
       std::uint64_t n_opened = 0;
 
@@ -197,8 +197,8 @@ namespace plyfrac
       /// meet); an opened face meets every contact surface; contact
       /// surfaces meet other ids.
       bool
-      excluded(const geometry::ContactFace<dim> &local,
-               const geometry::ContactFace<dim> &other) const;
+      excluded(const contact::ContactFace<dim> &local,
+               const contact::ContactFace<dim> &other) const;
 
       /// Stick state of one sample point against one partner face.
       struct Anchor
@@ -208,14 +208,14 @@ namespace plyfrac
       };
 
       const SolidModel<dim>        &model;
-      const ContactParameters<dim> &parameters;
+      const contact::ContactParameters<dim> &parameters;
       std::vector<SurfaceFace>      faces;
       /// Position in `faces` of each face given to the search.
       std::vector<unsigned int>                     searched;
-      std::vector<geometry::ContactFace<dim>>       current;
-      std::unique_ptr<geometry::ContactSearch<dim>> search;
+      std::vector<contact::ContactFace<dim>>       current;
+      std::unique_ptr<contact::ContactSearch<dim>> search;
       dealii::QGauss<dim - 1>                       sample_quadrature;
-      std::map<std::tuple<geometry::FaceId, geometry::FaceId, unsigned int>,
+      std::map<std::tuple<contact::FaceId, contact::FaceId, unsigned int>,
                Anchor>
                              anchors;
       ContactStatistics<dim> stats;
@@ -227,7 +227,7 @@ namespace plyfrac
       double                 impactor_work_done = 0.;
 
       /// The face's current vertices from @p u.
-      geometry::ContactFace<dim>
+      contact::ContactFace<dim>
       deformed_face(const SurfaceFace &face, const VectorType &u) const;
 
       /// Add the force @p force (N) at the face's sample point @p q to the
@@ -248,7 +248,7 @@ namespace plyfrac
       /// Sample points (reference coordinates) of a face and their area
       /// weights (mm^2, in 2-D times the width) on its current geometry.
       std::vector<double>
-      sample_weights(const geometry::ContactFace<dim> &face) const;
+      sample_weights(const contact::ContactFace<dim> &face) const;
     };
   } // namespace solver
 } // namespace plyfrac

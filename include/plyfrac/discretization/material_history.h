@@ -1,5 +1,5 @@
-#ifndef plyfrac_solver_material_history_h
-#define plyfrac_solver_material_history_h
+#ifndef plyfrac_discretization_material_history_h
+#define plyfrac_discretization_material_history_h
 
 #include <plyfrac/material/material_model.h>
 
@@ -12,7 +12,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace discretization
   {
     /**
      * Quadrature-point history of the ply material: the converged
@@ -113,7 +113,7 @@ namespace plyfrac
         dealii::parallel::distributed::CellDataTransfer<dim, dim, CellData>>
         transfer;
     };
-  } // namespace solver
+  } // namespace discretization
 } // namespace plyfrac
 
 #endif

@@ -1,11 +1,11 @@
-#include <plyfrac/solver/material_history.h>
+#include <plyfrac/discretization/material_history.h>
 
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/distributed/cell_data_transfer.templates.h>
 
 namespace plyfrac
 {
-  namespace solver
+  namespace discretization
   {
     using namespace dealii;
 
@@ -146,5 +146,5 @@ namespace plyfrac
 
     template class MaterialHistory<2>;
     template class MaterialHistory<3>;
-  } // namespace solver
+  } // namespace discretization
 } // namespace plyfrac

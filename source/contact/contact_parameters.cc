@@ -1,12 +1,12 @@
 #include <plyfrac/base/entry_parsing.h>
 #include <plyfrac/base/input_error.h>
-#include <plyfrac/solver/contact_parameters.h>
+#include <plyfrac/contact/contact_parameters.h>
 
 #include <deal.II/base/utilities.h>
 
 namespace plyfrac
 {
-  namespace solver
+  namespace contact
   {
     using namespace dealii;
 
@@ -174,5 +174,5 @@ namespace plyfrac
 
     template struct ContactParameters<2>;
     template struct ContactParameters<3>;
-  } // namespace solver
+  } // namespace contact
 } // namespace plyfrac

@@ -1,7 +1,7 @@
-#ifndef plyfrac_solver_face_history_transfer_h
-#define plyfrac_solver_face_history_transfer_h
+#ifndef plyfrac_interface_face_history_transfer_h
+#define plyfrac_interface_face_history_transfer_h
 
-#include <plyfrac/material/interface_law.h>
+#include <plyfrac/interface/interface_law.h>
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -13,7 +13,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace interface
   {
     /**
      * Moves the histories of interface points (interlaminar faces with a
@@ -39,7 +39,7 @@ namespace plyfrac
         dealii::Point<dim>       location;
         dealii::Tensor<1, dim>   normal;
         bool                     crack = false;
-        material::InterfaceState state;
+        interface::InterfaceState state;
       };
 
       /**
@@ -75,7 +75,7 @@ namespace plyfrac
     private:
       using CellData = std::vector<std::vector<double>>;
       static constexpr unsigned int n_doubles =
-        2 * dim + 1 + material::InterfaceState::n_doubles;
+        2 * dim + 1 + interface::InterfaceState::n_doubles;
 
       CellData                            packed;
       std::vector<std::vector<FacePoint>> received;
@@ -83,7 +83,7 @@ namespace plyfrac
         dealii::parallel::distributed::CellDataTransfer<dim, dim, CellData>>
         transfer;
     };
-  } // namespace solver
+  } // namespace interface
 } // namespace plyfrac
 
 #endif

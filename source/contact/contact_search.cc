@@ -1,4 +1,4 @@
-#include <plyfrac/geometry/contact_search.h>
+#include <plyfrac/contact/contact_search.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -12,7 +12,7 @@
 
 namespace plyfrac
 {
-  namespace geometry
+  namespace contact
   {
     using namespace dealii;
     namespace bgi = boost::geometry::index;
@@ -1034,5 +1034,5 @@ namespace plyfrac
     template class SearchTrigger<3>;
     template class ContactSearch<2>;
     template class ContactSearch<3>;
-  } // namespace geometry
+  } // namespace contact
 } // namespace plyfrac

@@ -1,5 +1,5 @@
-#ifndef plyfrac_solver_point_material_h
-#define plyfrac_solver_point_material_h
+#ifndef plyfrac_material_point_material_h
+#define plyfrac_material_point_material_h
 
 #include <plyfrac/material/material_model.h>
 #include <plyfrac/material/material_parameters.h>
@@ -9,7 +9,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace material
   {
     /**
      * Orientation of the ply at a quadrature point: R has the ply axes
@@ -76,7 +76,7 @@ namespace plyfrac
                             material::MaterialState               &new_state,
                             const double                           h,
                             const bool want_tangent);
-  } // namespace solver
+  } // namespace material
 } // namespace plyfrac
 
 #endif

@@ -1,5 +1,5 @@
-#ifndef plyfrac_solver_contact_parameters_h
-#define plyfrac_solver_contact_parameters_h
+#ifndef plyfrac_contact_contact_parameters_h
+#define plyfrac_contact_contact_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
@@ -10,7 +10,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace contact
   {
     /**
      * Subsection "Contact": penalty contact with Coulomb friction between
@@ -68,7 +68,7 @@ namespace plyfrac
       void
       parse_parameters(dealii::ParameterHandler &prm);
     };
-  } // namespace solver
+  } // namespace contact
 } // namespace plyfrac
 
 #endif

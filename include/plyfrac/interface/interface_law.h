@@ -1,5 +1,5 @@
-#ifndef plyfrac_material_interface_law_h
-#define plyfrac_material_interface_law_h
+#ifndef plyfrac_interface_interface_law_h
+#define plyfrac_interface_interface_law_h
 
 #include <Eigen/Dense>
 
@@ -8,7 +8,7 @@
 
 namespace plyfrac
 {
-  namespace material
+  namespace interface
   {
     /**
      * @name Interface constitutive laws (design.md section 4)
@@ -660,7 +660,7 @@ namespace plyfrac
     create_interface_law(const InterfaceLawType     type,
                          const InterfaceParameters &parameters);
     /** @} */
-  } // namespace material
+  } // namespace interface
 } // namespace plyfrac
 
 #endif

@@ -1,4 +1,4 @@
-#include <plyfrac/solver/face_history_transfer.h>
+#include <plyfrac/interface/face_history_transfer.h>
 
 #include <deal.II/grid/grid_tools.h>
 
@@ -6,7 +6,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace interface
   {
     using namespace dealii;
 
@@ -127,5 +127,5 @@ namespace plyfrac
 
     template class FaceHistoryTransfer<2>;
     template class FaceHistoryTransfer<3>;
-  } // namespace solver
+  } // namespace interface
 } // namespace plyfrac

@@ -1,7 +1,7 @@
-#ifndef plyfrac_solver_face_coupling_h
-#define plyfrac_solver_face_coupling_h
+#ifndef plyfrac_interface_face_point_kernel_h
+#define plyfrac_interface_face_point_kernel_h
 
-#include <plyfrac/material/interface_law.h>
+#include <plyfrac/interface/interface_law.h>
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
@@ -10,7 +10,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace interface
   {
     /**
      * Acoustic tensor A_jk = n_i C_ijkl n_l (MPa) of the stiffness @p C
@@ -100,14 +100,14 @@ namespace plyfrac
     template <int dim>
     dealii::Tensor<1, dim>
     opening_direction(const dealii::Tensor<1, dim>   &normal,
-                      const material::InterfaceState &state,
-                      const material::InterfaceLaw   &law)
+                      const interface::InterfaceState &state,
+                      const interface::InterfaceLaw   &law)
     {
       Eigen::Vector3d n3 = Eigen::Vector3d::Zero();
       for (unsigned int d = 0; d < dim; ++d)
         n3[d] = normal[d];
       const Eigen::Vector3d global =
-        material::interface_frame(n3, dim).transpose() *
+        interface::interface_frame(n3, dim).transpose() *
         (state.jump - law.origin(state));
       dealii::Tensor<1, dim> m = normal;
       if (global.norm() > 0.)
@@ -115,7 +115,7 @@ namespace plyfrac
           m[d] = global[d] / global.norm();
       return m;
     }
-  } // namespace solver
+  } // namespace interface
 } // namespace plyfrac
 
 #endif

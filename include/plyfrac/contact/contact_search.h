@@ -1,5 +1,5 @@
-#ifndef plyfrac_geometry_contact_search_h
-#define plyfrac_geometry_contact_search_h
+#ifndef plyfrac_contact_contact_search_h
+#define plyfrac_contact_contact_search_h
 
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/mpi.h>
@@ -16,7 +16,7 @@
 
 namespace plyfrac
 {
-  namespace geometry
+  namespace contact
   {
     /**
      * @defgroup contact_search Global contact search
@@ -422,7 +422,7 @@ namespace plyfrac
       /// Per rank, the local faces it holds copies of, in order.
       std::map<unsigned int, std::vector<unsigned int>> exports;
     };
-  } // namespace geometry
+  } // namespace contact
 } // namespace plyfrac
 
 #endif

@@ -1,12 +1,12 @@
 #include <plyfrac/material/crack_direction.h>
 #include <plyfrac/material/frame_rotation.h>
-#include <plyfrac/solver/point_material.h>
+#include <plyfrac/material/point_material.h>
 
 #include <cmath>
 
 namespace plyfrac
 {
-  namespace solver
+  namespace material
   {
     using namespace dealii;
     using material::Matrix6;
@@ -243,5 +243,5 @@ namespace plyfrac
                                material::MaterialState &,
                                const double,
                                const bool);
-  } // namespace solver
+  } // namespace material
 } // namespace plyfrac

@@ -1,4 +1,4 @@
-#include <plyfrac/material/interface_law.h>
+#include <plyfrac/interface/interface_law.h>
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 namespace plyfrac
 {
-  namespace material
+  namespace interface
   {
     std::string
     interface_status_name(const InterfaceStatus status)
@@ -903,5 +903,5 @@ namespace plyfrac
         }
       throw std::invalid_argument("create_interface_law: unknown type.");
     }
-  } // namespace material
+  } // namespace interface
 } // namespace plyfrac
