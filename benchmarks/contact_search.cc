@@ -1,4 +1,4 @@
-// Cost of the global contact search (geometry/contact_search.h) per face for
+// Cost of the global contact search (contact/contact_search.h) per face for
 // 1e3 ... 1e6 faces at constant density, 2-D segments and 3-D quads, each
 // rank owning the faces of one slab along x (faces generated on their
 // owner); wall time of ContactSearch::search() (slowest rank, best of
@@ -22,7 +22,7 @@
 #include <vector>
 
 using namespace dealii;
-using namespace plyfrac::geometry;
+using namespace plyfrac::contact;
 
 namespace
 {

@@ -12,3 +12,9 @@ foreach(_category unit application mpi)
     add_subdirectory(${_category})
   endif()
 endforeach()
+
+# Layer check: no file includes a header of a higher layer (doc/architecture.md).
+add_test(NAME unit/layers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(unit/layers PROPERTIES LABELS unit)

@@ -1,3 +1,4 @@
+#include <plyfrac/base/ghost_exchange.h>
 #include <plyfrac/interface/face_history_transfer.h>
 
 #include <deal.II/grid/grid_tools.h>
@@ -66,15 +67,7 @@ namespace plyfrac
       transfer->unpack(data);
       transfer.reset();
       packed.clear();
-      if (Utilities::MPI::n_mpi_processes(triangulation.get_communicator()) > 1)
-        GridTools::exchange_cell_data_to_ghosts<
-          std::vector<double>,
-          parallel::distributed::Triangulation<dim>>(
-          triangulation,
-          [&](const auto &cell) { return data[cell->active_cell_index()]; },
-          [&](const auto &cell, const std::vector<double> &values) {
-            data[cell->active_cell_index()] = values;
-          });
+      exchange_to_ghosts(triangulation, data);
       received.assign(triangulation.n_active_cells(), {});
       for (unsigned int c = 0; c < data.size(); ++c)
         for (unsigned int k = 0; k + n_doubles <= data[c].size();

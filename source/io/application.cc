@@ -210,7 +210,10 @@ namespace plyfrac
                   << std::endl;
           }
         if (run.output.print_timing)
-          out << "Wall time " << total.wall_time() << " s" << std::endl;
+          {
+            model.profiler.print(comm, terminal);
+            out << "Wall time " << total.wall_time() << " s" << std::endl;
+          }
         if (run.output.write_fields)
           out << "Open " << run.output.directory << "/" << run.output.base_name
               << ".pvd in ParaView." << std::endl;

@@ -51,6 +51,7 @@ namespace plyfrac
                               const solver::VectorType      &displacement,
                               const solver::VectorType      &velocity)
     {
+      const auto timing = model.profiler.scope(Profiler::Phase::output);
       last = r;
       if (fields_due)
         write_fields(model, r, displacement, velocity);
@@ -62,9 +63,10 @@ namespace plyfrac
 
     template <int dim>
     void
-    OutputWriter<dim>::report_increment(const solver::SolidModel<dim> &,
+    OutputWriter<dim>::report_increment(const solver::SolidModel<dim> &model,
                                         const solver::StepReport<dim> &r)
     {
+      const auto timing = model.profiler.scope(Profiler::Phase::output);
       write_statistics(r);
     }
 

@@ -92,8 +92,12 @@ namespace plyfrac
         prm.declare_entry("Print timing",
                           "true",
                           Patterns::Bool(),
-                          "Print wall times and throughput at the end (turn "
-                          "off for reproducible output).");
+                          "Print wall times (s) per phase of the run (bulk, "
+                          "faces, ties, contact search and forces, commit, "
+                          "crack insertion, assembly, linear solve, stable "
+                          "time step, refinement, output) and the "
+                          "throughput at the end (turn off for reproducible "
+                          "output).");
         prm.leave_subsection();
       }
 

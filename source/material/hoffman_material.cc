@@ -33,10 +33,10 @@ namespace plyfrac
       };
 
       /**
-       * Algorithmic tangent D_ct of the return map at iterate @p x (design.md
-       * section 3), from linearising (C^-1 + dlambda P) sigma + dlambda s p =
-       * e, r1 = 0, r2 = 0; at dlambda = 0 (Q = C) the tangent of continued
-       * softening from a point on its surface.
+       * Algorithmic tangent D_ct of the return map at iterate @p x
+       * (doc/theory/material.md, section 4), from linearising (C^-1 + dlambda
+       * P) sigma + dlambda s p = e, r1 = 0, r2 = 0; at dlambda = 0 (Q = C) the
+       * tangent of continued softening from a point on its surface.
        */
       Matrix6
       algorithmic_tangent(const Iterate &x, const Matrix6 &P, const Vector6 &p)
@@ -135,7 +135,8 @@ namespace plyfrac
       P(0, 1) = P(1, 0) = -2. * C3;
       P(1, 2) = P(2, 1) = -2. * C1;
       P(0, 2) = P(2, 0) = -2. * C2;
-      // Each shear stress with its own strength (design.md correction 1).
+      // Each shear stress with its own strength (doc/theory/material.md,
+      // section 1, correction 1).
       P(3, 3) = 2. / (f.S12 * f.S12);
       P(4, 4) = 2. / (f.S23 * f.S23);
       P(5, 5) = 2. / (f.S31 * f.S31);

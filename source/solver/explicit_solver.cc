@@ -1,7 +1,8 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/explicit_solver.h>
 #include <plyfrac/solver/load_point_control.h>
-#include <plyfrac/solver/surface_contact.h>
+#include <plyfrac/contact/surface_contact.h>
+#include <plyfrac/solver/stable_time_step.h>
 
 #include <deal.II/base/timer.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -16,60 +17,6 @@ namespace plyfrac
     using namespace dealii;
 
     template <int dim>
-    double
-    estimate_critical_time_step(const SolidModel<dim> &model,
-                                const unsigned int     power_iterations)
-    {
-      // The Rayleigh quotient of the power iteration approaches lambda_max
-      // from below; 1.1 lambda covers its under-estimate after a few dozen
-      // iterations (checked against a converged iteration in the tests).
-      const double lambda = 1.1 *
-                            model.max_eigenvalue_estimate(power_iterations) /
-                            model.parameters.solver.mass_scaling;
-      const double omega = std::sqrt(lambda);
-      // Stiffness-proportional damping and linear bulk viscosity (a
-      // damping ratio c_1 at the highest frequency).
-      const double xi = 0.5 * model.parameters.solver.rayleigh_beta * omega +
-                        model.parameters.solver.bulk_viscosity_linear;
-      return 2. / omega * (std::sqrt(1. + xi * xi) - xi);
-    }
-
-
-
-    /// The stable step with the contact penalties: the eigenvalue bound of
-    /// M^-1 K_contact added to that of M^-1 K (@p mass is the lumped mass,
-    /// scaled).
-    template <int dim>
-    double
-    with_contact(const double               dt,
-                 const SurfaceContact<dim> &contact,
-                 const VectorType          &mass)
-    {
-      if (!contact.active())
-        return dt;
-      const double lambda_k = 4. / (dt * dt);
-      const double lambda_c = contact.max_eigenvalue(mass);
-      return dt * std::sqrt(lambda_k / (lambda_k + lambda_c));
-    }
-
-
-
-    template <int dim>
-    double
-    estimate_critical_time_step(const SolidModel<dim>     &model,
-                                const SurfaceContact<dim> &contact,
-                                const VectorType          &mass,
-                                double                    &without_contact)
-    {
-      without_contact =
-        estimate_critical_time_step(model,
-                                    model.parameters.solver.power_iterations);
-      return with_contact(without_contact, contact, mass);
-    }
-
-
-
-    template <int dim>
     ExplicitSummary
     run_explicit(SolidModel<dim> &model, StepObserver<dim> &observer)
     {
@@ -78,7 +25,7 @@ namespace plyfrac
       model.use_secant_face_symmetry(true);
       VectorType M = model.lumped_mass();
       M *= prm.mass_scaling;
-      SurfaceContact<dim> contact(model);
+      contact::SurfaceContact<dim> contact(model.contact_context());
       contact.reinit();
       // The stable step of the model alone: the contact part is added
       // again when opened DE faces join the search.
@@ -151,6 +98,7 @@ namespace plyfrac
             throw RunError(s.str());
           }
         model.commit_material_state();
+        model.insert_cracks();
         if (contact.update_opened_faces())
           opened_faces_changed = true;
         plastic_points = statistics.n_plastic;
@@ -288,7 +236,7 @@ namespace plyfrac
         r.tied_points    = model.n_tied_points();
         if (contact.active())
           {
-            const ContactStatistics<dim> &c = contact.statistics();
+            const contact::ContactStatistics<dim> &c = contact.statistics();
             r.has_contact                   = true;
             r.friction_dissipation          = c.friction_dissipation;
             r.contact_forces                = c.force;
@@ -551,9 +499,5 @@ namespace plyfrac
     run_explicit<2>(SolidModel<2> &, StepObserver<2> &);
     template ExplicitSummary
     run_explicit<3>(SolidModel<3> &, StepObserver<3> &);
-    template double
-    estimate_critical_time_step<2>(const SolidModel<2> &, const unsigned int);
-    template double
-    estimate_critical_time_step<3>(const SolidModel<3> &, const unsigned int);
   } // namespace solver
 } // namespace plyfrac

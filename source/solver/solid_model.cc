@@ -1,9 +1,12 @@
+#include <plyfrac/base/ghost_exchange.h>
+#include <plyfrac/base/profiler.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/geometry/mesh_builder.h>
+#include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/material/frame_rotation.h>
 #include <plyfrac/material/plane_reduction.h>
-#include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/solver/solid_model.h>
+#include <plyfrac/solver/stable_time_step.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -153,21 +156,34 @@ namespace plyfrac
                                                        parameters.degree,
                                                        geometry::is_curved(
                                                          parameters.geometry));
-      face_history.clear();
       fe_failure_warned = false;
-      interlaminar_law.reset();
-      if (has_discrete_region() &&
-          parameters.discrete.interlaminar_law != "intact")
-        interlaminar_law = interface::create_interface_law(
-          interface::interface_law_type_from_name(
-            parameters.discrete.interlaminar_law),
-          parameters.discrete.interface);
-      crack_law.reset();
-      crack_face_masks.clear();
-      if (has_discrete_region() && parameters.discrete.open_cracked_faces)
-        crack_law =
-          interface::create_interface_law(interface::InterfaceLawType::brittle,
-                                         parameters.discrete.interface);
+      registry.setup(comm,
+                     has_discrete_region(),
+                     parameters.discrete.interlaminar_law,
+                     parameters.discrete.open_cracked_faces,
+                     parameters.discrete.interface);
+      de_faces.reset();
+      if (has_discrete_region())
+        de_faces = std::make_unique<interface::DEFaceCoupling<dim>>(
+          *space,
+          hanging_constraints,
+          parameters.discrete,
+          parameters.degree,
+          parameters.contact.opened_faces,
+          thickness_scale(),
+          coupling,
+          registry);
+      crack_inserter.reset();
+      if (registry.crack_law())
+        crack_inserter = std::make_unique<interface::CrackInserter<dim>>(
+          triangulation,
+          *space,
+          history,
+          point_rotation,
+          coupling,
+          parameters.geometry.laminate.plies,
+          parameters.discrete.track_cracks,
+          registry);
       if (has_discrete_region())
         space->is_discrete =
           [this](const typename Triangulation<dim>::active_cell_iterator &c) {
@@ -182,6 +198,9 @@ namespace plyfrac
           models.push_back(m.create_model());
           inelastic.push_back(m.model != material::ModelType::linear_elastic);
         }
+      coupling.inelastic_ply.clear();
+      for (const auto &ply : parameters.geometry.laminate.plies)
+        coupling.inelastic_ply.push_back(inelastic[ply.material]);
       const bool any_history =
         std::find(inelastic.begin(), inelastic.end(), true) != inelastic.end();
       if (any_history)
@@ -193,7 +212,23 @@ namespace plyfrac
       setup_dirichlet_dofs();
       setup_dof_lists();
       setup_loads();
-      setup_ties();
+      ties = std::make_unique<contact::TiedSurfaces<dim>>(comm,
+                                                         *space,
+                                                         hanging_constraints,
+                                                         parameters.contact,
+                                                         parameters.discrete,
+                                                         parameters.degree,
+                                                         thickness_scale(),
+                                                         coupling,
+                                                         registry,
+                                                         dirichlet_dofs);
+      ties->setup();
+      // The terms beyond the bulk plies, in their order of evaluation.
+      force_terms.clear();
+      if (de_faces)
+        force_terms.push_back(de_faces.get());
+      if (ties->active())
+        force_terms.push_back(ties.get());
     }
 
 
@@ -247,7 +282,7 @@ namespace plyfrac
               std::pow(cell->measure(), 1. / dim) / parameters.degree;
             cell_size[cell->active_cell_index()] = h;
             const unsigned int material =
-              parameters.geometry.laminate.plies[cell->material_id()].material;
+              ply_of(cell).material;
             if (inelastic[material])
               for (const unsigned int mode : failure_modes(material))
                 if (models[material]->cell_too_large(
@@ -270,6 +305,27 @@ namespace plyfrac
                 " softening can regularise (2 E Gf / f^2): it snaps back at "
                 "the material point; refine the mesh there");
           }
+    }
+
+
+
+    template <int dim>
+    contact::ContactContext<dim>
+    SolidModel<dim>::contact_context() const
+    {
+      contact::ContactContext<dim> context;
+      context.comm                = comm;
+      context.space               = space.get();
+      context.hanging_constraints = &hanging_constraints;
+      context.parameters          = &parameters.contact;
+      context.materials           = &parameters.materials;
+      context.degree              = parameters.degree;
+      context.width               = parameters.geometry.width;
+      context.n_plies             = parameters.geometry.laminate.plies.size();
+      context.profiler            = &profiler;
+      context.n_opened_faces      = [this]() { return n_opened_faces(); };
+      context.opened_face_masks   = [this]() { return opened_face_masks(); };
+      return context;
     }
 
 
@@ -308,7 +364,7 @@ namespace plyfrac
             hp_values.reinit(cell);
             const auto          &values = hp_values.get_present_fe_values();
             const geometry::Ply &ply =
-              parameters.geometry.laminate.plies[cell->material_id()];
+              ply_of(cell);
             const unsigned int base = cell->active_cell_index() * n_q_points;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
@@ -330,19 +386,19 @@ namespace plyfrac
       // interior-penalty face terms and the tied faces.
       const bool face_terms =
         has_discrete_region() || !parameters.contact.tied.empty();
-      cell_stiffness.assign(face_terms ? triangulation.n_active_cells() : 0,
+      coupling.stiffness.assign(face_terms ? triangulation.n_active_cells() : 0,
                             SymmetricTensor<4, dim>());
       if (face_terms)
         for (const auto &cell : triangulation.active_cell_iterators())
           if (cell->is_locally_owned() || cell->is_ghost())
             {
               const geometry::Ply &ply =
-                parameters.geometry.laminate.plies[cell->material_id()];
+                ply_of(cell);
               const Tensor<2, 3> R =
                 geometry::material_frame(parameters.geometry,
                                          ply,
                                          cell->center());
-              cell_stiffness[cell->active_cell_index()] =
+              coupling.stiffness[cell->active_cell_index()] =
                 to_tensor<dim>(material::rotate_stiffness_to_global(
                                  ply_stiffness[ply.material], to_eigen(R)),
                                parameters.assumption);
@@ -398,10 +454,7 @@ namespace plyfrac
             hp_values.reinit(cell);
             const auto        &values = hp_values.get_present_fe_values();
             const unsigned int n      = values.dofs_per_cell;
-            const double       rho    = parameters
-                                 .materials[parameters.geometry.laminate
-                                              .plies[cell->material_id()]
-                                              .material]
+            const double       rho    = parameters.materials[ply_of(cell).material]
                                  .density;
             local_mass.reinit(n);
             // Gauss-Lobatto points coincide with the nodes: the mass matrix
@@ -629,10 +682,10 @@ namespace plyfrac
       // The band width of the last iterate, if softening began there: kept
       // for the following iterates of the step so that h does not depend
       // on the strain and D_ct stays the exact derivative.
-      const double       frozen = history.trial_state(cell_index, q).band_width;
-      const double       h = old_state.band_width > 0. ? old_state.band_width
-                             : frozen > 0.             ? frozen
-                                                       : cell_size[cell_index];
+      const double frozen = history.trial_state(cell_index, q).band_width;
+      const double h      = old_state.band_width > 0. ? old_state.band_width
+                            : frozen > 0.             ? frozen
+                                                      : cell_size[cell_index];
       material::PointResponse<dim> r = evaluate(h);
       if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
           frozen > 0.)
@@ -707,7 +760,7 @@ namespace plyfrac
             sym_grad.resize(n);
             start_cell(n);
             const unsigned int material =
-              parameters.geometry.laminate.plies[cell->material_id()].material;
+              ply_of(cell).material;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 PointData data{cell,
@@ -745,11 +798,11 @@ namespace plyfrac
         has_discrete_region() && has_material_history();
       if (track_correction)
         {
-          cell_stress_correction.assign(triangulation.n_active_cells(),
+          coupling.stress_correction.assign(triangulation.n_active_cells(),
                                         SymmetricTensor<2, dim>());
         }
-      if (track_correction && secant_face_symmetry)
-        trial_symmetry_weight.assign(triangulation.n_active_cells(), 1.);
+      if (track_correction && coupling.secant_face_symmetry)
+        coupling.trial_symmetry_weight.assign(triangulation.n_active_cells(), 1.);
       SymmetricTensor<2, dim> correction, elastic_stress;
       double                  cell_volume  = 0.;
       unsigned int            current_cell = 0;
@@ -807,29 +860,21 @@ namespace plyfrac
           hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           if (track_correction && cell_volume > 0.)
             {
-              cell_stress_correction[current_cell] = correction / cell_volume;
+              coupling.stress_correction[current_cell] = correction / cell_volume;
               // Secant ratio of the cell means, 1 while elastic.
               const double trial = elastic_stress.norm();
-              if (secant_face_symmetry && trial > 0.)
-                trial_symmetry_weight[current_cell] =
+              if (coupling.secant_face_symmetry && trial > 0.)
+                coupling.trial_symmetry_weight[current_cell] =
                   1. - std::min(1., correction.norm() / trial);
             }
         };
-      for_each_point(u, nullptr, start, point, finish);
-      if (track_correction && Utilities::MPI::n_mpi_processes(comm) > 1)
-        GridTools::exchange_cell_data_to_ghosts<
-          SymmetricTensor<2, dim>,
-          parallel::distributed::Triangulation<dim>>(
-          triangulation,
-          [&](const auto &cell) {
-            return cell_stress_correction[cell->active_cell_index()];
-          },
-          [&](const auto &cell, const SymmetricTensor<2, dim> &value) {
-            cell_stress_correction[cell->active_cell_index()] = value;
-          });
-
-      interior_penalty(u, nullptr, &f, nullptr, nullptr, true);
-      tie_forces(u, nullptr, &f, nullptr, nullptr, true);
+      {
+        const auto timing = profiler.scope(Profiler::Phase::bulk);
+        for_each_point(u, nullptr, start, point, finish);
+        if (track_correction)
+          exchange_to_ghosts(triangulation, coupling.stress_correction);
+      }
+      add_force_terms(discretization::Evaluation::residual(u, f), true);
       f.compress(VectorOperation::add);
 
       if (has_material_history())
@@ -889,13 +934,26 @@ namespace plyfrac
     void
     SolidModel<dim>::elastic_force(const VectorType &u, VectorType &f) const
     {
+      elastic_operator(u, f, false);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::elastic_operator(
+      const VectorType &u,
+      VectorType       &f,
+      const bool        penalty_only_inelastic_faces) const
+    {
       f = 0.;
       add_point_stress_forces(u, f, [&](const PointData &p) {
         return point_stiffness[p.cell->active_cell_index() * n_q_points + p.q] *
                p.strain;
       });
-      interior_penalty(u, nullptr, &f, nullptr, nullptr, false);
-      tie_forces(u, nullptr, &f, nullptr, nullptr, false);
+      const auto evaluation = discretization::Evaluation::elastic_operator(
+        u, f, penalty_only_inelastic_faces);
+      add_force_terms(evaluation, false);
       f.compress(VectorOperation::add);
     }
 
@@ -935,59 +993,40 @@ namespace plyfrac
     void
     SolidModel<dim>::commit_material_state()
     {
-      // Interface points that reached onset in the converged state start
-      // their law now (deferred onset, InterfaceLaw::initiate_pending()).
-      for (auto &face : face_history)
-        {
-          for (auto &state : face.second.trial)
-            face_law(face.second).initiate_pending(state);
-          face.second.committed = face.second.trial;
-          restore_held_branches(face.second);
-          FaceHistory &record = face.second;
-          record.open =
-            !record.tied &&
-            (record.crack || std::all_of(record.committed.begin(),
-                                         record.committed.end(),
-                                         [](const interface::InterfaceState &s) {
-                                           return s.failed();
-                                         }));
-        }
-      if (has_material_history())
-        history.commit();
-      if (crack_law && has_material_history())
-        open_cracked_faces();
+      {
+        const auto timing = profiler.scope(Profiler::Phase::commit);
+        commit_states();
+      }
       // Symmetry weights of the converged state for the next step.
-      if (secant_face_symmetry &&
-          trial_symmetry_weight.size() == triangulation.n_active_cells())
+      if (coupling.secant_face_symmetry &&
+          coupling.trial_symmetry_weight.size() == triangulation.n_active_cells())
         {
-          cell_symmetry_weight = trial_symmetry_weight;
-          if (Utilities::MPI::n_mpi_processes(comm) > 1)
-            GridTools::exchange_cell_data_to_ghosts<
-              double,
-              parallel::distributed::Triangulation<dim>>(
-              triangulation,
-              [&](const auto &cell) {
-                return cell_symmetry_weight[cell->active_cell_index()];
-              },
-              [&](const auto &cell, const double &value) {
-                cell_symmetry_weight[cell->active_cell_index()] = value;
-              });
+          coupling.symmetry_weight = coupling.trial_symmetry_weight;
+          exchange_to_ghosts(triangulation, coupling.symmetry_weight);
         }
     }
 
 
 
     template <int dim>
-    void
-    SolidModel<dim>::restore_held_branches(FaceHistory &record) const
+    unsigned int
+    SolidModel<dim>::insert_cracks()
     {
-      record.held.resize(record.committed.size());
-      record.changes.assign(record.committed.size(), 0);
-      for (unsigned int q = 0; q < record.committed.size(); ++q)
-        record.held[q] =
-          (record.committed[q].status == interface::InterfaceStatus::softening
-             ? record.committed[q].branch
-             : interface::SofteningBranch::automatic);
+      if (!crack_inserter || !has_material_history())
+        return 0;
+      const auto timing = profiler.scope(Profiler::Phase::crack_insertion);
+      return crack_inserter->insert();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::commit_states()
+    {
+      registry.commit();
+      if (has_material_history())
+        history.commit();
     }
 
 
@@ -996,55 +1035,16 @@ namespace plyfrac
     void
     SolidModel<dim>::hold_softening_branches(const bool hold)
     {
-      branches_held = hold;
+      registry.hold_branches(hold);
     }
 
 
 
     template <int dim>
     unsigned int
-    SolidModel<dim>::update_held_branches(const double tolerance)
+    SolidModel<dim>::update_held_branches(const double tolerance, const bool log)
     {
-      // A point whose branch changes more often than this within a step
-      // stays on the unloading branch for the rest of the step: its damage
-      // then lags by one step (it grows at the next step's first check),
-      // instead of the active set cycling, which happens when the step
-      // would need a snap-back (one group of points loading unloads
-      // another, and back).
-      constexpr unsigned char max_changes = 2, frozen = 255;
-      const bool   debug   = std::getenv("PLYFRAC_DEBUG_NEWTON") != nullptr;
-      unsigned int changed = 0;
-      if (branches_held)
-        for (auto &face : face_history)
-          {
-            FaceHistory &record = face.second;
-            for (unsigned int q = 0; q < record.committed.size(); ++q)
-              {
-                if (record.changes[q] == frozen)
-                  continue;
-                interface::SofteningBranch law_choice =
-                  face_law(record).branch_of(record.trial[q].jump,
-                                             record.committed[q],
-                                             record.held[q],
-                                             tolerance);
-                if (law_choice == record.held[q])
-                  continue;
-                if (++record.changes[q] > max_changes)
-                  {
-                    record.changes[q] = frozen;
-                    law_choice        = interface::SofteningBranch::unloading;
-                    if (debug)
-                      std::cerr << "  interface point at " << record.location[q]
-                                << " held on unloading for this step"
-                                << std::endl;
-                    if (law_choice == record.held[q])
-                      continue;
-                  }
-                record.held[q] = law_choice;
-                ++changed;
-              }
-          }
-      return Utilities::MPI::sum(changed, comm);
+      return registry.update_held_branches(tolerance, log);
     }
 
 
@@ -1053,11 +1053,7 @@ namespace plyfrac
     void
     SolidModel<dim>::reset_material_state()
     {
-      for (auto &face : face_history)
-        {
-          face.second.trial = face.second.committed;
-          restore_held_branches(face.second);
-        }
+      registry.reset();
       if (has_material_history())
         history.reset_trial();
     }
@@ -1078,8 +1074,7 @@ namespace plyfrac
       double            sum = 0.;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() &&
-            inelastic[parameters.geometry.laminate.plies[cell->material_id()]
-                        .material])
+            coupling.inelastic(cell))
           {
             hp_values.reinit(cell);
             const auto &values = hp_values.get_present_fe_values();
@@ -1116,13 +1111,14 @@ namespace plyfrac
         history.prepare_for_refinement(triangulation);
       // Interface points go with the canonical cell of their face.
       interface::FaceHistoryTransfer<dim> face_transfer;
-      const bool               move_faces =
-        Utilities::MPI::logical_or(!face_history.empty(), comm);
+      const bool                          move_faces =
+        Utilities::MPI::logical_or(!registry.empty(), comm);
       if (move_faces)
         {
-          std::vector<std::vector<typename interface::FaceHistoryTransfer<dim>::FacePoint>>
+          std::vector<std::vector<
+            typename interface::FaceHistoryTransfer<dim>::FacePoint>>
             points(triangulation.n_active_cells());
-          for (const auto &face : face_history)
+          for (const auto &face : registry)
             for (unsigned int q = 0; q < face.second.committed.size(); ++q)
               points[face.first.first].push_back({face.second.location[q],
                                                   face.second.normal[q],
@@ -1143,11 +1139,12 @@ namespace plyfrac
         }
       if (has_material_history())
         history.unpack_after_refinement(triangulation);
-      crack_face_masks.clear();
+      if (crack_inserter)
+        crack_inserter->clear();
       if (move_faces)
         {
           face_transfer.unpack(triangulation);
-          face_history.clear();
+          registry.clear();
         }
       setup_material_data();
       setup_cell_sizes();
@@ -1157,8 +1154,8 @@ namespace plyfrac
       setup_loads();
       // After setup_material_data(): the face records need the new cells'
       // geometry only, but keep the order of setup().
-      if (move_faces)
-        rebuild_face_history(face_transfer);
+      if (move_faces && de_faces)
+        de_faces->rebuild_records(face_transfer);
     }
 
 
@@ -1208,12 +1205,13 @@ namespace plyfrac
         [&](const std::vector<types::global_dof_index> &dofs) {
           hanging_constraints.distribute_local_to_global(local_f, dofs, f);
           if (track)
-            correction.finish(cell_tangent_correction);
+            correction.finish(coupling.tangent_correction);
         });
       if (track)
         exchange_tangent_correction();
-      interior_penalty(u, &du, &f, nullptr, nullptr, false);
-      tie_forces(u, &du, &f, nullptr, nullptr, false);
+      const auto evaluation =
+        discretization::Evaluation::tangent_action(u, du, f);
+      add_force_terms(evaluation, false);
       f.compress(VectorOperation::add);
     }
 
@@ -1232,8 +1230,7 @@ namespace plyfrac
                                   update_quadrature_points | update_JxW_values);
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() &&
-            inelastic[parameters.geometry.laminate.plies[cell->material_id()]
-                        .material])
+            coupling.inelastic(cell))
           {
             bool values_ready = false;
             for (unsigned int q = 0; q < n_q_points; ++q)
@@ -1282,8 +1279,7 @@ namespace plyfrac
       Vector<double>                       local_c;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() &&
-            inelastic[parameters.geometry.laminate.plies[cell->material_id()]
-                        .material])
+            coupling.inelastic(cell))
           {
             bool any = false;
             for (unsigned int q = 0; q < n_q_points && !any; ++q)
@@ -1373,8 +1369,7 @@ namespace plyfrac
         for (const auto &cell : triangulation.active_cell_iterators())
           if (cell->is_locally_owned() &&
               cell->level() < int(parameters.global_refinements + levels) &&
-              inelastic[parameters.geometry.laminate.plies[cell->material_id()]
-                          .material])
+              coupling.inelastic(cell))
             for (unsigned int q = 0; q < n_q_points; ++q)
               if (history.committed_state(cell->active_cell_index(), q)
                       .failure_index >= threshold &&
@@ -1398,8 +1393,7 @@ namespace plyfrac
           parameters.discrete.region != discretization::RegionType::all)
         for (const auto &cell : space->dof_handler.active_cell_iterators())
           if (cell->is_locally_owned() && !space->discrete(cell) &&
-              inelastic[parameters.geometry.laminate.plies[cell->material_id()]
-                          .material])
+              coupling.inelastic(cell))
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 // On or past the failure surface: the index at 1 (to the
@@ -1449,6 +1443,7 @@ namespace plyfrac
       if (!(prm.refinement_threshold > 0.) ||
           step % prm.refinement_interval != 0)
         return false;
+      const auto timing = profiler.scope(Profiler::Phase::refinement);
       if (flag_cells_at_failure(prm.refinement_threshold,
                                 prm.refinement_levels) == 0)
         return false;
@@ -1465,14 +1460,15 @@ namespace plyfrac
       const AffineConstraints<double> &constraints,
       TrilinosWrappers::SparseMatrix  &K) const
     {
+      const auto timing = profiler.scope(Profiler::Phase::assembly);
       if (K.m() == 0)
         {
           // Rows: the relevant DoFs, and those of tied partner cells.
           IndexSet rows = space->locally_relevant_dofs;
-          if (tie_partitioner)
+          if (ties && ties->ghost_partitioner())
             {
               rows = space->locally_owned_dofs;
-              rows.add_indices(tie_partitioner->ghost_indices());
+              rows.add_indices(ties->ghost_partitioner()->ghost_indices());
             }
           DynamicSparsityPattern dsp(rows);
           if (has_discrete_region())
@@ -1485,7 +1481,8 @@ namespace plyfrac
                                             dsp,
                                             constraints,
                                             false);
-          add_tie_sparsity(constraints, dsp);
+          if (ties)
+            ties->add_sparsity(constraints, dsp);
           SparsityTools::distribute_sparsity_pattern(dsp,
                                                      space->locally_owned_dofs,
                                                      comm,
@@ -1527,12 +1524,13 @@ namespace plyfrac
         [&](const std::vector<types::global_dof_index> &dofs) {
           constraints.distribute_local_to_global(local_K, dofs, K);
           if (track)
-            correction.finish(cell_tangent_correction);
+            correction.finish(coupling.tangent_correction);
         });
       if (track)
         exchange_tangent_correction();
-      interior_penalty(u, nullptr, nullptr, &constraints, &K, false);
-      tie_forces(u, nullptr, nullptr, &constraints, &K, false);
+      const auto evaluation =
+        discretization::Evaluation::tangent(u, constraints, K);
+      add_force_terms(evaluation, false);
       K.compress(VectorOperation::add);
     }
 
@@ -1544,7 +1542,7 @@ namespace plyfrac
     {
       if (!has_discrete_region() || !has_material_history())
         return false;
-      cell_tangent_correction.assign(triangulation.n_active_cells(), {});
+      coupling.tangent_correction.assign(triangulation.n_active_cells(), {});
       return true;
     }
 
@@ -1574,18 +1572,7 @@ namespace plyfrac
     void
     SolidModel<dim>::exchange_tangent_correction() const
     {
-      if (Utilities::MPI::n_mpi_processes(comm) > 1)
-        GridTools::exchange_cell_data_to_ghosts<
-          std::vector<SymmetricTensor<2, dim>>,
-          parallel::distributed::Triangulation<dim>>(
-          triangulation,
-          [&](const auto &cell) {
-            return cell_tangent_correction[cell->active_cell_index()];
-          },
-          [&](const auto                                 &cell,
-              const std::vector<SymmetricTensor<2, dim>> &value) {
-            cell_tangent_correction[cell->active_cell_index()] = value;
-          });
+      exchange_to_ghosts(triangulation, coupling.tangent_correction);
     }
 
 
@@ -1948,7 +1935,7 @@ namespace plyfrac
             const auto &values = hp_values.get_present_fe_values();
             values[displacement].get_function_gradients(u, gradients);
             const geometry::Ply &ply =
-              parameters.geometry.laminate.plies[cell->material_id()];
+              ply_of(cell);
             const unsigned int base   = cell->active_cell_index() * n_q_points;
             const unsigned int index  = cell->active_cell_index();
             double             volume = 0.;
@@ -2037,91 +2024,134 @@ namespace plyfrac
     double
     SolidModel<dim>::max_eigenvalue_estimate(const unsigned int n) const
     {
-      // Explicit runs couple the faces next to softening cells by the
-      // penalty alone: the larger of the two operators' eigenvalues.
-      const double lambda  = power_iteration(n);
-      bool inelastic_faces = secant_face_symmetry && has_discrete_region();
-      if (inelastic_faces)
-        inelastic_faces = std::find(inelastic.begin(), inelastic.end(), true) !=
-                          inelastic.end();
-      if (!inelastic_faces)
-        return lambda;
-      penalty_only_inelastic_faces = true;
-      const double penalty_lambda  = power_iteration(n);
-      penalty_only_inelastic_faces = false;
-      return std::max(lambda, penalty_lambda);
+      return solver::max_eigenvalue_estimate(*this, n);
     }
 
 
 
     template <int dim>
     double
-    SolidModel<dim>::power_iteration(const unsigned int n) const
+    SolidModel<dim>::process_zone_opening(VectorType &c,
+                                          double     *softening_range) const
     {
-      // Power iteration on M^{-1} K restricted to the free DoFs, started
-      // from a deterministic pseudo-random vector; returns the last
-      // Rayleigh quotient x^T K x / x^T M x.
-      VectorType x, y;
-      initialize_vector(x);
-      initialize_vector(y);
-      // The start vector is a function of the DoFs' positions and
-      // components, not of their numbers, so that any partition gives the
-      // same estimate (to round-off) and hence the same time step.
-      std::map<types::global_dof_index, Point<dim>> support;
-      DoFTools::map_dofs_to_support_points(space->mapping,
-                                           space->dof_handler,
-                                           support);
-      std::vector<unsigned int>            component(x.locally_owned_size());
-      std::vector<types::global_dof_index> cell_dofs;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
+      c           = 0.;
+      double area = 0., range = 0.;
+      if (softening_range)
+        *softening_range = 0.;
+      if (!has_discrete_region() || !registry.interlaminar_law())
+        return 0.;
+      if (de_faces)
+        de_faces->add_process_zone_opening(c, area, range);
+      if (ties)
+        ties->add_process_zone_opening(c, area, range);
+      c.compress(VectorOperation::add);
+      area  = Utilities::MPI::sum(area, comm);
+      range = Utilities::MPI::sum(range, comm);
+      if (area > 0.)
+        {
+          c /= area;
+          if (softening_range)
+            *softening_range = range / area;
+        }
+      return area;
+    }
+
+
+
+    template <int dim>
+    std::vector<typename SolidModel<dim>::InterfacePoint>
+    SolidModel<dim>::interface_points() const
+    {
+      std::vector<InterfacePoint> points;
+      for (const auto &face : registry)
+        for (unsigned int q = 0; q < face.second.committed.size(); ++q)
+          points.push_back({face.second.location[q],
+                            face.second.normal[q],
+                            face.second.area[q],
+                            face.first.first,
+                            face.first.second,
+                            face.second.crack,
+                            face.second.committed[q]});
+      return points;
+    }
+
+
+
+    template <int dim>
+    std::array<double, 4>
+    SolidModel<dim>::interface_statistics() const
+    {
+      return registry.statistics();
+    }
+
+
+
+    template <int dim>
+    std::vector<std::pair<double, double>>
+    SolidModel<dim>::crack_alignment_by_ply(const double tolerance) const
+    {
+      if (dim != 3)
+        return {};
+      const auto         &plies = parameters.geometry.laminate.plies;
+      std::vector<double> area(plies.size(), 0.), aligned(plies.size(), 0.);
+      std::vector<unsigned int> ply_of(triangulation.n_active_cells(), 0);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        ply_of[cell->active_cell_index()] = cell->material_id();
+      const double cos_tolerance = std::cos(tolerance * M_PI / 180.);
+      for (const InterfacePoint &p : interface_points())
+        if (p.crack)
           {
-            cell_dofs.resize(cell->get_fe().n_dofs_per_cell());
-            cell->get_dof_indices(cell_dofs);
-            for (unsigned int i = 0; i < cell_dofs.size(); ++i)
-              if (space->locally_owned_dofs.is_element(cell_dofs[i]))
-                component[space->locally_owned_dofs.index_within_set(
-                  cell_dofs[i])] =
-                  cell->get_fe().system_to_component_index(i).first;
+            const unsigned int ply = ply_of[p.cell];
+            const double       a   = plies[ply].angle * M_PI / 180.;
+            Tensor<1, dim>     transverse;
+            transverse[0] = -std::sin(a);
+            transverse[1] = std::cos(a);
+            area[ply] += p.area;
+            if (std::abs(p.normal * transverse) >= cos_tolerance)
+              aligned[ply] += p.area;
           }
-      unsigned int k = 0;
-      for (const auto i : space->locally_owned_dofs)
-        {
-          const Point<dim> &p     = support[i];
-          double            phase = 0.7 * component[k++];
-          for (unsigned int d = 0; d < dim; ++d)
-            phase += (1.618 + 0.57 * d) * p[d];
-          x(i) = 0.5 + 0.5 * std::sin(7.3 * phase);
-        }
-      zero_dirichlet(x);
-      hanging_constraints.distribute(x);
-      double lambda = 0.;
-      for (unsigned int iteration = 0; iteration < n; ++iteration)
-        {
-          x.update_ghost_values();
-          elastic_force(x, y);
-          zero_dirichlet(y);
-          // Local x^T K x and x^T M x, reduced together.
-          double local[2] = {0., 0.}, global[2];
-          for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
-            {
-              const double xk = x.local_element(k) * energy_weight[k];
-              local[0] += xk * y.local_element(k);
-              local[1] += xk * x.local_element(k) * mass.local_element(k);
-            }
-          Utilities::MPI::sum(local, comm, global);
-          lambda = global[0] / global[1];
-          x.zero_out_ghost_values();
-          for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
-            x.local_element(k) = y.local_element(k) / mass.local_element(k);
-          hanging_constraints.distribute(x);
-          const double norm = x.l2_norm();
-          if (!(norm > 0.))
-            throw RunError("power iteration found no free degree of "
-                           "freedom");
-          x /= norm;
-        }
-      return lambda;
+      Utilities::MPI::sum(area, comm, area);
+      Utilities::MPI::sum(aligned, comm, aligned);
+      std::vector<std::pair<double, double>> result;
+      for (unsigned int k = 0; k < plies.size(); ++k)
+        result.emplace_back(area[k], aligned[k]);
+      return result;
+    }
+
+
+
+    template <int dim>
+    std::vector<unsigned int>
+    SolidModel<dim>::opened_face_masks() const
+    {
+      return registry.opened_face_masks(triangulation, space->dof_handler);
+    }
+
+
+
+    template <int dim>
+    std::uint64_t
+    SolidModel<dim>::n_opened_faces() const
+    {
+      return registry.n_opened_faces();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::add_force_terms(
+      const discretization::Evaluation &evaluation,
+      const bool                        timed) const
+    {
+      for (const discretization::ForceTerm *term : force_terms)
+        if (timed)
+          {
+            const auto timing = profiler.scope(term->phase());
+            term->add(evaluation);
+          }
+        else
+          term->add(evaluation);
     }
 
 

@@ -47,6 +47,12 @@ namespace plyfrac
                         "DoFs whose slender cells defeat AMG, e.g. a DCB), "
                         "or 'auto' (GMRES if some ply material has history "
                         "or an interlaminar law is set, else CG).");
+      prm.declare_entry("Direct solver package",
+                        "Amesos_Klu",
+                        Patterns::Selection("Amesos_Klu|Amesos_Mumps"),
+                        "Trilinos Amesos package of Linear solver = direct: "
+                        "'Amesos_Klu' (serial sparse LU) or 'Amesos_Mumps' "
+                        "(MUMPS, parallel multifrontal LU).");
       prm.declare_entry("Max linear iterations",
                         "2000",
                         Patterns::Integer(1),
@@ -115,6 +121,12 @@ namespace plyfrac
         "feels a force of order s times its load per increment. "
         "Dimensionless; 1e-8 to 1e-6 is enough; 0 = none. The largest "
         "spring force over the load is reported.");
+      prm.declare_entry("Newton log",
+                        "false",
+                        Patterns::Bool(),
+                        "Diagnostic: print every Newton residual (N), "
+                        "cut-back, path-following increment (mm) and branch "
+                        "change of the static solver on the terminal.");
       prm.declare_entry("Max cut-backs",
                         "8",
                         Patterns::Integer(0),
@@ -275,6 +287,8 @@ namespace plyfrac
       load_steps              = prm.get_integer("Load steps");
       linear_tolerance        = prm.get_double("Linear solver tolerance");
       linear_solver           = prm.get("Linear solver");
+      direct_solver_package   = prm.get("Direct solver package");
+      newton_log              = prm.get_bool("Newton log");
       max_linear_iterations   = prm.get_integer("Max linear iterations");
       newton_tolerance        = prm.get_double("Newton tolerance");
       max_newton_iterations   = prm.get_integer("Max Newton iterations");

@@ -116,15 +116,14 @@ namespace plyfrac
       const bool use_gmres =
         prm.linear_solver == "GMRES" ||
         (prm.linear_solver == "auto" && model.tangent_may_be_unsymmetric());
-      summary.linear_solver = use_direct  ? "direct (KLU)"
+      summary.linear_solver = use_direct ? (prm.direct_solver_package == "Amesos_Klu" ? "direct (KLU)" : "direct (MUMPS)")
                               : use_gmres ? "GMRES"
                                           : "CG";
 
-      const char *direct_package = std::getenv("PLYFRAC_DIRECT");
       const TrilinosWrappers::SolverDirect::AdditionalData direct_data(
-        false, direct_package ? direct_package : "Amesos_Klu");
-      // Diagnostic: PLYFRAC_DEBUG_NEWTON prints every residual and cut-back.
-      const bool debug_newton = std::getenv("PLYFRAC_DEBUG_NEWTON") != nullptr;
+        false, prm.direct_solver_package);
+      // Diagnostic: every residual and cut-back (Solver/Static/Newton log).
+      const bool debug_newton = prm.newton_log;
       // Softening interface points keep their loading/unloading branch
       // within a step unless the converged state contradicts it
       // (relative hysteresis on the largest opening); a step whose
@@ -402,7 +401,7 @@ namespace plyfrac
                                   const double       t,
                                   const unsigned int iteration) {
         const unsigned int changed =
-          model.update_held_branches(branch_tolerance);
+          model.update_held_branches(branch_tolerance, debug_newton);
         if (changed == 0)
           return true;
         if (debug_newton)
@@ -496,6 +495,7 @@ namespace plyfrac
             rhs_b.compress(VectorOperation::insert);
 
             linear_timer.start();
+ model.profiler.start(Profiler::Phase::linear_solve);
             a = 0.;
             b = 0.;
             if (use_direct)
@@ -522,6 +522,7 @@ namespace plyfrac
                                iteration);
               }
             linear_timer.stop();
+ model.profiler.stop(Profiler::Phase::linear_solve);
             homogeneous.distribute(a);
             homogeneous.distribute(b);
 
@@ -834,6 +835,7 @@ namespace plyfrac
                       assembly_timer.stop();
 
                       linear_timer.start();
+ model.profiler.start(Profiler::Phase::linear_solve);
                       du = 0.;
                       if (use_direct)
                         {
@@ -849,6 +851,7 @@ namespace plyfrac
                         linear_iterations +=
                           krylov_solve(K, rhs, du, norm, step, iteration);
                       linear_timer.stop();
+ model.profiler.stop(Profiler::Phase::linear_solve);
                       homogeneous.distribute(du);
                       if (predictor)
                         {
@@ -864,6 +867,7 @@ namespace plyfrac
                 {
                   assembly_timer.stop();
                   linear_timer.stop();
+ model.profiler.stop(Profiler::Phase::linear_solve);
                   if (debug_newton)
                     std::cerr << "cut-back: " << e.what() << std::endl;
                   if (cuts >= prm.max_cutbacks)
@@ -879,6 +883,7 @@ namespace plyfrac
                   continue;
                 }
               model.commit_material_state();
+              model.insert_cracks();
               overshoots = 0;
               if (spring_set)
                 {
@@ -981,6 +986,7 @@ namespace plyfrac
               modes = rigid_body_modes(model);
               residual_of(t);
               model.commit_material_state();
+              model.insert_cracks();
               f_int_old = f_int;
               f_ext_old = f_ext;
               ++summary.refinements;

@@ -1,4 +1,4 @@
-// Global contact search (geometry/contact_search.h):
+// Global contact search (contact/contact_search.h):
 //  - 52 random fragment configurations (26 in 2-D of segments, 26 in 3-D of
 //    bilinear quads and triangles), 10 000 to 12 000 faces each: chains,
 //    closed polygons and warped patches of random bodies scattered in a box.
@@ -41,7 +41,7 @@
 #include <vector>
 
 using namespace dealii;
-using namespace plyfrac::geometry;
+using namespace plyfrac::contact;
 
 namespace
 {

@@ -14,7 +14,7 @@ namespace plyfrac
   {
     /**
      * Subsection "Contact": penalty contact with Coulomb friction between
-     * boundary surfaces found by the global search (geometry/contact_search.h),
+     * boundary surfaces found by the global search (contact/contact_search.h),
      * and an optional rigid spherical impactor (subsection
      * "Contact/Impactor"). Explicit dynamics only. Units: N, mm, MPa, s, t.
      */
@@ -55,7 +55,7 @@ namespace plyfrac
       std::vector<dealii::types::boundary_id> impactor_surfaces;
 
       /// Whether any contact (surfaces or impactor) is defined (tied
-      /// surfaces are part of the model, SolidModel::setup_ties()).
+      /// surfaces are part of the model, contact::TiedSurfaces::setup()).
       bool
       active() const
       {

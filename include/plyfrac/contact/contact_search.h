@@ -22,7 +22,7 @@ namespace plyfrac
      * @defgroup contact_search Global contact search
      *
      * A mesh-independent search for pairs of nearby surface faces between
-     * fragments (design.md section 1, "global contact search"). It knows
+     * fragments (doc/theory/contact.md, eqs. (C.2)-(C.3)). It knows
      * nothing of finite element spaces or triangulations: the caller hands
      * over, on every MPI rank, the list of its locally owned open faces as
      * point sets at their current (deformed) positions, and gets back the

@@ -2,11 +2,15 @@
 #define plyfrac_interface_face_point_kernel_h
 
 #include <plyfrac/interface/interface_law.h>
+#include <plyfrac/interface/interface_registry.h>
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace plyfrac
 {
@@ -115,6 +119,47 @@ namespace plyfrac
           m[d] = global[d] / global.norm();
       return m;
     }
+    /// The terms of one quadrature point of a coupled face (a DE face or
+    /// a tied point), side 0 and side 1 shape functions together.
+    template <int dim>
+    struct FacePoint
+    {
+      unsigned int n = 0;
+      /// Per shape function: jump phi_0 - phi_1, mean elastic traction
+      /// 1/2 C eps(phi) n (MPa per mm), and the consistency traction's
+      /// derivative (the mean traction less the plastic correction).
+      const std::vector<dealii::Tensor<1, dim>> *jumps                = nullptr,
+                                                *mean_traction        = nullptr,
+                                                *consistency_traction = nullptr;
+      /// Unit normal of side 0; jump of u (mm) and the consistency flux
+      /// {sigma} n (MPa) at the point.
+      dealii::Tensor<1, dim> normal, jump_u, traction_u;
+      /// Mean acoustic tensor (MPa) and eta / h (1/mm).
+      dealii::Tensor<2, dim> A;
+      double                 penalty = 0.;
+      /// Weight (mm^2).
+      double JxW                = 0.;
+      double symmetry_weight    = 1.;
+      double consistency_weight = 1.;
+    };
+
+    /**
+     * Add the force (if @p local_f) and tangent (if @p local_K) of one face
+     * point: with an interface @p record of @p registry (point @p q), its
+     * law once active (doc/theory/de_faces.md; the trial state is updated
+     * with @p update_states), else the symmetric interior-penalty coupling
+     * {sigma} n . [[phi]] + {C eps(phi)} n . [[u]] + (eta / h) A [[u]] .
+     * [[phi]] with the point's weights.
+     */
+    template <int dim>
+    void
+    add_face_point(const FacePoint<dim>          &point,
+                   const InterfaceRegistry<dim>  &registry,
+                   FaceRecord<dim>               *record,
+                   const unsigned int             q,
+                   const bool                     update_states,
+                   dealii::Vector<double>        *local_f,
+                   dealii::FullMatrix<double>    *local_K);
   } // namespace interface
 } // namespace plyfrac
 

@@ -8,7 +8,7 @@ namespace plyfrac
   namespace material
   {
     /**
-     * Fibre-based crack normal (design.md section 3, crack direction (a)),
+     * Fibre-based crack normal (doc/theory/material.md, section 7(a)),
      * ply frame: e1 (crack across the fibres) for the fibre modes; otherwise
      * the crack plane contains the fibres and its normal is the direction in
      * the 2-3 plane of the largest normal traction of @p stress_ply (MPa),

@@ -12,9 +12,9 @@ namespace plyfrac
     /**
      * The nine ply strengths of the Hoffman criterion (MPa, all > 0;
      * compressive strengths as positive numbers). Defaults: T300/1034-C of
-     * the seed's Table 1 (design.md section 3) with Zt = Yt, Zc = Yc,
-     * S31 = S12; S23 is not given by the seed and is assumed = S12.
-     * Yc = 26.8 is the seed's value (probably a dropped digit of 268).
+     * the seed's Table 1 (doc/theory/material.md, section 1) with Zt = Yt, Zc =
+     * Yc, S31 = S12; S23 is not given by the seed and is assumed = S12. Yc
+     * = 26.8 is the seed's value (probably a dropped digit of 268).
      */
     struct PlyStrengths
     {
@@ -96,17 +96,17 @@ namespace plyfrac
     };
 
     /**
-     * Hoffman ply plasticity with homothetic softening (design.md section 3,
-     * seed eqs. 1-5 with the corrections listed there):
+     * Hoffman ply plasticity with homothetic softening (doc/theory/material.md,
+     * sections 2-3: seed eqs. 1-5 with the corrections listed there):
      *   Phi(sigma, s) = 1/2 sigma^T P0 sigma + s sigma^T p0 - s^2
      * (sigma_0^2 = 1: P0 in 1/MPa^2, p0 in 1/MPa), associated flow
      * a = P0 sigma + s p0, dkappa = sqrt(2/3) dlambda |a|, backward-Euler
      * return map sigma = Q (e - dlambda s p0), Q = (S + dlambda P0)^{-1}
      * (S = compliance: the design's "C" in Q), Newton on (dlambda, kappa)
      * with line search and sub-stepping, and the algorithmic tangent D_ct
-     * of design.md. The softening factor s(kappa) falls linearly to s_res,
-     * regularised per failure mode by Gf and the characteristic length
-     * (crack band); the mode is chosen at the onset of yielding.
+     * of doc/theory/material.md. The softening factor s(kappa) falls linearly
+     * to s_res, regularised per failure mode by Gf and the characteristic
+     * length (crack band); the mode is chosen at the onset of yielding.
      */
     class HoffmanMaterial : public MaterialModel
     {
@@ -144,7 +144,7 @@ namespace plyfrac
       double
       failure_index(const Vector6 &stress) const override;
 
-      /// Phi(sigma, s) of design.md section 3 (dimensionless).
+      /// Phi(sigma, s) of doc/theory/material.md, section 2 (dimensionless).
       double
       yield_function(const Vector6 &stress, const double s) const;
 

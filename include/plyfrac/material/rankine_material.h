@@ -30,13 +30,13 @@ namespace plyfrac
 
     /**
      * Rankine (maximum principal stress) criterion with linear softening in
-     * the stress-strain diagram, as scalar damage (design.md section 3, the
-     * seed's simple alternative): effective stress s~ = C eps, kappa = the
-     * largest principal value of s~ reached (MPa), sigma = (1 - d) s~, with
-     * (1 - d) kappa = f_t (kappa_u - kappa)/(kappa_u - f_t) for f_t < kappa <
-     * kappa_u. Crack band: kappa_u = 2 E_n Gf / (h f_t), E_n the modulus
-     * along the principal direction n at onset, so a bar dissipates Gf per
-     * crack area whatever h. n is frozen at onset (the crack normal).
+     * the stress-strain diagram, as scalar damage (doc/theory/material.md,
+     * section 6, the seed's simple alternative): effective stress s~ = C eps,
+     * kappa = the largest principal value of s~ reached (MPa), sigma = (1 - d)
+     * s~, with (1 - d) kappa = f_t (kappa_u - kappa)/(kappa_u - f_t) for f_t <
+     * kappa < kappa_u. Crack band: kappa_u = 2 E_n Gf / (h f_t), E_n the
+     * modulus along the principal direction n at onset, so a bar dissipates Gf
+     * per crack area whatever h. n is frozen at onset (the crack normal).
      */
     class RankineMaterial : public MaterialModel
     {

@@ -1,6 +1,7 @@
 #ifndef plyfrac_solver_explicit_solver_h
 #define plyfrac_solver_explicit_solver_h
 
+#include <plyfrac/solver/stable_time_step.h>
 #include <plyfrac/solver/step_observer.h>
 
 namespace plyfrac
@@ -50,17 +51,6 @@ namespace plyfrac
     template <int dim>
     ExplicitSummary
     run_explicit(SolidModel<dim> &model, StepObserver<dim> &observer);
-
-    /**
-     * Stable time step (s) of central differences: 2 / sqrt(lambda_max) of
-     * M^{-1} K, lambda_max from @p power_iterations power iterations and
-     * raised by a margin that covers the iteration's under-estimate; with
-     * Rayleigh damping beta the step is reduced accordingly.
-     */
-    template <int dim>
-    double
-    estimate_critical_time_step(const SolidModel<dim> &model,
-                                const unsigned int     power_iterations);
   } // namespace solver
 } // namespace plyfrac
 

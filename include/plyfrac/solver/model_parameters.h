@@ -37,6 +37,10 @@ namespace plyfrac
       /// "auto", "CG" or "GMRES".
       std::string  linear_solver         = "auto";
       unsigned int max_linear_iterations = 2000;
+      /// Trilinos Amesos package of the direct solver.
+      std::string direct_solver_package = "Amesos_Klu";
+      /// Print every Newton residual, cut-back and branch change.
+      bool newton_log = false;
       double       newton_tolerance      = 1e-9;
       unsigned int max_newton_iterations = 10;
       /// Halvings of a failed load increment before the run stops.

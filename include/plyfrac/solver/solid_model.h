@@ -1,8 +1,17 @@
 #ifndef plyfrac_solver_solid_model_h
 #define plyfrac_solver_solid_model_h
 
+#include <plyfrac/base/profiler.h>
+#include <plyfrac/contact/contact_context.h>
+#include <plyfrac/contact/tied_surfaces.h>
+#include <plyfrac/discretization/cell_coupling_data.h>
 #include <plyfrac/discretization/crack_faces.h>
+#include <plyfrac/interface/crack_inserter.h>
+#include <plyfrac/interface/de_face_coupling.h>
+#include <plyfrac/interface/interface_registry.h>
+#include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/discretization/fe_space.h>
+#include <plyfrac/discretization/force_term.h>
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/material_model.h>
 #include <plyfrac/discretization/material_history.h>
@@ -20,6 +29,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <set>
@@ -139,9 +149,20 @@ namespace plyfrac
                            const double      linear,
                            const double      quadratic) const;
 
-      /// Accept the trial material states of the last internal_force().
+      /// Accept the trial material states of the last internal_force()
+      /// (ply points and interface points).
       void
       commit_material_state();
+
+      /**
+       * Crack insertion, a step of its own after commit_material_state():
+       * the DE faces of cells whose committed ply points passed their crack
+       * limit open (interface::CrackInserter; Discrete elements/Open faces
+       * of cracked cells). Returns the number of faces opened, all ranks.
+       * Collective.
+       */
+      unsigned int
+      insert_cracks();
 
       /// Go back to the committed material states.
       void
@@ -166,10 +187,11 @@ namespace plyfrac
        * converged state is consistent). A point that changed twice already
        * in this step is held on the unloading branch instead (its damage
        * lags by one step; this breaks the cycles of a step that would need
-       * a snap-back).
+       * a snap-back). With @p log, each such point is printed on the
+       * standard error.
        */
       unsigned int
-      update_held_branches(const double tolerance);
+      update_held_branches(const double tolerance, const bool log = false);
 
       /// True if some ply material has history (plasticity, softening).
       bool
@@ -290,14 +312,14 @@ namespace plyfrac
       void
       use_secant_face_symmetry(const bool secant)
       {
-        secant_face_symmetry = secant;
+        coupling.secant_face_symmetry = secant;
       }
 
       /// True if the tangent may be unsymmetric (some material softens).
       bool
       tangent_may_be_unsymmetric() const
       {
-        return has_material_history() || interlaminar_law != nullptr;
+        return has_material_history() || registry.interlaminar_law() != nullptr;
       }
 
       /// True if the locally owned DoF with local index k (0 <= k <
@@ -362,7 +384,33 @@ namespace plyfrac
       dealii::Tensor<1, dim>
       applied_load(const double t) const;
 
-      /// Largest eigenvalue of M^{-1} K by @p n power iterations (1/s^2);
+      /// K_elastic x (N) with the elastic stiffness of every point; with
+      /// @p penalty_only_inelastic_faces the faces next to inelastic plies
+      /// couple by the penalty alone (the explicit runs' operator once a
+      /// cell softens).
+      void
+      elastic_operator(const VectorType &x,
+                       VectorType       &f,
+                       const bool        penalty_only_inelastic_faces) const;
+
+      /// True if some ply material has history (elastic-plastic or
+      /// softening).
+      bool
+      has_inelastic_material() const
+      {
+        return std::find(inelastic.begin(), inelastic.end(), true) !=
+               inelastic.end();
+      }
+
+      /// True in explicit runs (use_secant_face_symmetry()).
+      bool
+      uses_secant_face_symmetry() const
+      {
+        return coupling.secant_face_symmetry;
+      }
+
+      /// Largest eigenvalue of M^{-1} K by @p n power iterations (1/s^2,
+      /// solver::max_eigenvalue_estimate());
       /// in explicit runs with softening plies in a DE region the larger
       /// of those of the operator with the full face coupling and with the
       /// penalty alone on the faces next to those plies.
@@ -374,6 +422,8 @@ namespace plyfrac
       dealii::parallel::distributed::Triangulation<dim> triangulation;
       std::unique_ptr<discretization::FESpace<dim>>     space;
       dealii::AffineConstraints<double>                 hanging_constraints;
+      /// Wall time per phase of the run (printed at its end).
+      mutable Profiler profiler;
 
       /// Faces with a history, all ranks: (number of points, delaminated
       /// interlaminar area in mm^2, energy dissipated by the interface laws
@@ -501,18 +551,30 @@ namespace plyfrac
       std::uint64_t
       n_opened_faces() const;
 
+      /// What the contact terms see of the model (contact::SurfaceContact).
+      contact::ContactContext<dim>
+      contact_context() const;
+
       /// Tied Gauss points (Contact/Tied surfaces) over all ranks.
       std::uint64_t
       n_tied_points() const
       {
-        return n_tied;
+        return ties ? ties->n_points() : 0;
       }
 
       /// Tied Gauss points whose partner cell is owned by another rank.
       std::uint64_t
       n_remote_tied_points() const
       {
-        return n_tied_remote;
+        return ties ? ties->n_remote_points() : 0;
+      }
+
+      /// The ply of @p cell (its material id is the ply index).
+      template <typename Iterator>
+      const geometry::Ply &
+      ply_of(const Iterator &cell) const
+      {
+        return parameters.geometry.laminate.plies[cell->material_id()];
       }
 
       bool
@@ -561,264 +623,33 @@ namespace plyfrac
                      const Point      &point,
                      const FinishCell &finish_cell) const;
 
-      /**
-       * Symmetric interior-penalty coupling of the faces with a DE side
-       * (design.md section 4; intact interfaces, elastic stiffness in the
-       * symmetry and penalty terms; with @p update_states, the residual of
-       * internal_force(), the consistency flux {sigma} n uses the cells'
-       * material stress through cell_stress_correction): adds
-       * the face forces of @p u (ghosted) to @p f and, if @p K is given,
-       * the face stiffness, distributed with @p constraints.
-       */
-      void
-      interior_penalty(const VectorType                        &u,
-                       const VectorType                        *du,
-                       VectorType                              *f,
-                       const dealii::AffineConstraints<double> *constraints,
-                       dealii::TrilinosWrappers::SparseMatrix  *K,
-                       const bool update_states) const;
+      /// The DE faces (interior penalty, transition faces, interlaminar
+      /// laws, crack faces); null without a DE region.
+      std::unique_ptr<interface::DEFaceCoupling<dim>> de_faces;
 
-      /// History of one interlaminar face (canonical side) per quadrature
-      /// point: converged and trial states, and the area (mm^2) the point
-      /// stands for.
-      struct FaceHistory
-      {
-        std::vector<interface::InterfaceState> committed, trial;
-        /// Branch held in the current load step (hold_softening_branches()).
-        std::vector<interface::SofteningBranch> held;
-        /// Branch changes of each point in the current step.
-        std::vector<unsigned char>          changes;
-        std::vector<double>                 area;
-        std::vector<dealii::Point<dim>>     location;
-        std::vector<dealii::Tensor<1, dim>> normal;
-        /// An intra-ply face opened by a crack (open_cracked_faces()): its
-        /// points start failed and follow crack_law.
-        bool crack = false;
-        /// A tied face (setup_ties()), not a face the cells share.
-        bool tied = false;
-        /// Open in the committed state (a crack face, or all points
-        /// failed; not tied): with Contact/Opened DE faces its contact
-        /// comes from the search, not from its law.
-        bool open = false;
-      };
-      /// Keyed by (active cell index, face number) of the canonical side.
-      mutable std::map<std::pair<unsigned int, unsigned int>, FaceHistory>
-                                                    face_history;
-      std::unique_ptr<const interface::InterfaceLaw> interlaminar_law;
-      /// Contact and friction of opened crack faces (its failed state).
-      std::unique_ptr<const interface::InterfaceLaw> crack_law;
-      /// The law of a face with a history.
-      const interface::InterfaceLaw &
-      face_law(const FaceHistory &record) const
-      {
-        return record.crack ? *crack_law : *interlaminar_law;
-      }
-      /// The terms of one quadrature point of a coupled face (a DE face or
-      /// a tied point), side 0 and side 1 shape functions together.
-      struct FacePoint
-      {
-        unsigned int n = 0;
-        /// Per shape function: jump phi_0 - phi_1, mean elastic traction
-        /// 1/2 C eps(phi) n (MPa per mm), and the consistency traction's
-        /// derivative (the mean traction less the plastic correction).
-        const std::vector<dealii::Tensor<1, dim>> *jumps         = nullptr,
-                                                  *mean_traction = nullptr,
-                                                  *consistency_traction =
-                                                    nullptr;
-        /// Unit normal of side 0; jump of u (mm) and the consistency flux
-        /// {sigma} n (MPa) at the point.
-        dealii::Tensor<1, dim> normal, jump_u, traction_u;
-        /// Mean acoustic tensor (MPa) and eta / h (1/mm).
-        dealii::Tensor<2, dim> A;
-        double                 penalty = 0.;
-        /// Weight (mm^2).
-        double JxW                = 0.;
-        double symmetry_weight    = 1.;
-        double consistency_weight = 1.;
-      };
-      /**
-       * Add the force (if @p local_f) and tangent (if @p local_K) of one
-       * face point: with an interface @p record (point @p q), its law
-       * once active (design.md section 4, eqs. 9-12), else the symmetric
-       * interior-penalty coupling {sigma} n . [[phi]] + {C eps(phi)} n .
-       * [[u]] + (eta / h) A [[u]] . [[phi]] with the point's weights.
-       */
+      /// The interface points: laws, face records, held branches
+      /// (interface::InterfaceRegistry); records are created by the face
+      /// loops.
+      mutable interface::InterfaceRegistry<dim> registry;
+      /// The tied surfaces (Contact/Tied surfaces); null without ties.
+      std::unique_ptr<contact::TiedSurfaces<dim>> ties;
+      /// The force terms beyond the bulk plies (DE faces, ties), in their
+      /// order of evaluation; owned by the members above.
+      std::vector<const discretization::ForceTerm *> force_terms;
+      /// Add every force term's part of @p evaluation; with @p timed each
+      /// in its Profiler phase.
       void
-      add_face_point(const FacePoint            &point,
-                     FaceHistory                *record,
-                     const unsigned int          q,
-                     const bool                  update_states,
-                     dealii::Vector<double>     *local_f,
-                     dealii::FullMatrix<double> *local_K) const;
+      add_force_terms(const discretization::Evaluation &evaluation,
+                      const bool                        timed) const;
 
-      /// One tied Gauss point (Contact/Tied surfaces): its side 0 is a
-      /// face of the finer tied surface, side 1 the closest point of the
-      /// partner's cell found at setup (possibly on another rank).
-      struct TiePoint
-      {
-        /// DoFs of side 0's cell, then side 1's (global indices).
-        std::vector<dealii::types::global_dof_index> dofs;
-        unsigned int                                 n_side0 = 0;
-        /// Per DoF: the vector shape function value and its symmetric
-        /// gradient (1/mm) at the point.
-        std::vector<dealii::Tensor<1, dim>>          values;
-        std::vector<dealii::SymmetricTensor<2, dim>> strains;
-        /// Elastic stiffness (MPa) of the side 1 cell and its ply.
-        dealii::SymmetricTensor<4, dim> partner_stiffness;
-        unsigned int                    partner_ply = 0;
-        /// Smaller width across the face of the two cells (mm).
-        double h = 0.;
-        /// Outward unit normal of side 0 and the point's weight (mm^2).
-        dealii::Tensor<1, dim> normal;
-        double                 JxW = 0.;
-      };
-      /// The tied points of one face of side 0.
-      struct TiedFace
-      {
-        typename dealii::DoFHandler<dim>::active_cell_iterator cell;
-        unsigned int                                           face_no = 0;
-        std::vector<TiePoint>                                  points;
-        /// Whether the face carries the interlaminar law (DE plies of
-        /// different ids), else the intact coupling.
-        bool bonded = false;
-      };
-      std::vector<TiedFace> tied_faces;
-      /// Ghosts of the tie vectors: the locally relevant DoFs and the DoFs
-      /// (and their constraint masters) of the partner cells.
-      std::shared_ptr<const dealii::Utilities::MPI::Partitioner>
-                         tie_partitioner;
-      mutable VectorType tie_u, tie_du, tie_f;
-      /// Hanging-node constraints on the tie ghosts, and the partner DoFs'
-      /// lines: hanging entries and whether the DoF is a Dirichlet DoF.
-      dealii::AffineConstraints<double> tie_hanging;
-      struct RemoteConstraint
-      {
-        dealii::types::global_dof_index dof;
-        bool                            dirichlet;
-        std::vector<std::pair<dealii::types::global_dof_index, double>> entries;
-        template <class Archive>
-        void
-        serialize(Archive &ar, const unsigned int)
-        {
-          ar &dof &dirichlet &entries;
-        }
-      };
-      std::vector<RemoteConstraint> tie_remote_constraints;
-      /// Tied points over all ranks, and those whose partner cell is on
-      /// another rank.
-      std::uint64_t n_tied = 0, n_tied_remote = 0;
-      /**
-       * Find every tied point's partner (the contact search on the
-       * reference configuration, then the closest point of the partner
-       * faces; the partner rank returns its cell's shape functions at the
-       * point) and build the tie vectors and constraints. InputError if a
-       * point lies farther than Contact/Tie tolerance from the partner.
-       */
+      /// Crack insertion (Discrete elements/Open faces of cracked cells):
+      /// opens the DE faces of cracked cells; null without it.
+      std::unique_ptr<interface::CrackInserter<dim>> crack_inserter;
+      /// The commit of commit_material_state() before crack insertion:
+      /// interface points start their law at onset, trial states become
+      /// committed, ply histories are committed.
       void
-      setup_ties();
-      /**
-       * The tied points' terms (see interior_penalty(), same arguments):
-       * each point couples its two cells like a DE face, with the
-       * interlaminar law where both sides are DE plies of different ids.
-       */
-      void
-      tie_forces(const VectorType                        &u,
-                 const VectorType                        *du,
-                 VectorType                              *f,
-                 const dealii::AffineConstraints<double> *constraints,
-                 dealii::TrilinosWrappers::SparseMatrix  *K,
-                 const bool                               update_states) const;
-      /// @p constraints extended by the partner DoFs' lines, on the tie
-      /// ghosts.
-      dealii::AffineConstraints<double>
-      tie_constraints(
-        const dealii::AffineConstraints<double> &constraints) const;
-      /// The tie couplings in the sparsity pattern @p dsp (rows: the tie
-      /// ghosts).
-      void
-      add_tie_sparsity(const dealii::AffineConstraints<double> &constraints,
-                       dealii::DynamicSparsityPattern          &dsp) const;
-      /// The tied points' part of process_zone_opening(): adds to @p c
-      /// (owned entries), the area and the softening range.
-      void
-      add_tie_opening(VectorType &c, double &area, double &range) const;
-
-      /**
-       * Per active cell (owned and ghost): the faces its cracked points
-       * opened (bit f for face f, discretization::crack_face_mask()); the
-       * faces stay open.
-       */
-      std::vector<unsigned int> crack_face_masks;
-      /// Per active cell (owned and ghost): its tracked crack plane, if any
-      /// (Crack tracking).
-      std::vector<discretization::CrackPlane<dim>> crack_planes;
-      /// The active cells at each vertex, built when first needed and
-      /// dropped with the masks when the mesh changes.
-      std::vector<
-        std::set<typename dealii::Triangulation<dim>::active_cell_iterator>>
-        crack_vertex_cells;
-      /**
-       * After a converged step: the DE cells of inelastic plies with a
-       * point past its crack limit open faces, either those that their
-       * crack normal (at their point of largest fracture indicator)
-       * selects, or, with crack tracking, those of the crack plane they
-       * start or continue (track_cracks()); the masks go to the ghosts, and
-       * the canonical side of each selected face creates its record
-       * (failed, crack_law). Returns the number of faces opened now, all
-       * ranks.
-       */
-      unsigned int
-      open_cracked_faces();
-      /**
-       * Crack tracking for the owned cells with a crack normal in
-       * @p candidate_normal (zero where none) and fracture indicator in
-       * @p candidate_indicator (negative where none) that have no plane
-       * yet. Rounds, all ranks together, until nothing changes: first every
-       * candidate that the plane of a cracked vertex neighbour (same fibre
-       * angle) crosses continues it (the nearest such plane; its own crack
-       * normal, through the projection of its centre on that plane);
-       * then, once no more continue, a candidate that touches no cracked
-       * cell and has the largest indicator among its candidate neighbours
-       * (ties to the lower CellId) starts a plane through its centre.
-       * Planes and indicators go to the ghosts after each round. Returns
-       * the number of owned cells given a plane.
-       */
-      unsigned int
-      track_cracks(const std::vector<dealii::Tensor<1, dim>> &candidate_normal,
-                   std::vector<double> &candidate_indicator);
-      /**
-       * True if face @p f of the locally owned @p cell is evaluated from
-       * this side: the finer side of a hanging face, else the side with the
-       * lower CellId. False at the boundary and for a refined neighbour.
-       */
-      /// Fill @p record's trial states, held branches, areas, locations and
-      /// normals from its committed states and the face values @p side of
-      /// its canonical side.
-      void
-      fill_face_record(FaceHistory                         &record,
-                       const dealii::FEFaceValuesBase<dim> &side) const;
-      /**
-       * After a refinement: the records of the faces with a history, each
-       * point with the state of the nearest old point of its face plane
-       * (interface::FaceHistoryTransfer); intra-ply faces only where a crack had
-       * opened.
-       */
-      void
-      rebuild_face_history(const interface::FaceHistoryTransfer<dim> &transfer);
-      /// Number of the face of @p cell's neighbour across its face @p f.
-      static unsigned int
-      face_number_on_neighbor(
-        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-        const unsigned int                                            f);
-      static bool
-      is_canonical_face(
-        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-        const unsigned int                                            f);
-      /// See hold_softening_branches().
-      bool branches_held = false;
-      /// Held branches of @p record = those of its committed states.
-      void
-      restore_held_branches(FaceHistory &record) const;
+      commit_states();
       /// True once fe_failure_warning() has returned a warning.
       mutable bool fe_failure_warned = false;
 
@@ -891,43 +722,9 @@ namespace plyfrac
       discretization::MaterialHistory<dim>                                        history;
       /// Ply frames of the points of cells with history.
       std::vector<material::PointFrame> point_rotation;
-      /// Elastic stiffness at the centre of every owned and ghost cell, for
-      /// the face terms.
-      std::vector<dealii::SymmetricTensor<4, dim>> cell_stiffness;
-      /**
-       * Per cell (active index) with an inelastic ply material: the cell
-       * mean of C eps(u) - sigma (MPa, global frame) of the last
-       * internal_force(), i.e. the stress the plastic strains remove. The
-       * DE face fluxes subtract it, so a softened cell's faces carry its
-       * material stress, not the elastic one of its total strain; empty or
-       * zero elsewhere.
-       */
-      std::vector<dealii::SymmetricTensor<2, dim>> cell_stress_correction;
-      /**
-       * Explicit dynamics (use_secant_face_symmetry()): per cell, the
-       * weight of the DE faces' symmetry term, the secant ratio 1 - |mean
-       * (C eps - sigma)| / |mean C eps| of the last converged step (1
-       * while elastic), and the same of the trial state.
-       */
-      std::vector<double> cell_symmetry_weight, trial_symmetry_weight;
-      bool                secant_face_symmetry = false;
-      /// During the second pass of max_eigenvalue_estimate(): every face
-      /// next to an inelastic ply couples by the penalty alone (as it does
-      /// in explicit runs once a cell softens).
-      mutable bool penalty_only_inelastic_faces = false;
-      /// The power iteration of max_eigenvalue_estimate() on the current
-      /// face coupling.
-      double
-      power_iteration(const unsigned int n) const;
-      /**
-       * Its derivative per shape function of the cell (MPa per mm of the
-       * DoF): the cell mean of (C - D) eps(phi_j) over the plastic points,
-       * D the algorithmic tangent, filled by assemble_stiffness() and
-       * tangent_action() for the face terms' tangent; empty for cells
-       * without plastic points.
-       */
-      mutable std::vector<std::vector<dealii::SymmetricTensor<2, dim>>>
-        cell_tangent_correction;
+      /// Per-cell data of the face terms (stiffness, stress correction,
+      /// secant weights, tangent correction, inelastic plies).
+      mutable discretization::CellCouplingData<dim> coupling;
 
       /// Sums of cell_tangent_correction, filled in the tangent loops.
       struct TangentCorrectionSum;

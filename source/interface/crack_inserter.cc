@@ -1,5 +1,7 @@
+#include <plyfrac/base/ghost_exchange.h>
 #include <plyfrac/discretization/crack_faces.h>
-#include <plyfrac/solver/solid_model.h>
+#include <plyfrac/discretization/face_topology.h>
+#include <plyfrac/interface/crack_inserter.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
@@ -8,47 +10,47 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace interface
   {
     using namespace dealii;
 
+
+
     template <int dim>
-    std::vector<std::pair<double, double>>
-    SolidModel<dim>::crack_alignment_by_ply(const double tolerance) const
+    CrackInserter<dim>::CrackInserter(
+      const parallel::distributed::Triangulation<dim> &triangulation,
+      const discretization::FESpace<dim>              &space,
+      const discretization::MaterialHistory<dim>      &history,
+      const std::vector<material::PointFrame>         &point_rotation,
+      const discretization::CellCouplingData<dim>     &coupling,
+      const std::vector<geometry::Ply>                &plies,
+      const bool                                       tracking_enabled,
+      InterfaceRegistry<dim>                          &registry)
+      : comm(triangulation.get_communicator())
+      , triangulation(triangulation)
+      , space(space)
+      , history(history)
+      , point_rotation(point_rotation)
+      , coupling(coupling)
+      , plies(plies)
+      , tracking_enabled(tracking_enabled)
+      , registry(registry)
+    {}
+
+
+
+    template <int dim>
+    void
+    CrackInserter<dim>::clear()
     {
-      if (dim != 3)
-        return {};
-      const auto         &plies = parameters.geometry.laminate.plies;
-      std::vector<double> area(plies.size(), 0.), aligned(plies.size(), 0.);
-      std::vector<unsigned int> ply_of(triangulation.n_active_cells(), 0);
-      for (const auto &cell : triangulation.active_cell_iterators())
-        ply_of[cell->active_cell_index()] = cell->material_id();
-      const double cos_tolerance = std::cos(tolerance * M_PI / 180.);
-      for (const InterfacePoint &p : interface_points())
-        if (p.crack)
-          {
-            const unsigned int ply = ply_of[p.cell];
-            const double       a   = plies[ply].angle * M_PI / 180.;
-            Tensor<1, dim>     transverse;
-            transverse[0] = -std::sin(a);
-            transverse[1] = std::cos(a);
-            area[ply] += p.area;
-            if (std::abs(p.normal * transverse) >= cos_tolerance)
-              aligned[ply] += p.area;
-          }
-      Utilities::MPI::sum(area, comm, area);
-      Utilities::MPI::sum(aligned, comm, aligned);
-      std::vector<std::pair<double, double>> result;
-      for (unsigned int k = 0; k < plies.size(); ++k)
-        result.emplace_back(area[k], aligned[k]);
-      return result;
+      crack_face_masks.clear();
+      crack_planes.clear();
+      crack_vertex_cells.clear();
     }
-
-
 
     template <int dim>
     unsigned int
-    SolidModel<dim>::open_cracked_faces()
+    CrackInserter<dim>::insert()
     {
       const unsigned int n_cells = triangulation.n_active_cells();
       if (crack_face_masks.size() != n_cells)
@@ -57,7 +59,7 @@ namespace plyfrac
           crack_planes.assign(n_cells, {});
           crack_vertex_cells.clear();
         }
-      const bool                  tracking = parameters.discrete.track_cracks;
+      const bool                  tracking = tracking_enabled;
       std::vector<Tensor<1, dim>> candidate_normal;
       std::vector<double>         candidate_indicator;
       if (tracking)
@@ -70,10 +72,9 @@ namespace plyfrac
       // normal (at the point of largest fracture indicator) selects, or
       // with tracking the candidates for a crack plane.
       unsigned int changed = 0, n_candidates = 0;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && space->discrete(cell) &&
-            inelastic[parameters.geometry.laminate.plies[cell->material_id()]
-                        .material])
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && space.discrete(cell) &&
+            coupling.inelastic(cell))
           {
             const unsigned int c = cell->active_cell_index();
             // A cell on a tracked crack keeps its plane.
@@ -81,7 +82,7 @@ namespace plyfrac
               continue;
             int    largest   = -1;
             double indicator = -1.;
-            for (unsigned int q = 0; q < n_q_points; ++q)
+            for (unsigned int q = 0; q < space.quadrature[0].size(); ++q)
               {
                 const auto &state = history.committed_state(c, q);
                 if (state.cracked && state.fracture_indicator > indicator)
@@ -104,7 +105,7 @@ namespace plyfrac
                 n_ply.normalize();
               }
             const Eigen::Vector3d n =
-              point_rotation[c * n_q_points + largest].R * n_ply;
+              point_rotation[c * space.quadrature[0].size() + largest].R * n_ply;
             Tensor<1, dim> normal;
             for (unsigned int d = 0; d < dim; ++d)
               normal[d] = n[d];
@@ -135,33 +136,23 @@ namespace plyfrac
         changed = track_cracks(candidate_normal, candidate_indicator);
       if (Utilities::MPI::sum(changed, comm) == 0)
         return 0;
-      if (Utilities::MPI::n_mpi_processes(comm) > 1)
-        GridTools::exchange_cell_data_to_ghosts<
-          unsigned int,
-          parallel::distributed::Triangulation<dim>>(
-          triangulation,
-          [&](const auto &cell) {
-            return crack_face_masks[cell->active_cell_index()];
-          },
-          [&](const auto &cell, const unsigned int &mask) {
-            crack_face_masks[cell->active_cell_index()] = mask;
-          });
+      exchange_to_ghosts(triangulation, crack_face_masks);
 
       // 2. The canonical side of each selected face to a DE cell of the
-      // same ply opens it (its points start failed in interior_penalty()).
+      // same ply opens it (its points start failed in DEFaceCoupling::add()).
       unsigned int opened = 0;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && space->discrete(cell))
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && space.discrete(cell))
           for (const unsigned int f : cell->face_indices())
             {
-              if (!is_canonical_face(cell, f))
+              if (!discretization::is_canonical_face(cell, f))
                 continue;
               const auto neighbor = cell->neighbor(f);
-              if (!space->discrete(neighbor) ||
+              if (!space.discrete(neighbor) ||
                   neighbor->material_id() != cell->material_id())
                 continue;
               const unsigned int neighbor_face =
-                face_number_on_neighbor(cell, f);
+                discretization::face_number_on_neighbor(cell, f);
               const bool selected =
                 (crack_face_masks[cell->active_cell_index()] >> f) & 1u ||
                 (crack_face_masks[neighbor->active_cell_index()] >>
@@ -170,9 +161,9 @@ namespace plyfrac
               if (!selected)
                 continue;
               const auto key = std::make_pair(cell->active_cell_index(), f);
-              if (face_history.count(key) != 0)
+              if (registry.count(key) != 0)
                 continue;
-              face_history[key].crack = true;
+              registry[key].crack = true;
               ++opened;
             }
       return Utilities::MPI::sum(opened, comm);
@@ -182,23 +173,17 @@ namespace plyfrac
 
     template <int dim>
     unsigned int
-    SolidModel<dim>::track_cracks(
+    CrackInserter<dim>::track_cracks(
       const std::vector<Tensor<1, dim>> &candidate_normal,
       std::vector<double>               &candidate_indicator)
     {
       if (crack_vertex_cells.empty())
         crack_vertex_cells = GridTools::vertex_to_cell_map(triangulation);
-      const bool parallel = Utilities::MPI::n_mpi_processes(comm) > 1;
       using Packed        = std::array<double, 2 * dim + 2>;
       const auto exchange = [&]() {
-        if (!parallel)
-          return;
-        GridTools::exchange_cell_data_to_ghosts<
-          Packed,
-          parallel::distributed::Triangulation<dim>>(
+        exchange_to_ghosts<Packed>(
           triangulation,
-          [&](const auto &cell) {
-            const unsigned int c = cell->active_cell_index();
+          [&](const unsigned int c) {
             const discretization::CrackPlane<dim> &plane = crack_planes[c];
             Packed                                 packed;
             packed[0] = plane.valid ? 1. : 0.;
@@ -210,8 +195,7 @@ namespace plyfrac
             packed[1 + 2 * dim] = candidate_indicator[c];
             return packed;
           },
-          [&](const auto &cell, const Packed &packed) {
-            const unsigned int               c     = cell->active_cell_index();
+          [&](const unsigned int c, const Packed &packed) {
             discretization::CrackPlane<dim> &plane = crack_planes[c];
             plane.valid                            = packed[0] > 0.5;
             for (unsigned int d = 0; d < dim; ++d)
@@ -222,7 +206,6 @@ namespace plyfrac
             candidate_indicator[c] = packed[1 + 2 * dim];
           });
       };
-      const auto &plies = parameters.geometry.laminate.plies;
       // The cracked-cell neighbours that count: sharing a vertex, DE, of a
       // ply with the same fibre angle (the same family of cracks).
       const auto for_each_neighbor = [&](const auto &cell, const auto &f) {
@@ -230,13 +213,12 @@ namespace plyfrac
         for (const unsigned int v : cell->vertex_indices())
           for (const auto &neighbor : crack_vertex_cells[cell->vertex_index(v)])
             if (neighbor != cell && !neighbor->is_artificial() &&
-                space->discrete(typename DoFHandler<dim>::active_cell_iterator(
+                space.discrete(typename DoFHandler<dim>::active_cell_iterator(
                   &triangulation,
                   neighbor->level(),
                   neighbor->index(),
-                  &space->dof_handler)) &&
-                plies[neighbor->material_id()].angle ==
-                  plies[cell->material_id()].angle &&
+                  &space.dof_handler)) &&
+                plies[neighbor->material_id()].angle == plies[cell->material_id()].angle &&
                 seen.insert(neighbor).second)
               f(neighbor);
       };
@@ -339,87 +321,7 @@ namespace plyfrac
 
 
 
-    template <int dim>
-    std::vector<unsigned int>
-    SolidModel<dim>::opened_face_masks() const
-    {
-      // The canonical side's bits, then on the ghosts.
-      std::vector<unsigned int> canonical(triangulation.n_active_cells(), 0);
-      for (const auto &[key, record] : face_history)
-        if (record.open)
-          canonical[key.first] |= 1u << key.second;
-      if (Utilities::MPI::n_mpi_processes(comm) > 1)
-        GridTools::exchange_cell_data_to_ghosts<
-          unsigned int,
-          parallel::distributed::Triangulation<dim>>(
-          triangulation,
-          [&](const auto &cell) {
-            return canonical[cell->active_cell_index()];
-          },
-          [&](const auto &cell, const unsigned int &value) {
-            canonical[cell->active_cell_index()] = value;
-          });
-      // The other side of each: the neighbour's bit on the facing face.
-      std::vector<unsigned int> masks = canonical;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int f : cell->face_indices())
-            {
-              if (cell->at_boundary(f))
-                continue;
-              const auto neighbor = cell->neighbor(f);
-              bool       open     = false;
-              if (neighbor->has_children())
-                for (unsigned int sf = 0; sf < cell->face(f)->n_children();
-                     ++sf)
-                  open =
-                    open || (canonical[cell->neighbor_child_on_subface(f, sf)
-                                         ->active_cell_index()] &
-                             (1u << cell->neighbor_of_neighbor(f)));
-              else
-                open = canonical[neighbor->active_cell_index()] &
-                       (1u << face_number_on_neighbor(cell, f));
-              if (open)
-                masks[cell->active_cell_index()] |= 1u << f;
-            }
-      return masks;
-    }
-
-
-
-    template <int dim>
-    std::uint64_t
-    SolidModel<dim>::n_opened_faces() const
-    {
-      std::uint64_t n = 0;
-      for (const auto &face : face_history)
-        n += face.second.open ? 1 : 0;
-      return Utilities::MPI::sum(n, comm);
-    }
-
-
-
-    template unsigned int
-    SolidModel<2>::open_cracked_faces();
-    template unsigned int
-    SolidModel<3>::open_cracked_faces();
-    template unsigned int
-    SolidModel<2>::track_cracks(const std::vector<Tensor<1, 2>> &,
-                                std::vector<double> &);
-    template unsigned int
-    SolidModel<3>::track_cracks(const std::vector<Tensor<1, 3>> &,
-                                std::vector<double> &);
-    template std::vector<std::pair<double, double>>
-    SolidModel<2>::crack_alignment_by_ply(const double) const;
-    template std::vector<std::pair<double, double>>
-    SolidModel<3>::crack_alignment_by_ply(const double) const;
-    template std::vector<unsigned int>
-    SolidModel<2>::opened_face_masks() const;
-    template std::vector<unsigned int>
-    SolidModel<3>::opened_face_masks() const;
-    template std::uint64_t
-    SolidModel<2>::n_opened_faces() const;
-    template std::uint64_t
-    SolidModel<3>::n_opened_faces() const;
-  } // namespace solver
+    template class CrackInserter<2>;
+    template class CrackInserter<3>;
+  } // namespace interface
 } // namespace plyfrac

@@ -1,8 +1,8 @@
-#ifndef plyfrac_solver_surface_contact_h
-#define plyfrac_solver_surface_contact_h
+#ifndef plyfrac_contact_surface_contact_h
+#define plyfrac_contact_surface_contact_h
 
 #include <plyfrac/contact/contact_search.h>
-#include <plyfrac/solver/solid_model.h>
+#include <plyfrac/contact/contact_context.h>
 
 #include <map>
 #include <memory>
@@ -12,7 +12,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace contact
   {
     /// Figures of the contact at the last force evaluation (the same on
     /// every rank).
@@ -65,7 +65,7 @@ namespace plyfrac
     class SurfaceContact
     {
     public:
-      explicit SurfaceContact(const SolidModel<dim> &model);
+      explicit SurfaceContact(const ContactContext<dim> &context);
 
       bool
       active() const
@@ -136,6 +136,10 @@ namespace plyfrac
       }
 
     private:
+      /// Deformed faces at @p u, and the global search renewed when they
+      /// moved by more than its buffer (else only the partner vertices).
+      void
+      update_search(const VectorType &u);
       /// Shape values of one element at the vertices and the sample points
       /// of one of its faces (in ContactFace order), computed once per
       /// element, face number and orientation: the force loop only
@@ -207,7 +211,8 @@ namespace plyfrac
         bool                   touched = false;
       };
 
-      const SolidModel<dim>        &model;
+      /// The model's part that contact sees.
+      const ContactContext<dim> context;
       const contact::ContactParameters<dim> &parameters;
       std::vector<SurfaceFace>      faces;
       /// Position in `faces` of each face given to the search.
@@ -250,7 +255,7 @@ namespace plyfrac
       std::vector<double>
       sample_weights(const contact::ContactFace<dim> &face) const;
     };
-  } // namespace solver
+  } // namespace contact
 } // namespace plyfrac
 
 #endif

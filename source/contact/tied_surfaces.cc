@@ -1,7 +1,8 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/contact/contact_search.h>
+#include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/interface/face_point_kernel.h>
-#include <plyfrac/solver/solid_model.h>
+#include <plyfrac/contact/tied_surfaces.h>
 
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/base/mpi.h>
@@ -18,7 +19,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace contact
   {
     using namespace dealii;
 
@@ -28,7 +29,7 @@ namespace plyfrac
       template <int dim>
       struct TieRequest
       {
-        contact::FaceId face;
+        FaceId face;
         double           x[dim];
         unsigned int     point;
 
@@ -105,15 +106,41 @@ namespace plyfrac
 
 
     template <int dim>
+    TiedSurfaces<dim>::TiedSurfaces(
+      const MPI_Comm                                 comm,
+      const discretization::FESpace<dim>            &space,
+      const AffineConstraints<double>               &hanging,
+      const ContactParameters<dim>                  &parameters,
+      const discretization::DiscreteRegionParameters &discrete,
+      const unsigned int                             degree,
+      const double                                   thickness_scale,
+      const discretization::CellCouplingData<dim>   &coupling,
+      interface::InterfaceRegistry<dim>             &registry,
+      const std::map<types::global_dof_index, int>  &dirichlet_dofs)
+      : comm(comm)
+      , space(space)
+      , hanging_constraints(hanging)
+      , parameters(parameters)
+      , discrete(discrete)
+      , degree(degree)
+      , thickness_scale(thickness_scale)
+      , coupling(coupling)
+      , registry(registry)
+      , dirichlet_dofs(dirichlet_dofs)
+    {}
+
+
+
+    template <int dim>
     void
-    SolidModel<dim>::setup_ties()
+    TiedSurfaces<dim>::setup()
     {
       tied_faces.clear();
-      tie_remote_constraints.clear();
-      tie_partitioner.reset();
+      remote_constraints.clear();
+      partitioner.reset();
       n_tied                 = 0;
       n_tied_remote          = 0;
-      const auto &tied_pairs = parameters.contact.tied;
+      const auto &tied_pairs = parameters.tied;
       if (tied_pairs.empty())
         return;
 
@@ -126,7 +153,7 @@ namespace plyfrac
           measure[pair.second] = {{0., 0.}};
         }
       double largest = 0.;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f : cell->face_indices())
             if (cell->at_boundary(f) &&
@@ -157,11 +184,11 @@ namespace plyfrac
         }
 
       // The tied faces on the reference configuration.
-      std::vector<contact::ContactFace<dim>> faces;
+      std::vector<ContactFace<dim>> faces;
       std::map<types::global_cell_index,
                typename DoFHandler<dim>::active_cell_iterator>
         owned_cells;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f : cell->face_indices())
             if (cell->at_boundary(f) &&
@@ -173,7 +200,7 @@ namespace plyfrac
                      ++v)
                   vertices.push_back(cell->vertex(
                     GeometryInfo<dim>::face_to_cell_vertices(f, v)));
-                contact::ContactFace<dim> face(
+                ContactFace<dim> face(
                   cell->global_active_cell_index() * 2 * dim + f,
                   cell->face(f)->boundary_id(),
                   vertices);
@@ -181,13 +208,13 @@ namespace plyfrac
                 faces.push_back(face);
                 owned_cells[cell->global_active_cell_index()] = cell;
               }
-      typename contact::ContactSearch<dim>::AdditionalData data;
+      typename ContactSearch<dim>::AdditionalData data;
       data.both_sides                        = true;
-      const double                 tolerance = parameters.contact.tie_tolerance;
-      contact::ContactSearch<dim> search(
+      const double                 tolerance = parameters.tie_tolerance;
+      ContactSearch<dim> search(
         comm, std::max(2. * tolerance, 1e-3 * largest), data);
-      search.set_exclusion([&tied_pairs](const contact::ContactFace<dim> &a,
-                                         const contact::ContactFace<dim> &b) {
+      search.set_exclusion([&tied_pairs](const ContactFace<dim> &a,
+                                         const ContactFace<dim> &b) {
         return !tied_pair(tied_pairs, a.body, b.body);
       });
       search.search(faces);
@@ -206,7 +233,7 @@ namespace plyfrac
           while (end < pairs.size() &&
                  pairs[end].local_face == pairs[begin].local_face)
             ++end;
-          const contact::ContactFace<dim> &own =
+          const ContactFace<dim> &own =
             faces[pairs[begin].local_face];
           if (side0_ids.count(own.body) == 0)
             {
@@ -217,25 +244,25 @@ namespace plyfrac
           tied.cell                   = owned_cells.at(own.id / (2 * dim));
           tied.face_no                = own.id % (2 * dim);
           const unsigned int fe_index = tied.cell->active_fe_index();
-          FEFaceValues<dim>  side(space->mapping[fe_index],
-                                 space->fe[fe_index],
-                                 space->face_quadrature[fe_index],
+          FEFaceValues<dim>  side(space.mapping[fe_index],
+                                 space.fe[fe_index],
+                                 space.face_quadrature[fe_index],
                                  update_values | update_gradients |
                                    update_quadrature_points |
                                    update_JxW_values | update_normal_vectors);
           side.reinit(tied.cell, tied.face_no);
-          const unsigned int n0 = space->fe[fe_index].n_dofs_per_cell();
+          const unsigned int n0 = space.fe[fe_index].n_dofs_per_cell();
           std::vector<types::global_dof_index> dofs(n0);
           tied.cell->get_dof_indices(dofs);
           for (unsigned int q = 0; q < side.n_quadrature_points; ++q)
             {
               const Point<dim>          x = side.quadrature_point(q);
-              contact::Projection<dim> best;
+              Projection<dim> best;
               std::size_t               partner = end;
               for (std::size_t k = begin; k < end; ++k)
                 {
                   const auto projection =
-                    contact::project_point(x, search.partner(pairs[k]));
+                    project_point(x, search.partner(pairs[k]));
                   if (projection.distance < best.distance)
                     {
                       best    = projection;
@@ -258,7 +285,7 @@ namespace plyfrac
                 }
               point.h      = interface::width_across(tied.cell, tied.face_no);
               point.normal = side.normal_vector(q);
-              point.JxW    = side.JxW(q) * thickness_scale();
+              point.JxW    = side.JxW(q) * thickness_scale;
               TieRequest<dim> request;
               request.face = pairs[partner].partner_id;
               for (unsigned int d = 0; d < dim; ++d)
@@ -275,14 +302,14 @@ namespace plyfrac
           begin = end;
         }
       // Points of side 0 faces without any partner face in the search.
-      std::set<contact::FaceId> with_pairs;
+      std::set<FaceId> with_pairs;
       for (const auto &pair : pairs)
         with_pairs.insert(pair.local_id);
       for (const auto &face : faces)
         if (side0_ids.count(face.body) != 0 && with_pairs.count(face.id) == 0)
           {
             const auto &cell = owned_cells.at(face.id / (2 * dim));
-            missing += space->face_quadrature[cell->active_fe_index()].size();
+            missing += space.face_quadrature[cell->active_fe_index()].size();
           }
       missing = Utilities::MPI::sum(missing, comm);
       if (missing > 0)
@@ -311,7 +338,7 @@ namespace plyfrac
               Point<dim>         x;
               for (unsigned int d = 0; d < dim; ++d)
                 x[d] = request.x[d];
-              const auto &mapping = space->mapping[cell->active_fe_index()];
+              const auto &mapping = space.mapping[cell->active_fe_index()];
               const Point<dim> p  = unit_point_on_face(mapping, cell, f, x);
               FEValues<dim>    values(mapping,
                                    cell->get_fe(),
@@ -328,10 +355,10 @@ namespace plyfrac
                   answer.strains.push_back(
                     values[displacement].symmetric_gradient(i, 0));
                 }
-              answer.stiffness = cell_stiffness[cell->active_cell_index()];
+              answer.stiffness = coupling.stiffness[cell->active_cell_index()];
               answer.width     = interface::width_across(cell, f);
               answer.ply       = cell->material_id();
-              answer.discrete  = space->discrete(cell);
+              answer.discrete  = space.discrete(cell);
               // The constraints of its DoFs and of their masters.
               std::vector<types::global_dof_index> todo = answer.dofs;
               for (const auto dof : answer.dofs)
@@ -356,7 +383,7 @@ namespace plyfrac
       const auto answers = Utilities::MPI::some_to_some(comm, replies);
 
       // The partner halves of the points, the tie ghosts and constraints.
-      IndexSet ghosts = space->locally_relevant_dofs;
+      IndexSet ghosts = space.locally_relevant_dofs;
       for (const auto &[rank, reply] : answers)
         {
           for (const TieReply<dim> &answer : reply.first)
@@ -376,26 +403,26 @@ namespace plyfrac
               point.partner_stiffness = answer.stiffness;
               point.partner_ply       = answer.ply;
               point.h                 = std::min(point.h, answer.width);
-              tied.bonded = interlaminar_law && space->discrete(tied.cell) &&
+              tied.bonded = registry.interlaminar_law() && space.discrete(tied.cell) &&
                             answer.discrete &&
                             answer.ply != tied.cell->material_id();
             }
           for (const RemoteConstraint &line : reply.second)
             {
-              tie_remote_constraints.push_back(line);
+              remote_constraints.push_back(line);
               ghosts.add_index(line.dof);
               for (const auto &entry : line.entries)
                 ghosts.add_index(entry.first);
             }
         }
       ghosts.compress();
-      tie_partitioner =
-        std::make_shared<Utilities::MPI::Partitioner>(space->locally_owned_dofs,
+      partitioner =
+        std::make_shared<Utilities::MPI::Partitioner>(space.locally_owned_dofs,
                                                       ghosts,
                                                       comm);
-      tie_u.reinit(tie_partitioner);
-      tie_du.reinit(tie_partitioner);
-      tie_f.reinit(tie_partitioner);
+      tie_u.reinit(partitioner);
+      tie_du.reinit(partitioner);
+      tie_f.reinit(partitioner);
 
       tie_hanging.clear();
       tie_hanging.reinit(ghosts);
@@ -404,7 +431,7 @@ namespace plyfrac
           tie_hanging.add_line(line.index);
           tie_hanging.add_entries(line.index, line.entries);
         }
-      for (const RemoteConstraint &line : tie_remote_constraints)
+      for (const RemoteConstraint &line : remote_constraints)
         if (!line.entries.empty() && !tie_hanging.is_constrained(line.dof))
           {
             tie_hanging.add_line(line.dof);
@@ -420,22 +447,22 @@ namespace plyfrac
           if (!tied.bonded)
             continue;
           const unsigned int fe_index = tied.cell->active_fe_index();
-          FEFaceValues<dim>  side(space->mapping[fe_index],
-                                 space->fe[fe_index],
-                                 space->face_quadrature[fe_index],
+          FEFaceValues<dim>  side(space.mapping[fe_index],
+                                 space.fe[fe_index],
+                                 space.face_quadrature[fe_index],
                                  update_quadrature_points | update_JxW_values |
                                    update_normal_vectors);
           side.reinit(tied.cell, tied.face_no);
-          FaceHistory record;
+          interface::FaceRecord<dim> record;
           record.tied           = true;
-          const bool precracked = parameters.discrete.in_initial_crack(
+          const bool precracked = discrete.in_initial_crack(
             tied.cell->face(tied.face_no)->center());
           record.committed.assign(side.n_quadrature_points,
                                   precracked
-                                    ? interlaminar_law->failed_state()
-                                    : interlaminar_law->initial_state());
-          fill_face_record(record, side);
-          face_history[{tied.cell->active_cell_index(), tied.face_no}] =
+                                    ? registry.interlaminar_law()->failed_state()
+                                    : registry.interlaminar_law()->initial_state());
+          record.fill(side, thickness_scale);
+          registry[{tied.cell->active_cell_index(), tied.face_no}] =
             std::move(record);
         }
       n_tied        = Utilities::MPI::sum(n_points, comm);
@@ -446,11 +473,11 @@ namespace plyfrac
 
     template <int dim>
     AffineConstraints<double>
-    SolidModel<dim>::tie_constraints(
+    TiedSurfaces<dim>::extended_constraints(
       const AffineConstraints<double> &constraints) const
     {
-      IndexSet lines = tie_partitioner->locally_owned_range();
-      lines.add_indices(tie_partitioner->ghost_indices());
+      IndexSet lines = partitioner->locally_owned_range();
+      lines.add_indices(partitioner->ghost_indices());
       AffineConstraints<double> extended(lines);
       for (const auto &line : constraints.get_lines())
         {
@@ -459,7 +486,7 @@ namespace plyfrac
           extended.set_inhomogeneity(line.index, line.inhomogeneity);
         }
       // The partner DoFs' lines (homogeneous, as the Newton constraints).
-      for (const RemoteConstraint &line : tie_remote_constraints)
+      for (const RemoteConstraint &line : remote_constraints)
         if (!extended.is_constrained(line.dof) &&
             (line.dirichlet || !line.entries.empty()))
           {
@@ -475,13 +502,13 @@ namespace plyfrac
 
     template <int dim>
     void
-    SolidModel<dim>::add_tie_sparsity(
+    TiedSurfaces<dim>::add_sparsity(
       const AffineConstraints<double> &constraints,
       DynamicSparsityPattern          &dsp) const
     {
-      if (!tie_partitioner)
+      if (!partitioner)
         return;
-      const AffineConstraints<double> extended = tie_constraints(constraints);
+      const AffineConstraints<double> extended = extended_constraints(constraints);
       for (const TiedFace &tied : tied_faces)
         for (const TiePoint &point : tied.points)
           {
@@ -494,14 +521,18 @@ namespace plyfrac
 
     template <int dim>
     void
-    SolidModel<dim>::tie_forces(const VectorType                &u,
-                                const VectorType                *du,
-                                VectorType                      *f,
-                                const AffineConstraints<double> *constraints,
-                                TrilinosWrappers::SparseMatrix  *K,
-                                const bool update_states) const
+    TiedSurfaces<dim>::add(
+      const discretization::Evaluation &evaluation) const
     {
-      if (!tie_partitioner)
+      const VectorType                &u           = *evaluation.u;
+      const VectorType                *du          = evaluation.du;
+      VectorType                      *f           = evaluation.f;
+      const AffineConstraints<double> *constraints = evaluation.constraints;
+      TrilinosWrappers::SparseMatrix  *K           = evaluation.K;
+      const bool update_states = evaluation.updates_states();
+      const bool penalty_only_inelastic_faces =
+        evaluation.penalty_only_inelastic_faces;
+      if (!partitioner)
         return;
       tie_u.copy_locally_owned_data_from(u);
       tie_u.update_ghost_values();
@@ -514,25 +545,24 @@ namespace plyfrac
         tie_f = 0.;
       AffineConstraints<double> extended;
       if (K)
-        extended = tie_constraints(*constraints);
+        extended = extended_constraints(*constraints);
       const bool   want_matrix = (K || du);
-      const double eta = parameters.discrete.penalty_factor(parameters.degree);
-      const auto  &plies = parameters.geometry.laminate.plies;
+      const double eta = discrete.penalty_factor(degree);
       Vector<double>              local_u, local_du, local_f;
       FullMatrix<double>          local_K;
       std::vector<Tensor<1, dim>> jumps, mean_traction;
       for (const TiedFace &tied : tied_faces)
         {
           const unsigned int cell_index = tied.cell->active_cell_index();
-          FaceHistory       *record     = tied.bonded
-                                            ? &face_history.at({cell_index, tied.face_no})
+          interface::FaceRecord<dim>       *record     = tied.bonded
+                                            ? &registry.at({cell_index, tied.face_no})
                                             : nullptr;
           for (unsigned int q = 0; q < tied.points.size(); ++q)
             {
               const TiePoint                &tie  = tied.points[q];
               const unsigned int             n    = tie.dofs.size();
               const Tensor<1, dim>          &unit = tie.normal;
-              const SymmetricTensor<4, dim> &C0   = cell_stiffness[cell_index];
+              const SymmetricTensor<4, dim> &C0   = coupling.stiffness[cell_index];
               const SymmetricTensor<4, dim> &C1   = tie.partner_stiffness;
               local_u.reinit(n);
               local_du.reinit(n);
@@ -551,7 +581,7 @@ namespace plyfrac
                   jump_u += local_u(i) * jumps[i];
                   traction_u += local_u(i) * mean_traction[i];
                 }
-              FacePoint point;
+              interface::FacePoint<dim> point;
               point.n                    = n;
               point.jumps                = &jumps;
               point.mean_traction        = &mean_traction;
@@ -566,17 +596,17 @@ namespace plyfrac
               // Next to inelastic plies: as on DE faces (the tie's flux
               // is the elastic one of both cells).
               const bool inelastic_face =
-                inelastic[plies[tied.cell->material_id()].material] ||
-                inelastic[plies[tie.partner_ply].material];
+                coupling.inelastic(tied.cell) ||
+                coupling.inelastic_ply[tie.partner_ply];
               const bool secant_known =
-                cell_symmetry_weight.size() == triangulation.n_active_cells();
+                coupling.symmetry_weight.size() == space.dof_handler.get_triangulation().n_active_cells();
               const interface::FaceTermWeights weights =
                 interface::face_term_weights(inelastic_face,
                                   penalty_only_inelastic_faces,
                                   update_states || want_matrix,
-                                  secant_face_symmetry,
+                                  coupling.secant_face_symmetry,
                                   secant_known
-                                    ? cell_symmetry_weight[cell_index]
+                                    ? coupling.symmetry_weight[cell_index]
                                     : -1.);
               point.symmetry_weight    = weights.symmetry;
               point.consistency_weight = weights.consistency;
@@ -584,7 +614,8 @@ namespace plyfrac
                 local_f.reinit(n);
               if (want_matrix)
                 local_K.reinit(n, n);
-              add_face_point(point,
+              interface::add_face_point(point,
+ registry,
                              record,
                              q,
                              update_states,
@@ -612,11 +643,11 @@ namespace plyfrac
 
     template <int dim>
     void
-    SolidModel<dim>::add_tie_opening(VectorType &c,
+    TiedSurfaces<dim>::add_process_zone_opening(VectorType &c,
                                      double     &area,
                                      double     &range) const
     {
-      if (!tie_partitioner)
+      if (!partitioner)
         return;
       tie_f = 0.;
       Vector<double> local_c;
@@ -624,8 +655,8 @@ namespace plyfrac
         {
           if (!tied.bonded)
             continue;
-          const FaceHistory &record =
-            face_history.at({tied.cell->active_cell_index(), tied.face_no});
+          const interface::FaceRecord<dim> &record =
+            registry.at({tied.cell->active_cell_index(), tied.face_no});
           for (unsigned int q = 0; q < tied.points.size(); ++q)
             {
               const interface::InterfaceState &state = record.committed[q];
@@ -633,7 +664,7 @@ namespace plyfrac
                 continue;
               const TiePoint      &tie = tied.points[q];
               const Tensor<1, dim> m =
-                interface::opening_direction(record.normal[q], state, *interlaminar_law);
+                interface::opening_direction(record.normal[q], state, *registry.interlaminar_law());
               const double weight = record.area[q];
               area += weight;
               range += weight * (state.final_opening - state.onset_opening);
@@ -652,37 +683,7 @@ namespace plyfrac
 
 
 
-    template void
-    SolidModel<2>::setup_ties();
-    template void
-    SolidModel<3>::setup_ties();
-    template AffineConstraints<double>
-    SolidModel<2>::tie_constraints(const AffineConstraints<double> &) const;
-    template AffineConstraints<double>
-    SolidModel<3>::tie_constraints(const AffineConstraints<double> &) const;
-    template void
-    SolidModel<2>::add_tie_sparsity(const AffineConstraints<double> &,
-                                    DynamicSparsityPattern &) const;
-    template void
-    SolidModel<3>::add_tie_sparsity(const AffineConstraints<double> &,
-                                    DynamicSparsityPattern &) const;
-    template void
-    SolidModel<2>::tie_forces(const VectorType &,
-                              const VectorType *,
-                              VectorType *,
-                              const AffineConstraints<double> *,
-                              TrilinosWrappers::SparseMatrix *,
-                              const bool) const;
-    template void
-    SolidModel<3>::tie_forces(const VectorType &,
-                              const VectorType *,
-                              VectorType *,
-                              const AffineConstraints<double> *,
-                              TrilinosWrappers::SparseMatrix *,
-                              const bool) const;
-    template void
-    SolidModel<2>::add_tie_opening(VectorType &, double &, double &) const;
-    template void
-    SolidModel<3>::add_tie_opening(VectorType &, double &, double &) const;
-  } // namespace solver
+    template class TiedSurfaces<2>;
+    template class TiedSurfaces<3>;
+  } // namespace contact
 } // namespace plyfrac

@@ -1,5 +1,5 @@
 #include <plyfrac/base/input_error.h>
-#include <plyfrac/solver/surface_contact.h>
+#include <plyfrac/contact/surface_contact.h>
 
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/base/mpi.h>
@@ -11,7 +11,7 @@
 
 namespace plyfrac
 {
-  namespace solver
+  namespace contact
   {
     using namespace dealii;
 
@@ -68,10 +68,10 @@ namespace plyfrac
 
 
     template <int dim>
-    SurfaceContact<dim>::SurfaceContact(const SolidModel<dim> &model)
-        : model(model)
-        , parameters(model.parameters.contact)
-        , sample_quadrature(model.parameters.degree + 1)
+    SurfaceContact<dim>::SurfaceContact(const ContactContext<dim> &context)
+        : context(context)
+        , parameters(*context.parameters)
+        , sample_quadrature(context.degree + 1)
         , impactor_center(parameters.impactor_center)
         , impactor_velocity(parameters.impactor_velocity)
         , impactor_center_old(parameters.impactor_center)
@@ -93,7 +93,7 @@ namespace plyfrac
       search.reset();
       if (!active())
         return;
-      const double modulus      = largest_modulus(model.parameters.materials);
+      const double modulus      = largest_modulus(*context.materials);
       double       largest_face = 0.;
       double       narrowest    = std::numeric_limits<double>::max();
       const auto   add_face     = [&](const auto              &cell,
@@ -138,7 +138,7 @@ namespace plyfrac
           }
         faces.push_back(face);
       };
-      for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+      for (const auto &cell : context.space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f : GeometryInfo<dim>::face_indices())
             if (cell->face(f)->at_boundary())
@@ -155,7 +155,7 @@ namespace plyfrac
       // The faces of the search share one penalty, from the narrowest of
       // their cells (all ranks): the two passes of a pair then give equal
       // and opposite forces also where the meshes differ.
-      narrowest = Utilities::MPI::min(narrowest, model.comm);
+      narrowest = Utilities::MPI::min(narrowest, context.comm);
       for (const unsigned int k : searched)
         faces[k].penalty = parameters.penalty_factor * modulus / narrowest;
       if (!searched.empty() || !parameters.surfaces.empty() ||
@@ -167,8 +167,8 @@ namespace plyfrac
           const double buffer =
             parameters.buffer > 0.
               ? parameters.buffer
-              : Utilities::MPI::max(largest_face, model.comm);
-          search = std::make_unique<contact::ContactSearch<dim>>(model.comm,
+              : Utilities::MPI::max(largest_face, context.comm);
+          search = std::make_unique<contact::ContactSearch<dim>>(context.comm,
                                                                   buffer,
                                                                   data);
           if (parameters.opened_faces)
@@ -191,11 +191,11 @@ namespace plyfrac
       n_opened = 0;
       if (!parameters.opened_faces)
         return;
-      n_opened                              = model.n_opened_faces();
-      const std::vector<unsigned int> masks = model.opened_face_masks();
+      n_opened                              = context.n_opened_faces();
+      const std::vector<unsigned int> masks = context.opened_face_masks();
       const auto                      vertex_cells =
-        GridTools::vertex_to_cell_map(model.triangulation);
-      for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+        GridTools::vertex_to_cell_map(context.space->dof_handler.get_triangulation());
+      for (const auto &cell : context.space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && masks[cell->active_cell_index()] != 0)
           for (const unsigned int f : GeometryInfo<dim>::face_indices())
             if (masks[cell->active_cell_index()] & (1u << f))
@@ -253,7 +253,7 @@ namespace plyfrac
     bool
     SurfaceContact<dim>::update_opened_faces()
     {
-      if (!parameters.opened_faces || model.n_opened_faces() == n_opened)
+      if (!parameters.opened_faces || context.n_opened_faces() == n_opened)
         return false;
       reinit();
       return true;
@@ -343,7 +343,7 @@ namespace plyfrac
           double                jacobian;
           if constexpr (dim == 2)
             jacobian = face.vertices[0].distance(face.vertices[1]) *
-                       model.parameters.geometry.width;
+                       context.width;
           else
             {
               const Tensor<1, dim> dx =
@@ -389,8 +389,31 @@ namespace plyfrac
 
     template <int dim>
     void
+    SurfaceContact<dim>::update_search(const VectorType &u)
+    {
+      const auto timing = context.profiler->scope(Profiler::Phase::contact_search);
+      current.resize(searched.size());
+      for (unsigned int k = 0; k < searched.size(); ++k)
+        current[k] = deformed_face(faces[searched[k]], u);
+      if (stats.n_searches == 0 || search->search_needed(current))
+        {
+          search->search(current);
+          ++stats.n_searches;
+          stats.n_late_pairs += search->statistics().n_late_pairs;
+        }
+      else
+        search->update_partner_vertices(current);
+    }
+
+
+
+    template <int dim>
+    void
     SurfaceContact<dim>::forces(const VectorType &u, VectorType &f)
     {
+      if (search)
+        update_search(u);
+      const auto timing = context.profiler->scope(Profiler::Phase::contact_forces);
       f                         = 0.;
       const double  mu          = parameters.friction;
       double        dissipation = 0., stored = 0.;
@@ -401,7 +424,7 @@ namespace plyfrac
       // The same keys on every rank (their sums are collective).
       if (parameters.opened_faces)
         for (unsigned int k = 0;
-             k < model.parameters.geometry.laminate.plies.size();
+             k < context.n_plies;
              ++k)
           surface_force[opened_face_id + k] = Tensor<1, dim>();
       Tensor<1, dim> impactor_force;
@@ -411,7 +434,7 @@ namespace plyfrac
       auto distribute = [&](const SurfaceFace &face) {
         dofs.resize(face.cell->get_fe().n_dofs_per_cell());
         face.cell->get_dof_indices(dofs);
-        model.hanging_constraints.distribute_local_to_global(cell_force,
+        context.hanging_constraints->distribute_local_to_global(cell_force,
                                                              dofs,
                                                              f);
       };
@@ -420,18 +443,6 @@ namespace plyfrac
       // partner faces they penetrate.
       if (search)
         {
-          current.resize(searched.size());
-          for (unsigned int k = 0; k < searched.size(); ++k)
-            current[k] = deformed_face(faces[searched[k]], u);
-          if (stats.n_searches == 0 || search->search_needed(current))
-            {
-              search->search(current);
-              ++stats.n_searches;
-              stats.n_late_pairs += search->statistics().n_late_pairs;
-            }
-          else
-            search->update_partner_vertices(current);
-
           decltype(anchors) kept;
           const auto       &pairs = search->pairs();
           for (std::size_t begin = 0; begin < pairs.size();)
@@ -552,7 +563,7 @@ namespace plyfrac
               if (touched)
                 distribute(face);
             }
-          impactor_force = Utilities::MPI::sum(impactor_force, model.comm);
+          impactor_force = Utilities::MPI::sum(impactor_force, context.comm);
           impactor_work_done += 0.5 * (impactor_force + impactor_force_old) *
                                 (impactor_center - impactor_center_old);
           impactor_center_old   = impactor_center;
@@ -562,12 +573,12 @@ namespace plyfrac
       f.compress(VectorOperation::add);
 
       stats.friction_dissipation +=
-        Utilities::MPI::sum(dissipation, model.comm);
-      stats.stored_energy       = Utilities::MPI::sum(stored, model.comm);
-      stats.n_points_in_contact = Utilities::MPI::sum(in_contact, model.comm);
-      stats.n_slipping_points   = Utilities::MPI::sum(slipping, model.comm);
+        Utilities::MPI::sum(dissipation, context.comm);
+      stats.stored_energy       = Utilities::MPI::sum(stored, context.comm);
+      stats.n_points_in_contact = Utilities::MPI::sum(in_contact, context.comm);
+      stats.n_slipping_points   = Utilities::MPI::sum(slipping, context.comm);
       for (auto &[id, force] : surface_force)
-        force = Utilities::MPI::sum(force, model.comm);
+        force = Utilities::MPI::sum(force, context.comm);
       stats.force             = surface_force;
       stats.impactor_force    = impactor_force;
       stats.impactor_center   = impactor_center;
@@ -583,7 +594,7 @@ namespace plyfrac
       if (!active())
         return 0.;
       VectorType k;
-      model.initialize_vector(k);
+      context.initialize_vector(k);
       const double ratio = std::max(1., parameters.tangential_ratio);
       std::vector<types::global_dof_index> dofs;
       for (const SurfaceFace &face : faces)
@@ -606,19 +617,19 @@ namespace plyfrac
             }
           dofs.resize(fe.n_dofs_per_cell());
           face.cell->get_dof_indices(dofs);
-          model.hanging_constraints.distribute_local_to_global(cell_k, dofs, k);
+          context.hanging_constraints->distribute_local_to_global(cell_k, dofs, k);
         }
       k.compress(VectorOperation::add);
       double lambda = 0.;
       for (unsigned int i = 0; i < k.locally_owned_size(); ++i)
         if (mass.local_element(i) > 0.)
           lambda = std::max(lambda, k.local_element(i) / mass.local_element(i));
-      return Utilities::MPI::max(lambda, model.comm);
+      return Utilities::MPI::max(lambda, context.comm);
     }
 
 
 
     template class SurfaceContact<2>;
     template class SurfaceContact<3>;
-  } // namespace solver
+  } // namespace contact
 } // namespace plyfrac

@@ -1,0 +1,379 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/discretization/face_topology.h>
+#include <plyfrac/discretization/interface_values.h>
+#include <plyfrac/interface/face_point_kernel.h>
+#include <plyfrac/interface/face_history_transfer.h>
+#include <plyfrac/interface/de_face_coupling.h>
+
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+namespace plyfrac
+{
+  namespace interface
+  {
+    using namespace dealii;
+
+
+
+    template <int dim>
+    DEFaceCoupling<dim>::DEFaceCoupling(
+      const discretization::FESpace<dim>             &space,
+      const AffineConstraints<double>                &hanging,
+      const discretization::DiscreteRegionParameters &discrete,
+      const unsigned int                              degree,
+      const bool                                      opened_faces_by_search,
+      const double                                    thickness_scale,
+      const discretization::CellCouplingData<dim>    &coupling,
+      InterfaceRegistry<dim>                         &registry)
+      : space(space)
+      , hanging_constraints(hanging)
+      , discrete(discrete)
+      , degree(degree)
+      , opened_faces_by_search(opened_faces_by_search)
+      , thickness_scale(thickness_scale)
+      , coupling(coupling)
+      , registry(registry)
+    {}
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::rebuild_records(
+      const FaceHistoryTransfer<dim> &transfer)
+    {
+      registry.clear();
+      discretization::InterfaceValues<dim> face(space,
+                                                update_JxW_values |
+                                                  update_normal_vectors |
+                                                  update_quadrature_points);
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && space.discrete(cell))
+          for (const unsigned int f_no : cell->face_indices())
+            {
+              if (!discretization::is_canonical_face(cell, f_no))
+                continue;
+              const auto neighbor = cell->neighbor(f_no);
+              if (!space.discrete(neighbor))
+                continue;
+              const bool same_ply =
+                cell->material_id() == neighbor->material_id();
+              if ((same_ply && !registry.crack_law()) || (!same_ply && !registry.interlaminar_law()))
+                continue;
+              face.reinit(cell, f_no);
+              const auto        &s0 = face.side(0);
+              const unsigned int neighbor_face =
+                discretization::face_number_on_neighbor(cell, f_no);
+              // The old points of this face lie in its plane, the opposite
+              // faces of its cells at least a cell width away.
+              const double tolerance =
+                0.25 * std::min(width_across(cell, f_no),
+                                width_across(neighbor, neighbor_face));
+              const double radius = 2. * cell->face(f_no)->diameter();
+              FaceRecord<dim>  record;
+              record.crack           = same_ply;
+              bool       found_any   = false;
+              bool       found_crack = false;
+              const bool precracked =
+                !same_ply && discrete.in_initial_crack(
+                               cell->face(f_no)->center());
+              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
+                {
+                  const auto *old =
+                    transfer.nearest(cell->active_cell_index(),
+                                     neighbor->active_cell_index(),
+                                     s0.quadrature_point(q),
+                                     s0.normal_vector(q),
+                                     tolerance,
+                                     radius);
+                  found_any   = found_any || old;
+                  found_crack = found_crack || (old && old->crack);
+                  record.committed.push_back(
+                    old          ? old->state
+                    : same_ply   ? registry.crack_law()->failed_state()
+                    : precracked ? registry.interlaminar_law()->failed_state()
+                                 : registry.interlaminar_law()->initial_state());
+                }
+              // Intra-ply faces keep a record only where a crack had
+              // opened; interlaminar faces without old points get theirs
+              // at the next force evaluation.
+              if ((same_ply && !found_crack) || !found_any)
+                continue;
+              record.fill(s0, thickness_scale);
+              registry[{cell->active_cell_index(), f_no}] =
+                std::move(record);
+            }
+    }
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::add(const discretization::Evaluation &evaluation) const
+    {
+      const VectorType                &u           = *evaluation.u;
+      const VectorType                *du          = evaluation.du;
+      VectorType                      *f           = evaluation.f;
+      const AffineConstraints<double> *constraints = evaluation.constraints;
+      TrilinosWrappers::SparseMatrix  *K           = evaluation.K;
+      const bool update_states = evaluation.updates_states();
+      const bool penalty_only_inelastic_faces =
+        evaluation.penalty_only_inelastic_faces;
+      discretization::InterfaceValues<dim> face(space,
+                                                update_values |
+                                                  update_gradients |
+                                                  update_JxW_values |
+                                                  update_normal_vectors |
+                                                  update_quadrature_points);
+      const double eta = discrete.penalty_factor(degree);
+      // A matrix is needed for K and for the linearised action K du.
+      const bool                  want_matrix = (K || du);
+      Vector<double>              local_u, local_du, local_f, side_u;
+      FullMatrix<double>          local_K;
+      std::vector<Tensor<1, dim>> jumps;
+      std::vector<Tensor<1, dim>> mean_traction;
+      // d({sigma} n)/du_j of the consistency term: the elastic traction
+      // less the sides' plastic correction (cell_tangent_correction).
+      std::vector<Tensor<1, dim>> consistency_traction;
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f_no : cell->face_indices())
+            {
+              // Each face once, from its canonical side.
+              if (!discretization::is_canonical_face(cell, f_no))
+                continue;
+              const auto neighbor = cell->neighbor(f_no);
+              if (!space.discrete(cell) && !space.discrete(neighbor))
+                continue;
+
+              face.reinit(cell, f_no);
+              const auto        &s0     = face.side(0);
+              const unsigned int n      = face.n_joint_dofs();
+              const unsigned int n0     = face.n_dofs_side0();
+              const auto         gather = [&](const VectorType &v,
+                                      Vector<double>   &local) {
+                local.reinit(n);
+                side_u.reinit(n0);
+                cell->get_dof_values(v, side_u);
+                for (unsigned int i = 0; i < n0; ++i)
+                  local(i) = side_u(i);
+                side_u.reinit(n - n0);
+                neighbor->get_dof_values(v, side_u);
+                for (unsigned int i = n0; i < n; ++i)
+                  local(i) = side_u(i - n0);
+              };
+              gather(u, local_u);
+              if (du)
+                gather(*du, local_du);
+
+              const SymmetricTensor<4, dim> *C[2] = {
+                &coupling.stiffness[cell->active_cell_index()],
+                &coupling.stiffness[neighbor->active_cell_index()]};
+              const unsigned int neighbor_face =
+                discretization::face_number_on_neighbor(cell, f_no);
+              const double h = std::min(width_across(cell, f_no),
+                                        width_across(neighbor, neighbor_face));
+              // The residual of internal_force() (update_states) uses the
+              // material stress in the consistency flux: the sides' mean
+              // plastic correction is removed (its derivative enters the
+              // tangent through cell_tangent_correction).
+              SymmetricTensor<2, dim> stress_correction;
+              if (update_states && coupling.stress_correction.size() ==
+                                     space.dof_handler.get_triangulation().n_active_cells())
+                stress_correction =
+                  0.5 * (coupling.stress_correction[cell->active_cell_index()] +
+                         coupling.stress_correction[neighbor->active_cell_index()]);
+              // The symmetry term of faces next to inelastic plies: see
+              // use_secant_face_symmetry().
+              const bool inelastic_face =
+                coupling.inelastic(cell) ||
+                coupling.inelastic(neighbor);
+              // Explicit: the smaller secant ratio w of the two cells (1
+              // while elastic).
+              const bool secant_known =
+                coupling.symmetry_weight.size() == space.dof_handler.get_triangulation().n_active_cells();
+              const FaceTermWeights weights = face_term_weights(
+                inelastic_face,
+                penalty_only_inelastic_faces,
+                update_states || want_matrix,
+                coupling.secant_face_symmetry,
+                secant_known
+                  ? std::min(
+                      coupling.symmetry_weight[cell->active_cell_index()],
+                      coupling.symmetry_weight[neighbor->active_cell_index()])
+                  : -1.);
+
+              // Interlaminar faces with a law, and opened crack faces,
+              // carry a history per point.
+              const auto opened =
+                registry.find({cell->active_cell_index(), f_no});
+              const bool crack =
+                opened != registry.end() && opened->second.crack;
+              const bool interlaminar =
+                crack || (registry.interlaminar_law() && space.discrete(cell) &&
+                          space.discrete(neighbor) &&
+                          cell->material_id() != neighbor->material_id());
+              FaceRecord<dim> *record = nullptr;
+              // An opened face meets its partner through the contact
+              // search (Contact/Opened DE faces): no coupling here.
+              if (opened != registry.end() && opened->second.open &&
+                  opened_faces_by_search)
+                continue;
+              if (interlaminar)
+                {
+                  record = &registry[{cell->active_cell_index(), f_no}];
+                  if (record->committed.empty())
+                    {
+                      const bool precracked =
+                        crack || discrete.in_initial_crack(
+                                   cell->face(f_no)->center());
+                      record->committed.assign(
+                        s0.n_quadrature_points,
+                        precracked ? registry.law(*record).failed_state()
+                                   : registry.law(*record).initial_state());
+                      record->fill(s0, thickness_scale);
+                    }
+                }
+
+              if (f)
+                local_f.reinit(n);
+              if (want_matrix)
+                local_K.reinit(n, n);
+              jumps.resize(n);
+              mean_traction.resize(n);
+              consistency_traction.resize(n);
+              const std::vector<SymmetricTensor<2, dim>>
+                *tangent_correction[2] = {nullptr, nullptr};
+              if (want_matrix && coupling.tangent_correction.size() ==
+                                   space.dof_handler.get_triangulation().n_active_cells())
+                {
+                  const auto &c0 =
+                    coupling.tangent_correction[cell->active_cell_index()];
+                  const auto &c1 =
+                    coupling.tangent_correction[neighbor->active_cell_index()];
+                  if (c0.size() == n0)
+                    tangent_correction[0] = &c0;
+                  if (c1.size() == n - n0)
+                    tangent_correction[1] = &c1;
+                }
+              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
+                {
+                  const Tensor<1, dim> normal = s0.normal_vector(q);
+                  const double         JxW    = s0.JxW(q) * thickness_scale;
+                  const Tensor<2, dim> A =
+                    0.5 * (acoustic_tensor(*C[0], normal) +
+                           acoustic_tensor(*C[1], normal));
+                  Tensor<1, dim> jump_u, traction_u;
+                  for (unsigned int i = 0; i < n; ++i)
+                    {
+                      jumps[i] = face.jump(i, q);
+                      mean_traction[i] =
+                        0.5 * ((*C[face.side_of(i)]) * face.strain(i, q)) *
+                        normal;
+                      jump_u += local_u(i) * jumps[i];
+                      traction_u += local_u(i) * mean_traction[i];
+                      consistency_traction[i] = mean_traction[i];
+                      const unsigned int side = face.side_of(i);
+                      if (tangent_correction[side])
+                        consistency_traction[i] -=
+                          0.5 *
+                          ((*tangent_correction[side])[side == 0 ? i : i - n0] *
+                           normal);
+                    }
+                  traction_u -= stress_correction * normal;
+
+                  FacePoint<dim> point;
+                  point.n                    = n;
+                  point.jumps                = &jumps;
+                  point.mean_traction        = &mean_traction;
+                  point.consistency_traction = &consistency_traction;
+                  point.normal               = normal;
+                  point.jump_u               = jump_u;
+                  point.traction_u           = traction_u;
+                  point.A                    = A;
+                  point.penalty              = eta / h;
+                  point.JxW                  = JxW;
+                  point.symmetry_weight      = weights.symmetry;
+                  point.consistency_weight   = weights.consistency;
+                  add_face_point(point,
+ registry,
+                                 interlaminar ? record : nullptr,
+                                 q,
+                                 update_states,
+                                 (f && !du) ? &local_f : nullptr,
+                                 want_matrix ? &local_K : nullptr);
+                }
+              if (f && du)
+                local_K.vmult(local_f, local_du);
+              if (f)
+                hanging_constraints.distribute_local_to_global(
+                  local_f, face.joint_dof_indices(), *f);
+              if (K)
+                constraints->distribute_local_to_global(
+                  local_K, face.joint_dof_indices(), *K);
+            }
+    }
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::add_process_zone_opening(VectorType &c,
+                                                  double     &area,
+                                                  double     &range) const
+    {
+      discretization::InterfaceValues<dim> face(
+        space, update_values | update_JxW_values | update_normal_vectors);
+      Vector<double> local_c;
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f_no : cell->face_indices())
+            {
+              // (Tied faces at the boundary: add_tie_opening().)
+              if (cell->at_boundary(f_no))
+                continue;
+              const auto record =
+                registry.find({cell->active_cell_index(), f_no});
+              if (record == registry.end())
+                continue;
+              const FaceRecord<dim> &history = record->second;
+              if (history.crack)
+                continue;
+              bool any = false;
+              for (const auto &state : history.committed)
+                any =
+                  any || state.status == InterfaceStatus::softening;
+              if (!any)
+                continue;
+              face.reinit(cell, f_no);
+              const auto        &s0 = face.side(0);
+              const unsigned int n  = face.n_joint_dofs();
+              local_c.reinit(n);
+              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
+                {
+                  const InterfaceState &state = history.committed[q];
+                  if (state.status != InterfaceStatus::softening)
+                    continue;
+                  const Tensor<1, dim> m =
+                    opening_direction(s0.normal_vector(q),
+                                      state,
+                                      *registry.interlaminar_law());
+                  const double weight = history.area[q];
+                  area += weight;
+                  range += weight * (state.final_opening - state.onset_opening);
+                  // Opening [[u]] = -jump (see DEFaceCoupling::add()).
+                  for (unsigned int i = 0; i < n; ++i)
+                    local_c(i) -= weight * (face.jump(i, q) * m);
+                }
+              hanging_constraints.distribute_local_to_global(
+                local_c, face.joint_dof_indices(), c);
+            }
+    }
+
+
+
+    template class DEFaceCoupling<2>;
+    template class DEFaceCoupling<3>;
+  } // namespace interface
+} // namespace plyfrac

@@ -1,0 +1,128 @@
+#include <plyfrac/interface/face_point_kernel.h>
+
+#include <Eigen/Dense>
+
+namespace plyfrac
+{
+  namespace interface
+  {
+    using namespace dealii;
+
+
+
+    template <int dim>
+    void
+    add_face_point(const FacePoint<dim>         &p,
+                   const InterfaceRegistry<dim> &registry,
+                   FaceRecord<dim>              *record,
+                   const unsigned int            q,
+                   const bool                    update_states,
+                   Vector<double>               *local_f,
+                   FullMatrix<double>           *local_K)
+    {
+      const auto &jumps = *p.jumps;
+      if (record)
+        {
+          // The law's frame: opening [[u]] = u_1 - u_0 = -jump, traction on
+          // side 0 positive in tension; the intact coupling carries
+          // {sigma} n + (eta/h) A [[u]].
+          Eigen::Vector3d n3 = Eigen::Vector3d::Zero(), j3, t3;
+          j3.setZero();
+          t3.setZero();
+          const Tensor<1, dim> intact =
+            p.traction_u - p.penalty * (p.A * p.jump_u);
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              n3[d] = p.normal[d];
+              j3[d] = -p.jump_u[d];
+              t3[d] = intact[d];
+            }
+          const Eigen::Matrix3d    R = interface_frame(n3, dim);
+          InterfaceState scratch;
+          // Onset is deferred to the converged state
+          // (commit_material_state()).
+          InterfaceState &state =
+            update_states ? record->trial[q] : scratch;
+          const InterfaceResponse r =
+            registry.law(*record).update_with_onset_check(
+              R * j3,
+              R * t3,
+              record->committed[q],
+              state,
+              true,
+              registry.branches_held() ? record->held[q]
+                            : SofteningBranch::automatic);
+          // Full damage reached by a Newton iterate sticks for the rest of
+          // the step (the active-set check undoes it if the converged jump
+          // is short of it): Newton otherwise crossed the kink at lambda_f
+          // back and forth and crept with the line search.
+          if (update_states && registry.branches_held() &&
+              record->held[q] == SofteningBranch::loading &&
+              r.branch == SofteningBranch::failure)
+            record->held[q] = SofteningBranch::failure;
+          if (r.active)
+            {
+              const Eigen::Vector3d t  = R.transpose() * r.traction;
+              const Eigen::Matrix3d Dg = R.transpose() * r.tangent * R;
+              Tensor<1, dim>        traction;
+              Tensor<2, dim>        D;
+              for (unsigned int a = 0; a < dim; ++a)
+                {
+                  traction[a] = t[a];
+                  for (unsigned int b = 0; b < dim; ++b)
+                    D[a][b] = Dg(a, b);
+                }
+              // Virtual work t . [[phi]], [[phi]] = -jump.
+              if (local_f)
+                for (unsigned int i = 0; i < p.n; ++i)
+                  (*local_f)(i) -= (traction * jumps[i]) * p.JxW;
+              if (local_K)
+                for (unsigned int i = 0; i < p.n; ++i)
+                  for (unsigned int j = 0; j < p.n; ++j)
+                    (*local_K)(i, j) += (jumps[i] * (D * jumps[j])) * p.JxW;
+              return;
+            }
+        }
+
+      const auto &mean_traction        = *p.mean_traction;
+      const auto &consistency_traction = *p.consistency_traction;
+      if (local_f)
+        {
+          const Tensor<1, dim> penalty = p.penalty * (p.A * p.jump_u);
+          for (unsigned int i = 0; i < p.n; ++i)
+            (*local_f)(i) +=
+              (-p.consistency_weight * (p.traction_u * jumps[i]) -
+               p.symmetry_weight * (mean_traction[i] * p.jump_u) +
+               penalty * jumps[i]) *
+              p.JxW;
+        }
+      if (local_K)
+        for (unsigned int i = 0; i < p.n; ++i)
+          for (unsigned int j = 0; j < p.n; ++j)
+            (*local_K)(i, j) +=
+              (-p.consistency_weight * (consistency_traction[j] * jumps[i]) -
+               p.symmetry_weight * (mean_traction[i] * jumps[j]) +
+               p.penalty * ((p.A * jumps[j]) * jumps[i])) *
+              p.JxW;
+    }
+
+
+
+    template void
+    add_face_point<2>(const FacePoint<2> &,
+                      const InterfaceRegistry<2> &,
+                      FaceRecord<2> *,
+                      const unsigned int,
+                      const bool,
+                      Vector<double> *,
+                      FullMatrix<double> *);
+    template void
+    add_face_point<3>(const FacePoint<3> &,
+                      const InterfaceRegistry<3> &,
+                      FaceRecord<3> *,
+                      const unsigned int,
+                      const bool,
+                      Vector<double> *,
+                      FullMatrix<double> *);
+  } // namespace interface
+} // namespace plyfrac
