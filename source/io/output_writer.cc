@@ -1,3 +1,4 @@
+#include <plyfrac/io/output_fields.h>
 #include <plyfrac/io/output_writer.h>
 
 #include <deal.II/base/data_out_base.h>
@@ -83,79 +84,51 @@ namespace plyfrac
 
       DataOut<dim> data_out;
       data_out.attach_dof_handler(space.dof_handler);
-      const std::vector<
-        DataComponentInterpretation::DataComponentInterpretation>
-        vector_type(dim,
-                    DataComponentInterpretation::component_is_part_of_vector);
-      data_out.add_data_vector(u,
-                               std::vector<std::string>(dim, "displacement"),
-                               DataOut<dim>::type_dof_data,
-                               vector_type);
-      if (v.size() == u.size())
-        data_out.add_data_vector(v,
-                                 std::vector<std::string>(dim, "velocity"),
-                                 DataOut<dim>::type_dof_data,
-                                 vector_type);
+      const PointFieldSource<dim> point_source{model, u, v};
+      for (const auto &field : point_output_fields<dim>())
+        if (const solver::VectorType *vector = field.get(point_source))
+          data_out.add_data_vector(
+            *vector,
+            std::vector<std::string>(field.n_components, field.name),
+            DataOut<dim>::type_dof_data,
+            std::vector<
+              DataComponentInterpretation::DataComponentInterpretation>(
+              field.n_components,
+              DataComponentInterpretation::component_is_part_of_vector));
 
-      const unsigned int         n_cells = model.triangulation.n_active_cells();
-      const char                *global_names[6] = {"stress_xx",
-                                                    "stress_yy",
-                                                    "stress_zz",
-                                                    "stress_xy",
-                                                    "stress_yz",
-                                                    "stress_zx"};
-      const char                *ply_names[6]    = {"stress_11",
-                                                    "stress_22",
-                                                    "stress_33",
-                                                    "stress_12",
-                                                    "stress_23",
-                                                    "stress_31"};
-      const bool                 history         = model.has_material_history();
-      std::vector<Vector<float>> cell_data(6 + 6 + 3 + 2 + (history ? 7 : 0),
-                                           Vector<float>(n_cells));
+      // The cell fields of the table, one vector per component.
+      std::vector<const CellOutputField<dim> *> cell_fields;
+      unsigned int                              n_values = 0;
+      for (const auto &field : cell_output_fields<dim>())
+        if (!field.written || field.written(model))
+          {
+            cell_fields.push_back(&field);
+            n_values += field.n_components;
+          }
+      std::vector<Vector<float>> cell_data(
+        n_values, Vector<float>(model.triangulation.n_active_cells()));
+      std::vector<float> values;
       for (const auto &cell : model.triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            const unsigned int i = cell->active_cell_index();
-            for (unsigned int k = 0; k < 6; ++k)
+            const CellFieldSource<dim> source{model,
+                                              fields,
+                                              cell,
+                                              cell->active_cell_index()};
+            unsigned int               first = 0;
+            for (const auto *field : cell_fields)
               {
-                cell_data[k](i)     = fields.stress[i][k];
-                cell_data[6 + k](i) = fields.ply_stress[i][k];
-              }
-            for (unsigned int k = 0; k < 3; ++k)
-              cell_data[12 + k](i) = fields.fibre[i][k];
-            cell_data[15](i) = cell->material_id();
-            cell_data[16](i) = cell->subdomain_id();
-            if (history)
-              {
-                cell_data[17](i) = fields.kappa[i];
-                cell_data[18](i) = fields.plastic_strain[i];
-                cell_data[19](i) = fields.failure_index[i];
-                cell_data[20](i) = fields.fracture_indicator[i];
-                for (unsigned int k = 0; k < 3; ++k)
-                  cell_data[21 + k](i) = fields.crack_normal[i][k];
+                values.assign(field->n_components, 0.f);
+                field->get(source, values.data());
+                for (unsigned int c = 0; c < field->n_components; ++c)
+                  cell_data[first + c](source.index) = values[c];
+                first += field->n_components;
               }
           }
-      for (unsigned int k = 0; k < 6; ++k)
-        {
-          data_out.add_data_vector(cell_data[k], global_names[k]);
-          data_out.add_data_vector(cell_data[6 + k], ply_names[k]);
-        }
-      data_out.add_data_vector(cell_data[12], "fibre_x");
-      data_out.add_data_vector(cell_data[13], "fibre_y");
-      data_out.add_data_vector(cell_data[14], "fibre_z");
-      data_out.add_data_vector(cell_data[15], "ply");
-      data_out.add_data_vector(cell_data[16], "mpi_rank");
-      if (history)
-        {
-          data_out.add_data_vector(cell_data[17], "kappa");
-          data_out.add_data_vector(cell_data[18], "equivalent_plastic_strain");
-          data_out.add_data_vector(cell_data[19], "failure_index");
-          data_out.add_data_vector(cell_data[20], "fracture_indicator");
-          data_out.add_data_vector(cell_data[21], "crack_normal_x");
-          data_out.add_data_vector(cell_data[22], "crack_normal_y");
-          data_out.add_data_vector(cell_data[23], "crack_normal_z");
-        }
+      unsigned int next = 0;
+      for (const auto *field : cell_fields)
+        for (const std::string &name : component_names(*field))
+          data_out.add_data_vector(cell_data[next++], name);
       data_out.build_patches(space.mapping[0], space.degree);
 
       const unsigned int counter = pvd_records.size();
@@ -299,78 +272,19 @@ namespace plyfrac
     {
       if (Utilities::MPI::this_mpi_process(comm) != 0)
         return;
-      const char *axes = "xyz";
       if (!statistics)
         {
+          // The columns, fixed by the first report for the whole run.
+          statistics_table = statistics_columns(r);
           statistics = std::make_unique<std::ofstream>(parameters.directory +
                                                        "/statistics.csv");
-          std::ostream &s = *statistics;
-          s << "step,time_s,time_step_s,kinetic_energy_mJ,internal_energy_mJ,"
-               "external_work_mJ,damping_work_mJ,energy_error_mJ,"
-               "dissipated_energy_mJ,plastic_points,delaminated_area_mm2,"
-               "opened_crack_area_mm2";
-          for (unsigned int d = 0; d < dim; ++d)
-            s << ",load_" << axes[d] << "_N";
-          for (const auto &reaction : r.reactions)
-            for (unsigned int d = 0; d < dim; ++d)
-              s << ",reaction_" << int(reaction.first) << "_" << axes[d]
-                << "_N";
-          for (unsigned int p = 0; p < r.probes.size(); ++p)
-            for (unsigned int d = 0; d < dim; ++d)
-              s << ",probe" << p << "_u" << axes[d] << "_mm";
-          for (unsigned int k = 0; k < r.cracked_area.size(); ++k)
-            s << ",cracked_area_ply" << k << "_mm2";
-          if (r.has_load_point)
-            s << ",load_point_displacement_mm";
-          if (r.has_contact)
-            {
-              s << ",contact_energy_mJ,friction_dissipation_mJ,"
-                   "contact_searches,contact_pairs,late_contact_pairs,"
-                   "contact_points";
-              for (const auto &force : r.contact_forces)
-                for (unsigned int d = 0; d < dim; ++d)
-                  s << ",contact_" << int(force.first) << "_" << axes[d]
-                    << "_N";
-              for (unsigned int d = 0; d < dim; ++d)
-                s << ",impactor_force_" << axes[d] << "_N";
-              for (unsigned int d = 0; d < dim; ++d)
-                s << ",impactor_" << axes[d] << "_mm";
-            }
-          s << ",newton_iterations,linear_iterations\n";
+          write_statistics_header(*statistics, statistics_table);
+          *statistics << '\n';
         }
       std::ostream &s = *statistics;
-      s << std::setprecision(10) << r.step << ',' << r.time << ','
-        << r.time_step << ',' << r.kinetic_energy << ',' << r.internal_energy
-        << ',' << r.external_work << ',' << r.damping_work << ','
-        << r.energy_error() << ',' << r.dissipated_energy << ','
-        << r.plastic_points << ',' << r.delaminated_area << ','
-        << r.opened_crack_area;
-      for (unsigned int d = 0; d < dim; ++d)
-        s << ',' << r.applied_load[d];
-      for (const auto &reaction : r.reactions)
-        for (unsigned int d = 0; d < dim; ++d)
-          s << ',' << reaction.second[d];
-      for (const auto &p : r.probes)
-        for (unsigned int d = 0; d < dim; ++d)
-          s << ',' << p[d];
-      for (const double a : r.cracked_area)
-        s << ',' << a;
-      if (r.has_load_point)
-        s << ',' << r.load_point_displacement;
-      if (r.has_contact)
-        {
-          s << ',' << r.contact_energy << ',' << r.friction_dissipation << ','
-            << r.contact_searches << ',' << r.contact_pairs << ','
-            << r.late_contact_pairs << ',' << r.contact_points;
-          for (const auto &force : r.contact_forces)
-            for (unsigned int d = 0; d < dim; ++d)
-              s << ',' << force.second[d];
-          for (unsigned int d = 0; d < dim; ++d)
-            s << ',' << r.impactor_force[d];
-          for (unsigned int d = 0; d < dim; ++d)
-            s << ',' << r.impactor_center[d];
-        }
-      s << ',' << r.newton_iterations << ',' << r.linear_iterations << '\n';
+      s << std::setprecision(10);
+      write_statistics_row(s, statistics_table, r);
+      s << '\n';
       s.flush();
     }
 

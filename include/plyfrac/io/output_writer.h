@@ -3,6 +3,7 @@
 
 #include <plyfrac/io/interface_output.h>
 #include <plyfrac/io/parameter_reader.h>
+#include <plyfrac/io/statistics_columns.h>
 #include <plyfrac/solver/step_observer.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -19,13 +20,15 @@ namespace plyfrac
   {
     /**
      * Writes what a driver reports: .vtu/.pvtu/.pvd fields for ParaView
-     * (displacement, velocity, global and ply-frame stress, ply, fibre
-     * direction, MPI rank), statistics.csv (time, energies, loads,
-     * reactions per boundary id, probe displacements, iterations) and a
-     * progress line on the terminal. On the field steps at which the model
-     * has interface points (on some rank), the interface faces are written
-     * too (InterfaceOutput: `<base name>_interfaces.pvd`), with the same
-     * step number as the field files.
+     * (the tables of output_fields.h: displacement, velocity, global and
+     * ply-frame stress, fibre direction, ply, MPI rank, material history),
+     * statistics.csv (the table of statistics_columns.h: time, energies,
+     * loads, reactions per boundary id, probe displacements, iterations;
+     * one row per full report and per path-following increment, every row
+     * with every column) and a progress line on the terminal. On the field
+     * steps at which the model has interface points (on some rank), the
+     * interface faces are written too (InterfaceOutput: `<base
+     * name>_interfaces.pvd`), with the same step number as the field files.
      */
     template <int dim>
     class OutputWriter : public solver::StepObserver<dim>
@@ -106,9 +109,11 @@ namespace plyfrac
       std::vector<std::pair<double, std::string>> pvd_records;
       InterfaceOutput<dim>                        interface_output;
       std::unique_ptr<std::ofstream>              statistics;
-      dealii::Timer                               wall;
-      double                                      last_progress = 0.;
-      solver::StepReport<dim>                     last;
+      /// The columns of statistics.csv, from the run's first report.
+      std::vector<StatisticsColumn<dim>> statistics_table;
+      dealii::Timer                      wall;
+      double                             last_progress = 0.;
+      solver::StepReport<dim>            last;
     };
   } // namespace io
 } // namespace plyfrac

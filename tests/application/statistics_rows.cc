@@ -1,0 +1,132 @@
+// statistics.csv has one table of columns (source/io/statistics_columns.cc;
+// issue 24, item 2): header and rows come from the same entries, so every
+// row has every column. The rows of path-following increments (between two
+// full reports) used to lack the probe columns; now they have them, empty.
+//
+// The snap-back of application/path_following (two 2 mm plies, 1 x 1 mm,
+// the extrinsic bilinear interlaminar law, the top pulled through the
+// thickness, crack-opening path following in 100 load steps) with a probe
+// at the top, written through io::OutputWriter (statistics only) and read
+// back. Checks: every row has as many fields as the header; there are
+// increment rows (a step number repeated, probe fields empty); the 101 full
+// reports (steps 0 to 100) have their probe fields.
+#include <plyfrac/io/output_writer.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../tests.h"
+
+using namespace plyfrac_tests;
+
+namespace
+{
+  /// The fields of one CSV line (empty ones included).
+  std::vector<std::string>
+  fields_of(const std::string &line)
+  {
+    std::vector<std::string> fields;
+    std::istringstream       in(line);
+    std::string              field;
+    while (std::getline(in, field, ','))
+      fields.push_back(field);
+    if (!line.empty() && line.back() == ',')
+      fields.emplace_back();
+    return fields;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const std::filesystem::path              folder =
+    std::filesystem::temp_directory_path() /
+    ("plyfrac_statistics_rows_" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+
+  const std::string text =
+    "set Dimension = 2\nset Plane assumption = plane strain\n"
+    "subsection Geometry\n  set Stacking sequence = 0/0\n"
+    "  set Ply thicknesses = 2\n  set Cells per ply = 1\n"
+    "  set Width = 1\n  subsection Laminate\n    set Length = 1\n"
+    "    set Cells along length = 1\n  end\nend\n"
+    "subsection Finite elements\n  set Degree = 1\nend\n"
+    "subsection Discrete elements\n  set Region = all\n"
+    "  subsection Interlaminar\n    set Law = bilinear\n  end\nend\n"
+    "subsection Boundary conditions\n  set Symmetry = 2:y, 0:x\n"
+    "  set Prescribed displacement = 3:y:0.04:t\nend\n"
+    "subsection Solver\n  set Type = static\n"
+    "  subsection Static\n    set Load steps = 100\n"
+    "    set Max Newton iterations = 30\n"
+    "    set Path following = crack opening\n  end\nend\n"
+    "subsection Output\n  set Probe points = 0.5, 4\nend\n";
+  solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
+  model.setup();
+
+  io::OutputParameters output;
+  output.directory         = folder.string();
+  output.write_fields      = false;
+  output.progress_interval = 0.;
+  output.print_timing      = false;
+  std::ostringstream terminal;
+  {
+    io::OutputWriter<2> writer(output, MPI_COMM_WORLD, terminal);
+    solver::run_static(model, writer);
+  }
+
+  std::ifstream            csv((folder / "statistics.csv").string());
+  std::string              line;
+  std::vector<std::string> header;
+  if (std::getline(csv, line))
+    header = fields_of(line);
+  unsigned int probe = 0;
+  while (probe < header.size() && header[probe] != "probe0_ux_mm")
+    ++probe;
+  // (step, whether the probe fields are set) of the rows of full width.
+  unsigned int                              rows = 0, other_width = 0;
+  std::vector<std::pair<std::string, bool>> steps;
+  while (std::getline(csv, line))
+    {
+      const auto fields = fields_of(line);
+      ++rows;
+      if (fields.size() != header.size())
+        ++other_width;
+      else if (probe < header.size())
+        steps.emplace_back(fields[0], !fields[probe].empty());
+    }
+  // The last row of a step is its full report; the rows before it with the
+  // same step number are increments.
+  unsigned int increments = 0, full = 0, misplaced = 0;
+  for (unsigned int k = 0; k < steps.size(); ++k)
+    {
+      const bool last_of_step =
+        k + 1 == steps.size() || steps[k + 1].first != steps[k].first;
+      if (last_of_step)
+        ++full;
+      else
+        ++increments;
+      if (steps[k].second != last_of_step)
+        ++misplaced;
+    }
+
+  std::cout << "# statistics.csv of a snap-back traced by path following"
+            << std::endl;
+  std::cout << "header: " << header.size() << " fields" << std::endl;
+  check("the header has the probe columns", probe + 1 < header.size());
+  std::cout << "rows with a different number of fields: " << other_width
+            << std::endl;
+  check("every row has as many fields as the header",
+        rows > 0 && other_width == 0);
+  std::cout << "full-report rows: " << full << std::endl;
+  check("increment rows inside the load steps", increments > 0);
+  check("probe fields set in the full reports, empty in the increments",
+        misplaced == 0);
+  check("101 full reports (steps 0 to 100)", full == 101);
+
+  std::filesystem::remove_all(folder);
+  return failures();
+}
