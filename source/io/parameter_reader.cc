@@ -109,6 +109,7 @@ namespace plyfrac
         solver::SolverParameters::declare_parameters(prm);
         contact::ContactParameters<3>::declare_parameters(prm);
         discretization::DiscreteRegionParameters::declare_parameters(prm);
+        interface::InterlaminarParameters::declare_parameters(prm);
       }
 
 
@@ -228,6 +229,7 @@ namespace plyfrac
         model.discrete.parse_parameters(prm,
                                         dim,
                                         model.geometry.laminate.plies.size());
+        model.interlaminar.parse_parameters(prm, dim);
         for (const unsigned int ply : model.refined_plies)
           if (ply >= model.geometry.laminate.plies.size())
             throw InputError("Finite elements",

@@ -73,7 +73,7 @@ namespace plyfrac
               bool       found_any   = false;
               bool       found_crack = false;
               const bool precracked =
-                !same_ply && parameters.discrete.in_initial_crack(
+                !same_ply && parameters.interlaminar.in_initial_crack(
                                cell->face(f_no)->center());
               for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
                 {
@@ -353,7 +353,7 @@ namespace plyfrac
                   if (record->committed.empty())
                     {
                       const bool precracked =
-                        crack || parameters.discrete.in_initial_crack(
+                        crack || parameters.interlaminar.in_initial_crack(
                                    cell->face(f_no)->center());
                       record->committed.assign(
                         s0.n_quadrature_points,

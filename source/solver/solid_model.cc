@@ -157,17 +157,17 @@ namespace plyfrac
       fe_failure_warned = false;
       interlaminar_law.reset();
       if (has_discrete_region() &&
-          parameters.discrete.interlaminar_law != "intact")
+          parameters.interlaminar.law != "intact")
         interlaminar_law = interface::create_interface_law(
           interface::interface_law_type_from_name(
-            parameters.discrete.interlaminar_law),
-          parameters.discrete.interface);
+            parameters.interlaminar.law),
+          parameters.interlaminar.interface);
       crack_law.reset();
       crack_face_masks.clear();
       if (has_discrete_region() && parameters.discrete.open_cracked_faces)
         crack_law =
           interface::create_interface_law(interface::InterfaceLawType::brittle,
-                                         parameters.discrete.interface);
+                                         parameters.interlaminar.interface);
       if (has_discrete_region())
         space->is_discrete =
           [this](const typename Triangulation<dim>::active_cell_iterator &c) {

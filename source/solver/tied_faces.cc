@@ -428,7 +428,7 @@ namespace plyfrac
           side.reinit(tied.cell, tied.face_no);
           FaceHistory record;
           record.tied           = true;
-          const bool precracked = parameters.discrete.in_initial_crack(
+          const bool precracked = parameters.interlaminar.in_initial_crack(
             tied.cell->face(tied.face_no)->center());
           record.committed.assign(side.n_quadrature_points,
                                   precracked

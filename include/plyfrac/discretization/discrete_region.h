@@ -1,11 +1,10 @@
 #ifndef plyfrac_discretization_discrete_region_h
 #define plyfrac_discretization_discrete_region_h
 
-#include <plyfrac/interface/interface_law.h>
-
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 
+#include <string>
 #include <vector>
 
 namespace plyfrac
@@ -28,7 +27,9 @@ namespace plyfrac
     /**
      * Parameters of subsection "Discrete elements": the DE region (cells
      * with FE_DGQ, every face a potential discontinuity) and the interior
-     * penalty of the intact coupling (design.md sections 1 and 4).
+     * penalty of the intact coupling (design.md sections 1 and 4). The
+     * interlaminar law of its subsection "Interlaminar" is
+     * interface::InterlaminarParameters.
      */
     struct DiscreteRegionParameters
     {
@@ -42,14 +43,6 @@ namespace plyfrac
        * eta (n.C.n) / h; 0 = automatic, 2 p (p + 1) for degree p.
        */
       double penalty = 0.;
-      /**
-       * Law of the interlaminar faces (DE cells of different plies):
-       * "intact" (the interior-penalty coupling forever), "bilinear"
-       * (quadratic-stress onset, then extrinsic Benzeggagh-Kenane
-       * softening), "brittle" (onset, then release) or "penalty bond" (the
-       * seed's intrinsic law); after failure contact and Coulomb friction.
-       */
-      std::string interlaminar_law = "intact";
       /**
        * Open the faces of cracked DE cells (design.md section 4, seed
        * section 4): once a point of a DE cell of an inelastic ply passes its
@@ -68,23 +61,6 @@ namespace plyfrac
        * the faces its own crack normal selects.
        */
       bool track_cracks = true;
-      /**
-       * Pre-existing delamination (mm): interlaminar faces whose centre
-       * lies in the box [initial_crack_min, initial_crack_max] start as
-       * failed (contact and friction only), e.g. the starter crack a0 of a
-       * DCB. Empty unless max exceeds min in every coordinate.
-       */
-      dealii::Point<3> initial_crack_min, initial_crack_max;
-      bool             has_initial_crack = false;
-
-      /// True if an interlaminar face with centre @p center (mm) starts
-      /// failed.
-      template <int dim>
-      bool
-      in_initial_crack(const dealii::Point<dim> &center) const;
-
-      /// Strengths (MPa), energies (N/mm), penalties (N/mm^3), friction.
-      interface::InterfaceParameters interface;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

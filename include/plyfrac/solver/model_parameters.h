@@ -6,6 +6,7 @@
 #include <plyfrac/material/material_parameters.h>
 #include <plyfrac/material/plane_reduction.h>
 #include <plyfrac/contact/contact_parameters.h>
+#include <plyfrac/interface/interface_parameters.h>
 #include <plyfrac/solver/loading.h>
 
 #include <deal.II/base/point.h>
@@ -122,6 +123,8 @@ namespace plyfrac
       LoadingParameters<dim>                    loading;
       SolverParameters                          solver;
       discretization::DiscreteRegionParameters  discrete;
+      /// Subsection "Discrete elements/Interlaminar".
+      interface::InterlaminarParameters interlaminar;
       contact::ContactParameters<dim>           contact;
       unsigned int                              degree             = 1;
       unsigned int                              global_refinements = 0;
