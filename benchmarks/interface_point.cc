@@ -4,7 +4,9 @@
 // and contact after failure in stick and in slip.
 // Usage: benchmark_interface_point [n_updates]   (default 1000000)
 
+#include <plyfrac/interface/extrinsic_bilinear_law.h>
 #include <plyfrac/interface/interface_law.h>
+#include <plyfrac/interface/penalty_bond_law.h>
 
 #include <chrono>
 #include <cstdio>

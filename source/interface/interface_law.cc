@@ -1,4 +1,7 @@
+#include <plyfrac/interface/brittle_release_law.h>
+#include <plyfrac/interface/extrinsic_bilinear_law.h>
 #include <plyfrac/interface/interface_law.h>
+#include <plyfrac/interface/penalty_bond_law.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,38 +43,6 @@ namespace plyfrac
             return "slip";
         }
       return "unknown";
-    }
-
-
-
-    std::string
-    interface_law_type_name(const InterfaceLawType type)
-    {
-      switch (type)
-        {
-          case InterfaceLawType::penalty_bond:
-            return "penalty bond";
-          case InterfaceLawType::bilinear:
-            return "bilinear";
-          case InterfaceLawType::brittle:
-            return "brittle";
-        }
-      return "unknown";
-    }
-
-
-
-    InterfaceLawType
-    interface_law_type_from_name(const std::string &name)
-    {
-      for (const InterfaceLawType t : {InterfaceLawType::penalty_bond,
-                                       InterfaceLawType::bilinear,
-                                       InterfaceLawType::brittle})
-        if (name == interface_law_type_name(t))
-          return t;
-      throw std::invalid_argument(
-        "Unknown interface law \"" + name +
-        "\": expected one of \"penalty bond\", \"bilinear\", \"brittle\".");
     }
 
 
@@ -737,171 +708,48 @@ namespace plyfrac
 
 
 
-    // ------------------------------------------------------------------
-    // The three laws
-
-
-    PenaltyBondLaw::PenaltyBondLaw(const InterfaceParameters &parameters)
-        : InterfaceLaw(parameters)
-    {}
-
-
-
-    InterfaceResponse
-    PenaltyBondLaw::update(const Eigen::Vector3d &jump,
-                           const InterfaceState  &old_state,
-                           InterfaceState        &new_state) const
-    {
-      return common_update(jump, old_state, new_state);
-    }
-
-
-
-    bool
-    PenaltyBondLaw::extrinsic() const
-    {
-      return false;
-    }
-
-
-
-    std::string
-    PenaltyBondLaw::name() const
-    {
-      return "penalty bond";
-    }
-
-
-
     namespace
     {
-      /// Onset data common to the extrinsic laws; returns delta0 = K^-1 t0.
-      Eigen::Vector3d
-      record_onset(const Eigen::Vector3d &jump,
-                   const Eigen::Vector3d &traction,
-                   const double           Kn,
-                   const double           Ks,
-                   InterfaceState        &state)
+      /// The creator of a law class.
+      template <typename Law>
+      std::unique_ptr<InterfaceLaw>
+      create(const InterfaceParameters &parameters)
       {
-        state.onset_jump     = jump;
-        state.onset_traction = traction;
-        const Eigen::Vector3d delta0(traction[0] / Kn,
-                                     traction[1] / Ks,
-                                     traction[2] / Ks);
-        state.onset_energy = 0.5 * traction.dot(delta0);
-        return delta0;
+        return std::make_unique<Law>(parameters);
       }
     } // namespace
 
 
 
-    ExtrinsicBilinearLaw::ExtrinsicBilinearLaw(
-      const InterfaceParameters &parameters)
-        : InterfaceLaw(parameters)
-    {}
-
-
-
-    InterfaceResponse
-    ExtrinsicBilinearLaw::update(const Eigen::Vector3d &jump,
-                                 const InterfaceState  &old_state,
-                                 InterfaceState        &new_state) const
+    const Registry<InterfaceLawCreator> &
+    interface_law_registry()
     {
-      return common_update(jump, old_state, new_state);
-    }
-
-
-
-    bool
-    ExtrinsicBilinearLaw::extrinsic() const
-    {
-      return true;
-    }
-
-
-
-    void
-    ExtrinsicBilinearLaw::initiate(const Eigen::Vector3d &jump,
-                                   const Eigen::Vector3d &traction,
-                                   InterfaceState        &state) const
-    {
-      if (state.status != InterfaceStatus::bonded)
-        return;
-      const Eigen::Vector3d delta0 =
-        record_onset(jump, traction, Kn, Ks, state);
-      start_softening(delta0, lambda(delta0), false, state);
-    }
-
-
-
-    std::string
-    ExtrinsicBilinearLaw::name() const
-    {
-      return "bilinear";
-    }
-
-
-
-    BrittleReleaseLaw::BrittleReleaseLaw(const InterfaceParameters &parameters)
-        : InterfaceLaw(parameters)
-    {}
-
-
-
-    InterfaceResponse
-    BrittleReleaseLaw::update(const Eigen::Vector3d &jump,
-                              const InterfaceState  &old_state,
-                              InterfaceState        &new_state) const
-    {
-      return common_update(jump, old_state, new_state);
-    }
-
-
-
-    bool
-    BrittleReleaseLaw::extrinsic() const
-    {
-      return true;
-    }
-
-
-
-    void
-    BrittleReleaseLaw::initiate(const Eigen::Vector3d &jump,
-                                const Eigen::Vector3d &traction,
-                                InterfaceState        &state) const
-    {
-      if (state.status != InterfaceStatus::bonded)
-        return;
-      const Eigen::Vector3d delta0 =
-        record_onset(jump, traction, Kn, Ks, state);
-      start_softening(delta0, lambda(delta0), true, state);
-    }
-
-
-
-    std::string
-    BrittleReleaseLaw::name() const
-    {
-      return "brittle";
+      // The list of laws: one line per law, in the order of the input's
+      // Selection (after "intact") and help text.
+      static const Registry<InterfaceLawCreator> registry = [] {
+        Registry<InterfaceLawCreator> r("interface law");
+        r.add("bilinear",
+              "quadratic-stress onset, then bilinear mixed-mode softening "
+              "with the Benzeggagh-Kenane energy",
+              create<ExtrinsicBilinearLaw>);
+        r.add("brittle",
+              "onset, then release",
+              create<BrittleReleaseLaw>);
+        r.add("penalty bond",
+              "the seed's law: penalty springs Kn, Ks up to onset",
+              create<PenaltyBondLaw>);
+        return r;
+      }();
+      return registry;
     }
 
 
 
     std::unique_ptr<InterfaceLaw>
-    create_interface_law(const InterfaceLawType     type,
+    create_interface_law(const std::string         &name,
                          const InterfaceParameters &parameters)
     {
-      switch (type)
-        {
-          case InterfaceLawType::penalty_bond:
-            return std::make_unique<PenaltyBondLaw>(parameters);
-          case InterfaceLawType::bilinear:
-            return std::make_unique<ExtrinsicBilinearLaw>(parameters);
-          case InterfaceLawType::brittle:
-            return std::make_unique<BrittleReleaseLaw>(parameters);
-        }
-      throw std::invalid_argument("create_interface_law: unknown type.");
+      return interface_law_registry().get(name).create(parameters);
     }
   } // namespace interface
 } // namespace plyfrac

@@ -50,19 +50,18 @@ namespace plyfrac
     {
       prm.enter_subsection("Discrete elements");
       prm.enter_subsection("Interlaminar");
+      // "intact" (no law: the intact coupling everywhere), then the
+      // registered laws.
+      const Registry<InterfaceLawCreator> &laws = interface_law_registry();
       prm.declare_entry("Law",
                         "intact",
-                        Patterns::Selection(
-                          "intact|bilinear|brittle|penalty bond"),
+                        Patterns::Selection("intact|" + laws.selection()),
                         "Law of the faces between DE cells of different "
-                        "plies: 'intact' (never delaminate), 'bilinear' "
-                        "(quadratic-stress onset, then bilinear mixed-mode "
-                        "softening with the Benzeggagh-Kenane energy), "
-                        "'brittle' (onset, then release) or 'penalty bond' "
-                        "(the seed's law: penalty springs Kn, Ks up to onset). "
-                        "After failure: penalty contact and Coulomb "
-                        "friction, never re-bonding.");
-      const InterfaceParameters                                      d;
+                        "plies: 'intact' (never delaminate), " +
+                          laws.enumeration() +
+                          ". After failure: penalty contact and Coulomb "
+                          "friction, never re-bonding.");
+      const InterfaceParameters                                       d;
       const std::pair<const char *, std::pair<double, const char *>> entries[] =
         {{"Normal strength", {d.normal_strength, "MPa"}},
          {"Shear strength", {d.shear_strength, "MPa"}},
@@ -119,10 +118,12 @@ namespace plyfrac
                           !prm.get("Initial crack max").empty();
       if (has_initial_crack)
         {
-          initial_crack_min =
-            parse_point(prm.get("Initial crack min"), "Initial crack min", dim);
-          initial_crack_max =
-            parse_point(prm.get("Initial crack max"), "Initial crack max", dim);
+          initial_crack_min = parse_point(prm.get("Initial crack min"),
+                                          "Initial crack min",
+                                          dim);
+          initial_crack_max = parse_point(prm.get("Initial crack max"),
+                                          "Initial crack max",
+                                          dim);
         }
       for (unsigned int d = 0; has_initial_crack && d < dim; ++d)
         if (!(initial_crack_max[d] > initial_crack_min[d]))

@@ -158,16 +158,15 @@ namespace plyfrac
       interlaminar_law.reset();
       if (has_discrete_region() &&
           parameters.interlaminar.law != "intact")
-        interlaminar_law = interface::create_interface_law(
-          interface::interface_law_type_from_name(
-            parameters.interlaminar.law),
-          parameters.interlaminar.interface);
+        interlaminar_law =
+          interface::create_interface_law(parameters.interlaminar.law,
+                                          parameters.interlaminar.interface);
       crack_law.reset();
       crack_face_masks.clear();
       if (has_discrete_region() && parameters.discrete.open_cracked_faces)
         crack_law =
-          interface::create_interface_law(interface::InterfaceLawType::brittle,
-                                         parameters.interlaminar.interface);
+          interface::create_interface_law("brittle",
+                                          parameters.interlaminar.interface);
       if (has_discrete_region())
         space->is_discrete =
           [this](const typename Triangulation<dim>::active_cell_iterator &c) {

@@ -32,7 +32,10 @@
 //   also beyond it, both smooth there; a point held on failure still
 //   dissipates G_c in all.
 
+#include <plyfrac/interface/brittle_release_law.h>
+#include <plyfrac/interface/extrinsic_bilinear_law.h>
 #include <plyfrac/interface/interface_law.h>
+#include <plyfrac/interface/penalty_bond_law.h>
 
 #include <random>
 #include <sstream>
@@ -262,10 +265,10 @@ main(int argc, char **argv)
       }
     check("G_Ic = 0 is refused", threw);
     check("law names and types round trip",
-          interface_law_type_from_name(interface_law_type_name(
-            InterfaceLawType::brittle)) == InterfaceLawType::brittle &&
-            create_interface_law(InterfaceLawType::bilinear, prm)->name() ==
-              "bilinear");
+          create_interface_law("brittle", prm)->name() == "brittle" &&
+            create_interface_law("bilinear", prm)->name() == "bilinear" &&
+            create_interface_law("penalty bond", prm)->name() ==
+              "penalty bond");
   }
 
   // -------------------------------------------------------------------

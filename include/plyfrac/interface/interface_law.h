@@ -1,8 +1,11 @@
 #ifndef plyfrac_interface_interface_law_h
 #define plyfrac_interface_interface_law_h
 
+#include <plyfrac/base/registry.h>
+
 #include <Eigen/Dense>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -94,17 +97,6 @@ namespace plyfrac
       failure = 3
     };
 
-    /// The laws of create_interface_law().
-    enum class InterfaceLawType
-    {
-      /// Intrinsic bilinear law with penalties Kn, Ks (the seed's own).
-      penalty_bond,
-      /// Extrinsic bilinear mixed-mode softening (Benzeggagh-Kenane).
-      bilinear,
-      /// Extrinsic brittle release: traction drops to zero at onset.
-      brittle
-    };
-
     /// "bonded", "softening", "failed".
     std::string
     interface_status_name(const InterfaceStatus status);
@@ -112,15 +104,6 @@ namespace plyfrac
     /// "none", "open", "stick", "slip".
     std::string
     contact_status_name(const ContactStatus status);
-
-    /// "penalty bond", "bilinear", "brittle".
-    std::string
-    interface_law_type_name(const InterfaceLawType type);
-
-    /// Inverse of interface_law_type_name(); throws std::invalid_argument
-    /// naming the accepted values.
-    InterfaceLawType
-    interface_law_type_from_name(const std::string &name);
 
     /**
      * Local frame of an interface with the (not necessarily unit) normal
@@ -555,109 +538,28 @@ namespace plyfrac
       double length;
     };
 
-    /**
-     * The seed's penalty-bond law, intrinsic: linear elastic t = K jump
-     * (K = diag(Kn, Ks, Ks)) up to the onset criterion of that traction,
-     * then linear softening of the effective traction to zero at the
-     * effective opening lambda_f N/Kn, lambda_f = G_c(B) / Y0 with Y0 the
-     * elastic energy at onset, so that a proportional opening dissipates
-     * G_c(B) exactly; secant unloading to the origin, damage never
-     * decreases. In pure mode I the peak is N and the opening at zero
-     * traction 2 G_Ic / N (mode II: S, 2 G_IIc / S). The elastic branch
-     * makes the interface compliant (it opens N / Kn = 3.1e-4 mm at the
-     * peak with the defaults): kept for comparison (design.md section 4).
-     */
-    class PenaltyBondLaw : public InterfaceLaw
-    {
-    public:
-      explicit PenaltyBondLaw(const InterfaceParameters &parameters);
-
-      InterfaceResponse
-      update(const Eigen::Vector3d &jump,
-             const InterfaceState  &old_state,
-             InterfaceState        &new_state) const override;
-
-      bool
-      extrinsic() const override;
-
-      std::string
-      name() const override;
-    };
+    /// Creates a law from its parameters (which it checks).
+    using InterfaceLawCreator = std::function<std::unique_ptr<InterfaceLaw>(
+      const InterfaceParameters &parameters)>;
 
     /**
-     * Extrinsic bilinear mixed-mode softening. Before onset the continuum
-     * coupling carries the point and the law is inactive. At onset
-     * (initiate()) the law takes over from the coupling's traction t0: its
-     * origin is placed at onset_jump - K^-1 t0, so that the traction is
-     * continuous (= t0) at the switch; it is then the penalty-bond law's
-     * bilinear triangle from that origin, with softening starting at
-     * lambda0 = sqrt(onset_index(t0)) and the critical energy G_c(B) of
-     * Benzeggagh-Kenane, B fixed at onset. The intact coupling stored no
-     * spring energy, so the triangle is sized for the work from onset to
-     * be G_c(B): it holds G_c + onset_energy, where onset_energy = 1/2 t0 .
-     * K^-1 t0 is the energy of the fictitious spring up to the origin (3.5 %
-     * of G_c with the default penalties). Hence: the peak traction is t0
-     * (N in pure mode I, S in pure mode II when onset is met exactly), the
-     * opening at zero traction from onset is 2 G_c / sigma_c (sigma_c = the
-     * effective onset traction), and dissipated_energy - onset_energy =
-     * G_c(B), the energy the structure supplies (exactly for proportional
-     * openings). K only sets the origin's offset, the unloading secant and
-     * the contact/stick stiffness.
+     * The laws of the interlaminar faces by their name in the input
+     * (Discrete elements/Interlaminar/Law, after "intact"), in the order
+     * of that entry's Selection and help text, each with its description
+     * for the help text. The list of laws is in interface_law.cc: adding a
+     * law is one new header and source (a class derived from InterfaceLaw)
+     * and one line there.
      */
-    class ExtrinsicBilinearLaw : public InterfaceLaw
-    {
-    public:
-      explicit ExtrinsicBilinearLaw(const InterfaceParameters &parameters);
-
-      InterfaceResponse
-      update(const Eigen::Vector3d &jump,
-             const InterfaceState  &old_state,
-             InterfaceState        &new_state) const override;
-
-      bool
-      extrinsic() const override;
-
-      void
-      initiate(const Eigen::Vector3d &jump,
-               const Eigen::Vector3d &traction,
-               InterfaceState        &state) const override;
-
-      std::string
-      name() const override;
-    };
+    const Registry<InterfaceLawCreator> &
+    interface_law_registry();
 
     /**
-     * Extrinsic brittle release: at onset (initiate()) the cohesive traction
-     * drops to zero at once and the point is failed; the elastic energy
-     * released, 1/2 (<t_n0>^2 / Kn + |t_s0|^2 / Ks), is the dissipated
-     * energy. A compressive onset traction stays as contact (origin as in
-     * ExtrinsicBilinearLaw, so the normal traction is continuous).
+     * The law registered as @p name ("bilinear", "brittle", "penalty
+     * bond"), parameters checked; throws std::invalid_argument naming the
+     * registered laws for an unknown name.
      */
-    class BrittleReleaseLaw : public InterfaceLaw
-    {
-    public:
-      explicit BrittleReleaseLaw(const InterfaceParameters &parameters);
-
-      InterfaceResponse
-      update(const Eigen::Vector3d &jump,
-             const InterfaceState  &old_state,
-             InterfaceState        &new_state) const override;
-
-      bool
-      extrinsic() const override;
-
-      void
-      initiate(const Eigen::Vector3d &jump,
-               const Eigen::Vector3d &traction,
-               InterfaceState        &state) const override;
-
-      std::string
-      name() const override;
-    };
-
-    /// A law of the given type (parameters checked).
     std::unique_ptr<InterfaceLaw>
-    create_interface_law(const InterfaceLawType     type,
+    create_interface_law(const std::string         &name,
                          const InterfaceParameters &parameters);
     /** @} */
   } // namespace interface
