@@ -754,5 +754,17 @@ namespace plyfrac
     {
       return "Hoffman";
     }
+
+
+
+    std::vector<FailureMode>
+    HoffmanMaterial::failure_modes() const
+    {
+      return {FailureMode::fibre_tension,
+              FailureMode::fibre_compression,
+              FailureMode::matrix_tension,
+              FailureMode::matrix_compression,
+              FailureMode::shear};
+    }
   } // namespace material
 } // namespace plyfrac

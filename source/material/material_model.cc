@@ -120,49 +120,18 @@ namespace plyfrac
 
 
 
-    LinearElasticMaterial::LinearElasticMaterial(
-      const OrthotropicElasticConstants &constants)
-        : C(constants.stiffness())
-    {}
-
-
-
-    MaterialResponse
-    LinearElasticMaterial::update(const Vector6       &total_strain_ply,
-                                  const MaterialState &old_state,
-                                  MaterialState       &new_state,
-                                  const double) const
+    bool
+    MaterialModel::inelastic() const
     {
-      MaterialResponse response;
-      response.stress  = C * total_strain_ply;
-      response.tangent = C;
-      new_state        = old_state;
-      new_state.stress = response.stress;
-      return response;
+      return true;
     }
 
 
 
-    Matrix6
-    LinearElasticMaterial::elastic_stiffness() const
+    std::vector<FailureMode>
+    MaterialModel::failure_modes() const
     {
-      return C;
-    }
-
-
-
-    double
-    LinearElasticMaterial::failure_index(const Vector6 &) const
-    {
-      return 0.;
-    }
-
-
-
-    std::string
-    LinearElasticMaterial::name() const
-    {
-      return "linear elastic";
+      return {};
     }
 
 

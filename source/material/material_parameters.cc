@@ -1,4 +1,5 @@
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/material/linear_elastic_material.h>
 #include <plyfrac/material/material_parameters.h>
 
 #include <deal.II/base/utilities.h>
@@ -19,13 +20,13 @@ namespace plyfrac
       void
       declare_model_parameters(dealii::ParameterHandler &prm)
       {
-        prm.declare_entry(
-          "Model",
-          "linear elastic",
-          Selection("linear elastic|Hoffman|Rankine"),
-          "Constitutive model: 'linear elastic', 'Hoffman' (anisotropic "
-          "plasticity with homothetic softening, seed eqs. 1-5 and 16-17) "
-          "or 'Rankine' (maximum principal stress with linear softening).");
+        const Registry<MaterialModelCreator> &models =
+          material_model_registry();
+        prm.declare_entry("Model",
+                          "linear elastic",
+                          Selection(models.selection()),
+                          "Constitutive model: " + models.enumeration() +
+                            ".");
         prm.declare_entry(
           "Crack direction",
           "fibre",
@@ -119,11 +120,7 @@ namespace plyfrac
                              MaterialParameters       &m)
       {
         const std::string section = "Materials/" + m.name;
-        const std::string model   = prm.get("Model");
-        m.model                   = model == "Hoffman"
-                                      ? ModelType::hoffman
-                                      : (model == "Rankine" ? ModelType::rankine
-                                                            : ModelType::linear_elastic);
+        m.model                   = prm.get("Model");
         m.crack_direction = prm.get("Crack direction") == "acoustic tensor"
                               ? CrackDirectionMethod::acoustic_tensor
                               : CrackDirectionMethod::fibre;
@@ -189,33 +186,53 @@ namespace plyfrac
                            "must be positive (N/mm)");
         prm.leave_subsection();
 
-        // Convexity and the other checks of the model itself.
-        if (m.model == ModelType::hoffman)
-          try
-            {
-              HoffmanMaterial check(h);
-            }
-          catch (const std::exception &e)
-            {
-              throw InputError(section, "Strengths", e.what());
-            }
+        // Convexity and the other checks of the model itself (Hoffman; the
+        // others check nothing the entries above have not).
+        try
+          {
+            m.create_model();
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError(section, "Strengths", e.what());
+          }
       }
     } // namespace
+
+
+
+    const Registry<MaterialModelCreator> &
+    material_model_registry()
+    {
+      // The list of ply models: one line per model, in the order of the
+      // input's Selection and help text.
+      static const Registry<MaterialModelCreator> registry = [] {
+        Registry<MaterialModelCreator> r("ply material model");
+        r.add("linear elastic", "", [](const MaterialParameters &m) {
+          return std::make_shared<const LinearElasticMaterial>(m.elastic);
+        });
+        r.add("Hoffman",
+              "anisotropic plasticity with homothetic softening, seed eqs. "
+              "1-5 and 16-17",
+              [](const MaterialParameters &m) {
+                return std::make_shared<const HoffmanMaterial>(m.hoffman);
+              });
+        r.add("Rankine",
+              "maximum principal stress with linear softening",
+              [](const MaterialParameters &m) {
+                return std::make_shared<const RankineMaterial>(m.rankine);
+              });
+        return r;
+      }();
+      return registry;
+    }
 
 
 
     std::shared_ptr<const MaterialModel>
     MaterialParameters::create_model() const
     {
-      switch (model)
-        {
-          case ModelType::hoffman:
-            return std::make_shared<const HoffmanMaterial>(hoffman);
-          case ModelType::rankine:
-            return std::make_shared<const RankineMaterial>(rankine);
-          default:
-            return std::make_shared<const LinearElasticMaterial>(elastic);
-        }
+      return material_model_registry().get(model).create(*this);
     }
 
 

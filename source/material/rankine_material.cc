@@ -182,5 +182,13 @@ namespace plyfrac
     {
       return "Rankine";
     }
+
+
+
+    std::vector<FailureMode>
+    RankineMaterial::failure_modes() const
+    {
+      return {FailureMode::principal_stress};
+    }
   } // namespace material
 } // namespace plyfrac

@@ -179,7 +179,7 @@ namespace plyfrac
       for (const auto &m : parameters.materials)
         {
           models.push_back(m.create_model());
-          inelastic.push_back(m.model != material::ModelType::linear_elastic);
+          inelastic.push_back(models.back()->inelastic());
         }
       const bool any_history =
         std::find(inelastic.begin(), inelastic.end(), true) != inelastic.end();
@@ -215,18 +215,14 @@ namespace plyfrac
     std::vector<unsigned int>
     SolidModel<dim>::failure_modes(const unsigned int material) const
     {
-      // Rankine has one mode (principal stress), Hoffman the five ply modes
-      // (material::FailureMode 1..5), a linear elastic material none.
-      switch (parameters.materials[material].model)
-        {
-          case material::ModelType::rankine:
-            return {static_cast<unsigned int>(
-              material::FailureMode::principal_stress)};
-          case material::ModelType::hoffman:
-            return {1, 2, 3, 4, 5};
-          default:
-            return {};
-        }
+      // The model's softening modes (material::MaterialModel::
+      // failure_modes()): Rankine has one (principal stress), Hoffman the
+      // five ply modes (material::FailureMode 1..5), a linear elastic
+      // material none.
+      std::vector<unsigned int> modes;
+      for (const material::FailureMode mode : models[material]->failure_modes())
+        modes.push_back(static_cast<unsigned int>(mode));
+      return modes;
     }
 
 

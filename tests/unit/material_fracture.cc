@@ -6,6 +6,7 @@
 
 #include <plyfrac/material/crack_direction.h>
 #include <plyfrac/material/hoffman_material.h>
+#include <plyfrac/material/linear_elastic_material.h>
 #include <plyfrac/material/rankine_material.h>
 
 #include <cmath>

@@ -217,6 +217,10 @@ namespace plyfrac
       std::string
       name() const override;
 
+      /// The five ply modes (fibre tension .. shear).
+      std::vector<FailureMode>
+      failure_modes() const override;
+
       /// The parameters.
       const HoffmanParameters &
       get_parameters() const

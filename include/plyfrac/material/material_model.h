@@ -184,36 +184,22 @@ namespace plyfrac
       /// Short name ("linear elastic", "Hoffman", "Rankine").
       virtual std::string
       name() const = 0;
-    };
 
-    /**
-     * Linear orthotropic elasticity, sigma = C eps (MPa); no history.
-     */
-    class LinearElasticMaterial : public MaterialModel
-    {
-    public:
-      /// Elastic constants in MPa; throws if not positive definite.
-      explicit LinearElasticMaterial(
-        const OrthotropicElasticConstants &constants);
+      /**
+       * True if the model has a history (plasticity, damage): the mesh
+       * layer then stores a MaterialState per quadrature point. True unless
+       * overridden.
+       */
+      virtual bool
+      inelastic() const;
 
-      MaterialResponse
-      update(const Vector6       &total_strain_ply,
-             const MaterialState &old_state,
-             MaterialState       &new_state,
-             const double         characteristic_length_mm) const override;
-
-      Matrix6
-      elastic_stiffness() const override;
-
-      /// Always 0: linear elasticity never fails.
-      double
-      failure_index(const Vector6 &stress) const override;
-
-      std::string
-      name() const override;
-
-    private:
-      Matrix6 C;
+      /**
+       * The failure modes in which the model softens, each checked against
+       * max_characteristic_length() (cell size warnings); none unless
+       * overridden.
+       */
+      virtual std::vector<FailureMode>
+      failure_modes() const;
     };
 
     /**

@@ -1,12 +1,14 @@
 #ifndef plyfrac_material_material_parameters_h
 #define plyfrac_material_material_parameters_h
 
+#include <plyfrac/base/registry.h>
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/hoffman_material.h>
 #include <plyfrac/material/rankine_material.h>
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,14 +17,6 @@ namespace plyfrac
 {
   namespace material
   {
-    /// Constitutive model of a ply material.
-    enum class ModelType
-    {
-      linear_elastic,
-      hoffman,
-      rankine
-    };
-
     /// How the crack normal of a softening point is chosen (design.md 3).
     enum class CrackDirectionMethod
     {
@@ -44,15 +38,17 @@ namespace plyfrac
       std::string                 name = "T300-1034C";
       OrthotropicElasticConstants elastic;
       /// Density (t/mm^3): 1.55e-9 t/mm^3 = 1550 kg/m^3.
-      double    density = 1.55e-9;
-      ModelType model   = ModelType::linear_elastic;
+      double density = 1.55e-9;
+      /// Constitutive model: a name of material_model_registry().
+      std::string model = "linear elastic";
       /// Hoffman strengths, fracture energies and softening (MPa, N/mm).
       HoffmanParameters hoffman;
       /// Rankine strength and fracture energy (MPa, N/mm).
       RankineParameters    rankine;
       CrackDirectionMethod crack_direction = CrackDirectionMethod::fibre;
 
-      /// The material point model these parameters describe.
+      /// The material point model these parameters describe (throws
+      /// std::invalid_argument if the model's own checks fail).
       std::shared_ptr<const MaterialModel>
       create_model() const;
 
@@ -69,6 +65,21 @@ namespace plyfrac
       static std::vector<MaterialParameters>
       parse_parameters(dealii::ParameterHandler &prm);
     };
+
+    /// Creates a ply material model from the parameters of its material.
+    using MaterialModelCreator = std::function<
+      std::shared_ptr<const MaterialModel>(const MaterialParameters &)>;
+
+    /**
+     * The ply material models by their name in the input
+     * (Materials/<name>/Model), in the order of that entry's Selection and
+     * help text, each with its description for the help text. The list is
+     * in material_parameters.cc: adding a model is one new header and
+     * source (a class derived from MaterialModel) and one line there (plus
+     * its entries in MaterialParameters if it needs parameters of its own).
+     */
+    const Registry<MaterialModelCreator> &
+    material_model_registry();
   } // namespace material
 } // namespace plyfrac
 

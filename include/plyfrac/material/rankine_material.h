@@ -72,6 +72,10 @@ namespace plyfrac
       std::string
       name() const override;
 
+      /// principal_stress.
+      std::vector<FailureMode>
+      failure_modes() const override;
+
     private:
       RankineParameters parameters;
       Matrix6           C;
