@@ -20,7 +20,7 @@ namespace plyfrac
                   const unsigned int dim)
       {
         const std::string section = "Discrete elements";
-        const auto parts = Utilities::split_string_list(text);
+        const auto        parts   = Utilities::split_string_list(text);
         if (parts.size() != dim)
           throw InputError(section,
                            entry,

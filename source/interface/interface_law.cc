@@ -732,9 +732,7 @@ namespace plyfrac
               "quadratic-stress onset, then bilinear mixed-mode softening "
               "with the Benzeggagh-Kenane energy",
               create<ExtrinsicBilinearLaw>);
-        r.add("brittle",
-              "onset, then release",
-              create<BrittleReleaseLaw>);
+        r.add("brittle", "onset, then release", create<BrittleReleaseLaw>);
         r.add("penalty bond",
               "the seed's law: penalty springs Kn, Ks up to onset",
               create<PenaltyBondLaw>);

@@ -61,7 +61,7 @@ namespace plyfrac
                           laws.enumeration() +
                           ". After failure: penalty contact and Coulomb "
                           "friction, never re-bonding.");
-      const InterfaceParameters                                       d;
+      const InterfaceParameters                                      d;
       const std::pair<const char *, std::pair<double, const char *>> entries[] =
         {{"Normal strength", {d.normal_strength, "MPa"}},
          {"Shear strength", {d.shear_strength, "MPa"}},
@@ -118,12 +118,10 @@ namespace plyfrac
                           !prm.get("Initial crack max").empty();
       if (has_initial_crack)
         {
-          initial_crack_min = parse_point(prm.get("Initial crack min"),
-                                          "Initial crack min",
-                                          dim);
-          initial_crack_max = parse_point(prm.get("Initial crack max"),
-                                          "Initial crack max",
-                                          dim);
+          initial_crack_min =
+            parse_point(prm.get("Initial crack min"), "Initial crack min", dim);
+          initial_crack_max =
+            parse_point(prm.get("Initial crack max"), "Initial crack max", dim);
         }
       for (unsigned int d = 0; has_initial_crack && d < dim; ++d)
         if (!(initial_crack_max[d] > initial_crack_min[d]))

@@ -211,12 +211,12 @@ namespace plyfrac
         if (model.contact.active() &&
             model.solver.type != solver::SolverType::explicit_dynamics)
           throw InputError(
-            !model.contact.surfaces.empty() || model.contact.opened_faces ?
-              "Contact" :
-              "Contact/Impactor",
-            !model.contact.surfaces.empty() ? "Surfaces" :
-            model.contact.opened_faces      ? "Opened DE faces" :
-                                              "Radius",
+            !model.contact.surfaces.empty() || model.contact.opened_faces
+              ? "Contact"
+              : "Contact/Impactor",
+            !model.contact.surfaces.empty() ? "Surfaces"
+            : model.contact.opened_faces    ? "Opened DE faces"
+                                            : "Radius",
             "contact works with the explicit solver only (Solver/"
             "Type = explicit; Tied surfaces work with both)");
         if (!model.contact.tied.empty() &&

@@ -25,8 +25,7 @@ namespace plyfrac
         prm.declare_entry("Model",
                           "linear elastic",
                           Selection(models.selection()),
-                          "Constitutive model: " + models.enumeration() +
-                            ".");
+                          "Constitutive model: " + models.enumeration() + ".");
         prm.declare_entry(
           "Crack direction",
           "fibre",

@@ -1,7 +1,7 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/interface_values.h>
-#include <plyfrac/interface/face_point_kernel.h>
 #include <plyfrac/interface/face_history_transfer.h>
+#include <plyfrac/interface/face_point_kernel.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/lac/full_matrix.h>
@@ -65,8 +65,9 @@ namespace plyfrac
               // The old points of this face lie in its plane, the opposite
               // faces of its cells at least a cell width away.
               const double tolerance =
-                0.25 * std::min(interface::width_across(cell, f_no),
-                                interface::width_across(neighbor, neighbor_face));
+                0.25 *
+                std::min(interface::width_across(cell, f_no),
+                         interface::width_across(neighbor, neighbor_face));
               const double radius = 2. * cell->face(f_no)->diameter();
               FaceHistory  record;
               record.crack           = same_ply;
@@ -160,7 +161,7 @@ namespace plyfrac
               j3[d] = -p.jump_u[d];
               t3[d] = intact[d];
             }
-          const Eigen::Matrix3d    R = interface::interface_frame(n3, dim);
+          const Eigen::Matrix3d     R = interface::interface_frame(n3, dim);
           interface::InterfaceState scratch;
           // Onset is deferred to the converged state
           // (commit_material_state()).
@@ -295,8 +296,9 @@ namespace plyfrac
                 &cell_stiffness[neighbor->active_cell_index()]};
               const unsigned int neighbor_face =
                 face_number_on_neighbor(cell, f_no);
-              const double h = std::min(interface::width_across(cell, f_no),
-                                        interface::width_across(neighbor, neighbor_face));
+              const double h =
+                std::min(interface::width_across(cell, f_no),
+                         interface::width_across(neighbor, neighbor_face));
               // The residual of internal_force() (update_states) uses the
               // material stress in the consistency flux: the sides' mean
               // plastic correction is removed (its derivative enters the
@@ -320,16 +322,17 @@ namespace plyfrac
               // while elastic).
               const bool secant_known =
                 cell_symmetry_weight.size() == triangulation.n_active_cells();
-              const interface::FaceTermWeights weights = interface::face_term_weights(
-                inelastic_face,
-                penalty_only_inelastic_faces,
-                update_states || want_matrix,
-                secant_face_symmetry,
-                secant_known
-                  ? std::min(
-                      cell_symmetry_weight[cell->active_cell_index()],
-                      cell_symmetry_weight[neighbor->active_cell_index()])
-                  : -1.);
+              const interface::FaceTermWeights weights =
+                interface::face_term_weights(
+                  inelastic_face,
+                  penalty_only_inelastic_faces,
+                  update_states || want_matrix,
+                  secant_face_symmetry,
+                  secant_known
+                    ? std::min(
+                        cell_symmetry_weight[cell->active_cell_index()],
+                        cell_symmetry_weight[neighbor->active_cell_index()])
+                    : -1.);
 
               // Interlaminar faces with a law, and opened crack faces,
               // carry a history per point.
@@ -488,8 +491,8 @@ namespace plyfrac
                     continue;
                   const Tensor<1, dim> m =
                     interface::opening_direction(s0.normal_vector(q),
-                                      state,
-                                      *interlaminar_law);
+                                                 state,
+                                                 *interlaminar_law);
                   const double weight = history.area[q];
                   area += weight;
                   range += weight * (state.final_opening - state.onset_opening);
@@ -586,9 +589,11 @@ namespace plyfrac
     template std::array<double, 4>
     SolidModel<3>::interface_statistics() const;
     template void
-    SolidModel<2>::rebuild_face_history(const interface::FaceHistoryTransfer<2> &);
+    SolidModel<2>::rebuild_face_history(
+      const interface::FaceHistoryTransfer<2> &);
     template void
-    SolidModel<3>::rebuild_face_history(const interface::FaceHistoryTransfer<3> &);
+    SolidModel<3>::rebuild_face_history(
+      const interface::FaceHistoryTransfer<3> &);
     template unsigned int
     SolidModel<2>::face_number_on_neighbor(
       const DoFHandler<2>::active_cell_iterator &,

@@ -1,8 +1,8 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/geometry/mesh_builder.h>
+#include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/material/frame_rotation.h>
 #include <plyfrac/material/plane_reduction.h>
-#include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/base/mpi.h>
@@ -156,8 +156,7 @@ namespace plyfrac
       face_history.clear();
       fe_failure_warned = false;
       interlaminar_law.reset();
-      if (has_discrete_region() &&
-          parameters.interlaminar.law != "intact")
+      if (has_discrete_region() && parameters.interlaminar.law != "intact")
         interlaminar_law =
           interface::create_interface_law(parameters.interlaminar.law,
                                           parameters.interlaminar.interface);
@@ -624,10 +623,10 @@ namespace plyfrac
       // The band width of the last iterate, if softening began there: kept
       // for the following iterates of the step so that h does not depend
       // on the strain and D_ct stays the exact derivative.
-      const double       frozen = history.trial_state(cell_index, q).band_width;
-      const double       h = old_state.band_width > 0. ? old_state.band_width
-                             : frozen > 0.             ? frozen
-                                                       : cell_size[cell_index];
+      const double frozen = history.trial_state(cell_index, q).band_width;
+      const double h      = old_state.band_width > 0. ? old_state.band_width
+                            : frozen > 0.             ? frozen
+                                                      : cell_size[cell_index];
       material::PointResponse<dim> r = evaluate(h);
       if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
           frozen > 0.)
@@ -939,13 +938,13 @@ namespace plyfrac
           face.second.committed = face.second.trial;
           restore_held_branches(face.second);
           FaceHistory &record = face.second;
-          record.open =
-            !record.tied &&
-            (record.crack || std::all_of(record.committed.begin(),
-                                         record.committed.end(),
-                                         [](const interface::InterfaceState &s) {
-                                           return s.failed();
-                                         }));
+          record.open         = !record.tied &&
+                        (record.crack ||
+                         std::all_of(record.committed.begin(),
+                                     record.committed.end(),
+                                     [](const interface::InterfaceState &s) {
+                                       return s.failed();
+                                     }));
         }
       if (has_material_history())
         history.commit();
@@ -1111,11 +1110,12 @@ namespace plyfrac
         history.prepare_for_refinement(triangulation);
       // Interface points go with the canonical cell of their face.
       interface::FaceHistoryTransfer<dim> face_transfer;
-      const bool               move_faces =
+      const bool                          move_faces =
         Utilities::MPI::logical_or(!face_history.empty(), comm);
       if (move_faces)
         {
-          std::vector<std::vector<typename interface::FaceHistoryTransfer<dim>::FacePoint>>
+          std::vector<std::vector<
+            typename interface::FaceHistoryTransfer<dim>::FacePoint>>
             points(triangulation.n_active_cells());
           for (const auto &face : face_history)
             for (unsigned int q = 0; q < face.second.committed.size(); ++q)

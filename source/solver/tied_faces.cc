@@ -29,8 +29,8 @@ namespace plyfrac
       struct TieRequest
       {
         contact::FaceId face;
-        double           x[dim];
-        unsigned int     point;
+        double          x[dim];
+        unsigned int    point;
 
         template <class Archive>
         void
@@ -182,8 +182,8 @@ namespace plyfrac
                 owned_cells[cell->global_active_cell_index()] = cell;
               }
       typename contact::ContactSearch<dim>::AdditionalData data;
-      data.both_sides                        = true;
-      const double                 tolerance = parameters.contact.tie_tolerance;
+      data.both_sides                       = true;
+      const double                tolerance = parameters.contact.tie_tolerance;
       contact::ContactSearch<dim> search(
         comm, std::max(2. * tolerance, 1e-3 * largest), data);
       search.set_exclusion([&tied_pairs](const contact::ContactFace<dim> &a,
@@ -206,8 +206,7 @@ namespace plyfrac
           while (end < pairs.size() &&
                  pairs[end].local_face == pairs[begin].local_face)
             ++end;
-          const contact::ContactFace<dim> &own =
-            faces[pairs[begin].local_face];
+          const contact::ContactFace<dim> &own = faces[pairs[begin].local_face];
           if (side0_ids.count(own.body) == 0)
             {
               begin = end;
@@ -229,9 +228,9 @@ namespace plyfrac
           tied.cell->get_dof_indices(dofs);
           for (unsigned int q = 0; q < side.n_quadrature_points; ++q)
             {
-              const Point<dim>          x = side.quadrature_point(q);
+              const Point<dim>         x = side.quadrature_point(q);
               contact::Projection<dim> best;
-              std::size_t               partner = end;
+              std::size_t              partner = end;
               for (std::size_t k = begin; k < end; ++k)
                 {
                   const auto projection =
@@ -559,8 +558,8 @@ namespace plyfrac
               point.normal               = unit;
               point.jump_u               = jump_u;
               point.traction_u           = traction_u;
-              point.A =
-                0.5 * (interface::acoustic_tensor(C0, unit) + interface::acoustic_tensor(C1, unit));
+              point.A       = 0.5 * (interface::acoustic_tensor(C0, unit) +
+                               interface::acoustic_tensor(C1, unit));
               point.penalty = eta / tie.h;
               point.JxW     = tie.JxW;
               // Next to inelastic plies: as on DE faces (the tie's flux
@@ -571,13 +570,12 @@ namespace plyfrac
               const bool secant_known =
                 cell_symmetry_weight.size() == triangulation.n_active_cells();
               const interface::FaceTermWeights weights =
-                interface::face_term_weights(inelastic_face,
-                                  penalty_only_inelastic_faces,
-                                  update_states || want_matrix,
-                                  secant_face_symmetry,
-                                  secant_known
-                                    ? cell_symmetry_weight[cell_index]
-                                    : -1.);
+                interface::face_term_weights(
+                  inelastic_face,
+                  penalty_only_inelastic_faces,
+                  update_states || want_matrix,
+                  secant_face_symmetry,
+                  secant_known ? cell_symmetry_weight[cell_index] : -1.);
               point.symmetry_weight    = weights.symmetry;
               point.consistency_weight = weights.consistency;
               if (f)
@@ -633,7 +631,9 @@ namespace plyfrac
                 continue;
               const TiePoint      &tie = tied.points[q];
               const Tensor<1, dim> m =
-                interface::opening_direction(record.normal[q], state, *interlaminar_law);
+                interface::opening_direction(record.normal[q],
+                                             state,
+                                             *interlaminar_law);
               const double weight = record.area[q];
               area += weight;
               range += weight * (state.final_opening - state.onset_opening);

@@ -33,7 +33,7 @@ namespace plyfrac
 
     /// @p kind names the alternatives in messages ("interface law").
     explicit Registry(const std::string &kind)
-      : kind(kind)
+        : kind(kind)
     {}
 
     /// Append @p name; throws std::logic_error if it is registered already.

@@ -67,8 +67,9 @@ namespace plyfrac
     };
 
     /// Creates a ply material model from the parameters of its material.
-    using MaterialModelCreator = std::function<
-      std::shared_ptr<const MaterialModel>(const MaterialParameters &)>;
+    using MaterialModelCreator =
+      std::function<std::shared_ptr<const MaterialModel>(
+        const MaterialParameters &)>;
 
     /**
      * The ply material models by their name in the input

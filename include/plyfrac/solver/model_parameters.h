@@ -1,12 +1,12 @@
 #ifndef plyfrac_solver_model_parameters_h
 #define plyfrac_solver_model_parameters_h
 
+#include <plyfrac/contact/contact_parameters.h>
 #include <plyfrac/discretization/discrete_region.h>
 #include <plyfrac/geometry/geometry_parameters.h>
+#include <plyfrac/interface/interface_parameters.h>
 #include <plyfrac/material/material_parameters.h>
 #include <plyfrac/material/plane_reduction.h>
-#include <plyfrac/contact/contact_parameters.h>
-#include <plyfrac/interface/interface_parameters.h>
 #include <plyfrac/solver/loading.h>
 
 #include <deal.II/base/point.h>
@@ -125,9 +125,9 @@ namespace plyfrac
       discretization::DiscreteRegionParameters  discrete;
       /// Subsection "Discrete elements/Interlaminar".
       interface::InterlaminarParameters interlaminar;
-      contact::ContactParameters<dim>           contact;
-      unsigned int                              degree             = 1;
-      unsigned int                              global_refinements = 0;
+      contact::ContactParameters<dim>   contact;
+      unsigned int                      degree             = 1;
+      unsigned int                      global_refinements = 0;
       /// Plies refined once more after the global refinements.
       std::vector<unsigned int>       refined_plies;
       std::vector<dealii::Point<dim>> probes;
