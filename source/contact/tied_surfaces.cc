@@ -112,6 +112,7 @@ namespace plyfrac
       const AffineConstraints<double>               &hanging,
       const ContactParameters<dim>                  &parameters,
       const discretization::DiscreteRegionParameters &discrete,
+      const interface::InterlaminarParameters        &interlaminar,
       const unsigned int                             degree,
       const double                                   thickness_scale,
       const discretization::CellCouplingData<dim>   &coupling,
@@ -122,6 +123,7 @@ namespace plyfrac
       , hanging_constraints(hanging)
       , parameters(parameters)
       , discrete(discrete)
+      , interlaminar(interlaminar)
       , degree(degree)
       , thickness_scale(thickness_scale)
       , coupling(coupling)
@@ -455,7 +457,7 @@ namespace plyfrac
           side.reinit(tied.cell, tied.face_no);
           interface::FaceRecord<dim> record;
           record.tied           = true;
-          const bool precracked = discrete.in_initial_crack(
+          const bool precracked = interlaminar.in_initial_crack(
             tied.cell->face(tied.face_no)->center());
           record.committed.assign(side.n_quadrature_points,
                                   precracked
@@ -589,8 +591,8 @@ namespace plyfrac
               point.normal               = unit;
               point.jump_u               = jump_u;
               point.traction_u           = traction_u;
-              point.A =
-                0.5 * (interface::acoustic_tensor(C0, unit) + interface::acoustic_tensor(C1, unit));
+              point.A       = 0.5 * (interface::acoustic_tensor(C0, unit) +
+                               interface::acoustic_tensor(C1, unit));
               point.penalty = eta / tie.h;
               point.JxW     = tie.JxW;
               // Next to inelastic plies: as on DE faces (the tie's flux

@@ -21,6 +21,7 @@ namespace plyfrac
       const discretization::FESpace<dim>             &space,
       const AffineConstraints<double>                &hanging,
       const discretization::DiscreteRegionParameters &discrete,
+      const InterlaminarParameters                   &interlaminar,
       const unsigned int                              degree,
       const bool                                      opened_faces_by_search,
       const double                                    thickness_scale,
@@ -29,6 +30,7 @@ namespace plyfrac
       : space(space)
       , hanging_constraints(hanging)
       , discrete(discrete)
+      , interlaminar(interlaminar)
       , degree(degree)
       , opened_faces_by_search(opened_faces_by_search)
       , thickness_scale(thickness_scale)
@@ -76,7 +78,7 @@ namespace plyfrac
               bool       found_any   = false;
               bool       found_crack = false;
               const bool precracked =
-                !same_ply && discrete.in_initial_crack(
+                !same_ply && interlaminar.in_initial_crack(
                                cell->face(f_no)->center());
               for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
                 {
@@ -226,7 +228,7 @@ namespace plyfrac
                   if (record->committed.empty())
                     {
                       const bool precracked =
-                        crack || discrete.in_initial_crack(
+                        crack || interlaminar.in_initial_crack(
                                    cell->face(f_no)->center());
                       record->committed.assign(
                         s0.n_quadrature_points,

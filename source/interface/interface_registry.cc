@@ -62,11 +62,10 @@ namespace plyfrac
       interlaminar.reset();
       if (discrete_region && interlaminar_law != "intact")
         interlaminar =
-          create_interface_law(interface_law_type_from_name(interlaminar_law),
-                               parameters);
+          create_interface_law(interlaminar_law, parameters);
       crack.reset();
       if (discrete_region && open_cracked_faces)
-        crack = create_interface_law(InterfaceLawType::brittle, parameters);
+        crack = create_interface_law("brittle", parameters);
     }
 
 

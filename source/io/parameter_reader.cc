@@ -113,6 +113,7 @@ namespace plyfrac
         solver::SolverParameters::declare_parameters(prm);
         contact::ContactParameters<3>::declare_parameters(prm);
         discretization::DiscreteRegionParameters::declare_parameters(prm);
+        interface::InterlaminarParameters::declare_parameters(prm);
       }
 
 
@@ -214,12 +215,12 @@ namespace plyfrac
         if (model.contact.active() &&
             model.solver.type != solver::SolverType::explicit_dynamics)
           throw InputError(
-            !model.contact.surfaces.empty() || model.contact.opened_faces ?
-              "Contact" :
-              "Contact/Impactor",
-            !model.contact.surfaces.empty() ? "Surfaces" :
-            model.contact.opened_faces      ? "Opened DE faces" :
-                                              "Radius",
+            !model.contact.surfaces.empty() || model.contact.opened_faces
+              ? "Contact"
+              : "Contact/Impactor",
+            !model.contact.surfaces.empty() ? "Surfaces"
+            : model.contact.opened_faces    ? "Opened DE faces"
+                                            : "Radius",
             "contact works with the explicit solver only (Solver/"
             "Type = explicit; Tied surfaces work with both)");
         if (!model.contact.tied.empty() &&
@@ -232,6 +233,7 @@ namespace plyfrac
         model.discrete.parse_parameters(prm,
                                         dim,
                                         model.geometry.laminate.plies.size());
+        model.interlaminar.parse_parameters(prm, dim);
         for (const unsigned int ply : model.refined_plies)
           if (ply >= model.geometry.laminate.plies.size())
             throw InputError("Finite elements",

@@ -159,15 +159,16 @@ namespace plyfrac
       fe_failure_warned = false;
       registry.setup(comm,
                      has_discrete_region(),
-                     parameters.discrete.interlaminar_law,
+                     parameters.interlaminar.law,
                      parameters.discrete.open_cracked_faces,
-                     parameters.discrete.interface);
+                     parameters.interlaminar.interface);
       de_faces.reset();
       if (has_discrete_region())
         de_faces = std::make_unique<interface::DEFaceCoupling<dim>>(
           *space,
           hanging_constraints,
           parameters.discrete,
+          parameters.interlaminar,
           parameters.degree,
           parameters.contact.opened_faces,
           thickness_scale(),
@@ -196,7 +197,7 @@ namespace plyfrac
       for (const auto &m : parameters.materials)
         {
           models.push_back(m.create_model());
-          inelastic.push_back(m.model != material::ModelType::linear_elastic);
+          inelastic.push_back(models.back()->inelastic());
         }
       coupling.inelastic_ply.clear();
       for (const auto &ply : parameters.geometry.laminate.plies)
@@ -217,6 +218,7 @@ namespace plyfrac
                                                          hanging_constraints,
                                                          parameters.contact,
                                                          parameters.discrete,
+                                                         parameters.interlaminar,
                                                          parameters.degree,
                                                          thickness_scale(),
                                                          coupling,
@@ -251,18 +253,14 @@ namespace plyfrac
     std::vector<unsigned int>
     SolidModel<dim>::failure_modes(const unsigned int material) const
     {
-      // Rankine has one mode (principal stress), Hoffman the five ply modes
-      // (material::FailureMode 1..5), a linear elastic material none.
-      switch (parameters.materials[material].model)
-        {
-          case material::ModelType::rankine:
-            return {static_cast<unsigned int>(
-              material::FailureMode::principal_stress)};
-          case material::ModelType::hoffman:
-            return {1, 2, 3, 4, 5};
-          default:
-            return {};
-        }
+      // The model's softening modes (material::MaterialModel::
+      // failure_modes()): Rankine has one (principal stress), Hoffman the
+      // five ply modes (material::FailureMode 1..5), a linear elastic
+      // material none.
+      std::vector<unsigned int> modes;
+      for (const material::FailureMode mode : models[material]->failure_modes())
+        modes.push_back(static_cast<unsigned int>(mode));
+      return modes;
     }
 
 

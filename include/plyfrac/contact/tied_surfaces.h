@@ -6,6 +6,7 @@
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/discretization/force_term.h>
 #include <plyfrac/contact/contact_parameters.h>
+#include <plyfrac/interface/interface_parameters.h>
 #include <plyfrac/interface/interface_registry.h>
 
 #include <deal.II/base/mpi.h>
@@ -51,6 +52,7 @@ namespace plyfrac
         const dealii::AffineConstraints<double>              &hanging,
         const ContactParameters<dim>                         &parameters,
         const discretization::DiscreteRegionParameters       &discrete,
+        const interface::InterlaminarParameters              &interlaminar,
         const unsigned int                                    degree,
         const double                                          thickness_scale,
         const discretization::CellCouplingData<dim>          &coupling,
@@ -128,6 +130,7 @@ namespace plyfrac
       const dealii::AffineConstraints<double>              &hanging_constraints;
       const ContactParameters<dim>                         &parameters;
       const discretization::DiscreteRegionParameters       &discrete;
+      const interface::InterlaminarParameters              &interlaminar;
       const unsigned int                                    degree;
       const double                                          thickness_scale;
       const discretization::CellCouplingData<dim>          &coupling;

@@ -6,6 +6,7 @@
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/discretization/force_term.h>
 #include <plyfrac/interface/face_history_transfer.h>
+#include <plyfrac/interface/interface_parameters.h>
 #include <plyfrac/interface/interface_registry.h>
 
 #include <deal.II/lac/affine_constraints.h>
@@ -41,6 +42,7 @@ namespace plyfrac
       DEFaceCoupling(const discretization::FESpace<dim>             &space,
                      const dealii::AffineConstraints<double>        &hanging,
                      const discretization::DiscreteRegionParameters &discrete,
+                     const InterlaminarParameters &interlaminar,
                      const unsigned int                              degree,
                      const bool                   opened_faces_by_search,
                      const double                 thickness_scale,
@@ -84,6 +86,7 @@ namespace plyfrac
       const discretization::FESpace<dim>             &space;
       const dealii::AffineConstraints<double>        &hanging_constraints;
       const discretization::DiscreteRegionParameters &discrete;
+      const InterlaminarParameters                   &interlaminar;
       const unsigned int                              degree;
       const bool                                      opened_faces_by_search;
       const double                                    thickness_scale;
