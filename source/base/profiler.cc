@@ -11,10 +11,10 @@ namespace plyfrac
 
 
   Profiler::Profiler()
-    : timer(std::make_unique<dealii::TimerOutput>(
-        sink,
-        dealii::TimerOutput::never,
-        dealii::TimerOutput::wall_times))
+      : timer(std::make_unique<dealii::TimerOutput>(
+          sink,
+          dealii::TimerOutput::never,
+          dealii::TimerOutput::wall_times))
   {
     // Every phase exists on every rank (print() reduces them over ranks).
     for (unsigned int p = 0; p < n_phases; ++p)

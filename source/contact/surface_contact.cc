@@ -138,7 +138,8 @@ namespace plyfrac
           }
         faces.push_back(face);
       };
-      for (const auto &cell : context.space->dof_handler.active_cell_iterators())
+      for (const auto &cell :
+           context.space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f : GeometryInfo<dim>::face_indices())
             if (cell->face(f)->at_boundary())
@@ -169,8 +170,8 @@ namespace plyfrac
               ? parameters.buffer
               : Utilities::MPI::max(largest_face, context.comm);
           search = std::make_unique<contact::ContactSearch<dim>>(context.comm,
-                                                                  buffer,
-                                                                  data);
+                                                                 buffer,
+                                                                 data);
           if (parameters.opened_faces)
             search->set_exclusion([this](const contact::ContactFace<dim> &a,
                                          const contact::ContactFace<dim> &b) {
@@ -193,9 +194,10 @@ namespace plyfrac
         return;
       n_opened                              = context.n_opened_faces();
       const std::vector<unsigned int> masks = context.opened_face_masks();
-      const auto                      vertex_cells =
-        GridTools::vertex_to_cell_map(context.space->dof_handler.get_triangulation());
-      for (const auto &cell : context.space->dof_handler.active_cell_iterators())
+      const auto vertex_cells               = GridTools::vertex_to_cell_map(
+        context.space->dof_handler.get_triangulation());
+      for (const auto &cell :
+           context.space->dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && masks[cell->active_cell_index()] != 0)
           for (const unsigned int f : GeometryInfo<dim>::face_indices())
             if (masks[cell->active_cell_index()] & (1u << f))
@@ -342,8 +344,8 @@ namespace plyfrac
           const Point<dim - 1> &xi = sample_quadrature.point(q);
           double                jacobian;
           if constexpr (dim == 2)
-            jacobian = face.vertices[0].distance(face.vertices[1]) *
-                       context.width;
+            jacobian =
+              face.vertices[0].distance(face.vertices[1]) * context.width;
           else
             {
               const Tensor<1, dim> dx =
@@ -391,7 +393,8 @@ namespace plyfrac
     void
     SurfaceContact<dim>::update_search(const VectorType &u)
     {
-      const auto timing = context.profiler->scope(Profiler::Phase::contact_search);
+      const auto timing =
+        context.profiler->scope(Profiler::Phase::contact_search);
       current.resize(searched.size());
       for (unsigned int k = 0; k < searched.size(); ++k)
         current[k] = deformed_face(faces[searched[k]], u);
@@ -413,7 +416,8 @@ namespace plyfrac
     {
       if (search)
         update_search(u);
-      const auto timing = context.profiler->scope(Profiler::Phase::contact_forces);
+      const auto timing =
+        context.profiler->scope(Profiler::Phase::contact_forces);
       f                         = 0.;
       const double  mu          = parameters.friction;
       double        dissipation = 0., stored = 0.;
@@ -423,9 +427,7 @@ namespace plyfrac
         surface_force[id] = Tensor<1, dim>();
       // The same keys on every rank (their sums are collective).
       if (parameters.opened_faces)
-        for (unsigned int k = 0;
-             k < context.n_plies;
-             ++k)
+        for (unsigned int k = 0; k < context.n_plies; ++k)
           surface_force[opened_face_id + k] = Tensor<1, dim>();
       Tensor<1, dim> impactor_force;
 
@@ -435,8 +437,8 @@ namespace plyfrac
         dofs.resize(face.cell->get_fe().n_dofs_per_cell());
         face.cell->get_dof_indices(dofs);
         context.hanging_constraints->distribute_local_to_global(cell_force,
-                                                             dofs,
-                                                             f);
+                                                                dofs,
+                                                                f);
       };
 
       // Surface pairs: each face pushes its own sample points out of the
@@ -451,11 +453,11 @@ namespace plyfrac
               while (end < pairs.size() &&
                      pairs[end].local_face == pairs[begin].local_face)
                 ++end;
-              const unsigned int                local = pairs[begin].local_face;
-              const SurfaceFace                &face  = faces[searched[local]];
+              const unsigned int               local = pairs[begin].local_face;
+              const SurfaceFace               &face  = faces[searched[local]];
               const contact::ContactFace<dim> &own   = current[local];
-              const std::vector<double>         w     = sample_weights(own);
-              const double                      eps   = face.penalty;
+              const std::vector<double>        w     = sample_weights(own);
+              const double                     eps   = face.penalty;
               const double eps_t = parameters.tangential_ratio * eps;
               cell_force.reinit(face.cell->get_fe().n_dofs_per_cell());
               bool touched = false;
@@ -535,8 +537,8 @@ namespace plyfrac
               if (!face.impactor)
                 continue;
               const contact::ContactFace<dim> own  = deformed_face(face, u);
-              BoundingBox<dim>                 box  = own.bounding_box();
-              bool                             near = true;
+              BoundingBox<dim>                box  = own.bounding_box();
+              bool                            near = true;
               for (unsigned int d = 0; d < dim; ++d)
                 near = near && impactor_center[d] > box.lower_bound(d) - R &&
                        impactor_center[d] < box.upper_bound(d) + R;
@@ -599,10 +601,10 @@ namespace plyfrac
       std::vector<types::global_dof_index> dofs;
       for (const SurfaceFace &face : faces)
         {
-          const auto                      &fe = face.cell->get_fe();
-          Vector<double>                   cell_k(fe.n_dofs_per_cell());
+          const auto                     &fe = face.cell->get_fe();
+          Vector<double>                  cell_k(fe.n_dofs_per_cell());
           const contact::ContactFace<dim> reference(0, 0, face.vertices);
-          const std::vector<double>        w = sample_weights(reference);
+          const std::vector<double>       w = sample_weights(reference);
           // A pair couples both faces' points: twice the own stiffness.
           const double scale = face.penalty * (face.search ? 2. * ratio : 1.);
           const ShapeTable &shapes = *face.shapes;
@@ -617,7 +619,9 @@ namespace plyfrac
             }
           dofs.resize(fe.n_dofs_per_cell());
           face.cell->get_dof_indices(dofs);
-          context.hanging_constraints->distribute_local_to_global(cell_k, dofs, k);
+          context.hanging_constraints->distribute_local_to_global(cell_k,
+                                                                  dofs,
+                                                                  k);
         }
       k.compress(VectorOperation::add);
       double lambda = 0.;

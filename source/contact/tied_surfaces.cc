@@ -1,8 +1,8 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/contact/contact_search.h>
+#include <plyfrac/contact/tied_surfaces.h>
 #include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/interface/face_point_kernel.h>
-#include <plyfrac/contact/tied_surfaces.h>
 
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/base/mpi.h>
@@ -29,9 +29,9 @@ namespace plyfrac
       template <int dim>
       struct TieRequest
       {
-        FaceId face;
-        double           x[dim];
-        unsigned int     point;
+        FaceId       face;
+        double       x[dim];
+        unsigned int point;
 
         template <class Archive>
         void
@@ -107,28 +107,28 @@ namespace plyfrac
 
     template <int dim>
     TiedSurfaces<dim>::TiedSurfaces(
-      const MPI_Comm                                 comm,
-      const discretization::FESpace<dim>            &space,
-      const AffineConstraints<double>               &hanging,
-      const ContactParameters<dim>                  &parameters,
+      const MPI_Comm                                  comm,
+      const discretization::FESpace<dim>             &space,
+      const AffineConstraints<double>                &hanging,
+      const ContactParameters<dim>                   &parameters,
       const discretization::DiscreteRegionParameters &discrete,
       const interface::InterlaminarParameters        &interlaminar,
-      const unsigned int                             degree,
-      const double                                   thickness_scale,
-      const discretization::CellCouplingData<dim>   &coupling,
-      interface::InterfaceRegistry<dim>             &registry,
-      const std::map<types::global_dof_index, int>  &dirichlet_dofs)
-      : comm(comm)
-      , space(space)
-      , hanging_constraints(hanging)
-      , parameters(parameters)
-      , discrete(discrete)
-      , interlaminar(interlaminar)
-      , degree(degree)
-      , thickness_scale(thickness_scale)
-      , coupling(coupling)
-      , registry(registry)
-      , dirichlet_dofs(dirichlet_dofs)
+      const unsigned int                              degree,
+      const double                                    thickness_scale,
+      const discretization::CellCouplingData<dim>    &coupling,
+      interface::InterfaceRegistry<dim>              &registry,
+      const std::map<types::global_dof_index, int>   &dirichlet_dofs)
+        : comm(comm)
+        , space(space)
+        , hanging_constraints(hanging)
+        , parameters(parameters)
+        , discrete(discrete)
+        , interlaminar(interlaminar)
+        , degree(degree)
+        , thickness_scale(thickness_scale)
+        , coupling(coupling)
+        , registry(registry)
+        , dirichlet_dofs(dirichlet_dofs)
     {}
 
 
@@ -202,23 +202,25 @@ namespace plyfrac
                      ++v)
                   vertices.push_back(cell->vertex(
                     GeometryInfo<dim>::face_to_cell_vertices(f, v)));
-                ContactFace<dim> face(
-                  cell->global_active_cell_index() * 2 * dim + f,
-                  cell->face(f)->boundary_id(),
-                  vertices);
+                ContactFace<dim> face(cell->global_active_cell_index() * 2 *
+                                          dim +
+                                        f,
+                                      cell->face(f)->boundary_id(),
+                                      vertices);
                 face.orient(cell->face(f)->center() - cell->center());
                 faces.push_back(face);
                 owned_cells[cell->global_active_cell_index()] = cell;
               }
       typename ContactSearch<dim>::AdditionalData data;
-      data.both_sides                        = true;
-      const double                 tolerance = parameters.tie_tolerance;
-      ContactSearch<dim> search(
-        comm, std::max(2. * tolerance, 1e-3 * largest), data);
-      search.set_exclusion([&tied_pairs](const ContactFace<dim> &a,
-                                         const ContactFace<dim> &b) {
-        return !tied_pair(tied_pairs, a.body, b.body);
-      });
+      data.both_sides              = true;
+      const double       tolerance = parameters.tie_tolerance;
+      ContactSearch<dim> search(comm,
+                                std::max(2. * tolerance, 1e-3 * largest),
+                                data);
+      search.set_exclusion(
+        [&tied_pairs](const ContactFace<dim> &a, const ContactFace<dim> &b) {
+          return !tied_pair(tied_pairs, a.body, b.body);
+        });
       search.search(faces);
 
       // Side 0: every Gauss point of the finer surface asks the owner of
@@ -235,8 +237,7 @@ namespace plyfrac
           while (end < pairs.size() &&
                  pairs[end].local_face == pairs[begin].local_face)
             ++end;
-          const ContactFace<dim> &own =
-            faces[pairs[begin].local_face];
+          const ContactFace<dim> &own = faces[pairs[begin].local_face];
           if (side0_ids.count(own.body) == 0)
             {
               begin = end;
@@ -258,9 +259,9 @@ namespace plyfrac
           tied.cell->get_dof_indices(dofs);
           for (unsigned int q = 0; q < side.n_quadrature_points; ++q)
             {
-              const Point<dim>          x = side.quadrature_point(q);
-              Projection<dim> best;
-              std::size_t               partner = end;
+              const Point<dim> x = side.quadrature_point(q);
+              Projection<dim>  best;
+              std::size_t      partner = end;
               for (std::size_t k = begin; k < end; ++k)
                 {
                   const auto projection =
@@ -340,8 +341,8 @@ namespace plyfrac
               Point<dim>         x;
               for (unsigned int d = 0; d < dim; ++d)
                 x[d] = request.x[d];
-              const auto &mapping = space.mapping[cell->active_fe_index()];
-              const Point<dim> p  = unit_point_on_face(mapping, cell, f, x);
+              const auto      &mapping = space.mapping[cell->active_fe_index()];
+              const Point<dim> p = unit_point_on_face(mapping, cell, f, x);
               FEValues<dim>    values(mapping,
                                    cell->get_fe(),
                                    Quadrature<dim>(p),
@@ -405,8 +406,8 @@ namespace plyfrac
               point.partner_stiffness = answer.stiffness;
               point.partner_ply       = answer.ply;
               point.h                 = std::min(point.h, answer.width);
-              tied.bonded = registry.interlaminar_law() && space.discrete(tied.cell) &&
-                            answer.discrete &&
+              tied.bonded             = registry.interlaminar_law() &&
+                            space.discrete(tied.cell) && answer.discrete &&
                             answer.ply != tied.cell->material_id();
             }
           for (const RemoteConstraint &line : reply.second)
@@ -459,10 +460,10 @@ namespace plyfrac
           record.tied           = true;
           const bool precracked = interlaminar.in_initial_crack(
             tied.cell->face(tied.face_no)->center());
-          record.committed.assign(side.n_quadrature_points,
-                                  precracked
-                                    ? registry.interlaminar_law()->failed_state()
-                                    : registry.interlaminar_law()->initial_state());
+          record.committed.assign(
+            side.n_quadrature_points,
+            precracked ? registry.interlaminar_law()->failed_state()
+                       : registry.interlaminar_law()->initial_state());
           record.fill(side, thickness_scale);
           registry[{tied.cell->active_cell_index(), tied.face_no}] =
             std::move(record);
@@ -510,7 +511,8 @@ namespace plyfrac
     {
       if (!partitioner)
         return;
-      const AffineConstraints<double> extended = extended_constraints(constraints);
+      const AffineConstraints<double> extended =
+        extended_constraints(constraints);
       for (const TiedFace &tied : tied_faces)
         for (const TiePoint &point : tied.points)
           {
@@ -523,8 +525,7 @@ namespace plyfrac
 
     template <int dim>
     void
-    TiedSurfaces<dim>::add(
-      const discretization::Evaluation &evaluation) const
+    TiedSurfaces<dim>::add(const discretization::Evaluation &evaluation) const
     {
       const VectorType                &u           = *evaluation.u;
       const VectorType                *du          = evaluation.du;
@@ -548,24 +549,24 @@ namespace plyfrac
       AffineConstraints<double> extended;
       if (K)
         extended = extended_constraints(*constraints);
-      const bool   want_matrix = (K || du);
-      const double eta = discrete.penalty_factor(degree);
+      const bool                  want_matrix = (K || du);
+      const double                eta         = discrete.penalty_factor(degree);
       Vector<double>              local_u, local_du, local_f;
       FullMatrix<double>          local_K;
       std::vector<Tensor<1, dim>> jumps, mean_traction;
       for (const TiedFace &tied : tied_faces)
         {
           const unsigned int cell_index = tied.cell->active_cell_index();
-          interface::FaceRecord<dim>       *record     = tied.bonded
-                                            ? &registry.at({cell_index, tied.face_no})
-                                            : nullptr;
+          interface::FaceRecord<dim> *record =
+            tied.bonded ? &registry.at({cell_index, tied.face_no}) : nullptr;
           for (unsigned int q = 0; q < tied.points.size(); ++q)
             {
               const TiePoint                &tie  = tied.points[q];
               const unsigned int             n    = tie.dofs.size();
               const Tensor<1, dim>          &unit = tie.normal;
-              const SymmetricTensor<4, dim> &C0   = coupling.stiffness[cell_index];
-              const SymmetricTensor<4, dim> &C1   = tie.partner_stiffness;
+              const SymmetricTensor<4, dim> &C0 =
+                coupling.stiffness[cell_index];
+              const SymmetricTensor<4, dim> &C1 = tie.partner_stiffness;
               local_u.reinit(n);
               local_du.reinit(n);
               jumps.resize(n);
@@ -601,15 +602,15 @@ namespace plyfrac
                 coupling.inelastic(tied.cell) ||
                 coupling.inelastic_ply[tie.partner_ply];
               const bool secant_known =
-                coupling.symmetry_weight.size() == space.dof_handler.get_triangulation().n_active_cells();
+                coupling.symmetry_weight.size() ==
+                space.dof_handler.get_triangulation().n_active_cells();
               const interface::FaceTermWeights weights =
-                interface::face_term_weights(inelastic_face,
-                                  penalty_only_inelastic_faces,
-                                  update_states || want_matrix,
-                                  coupling.secant_face_symmetry,
-                                  secant_known
-                                    ? coupling.symmetry_weight[cell_index]
-                                    : -1.);
+                interface::face_term_weights(
+                  inelastic_face,
+                  penalty_only_inelastic_faces,
+                  update_states || want_matrix,
+                  coupling.secant_face_symmetry,
+                  secant_known ? coupling.symmetry_weight[cell_index] : -1.);
               point.symmetry_weight    = weights.symmetry;
               point.consistency_weight = weights.consistency;
               if (f)
@@ -617,12 +618,12 @@ namespace plyfrac
               if (want_matrix)
                 local_K.reinit(n, n);
               interface::add_face_point(point,
- registry,
-                             record,
-                             q,
-                             update_states,
-                             (f && !du) ? &local_f : nullptr,
-                             want_matrix ? &local_K : nullptr);
+                                        registry,
+                                        record,
+                                        q,
+                                        update_states,
+                                        (f && !du) ? &local_f : nullptr,
+                                        want_matrix ? &local_K : nullptr);
               if (f && du)
                 local_K.vmult(local_f, local_du);
               if (f)
@@ -646,8 +647,8 @@ namespace plyfrac
     template <int dim>
     void
     TiedSurfaces<dim>::add_process_zone_opening(VectorType &c,
-                                     double     &area,
-                                     double     &range) const
+                                                double     &area,
+                                                double     &range) const
     {
       if (!partitioner)
         return;
@@ -666,7 +667,9 @@ namespace plyfrac
                 continue;
               const TiePoint      &tie = tied.points[q];
               const Tensor<1, dim> m =
-                interface::opening_direction(record.normal[q], state, *registry.interlaminar_law());
+                interface::opening_direction(record.normal[q],
+                                             state,
+                                             *registry.interlaminar_law());
               const double weight = record.area[q];
               area += weight;
               range += weight * (state.final_opening - state.onset_opening);

@@ -26,15 +26,15 @@ namespace plyfrac
       const std::vector<geometry::Ply>                &plies,
       const bool                                       tracking_enabled,
       InterfaceRegistry<dim>                          &registry)
-      : comm(triangulation.get_communicator())
-      , triangulation(triangulation)
-      , space(space)
-      , history(history)
-      , point_rotation(point_rotation)
-      , coupling(coupling)
-      , plies(plies)
-      , tracking_enabled(tracking_enabled)
-      , registry(registry)
+        : comm(triangulation.get_communicator())
+        , triangulation(triangulation)
+        , space(space)
+        , history(history)
+        , point_rotation(point_rotation)
+        , coupling(coupling)
+        , plies(plies)
+        , tracking_enabled(tracking_enabled)
+        , registry(registry)
     {}
 
 
@@ -105,7 +105,8 @@ namespace plyfrac
                 n_ply.normalize();
               }
             const Eigen::Vector3d n =
-              point_rotation[c * space.quadrature[0].size() + largest].R * n_ply;
+              point_rotation[c * space.quadrature[0].size() + largest].R *
+              n_ply;
             Tensor<1, dim> normal;
             for (unsigned int d = 0; d < dim; ++d)
               normal[d] = n[d];
@@ -218,7 +219,8 @@ namespace plyfrac
                   neighbor->level(),
                   neighbor->index(),
                   &space.dof_handler)) &&
-                plies[neighbor->material_id()].angle == plies[cell->material_id()].angle &&
+                plies[neighbor->material_id()].angle ==
+                  plies[cell->material_id()].angle &&
                 seen.insert(neighbor).second)
               f(neighbor);
       };

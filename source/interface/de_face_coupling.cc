@@ -1,9 +1,9 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/discretization/interface_values.h>
-#include <plyfrac/interface/face_point_kernel.h>
-#include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/interface/de_face_coupling.h>
+#include <plyfrac/interface/face_history_transfer.h>
+#include <plyfrac/interface/face_point_kernel.h>
 
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
@@ -27,15 +27,15 @@ namespace plyfrac
       const double                                    thickness_scale,
       const discretization::CellCouplingData<dim>    &coupling,
       InterfaceRegistry<dim>                         &registry)
-      : space(space)
-      , hanging_constraints(hanging)
-      , discrete(discrete)
-      , interlaminar(interlaminar)
-      , degree(degree)
-      , opened_faces_by_search(opened_faces_by_search)
-      , thickness_scale(thickness_scale)
-      , coupling(coupling)
-      , registry(registry)
+        : space(space)
+        , hanging_constraints(hanging)
+        , discrete(discrete)
+        , interlaminar(interlaminar)
+        , degree(degree)
+        , opened_faces_by_search(opened_faces_by_search)
+        , thickness_scale(thickness_scale)
+        , coupling(coupling)
+        , registry(registry)
     {}
 
 
@@ -61,7 +61,8 @@ namespace plyfrac
                 continue;
               const bool same_ply =
                 cell->material_id() == neighbor->material_id();
-              if ((same_ply && !registry.crack_law()) || (!same_ply && !registry.interlaminar_law()))
+              if ((same_ply && !registry.crack_law()) ||
+                  (!same_ply && !registry.interlaminar_law()))
                 continue;
               face.reinit(cell, f_no);
               const auto        &s0 = face.side(0);
@@ -72,14 +73,14 @@ namespace plyfrac
               const double tolerance =
                 0.25 * std::min(width_across(cell, f_no),
                                 width_across(neighbor, neighbor_face));
-              const double radius = 2. * cell->face(f_no)->diameter();
-              FaceRecord<dim>  record;
+              const double    radius = 2. * cell->face(f_no)->diameter();
+              FaceRecord<dim> record;
               record.crack           = same_ply;
               bool       found_any   = false;
               bool       found_crack = false;
               const bool precracked =
-                !same_ply && interlaminar.in_initial_crack(
-                               cell->face(f_no)->center());
+                !same_ply &&
+                interlaminar.in_initial_crack(cell->face(f_no)->center());
               for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
                 {
                   const auto *old =
@@ -92,10 +93,11 @@ namespace plyfrac
                   found_any   = found_any || old;
                   found_crack = found_crack || (old && old->crack);
                   record.committed.push_back(
-                    old          ? old->state
-                    : same_ply   ? registry.crack_law()->failed_state()
-                    : precracked ? registry.interlaminar_law()->failed_state()
-                                 : registry.interlaminar_law()->initial_state());
+                    old        ? old->state
+                    : same_ply ? registry.crack_law()->failed_state()
+                    : precracked
+                      ? registry.interlaminar_law()->failed_state()
+                      : registry.interlaminar_law()->initial_state());
                 }
               // Intra-ply faces keep a record only where a crack had
               // opened; interlaminar faces without old points get theirs
@@ -103,8 +105,7 @@ namespace plyfrac
               if ((same_ply && !found_crack) || !found_any)
                 continue;
               record.fill(s0, thickness_scale);
-              registry[{cell->active_cell_index(), f_no}] =
-                std::move(record);
+              registry[{cell->active_cell_index(), f_no}] = std::move(record);
             }
     }
 
@@ -181,20 +182,22 @@ namespace plyfrac
               // plastic correction is removed (its derivative enters the
               // tangent through cell_tangent_correction).
               SymmetricTensor<2, dim> stress_correction;
-              if (update_states && coupling.stress_correction.size() ==
-                                     space.dof_handler.get_triangulation().n_active_cells())
+              if (update_states &&
+                  coupling.stress_correction.size() ==
+                    space.dof_handler.get_triangulation().n_active_cells())
                 stress_correction =
-                  0.5 * (coupling.stress_correction[cell->active_cell_index()] +
-                         coupling.stress_correction[neighbor->active_cell_index()]);
+                  0.5 *
+                  (coupling.stress_correction[cell->active_cell_index()] +
+                   coupling.stress_correction[neighbor->active_cell_index()]);
               // The symmetry term of faces next to inelastic plies: see
               // use_secant_face_symmetry().
               const bool inelastic_face =
-                coupling.inelastic(cell) ||
-                coupling.inelastic(neighbor);
+                coupling.inelastic(cell) || coupling.inelastic(neighbor);
               // Explicit: the smaller secant ratio w of the two cells (1
               // while elastic).
               const bool secant_known =
-                coupling.symmetry_weight.size() == space.dof_handler.get_triangulation().n_active_cells();
+                coupling.symmetry_weight.size() ==
+                space.dof_handler.get_triangulation().n_active_cells();
               const FaceTermWeights weights = face_term_weights(
                 inelastic_face,
                 penalty_only_inelastic_faces,
@@ -247,8 +250,9 @@ namespace plyfrac
               consistency_traction.resize(n);
               const std::vector<SymmetricTensor<2, dim>>
                 *tangent_correction[2] = {nullptr, nullptr};
-              if (want_matrix && coupling.tangent_correction.size() ==
-                                   space.dof_handler.get_triangulation().n_active_cells())
+              if (want_matrix &&
+                  coupling.tangent_correction.size() ==
+                    space.dof_handler.get_triangulation().n_active_cells())
                 {
                   const auto &c0 =
                     coupling.tangent_correction[cell->active_cell_index()];
@@ -299,7 +303,7 @@ namespace plyfrac
                   point.symmetry_weight      = weights.symmetry;
                   point.consistency_weight   = weights.consistency;
                   add_face_point(point,
- registry,
+                                 registry,
                                  interlaminar ? record : nullptr,
                                  q,
                                  update_states,
@@ -344,8 +348,7 @@ namespace plyfrac
                 continue;
               bool any = false;
               for (const auto &state : history.committed)
-                any =
-                  any || state.status == InterfaceStatus::softening;
+                any = any || state.status == InterfaceStatus::softening;
               if (!any)
                 continue;
               face.reinit(cell, f_no);

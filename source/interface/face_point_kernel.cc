@@ -37,12 +37,11 @@ namespace plyfrac
               j3[d] = -p.jump_u[d];
               t3[d] = intact[d];
             }
-          const Eigen::Matrix3d    R = interface_frame(n3, dim);
-          InterfaceState scratch;
+          const Eigen::Matrix3d R = interface_frame(n3, dim);
+          InterfaceState        scratch;
           // Onset is deferred to the converged state
           // (commit_material_state()).
-          InterfaceState &state =
-            update_states ? record->trial[q] : scratch;
+          InterfaceState &state = update_states ? record->trial[q] : scratch;
           const InterfaceResponse r =
             registry.law(*record).update_with_onset_check(
               R * j3,
@@ -51,7 +50,7 @@ namespace plyfrac
               state,
               true,
               registry.branches_held() ? record->held[q]
-                            : SofteningBranch::automatic);
+                                       : SofteningBranch::automatic);
           // Full damage reached by a Newton iterate sticks for the rest of
           // the step (the active-set check undoes it if the converged jump
           // is short of it): Newton otherwise crossed the kink at lambda_f

@@ -22,9 +22,9 @@ namespace plyfrac
       held.resize(committed.size());
       changes.assign(committed.size(), 0);
       for (unsigned int q = 0; q < committed.size(); ++q)
-        held[q] = (committed[q].status == InterfaceStatus::softening ?
-                     committed[q].branch :
-                     SofteningBranch::automatic);
+        held[q] = (committed[q].status == InterfaceStatus::softening
+                     ? committed[q].branch
+                     : SofteningBranch::automatic);
     }
 
 
@@ -61,8 +61,7 @@ namespace plyfrac
       records.clear();
       interlaminar.reset();
       if (discrete_region && interlaminar_law != "intact")
-        interlaminar =
-          create_interface_law(interlaminar_law, parameters);
+        interlaminar = create_interface_law(interlaminar_law, parameters);
       crack.reset();
       if (discrete_region && open_cracked_faces)
         crack = create_interface_law("brittle", parameters);
@@ -80,13 +79,12 @@ namespace plyfrac
             law(record).initiate_pending(state);
           record.committed = record.trial;
           record.restore_held_branches();
-          record.open = !record.tied &&
-                        (record.crack ||
-                         std::all_of(record.committed.begin(),
-                                     record.committed.end(),
-                                     [](const InterfaceState &s) {
-                                       return s.failed();
-                                     }));
+          record.open =
+            !record.tied &&
+            (record.crack ||
+             std::all_of(record.committed.begin(),
+                         record.committed.end(),
+                         [](const InterfaceState &s) { return s.failed(); }));
         }
     }
 
@@ -117,7 +115,7 @@ namespace plyfrac
       // would need a snap-back (one group of points loading unloads
       // another, and back).
       constexpr unsigned char max_changes = 2, frozen = 255;
-      unsigned int            changed     = 0;
+      unsigned int            changed = 0;
       if (held)
         for (auto &[key, record] : records)
           for (unsigned int q = 0; q < record.committed.size(); ++q)

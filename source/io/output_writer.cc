@@ -53,7 +53,7 @@ namespace plyfrac
                               const solver::VectorType      &velocity)
     {
       const auto timing = model.profiler.scope(Profiler::Phase::output);
-      last = r;
+      last              = r;
       if (fields_due)
         write_fields(model, r, displacement, velocity);
       if (statistics_due)

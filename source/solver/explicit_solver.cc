@@ -1,7 +1,7 @@
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/contact/surface_contact.h>
 #include <plyfrac/solver/explicit_solver.h>
 #include <plyfrac/solver/load_point_control.h>
-#include <plyfrac/contact/surface_contact.h>
 #include <plyfrac/solver/stable_time_step.h>
 
 #include <deal.II/base/timer.h>
@@ -237,16 +237,16 @@ namespace plyfrac
         if (contact.active())
           {
             const contact::ContactStatistics<dim> &c = contact.statistics();
-            r.has_contact                   = true;
-            r.friction_dissipation          = c.friction_dissipation;
-            r.contact_forces                = c.force;
-            r.impactor_force                = c.impactor_force;
-            r.impactor_center               = c.impactor_center;
-            r.contact_searches              = c.n_searches;
-            r.contact_pairs                 = c.n_pairs;
-            r.late_contact_pairs            = c.n_late_pairs;
-            r.contact_points                = c.n_points_in_contact;
-            r.slipping_points               = c.n_slipping_points;
+            r.has_contact                            = true;
+            r.friction_dissipation                   = c.friction_dissipation;
+            r.contact_forces                         = c.force;
+            r.impactor_force                         = c.impactor_force;
+            r.impactor_center                        = c.impactor_center;
+            r.contact_searches                       = c.n_searches;
+            r.contact_pairs                          = c.n_pairs;
+            r.late_contact_pairs                     = c.n_late_pairs;
+            r.contact_points                         = c.n_points_in_contact;
+            r.slipping_points                        = c.n_slipping_points;
           }
         if (observer.wants_fields() || r.last)
           {

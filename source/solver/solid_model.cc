@@ -1,6 +1,6 @@
 #include <plyfrac/base/ghost_exchange.h>
-#include <plyfrac/base/profiler.h>
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/base/profiler.h>
 #include <plyfrac/geometry/mesh_builder.h>
 #include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/material/frame_rotation.h>
@@ -213,17 +213,18 @@ namespace plyfrac
       setup_dirichlet_dofs();
       setup_dof_lists();
       setup_loads();
-      ties = std::make_unique<contact::TiedSurfaces<dim>>(comm,
-                                                         *space,
-                                                         hanging_constraints,
-                                                         parameters.contact,
-                                                         parameters.discrete,
-                                                         parameters.interlaminar,
-                                                         parameters.degree,
-                                                         thickness_scale(),
-                                                         coupling,
-                                                         registry,
-                                                         dirichlet_dofs);
+      ties =
+        std::make_unique<contact::TiedSurfaces<dim>>(comm,
+                                                     *space,
+                                                     hanging_constraints,
+                                                     parameters.contact,
+                                                     parameters.discrete,
+                                                     parameters.interlaminar,
+                                                     parameters.degree,
+                                                     thickness_scale(),
+                                                     coupling,
+                                                     registry,
+                                                     dirichlet_dofs);
       ties->setup();
       // The terms beyond the bulk plies, in their order of evaluation.
       force_terms.clear();
@@ -279,8 +280,7 @@ namespace plyfrac
             const double h =
               std::pow(cell->measure(), 1. / dim) / parameters.degree;
             cell_size[cell->active_cell_index()] = h;
-            const unsigned int material =
-              ply_of(cell).material;
+            const unsigned int material          = ply_of(cell).material;
             if (inelastic[material])
               for (const unsigned int mode : failure_modes(material))
                 if (models[material]->cell_too_large(
@@ -361,9 +361,8 @@ namespace plyfrac
           {
             hp_values.reinit(cell);
             const auto          &values = hp_values.get_present_fe_values();
-            const geometry::Ply &ply =
-              ply_of(cell);
-            const unsigned int base = cell->active_cell_index() * n_q_points;
+            const geometry::Ply &ply    = ply_of(cell);
+            const unsigned int   base = cell->active_cell_index() * n_q_points;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 const Tensor<2, 3> R =
@@ -385,14 +384,13 @@ namespace plyfrac
       const bool face_terms =
         has_discrete_region() || !parameters.contact.tied.empty();
       coupling.stiffness.assign(face_terms ? triangulation.n_active_cells() : 0,
-                            SymmetricTensor<4, dim>());
+                                SymmetricTensor<4, dim>());
       if (face_terms)
         for (const auto &cell : triangulation.active_cell_iterators())
           if (cell->is_locally_owned() || cell->is_ghost())
             {
-              const geometry::Ply &ply =
-                ply_of(cell);
-              const Tensor<2, 3> R =
+              const geometry::Ply &ply = ply_of(cell);
+              const Tensor<2, 3>   R =
                 geometry::material_frame(parameters.geometry,
                                          ply,
                                          cell->center());
@@ -452,8 +450,8 @@ namespace plyfrac
             hp_values.reinit(cell);
             const auto        &values = hp_values.get_present_fe_values();
             const unsigned int n      = values.dofs_per_cell;
-            const double       rho    = parameters.materials[ply_of(cell).material]
-                                 .density;
+            const double       rho =
+              parameters.materials[ply_of(cell).material].density;
             local_mass.reinit(n);
             // Gauss-Lobatto points coincide with the nodes: the mass matrix
             // integrated with them is diagonal.
@@ -757,8 +755,7 @@ namespace plyfrac
               }
             sym_grad.resize(n);
             start_cell(n);
-            const unsigned int material =
-              ply_of(cell).material;
+            const unsigned int material = ply_of(cell).material;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 PointData data{cell,
@@ -797,10 +794,11 @@ namespace plyfrac
       if (track_correction)
         {
           coupling.stress_correction.assign(triangulation.n_active_cells(),
-                                        SymmetricTensor<2, dim>());
+                                            SymmetricTensor<2, dim>());
         }
       if (track_correction && coupling.secant_face_symmetry)
-        coupling.trial_symmetry_weight.assign(triangulation.n_active_cells(), 1.);
+        coupling.trial_symmetry_weight.assign(triangulation.n_active_cells(),
+                                              1.);
       SymmetricTensor<2, dim> correction, elastic_stress;
       double                  cell_volume  = 0.;
       unsigned int            current_cell = 0;
@@ -853,19 +851,19 @@ namespace plyfrac
         for (unsigned int i = 0; i < local_f.size(); ++i)
           local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
       };
-      const auto finish =
-        [&](const std::vector<types::global_dof_index> &dofs) {
-          hanging_constraints.distribute_local_to_global(local_f, dofs, f);
-          if (track_correction && cell_volume > 0.)
-            {
-              coupling.stress_correction[current_cell] = correction / cell_volume;
-              // Secant ratio of the cell means, 1 while elastic.
-              const double trial = elastic_stress.norm();
-              if (coupling.secant_face_symmetry && trial > 0.)
-                coupling.trial_symmetry_weight[current_cell] =
-                  1. - std::min(1., correction.norm() / trial);
-            }
-        };
+      const auto finish = [&](
+                            const std::vector<types::global_dof_index> &dofs) {
+        hanging_constraints.distribute_local_to_global(local_f, dofs, f);
+        if (track_correction && cell_volume > 0.)
+          {
+            coupling.stress_correction[current_cell] = correction / cell_volume;
+            // Secant ratio of the cell means, 1 while elastic.
+            const double trial = elastic_stress.norm();
+            if (coupling.secant_face_symmetry && trial > 0.)
+              coupling.trial_symmetry_weight[current_cell] =
+                1. - std::min(1., correction.norm() / trial);
+          }
+      };
       {
         const auto timing = profiler.scope(Profiler::Phase::bulk);
         for_each_point(u, nullptr, start, point, finish);
@@ -997,7 +995,8 @@ namespace plyfrac
       }
       // Symmetry weights of the converged state for the next step.
       if (coupling.secant_face_symmetry &&
-          coupling.trial_symmetry_weight.size() == triangulation.n_active_cells())
+          coupling.trial_symmetry_weight.size() ==
+            triangulation.n_active_cells())
         {
           coupling.symmetry_weight = coupling.trial_symmetry_weight;
           exchange_to_ghosts(triangulation, coupling.symmetry_weight);
@@ -1040,7 +1039,8 @@ namespace plyfrac
 
     template <int dim>
     unsigned int
-    SolidModel<dim>::update_held_branches(const double tolerance, const bool log)
+    SolidModel<dim>::update_held_branches(const double tolerance,
+                                          const bool   log)
     {
       return registry.update_held_branches(tolerance, log);
     }
@@ -1071,8 +1071,7 @@ namespace plyfrac
                                   update_JxW_values);
       double            sum = 0.;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() &&
-            coupling.inelastic(cell))
+        if (cell->is_locally_owned() && coupling.inelastic(cell))
           {
             hp_values.reinit(cell);
             const auto &values = hp_values.get_present_fe_values();
@@ -1227,8 +1226,7 @@ namespace plyfrac
                                   space->quadrature,
                                   update_quadrature_points | update_JxW_values);
       for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() &&
-            coupling.inelastic(cell))
+        if (cell->is_locally_owned() && coupling.inelastic(cell))
           {
             bool values_ready = false;
             for (unsigned int q = 0; q < n_q_points; ++q)
@@ -1276,8 +1274,7 @@ namespace plyfrac
       std::vector<types::global_dof_index> dofs;
       Vector<double>                       local_c;
       for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() &&
-            coupling.inelastic(cell))
+        if (cell->is_locally_owned() && coupling.inelastic(cell))
           {
             bool any = false;
             for (unsigned int q = 0; q < n_q_points && !any; ++q)
@@ -1932,17 +1929,16 @@ namespace plyfrac
             hp_values.reinit(cell);
             const auto &values = hp_values.get_present_fe_values();
             values[displacement].get_function_gradients(u, gradients);
-            const geometry::Ply &ply =
-              ply_of(cell);
-            const unsigned int base   = cell->active_cell_index() * n_q_points;
-            const unsigned int index  = cell->active_cell_index();
-            double             volume = 0.;
-            material::Vector6  sigma_avg = material::Vector6::Zero();
-            material::Vector6  ply_avg   = material::Vector6::Zero();
-            Tensor<2, dim>     grad_avg;
-            const bool         with_history = inelastic[ply.material];
-            double             kappa = 0., plastic = 0.;
-            double             largest_indicator = -1.;
+            const geometry::Ply &ply   = ply_of(cell);
+            const unsigned int   base  = cell->active_cell_index() * n_q_points;
+            const unsigned int   index = cell->active_cell_index();
+            double               volume    = 0.;
+            material::Vector6    sigma_avg = material::Vector6::Zero();
+            material::Vector6    ply_avg   = material::Vector6::Zero();
+            Tensor<2, dim>       grad_avg;
+            const bool           with_history = inelastic[ply.material];
+            double               kappa = 0., plastic = 0.;
+            double               largest_indicator = -1.;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 const Eigen::Matrix3d R = to_eigen(point_frame[base + q]);

@@ -24,76 +24,77 @@ namespace plyfrac
       template <int dim>
       double
       power_iteration(const SolidModel<dim> &model,
-                    const unsigned int     n,
-                    const bool             penalty_only_inelastic_faces)
-    {
-      // Power iteration on M^{-1} K restricted to the free DoFs, started
-      // from a deterministic pseudo-random vector; returns the last
-      // Rayleigh quotient x^T K x / x^T M x.
-      const std::vector<double> &weight = model.energy_weights();
-      const VectorType          &mass   = model.lumped_mass();
-      VectorType                 x, y;
-      model.initialize_vector(x);
-      model.initialize_vector(y);
-      // The start vector is a function of the DoFs' positions and
-      // components, not of their numbers, so that any partition gives the
-      // same estimate (to round-off) and hence the same time step.
-      std::map<types::global_dof_index, Point<dim>> support;
-      DoFTools::map_dofs_to_support_points(model.space->mapping,
-                                           model.space->dof_handler,
-                                           support);
-      std::vector<unsigned int>            component(x.locally_owned_size());
-      std::vector<types::global_dof_index> cell_dofs;
-      for (const auto &cell : model.space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            cell_dofs.resize(cell->get_fe().n_dofs_per_cell());
-            cell->get_dof_indices(cell_dofs);
-            for (unsigned int i = 0; i < cell_dofs.size(); ++i)
-              if (model.space->locally_owned_dofs.is_element(cell_dofs[i]))
-                component[model.space->locally_owned_dofs.index_within_set(
-                  cell_dofs[i])] =
-                  cell->get_fe().system_to_component_index(i).first;
-          }
-      unsigned int k = 0;
-      for (const auto i : model.space->locally_owned_dofs)
-        {
-          const Point<dim> &p     = support[i];
-          double            phase = 0.7 * component[k++];
-          for (unsigned int d = 0; d < dim; ++d)
-            phase += (1.618 + 0.57 * d) * p[d];
-          x(i) = 0.5 + 0.5 * std::sin(7.3 * phase);
-        }
-      model.zero_dirichlet(x);
-      model.hanging_constraints.distribute(x);
-      double lambda = 0.;
-      for (unsigned int iteration = 0; iteration < n; ++iteration)
-        {
-          x.update_ghost_values();
-          model.elastic_operator(x, y, penalty_only_inelastic_faces);
-          model.zero_dirichlet(y);
-          // Local x^T K x and x^T M x, reduced together.
-          double local[2] = {0., 0.}, global[2];
-          for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
+                      const unsigned int     n,
+                      const bool             penalty_only_inelastic_faces)
+      {
+        // Power iteration on M^{-1} K restricted to the free DoFs, started
+        // from a deterministic pseudo-random vector; returns the last
+        // Rayleigh quotient x^T K x / x^T M x.
+        const std::vector<double> &weight = model.energy_weights();
+        const VectorType          &mass   = model.lumped_mass();
+        VectorType                 x, y;
+        model.initialize_vector(x);
+        model.initialize_vector(y);
+        // The start vector is a function of the DoFs' positions and
+        // components, not of their numbers, so that any partition gives the
+        // same estimate (to round-off) and hence the same time step.
+        std::map<types::global_dof_index, Point<dim>> support;
+        DoFTools::map_dofs_to_support_points(model.space->mapping,
+                                             model.space->dof_handler,
+                                             support);
+        std::vector<unsigned int>            component(x.locally_owned_size());
+        std::vector<types::global_dof_index> cell_dofs;
+        for (const auto &cell :
+             model.space->dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
             {
-              const double xk = x.local_element(k) * weight[k];
-              local[0] += xk * y.local_element(k);
-              local[1] += xk * x.local_element(k) * mass.local_element(k);
+              cell_dofs.resize(cell->get_fe().n_dofs_per_cell());
+              cell->get_dof_indices(cell_dofs);
+              for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+                if (model.space->locally_owned_dofs.is_element(cell_dofs[i]))
+                  component[model.space->locally_owned_dofs.index_within_set(
+                    cell_dofs[i])] =
+                    cell->get_fe().system_to_component_index(i).first;
             }
-          Utilities::MPI::sum(local, model.comm, global);
-          lambda = global[0] / global[1];
-          x.zero_out_ghost_values();
-          for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
-            x.local_element(k) = y.local_element(k) / mass.local_element(k);
-          model.hanging_constraints.distribute(x);
-          const double norm = x.l2_norm();
-          if (!(norm > 0.))
-            throw RunError("power iteration found no free degree of "
-                           "freedom");
-          x /= norm;
-        }
-      return lambda;
-    }
+        unsigned int k = 0;
+        for (const auto i : model.space->locally_owned_dofs)
+          {
+            const Point<dim> &p     = support[i];
+            double            phase = 0.7 * component[k++];
+            for (unsigned int d = 0; d < dim; ++d)
+              phase += (1.618 + 0.57 * d) * p[d];
+            x(i) = 0.5 + 0.5 * std::sin(7.3 * phase);
+          }
+        model.zero_dirichlet(x);
+        model.hanging_constraints.distribute(x);
+        double lambda = 0.;
+        for (unsigned int iteration = 0; iteration < n; ++iteration)
+          {
+            x.update_ghost_values();
+            model.elastic_operator(x, y, penalty_only_inelastic_faces);
+            model.zero_dirichlet(y);
+            // Local x^T K x and x^T M x, reduced together.
+            double local[2] = {0., 0.}, global[2];
+            for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
+              {
+                const double xk = x.local_element(k) * weight[k];
+                local[0] += xk * y.local_element(k);
+                local[1] += xk * x.local_element(k) * mass.local_element(k);
+              }
+            Utilities::MPI::sum(local, model.comm, global);
+            lambda = global[0] / global[1];
+            x.zero_out_ghost_values();
+            for (unsigned int k = 0; k < x.locally_owned_size(); ++k)
+              x.local_element(k) = y.local_element(k) / mass.local_element(k);
+            model.hanging_constraints.distribute(x);
+            const double norm = x.l2_norm();
+            if (!(norm > 0.))
+              throw RunError("power iteration found no free degree of "
+                             "freedom");
+            x /= norm;
+          }
+        return lambda;
+      }
 
 
 
@@ -107,8 +108,9 @@ namespace plyfrac
     {
       // Explicit runs couple the faces next to softening cells by the
       // penalty alone: the larger of the two operators' eigenvalues.
-      const double lambda  = power_iteration(model, n, false);
-      bool inelastic_faces = model.uses_secant_face_symmetry() && model.has_discrete_region();
+      const double lambda = power_iteration(model, n, false);
+      bool         inelastic_faces =
+        model.uses_secant_face_symmetry() && model.has_discrete_region();
       if (inelastic_faces)
         inelastic_faces = model.has_inelastic_material();
       if (!inelastic_faces)
@@ -147,9 +149,9 @@ namespace plyfrac
     /// scaled).
     template <int dim>
     double
-    with_contact(const double               dt,
+    with_contact(const double                        dt,
                  const contact::SurfaceContact<dim> &contact,
-                 const VectorType          &mass)
+                 const VectorType                   &mass)
     {
       if (!contact.active())
         return dt;
@@ -162,10 +164,10 @@ namespace plyfrac
 
     template <int dim>
     double
-    estimate_critical_time_step(const SolidModel<dim>     &model,
+    estimate_critical_time_step(const SolidModel<dim>              &model,
                                 const contact::SurfaceContact<dim> &contact,
-                                const VectorType          &mass,
-                                double                    &without_contact)
+                                const VectorType                   &mass,
+                                double &without_contact)
     {
       without_contact =
         estimate_critical_time_step(model,

@@ -116,9 +116,12 @@ namespace plyfrac
       const bool use_gmres =
         prm.linear_solver == "GMRES" ||
         (prm.linear_solver == "auto" && model.tangent_may_be_unsymmetric());
-      summary.linear_solver = use_direct ? (prm.direct_solver_package == "Amesos_Klu" ? "direct (KLU)" : "direct (MUMPS)")
-                              : use_gmres ? "GMRES"
-                                          : "CG";
+      summary.linear_solver =
+        use_direct
+          ? (prm.direct_solver_package == "Amesos_Klu" ? "direct (KLU)"
+                                                       : "direct (MUMPS)")
+        : use_gmres ? "GMRES"
+                    : "CG";
 
       const TrilinosWrappers::SolverDirect::AdditionalData direct_data(
         false, prm.direct_solver_package);
@@ -495,7 +498,7 @@ namespace plyfrac
             rhs_b.compress(VectorOperation::insert);
 
             linear_timer.start();
- model.profiler.start(Profiler::Phase::linear_solve);
+            model.profiler.start(Profiler::Phase::linear_solve);
             a = 0.;
             b = 0.;
             if (use_direct)
@@ -522,7 +525,7 @@ namespace plyfrac
                                iteration);
               }
             linear_timer.stop();
- model.profiler.stop(Profiler::Phase::linear_solve);
+            model.profiler.stop(Profiler::Phase::linear_solve);
             homogeneous.distribute(a);
             homogeneous.distribute(b);
 
@@ -835,7 +838,7 @@ namespace plyfrac
                       assembly_timer.stop();
 
                       linear_timer.start();
- model.profiler.start(Profiler::Phase::linear_solve);
+                      model.profiler.start(Profiler::Phase::linear_solve);
                       du = 0.;
                       if (use_direct)
                         {
@@ -851,7 +854,7 @@ namespace plyfrac
                         linear_iterations +=
                           krylov_solve(K, rhs, du, norm, step, iteration);
                       linear_timer.stop();
- model.profiler.stop(Profiler::Phase::linear_solve);
+                      model.profiler.stop(Profiler::Phase::linear_solve);
                       homogeneous.distribute(du);
                       if (predictor)
                         {
@@ -867,7 +870,7 @@ namespace plyfrac
                 {
                   assembly_timer.stop();
                   linear_timer.stop();
- model.profiler.stop(Profiler::Phase::linear_solve);
+                  model.profiler.stop(Profiler::Phase::linear_solve);
                   if (debug_newton)
                     std::cerr << "cut-back: " << e.what() << std::endl;
                   if (cuts >= prm.max_cutbacks)

@@ -54,8 +54,8 @@ namespace
           onset_jump += p.area * p.state.onset_jump;
           onset_traction += p.area * p.state.onset_traction;
           area += p.area;
-          softening =
-            softening && p.state.status == interface::InterfaceStatus::softening;
+          softening = softening &&
+                      p.state.status == interface::InterfaceStatus::softening;
         }
       if (area > 0.)
         for (Eigen::Vector3d *x :

@@ -49,10 +49,9 @@ namespace
     std::vector<double> values;
     std::string         cleaned;
     for (const char c : line)
-      cleaned += (std::isdigit(c) || c == '.' || c == 'e' || c == '-' ||
-                  c == '+') ?
-                   c :
-                   ' ';
+      cleaned +=
+        (std::isdigit(c) || c == '.' || c == 'e' || c == '-' || c == '+') ? c
+                                                                          : ' ';
     std::istringstream in(cleaned);
     std::string        token;
     while (in >> token)
@@ -151,11 +150,10 @@ main(int argc, char **argv)
       for (unsigned int p = 0;
            p <= static_cast<unsigned int>(plyfrac::Profiler::Phase::output);
            ++p)
-        all = all &&
-              !table_line(text,
-                          plyfrac::Profiler::name(
-                            static_cast<plyfrac::Profiler::Phase>(p)))
-                 .empty();
+        all = all && !table_line(text,
+                                 plyfrac::Profiler::name(
+                                   static_cast<plyfrac::Profiler::Phase>(p)))
+                        .empty();
       check("Print timing = true: the table lists every phase", all);
       for (const std::string phase : {"bulk plies", "assembly", "linear solve"})
         {

@@ -70,11 +70,8 @@ main(int argc, char **argv)
               0.,
               1e-9,
               2);
-  check_relative("peak load against the uniformly refined mesh (N)",
-                 peak,
-                 4.648,
-                 0.02,
-                 3);
+  check_relative(
+    "peak load against the uniformly refined mesh (N)", peak, 4.648, 0.02, 3);
   check_relative("dissipated energy = G_c b x crack advance (mJ)",
                  last.dissipated_energy,
                  Gc * b * advance,

@@ -30,11 +30,11 @@ namespace plyfrac
     template <int dim>
     struct ContactContext
     {
-      MPI_Comm                                     comm;
-      const discretization::FESpace<dim>          *space               = nullptr;
-      const dealii::AffineConstraints<double>     *hanging_constraints = nullptr;
-      const ContactParameters<dim>                *parameters          = nullptr;
-      const std::vector<material::MaterialParameters> *materials = nullptr;
+      MPI_Comm                                 comm;
+      const discretization::FESpace<dim>      *space               = nullptr;
+      const dealii::AffineConstraints<double> *hanging_constraints = nullptr;
+      const ContactParameters<dim>            *parameters          = nullptr;
+      const std::vector<material::MaterialParameters> *materials   = nullptr;
       /// Polynomial degree of the cells (sample points: degree + 1 per
       /// direction).
       unsigned int degree = 1;
@@ -46,7 +46,7 @@ namespace plyfrac
       Profiler *profiler = nullptr;
       /// Opened DE faces over all ranks, and the per-cell bit masks of the
       /// opened faces (solver::SolidModel::opened_face_masks()). Collective.
-      std::function<std::uint64_t()>              n_opened_faces;
+      std::function<std::uint64_t()>             n_opened_faces;
       std::function<std::vector<unsigned int>()> opened_face_masks;
 
       /// A vector with the owned and ghost layout of the FE space.

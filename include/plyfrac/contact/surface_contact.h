@@ -1,8 +1,8 @@
 #ifndef plyfrac_contact_surface_contact_h
 #define plyfrac_contact_surface_contact_h
 
-#include <plyfrac/contact/contact_search.h>
 #include <plyfrac/contact/contact_context.h>
+#include <plyfrac/contact/contact_search.h>
 
 #include <map>
 #include <memory>
@@ -183,7 +183,7 @@ namespace plyfrac
       struct OpenedNeighbors
       {
         std::set<dealii::types::global_cell_index> cells;
-        std::set<contact::FaceId>                 partners;
+        std::set<contact::FaceId>                  partners;
       };
       /// By face id, for the locally owned opened faces.
       std::map<contact::FaceId, OpenedNeighbors> opened_neighbors;
@@ -212,14 +212,14 @@ namespace plyfrac
       };
 
       /// The model's part that contact sees.
-      const ContactContext<dim> context;
+      const ContactContext<dim>              context;
       const contact::ContactParameters<dim> &parameters;
-      std::vector<SurfaceFace>      faces;
+      std::vector<SurfaceFace>               faces;
       /// Position in `faces` of each face given to the search.
-      std::vector<unsigned int>                     searched;
+      std::vector<unsigned int>                    searched;
       std::vector<contact::ContactFace<dim>>       current;
       std::unique_ptr<contact::ContactSearch<dim>> search;
-      dealii::QGauss<dim - 1>                       sample_quadrature;
+      dealii::QGauss<dim - 1>                      sample_quadrature;
       std::map<std::tuple<contact::FaceId, contact::FaceId, unsigned int>,
                Anchor>
                              anchors;

@@ -1,11 +1,11 @@
 #ifndef plyfrac_contact_tied_surfaces_h
 #define plyfrac_contact_tied_surfaces_h
 
+#include <plyfrac/contact/contact_parameters.h>
 #include <plyfrac/discretization/cell_coupling_data.h>
 #include <plyfrac/discretization/discrete_region.h>
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/discretization/force_term.h>
-#include <plyfrac/contact/contact_parameters.h>
 #include <plyfrac/interface/interface_parameters.h>
 #include <plyfrac/interface/interface_registry.h>
 

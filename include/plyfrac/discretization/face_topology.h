@@ -28,9 +28,9 @@ namespace plyfrac
     unsigned int
     face_number_on_neighbor(const Iterator &cell, const unsigned int f)
     {
-      return cell->neighbor_is_coarser(f) ?
-               cell->neighbor_of_coarser_neighbor(f).first :
-               cell->neighbor_of_neighbor(f);
+      return cell->neighbor_is_coarser(f)
+               ? cell->neighbor_of_coarser_neighbor(f).first
+               : cell->neighbor_of_neighbor(f);
     }
   } // namespace discretization
 } // namespace plyfrac

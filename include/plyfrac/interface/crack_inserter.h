@@ -44,8 +44,8 @@ namespace plyfrac
         const std::vector<material::PointFrame>                 &point_rotation,
         const discretization::CellCouplingData<dim>             &coupling,
         const std::vector<geometry::Ply>                        &plies,
-        const bool                                               tracking_enabled,
-        InterfaceRegistry<dim>                                  &registry);
+        const bool              tracking_enabled,
+        InterfaceRegistry<dim> &registry);
 
       /**
        * After a converged step: the DE cells of inelastic plies with a

@@ -43,9 +43,9 @@ namespace plyfrac
                      const dealii::AffineConstraints<double>        &hanging,
                      const discretization::DiscreteRegionParameters &discrete,
                      const InterlaminarParameters &interlaminar,
-                     const unsigned int                              degree,
-                     const bool                   opened_faces_by_search,
-                     const double                 thickness_scale,
+                     const unsigned int            degree,
+                     const bool                    opened_faces_by_search,
+                     const double                  thickness_scale,
                      const discretization::CellCouplingData<dim> &coupling,
                      InterfaceRegistry<dim>                      &registry);
 

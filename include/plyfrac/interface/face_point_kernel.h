@@ -103,7 +103,7 @@ namespace plyfrac
      */
     template <int dim>
     dealii::Tensor<1, dim>
-    opening_direction(const dealii::Tensor<1, dim>   &normal,
+    opening_direction(const dealii::Tensor<1, dim>    &normal,
                       const interface::InterfaceState &state,
                       const interface::InterfaceLaw   &law)
     {
@@ -153,13 +153,13 @@ namespace plyfrac
      */
     template <int dim>
     void
-    add_face_point(const FacePoint<dim>          &point,
-                   const InterfaceRegistry<dim>  &registry,
-                   FaceRecord<dim>               *record,
-                   const unsigned int             q,
-                   const bool                     update_states,
-                   dealii::Vector<double>        *local_f,
-                   dealii::FullMatrix<double>    *local_K);
+    add_face_point(const FacePoint<dim>         &point,
+                   const InterfaceRegistry<dim> &registry,
+                   FaceRecord<dim>              *record,
+                   const unsigned int            q,
+                   const bool                    update_states,
+                   dealii::Vector<double>       *local_f,
+                   dealii::FullMatrix<double>   *local_K);
   } // namespace interface
 } // namespace plyfrac
 

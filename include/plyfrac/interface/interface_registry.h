@@ -85,11 +85,11 @@ namespace plyfrac
        * @p parameters. No law is made without a DE region.
        */
       void
-      setup(const MPI_Comm               comm,
-            const bool                   discrete_region,
-            const std::string           &interlaminar_law,
-            const bool                   open_cracked_faces,
-            const InterfaceParameters   &parameters);
+      setup(const MPI_Comm             comm,
+            const bool                 discrete_region,
+            const std::string         &interlaminar_law,
+            const bool                 open_cracked_faces,
+            const InterfaceParameters &parameters);
 
       /// The interlaminar law, or null ("intact" or no DE region).
       const InterfaceLaw *
@@ -231,7 +231,7 @@ namespace plyfrac
       std::vector<unsigned int>
       opened_face_masks(
         const dealii::parallel::distributed::Triangulation<dim> &triangulation,
-        const dealii::DoFHandler<dim>                           &dof_handler) const;
+        const dealii::DoFHandler<dim> &dof_handler) const;
 
       /// Open faces (see opened_face_masks()), counted once per face, over
       /// all ranks. Collective.

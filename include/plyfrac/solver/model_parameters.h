@@ -41,7 +41,7 @@ namespace plyfrac
       /// Trilinos Amesos package of the direct solver.
       std::string direct_solver_package = "Amesos_Klu";
       /// Print every Newton residual, cut-back and branch change.
-      bool newton_log = false;
+      bool         newton_log            = false;
       double       newton_tolerance      = 1e-9;
       unsigned int max_newton_iterations = 10;
       /// Halvings of a failed load increment before the run stops.

@@ -6,17 +6,17 @@
 #include <plyfrac/contact/tied_surfaces.h>
 #include <plyfrac/discretization/cell_coupling_data.h>
 #include <plyfrac/discretization/crack_faces.h>
-#include <plyfrac/interface/crack_inserter.h>
-#include <plyfrac/interface/de_face_coupling.h>
-#include <plyfrac/interface/interface_registry.h>
 #include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/discretization/force_term.h>
+#include <plyfrac/discretization/material_history.h>
+#include <plyfrac/interface/crack_inserter.h>
+#include <plyfrac/interface/de_face_coupling.h>
+#include <plyfrac/interface/interface_registry.h>
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/material_model.h>
-#include <plyfrac/discretization/material_history.h>
-#include <plyfrac/solver/model_parameters.h>
 #include <plyfrac/material/point_material.h>
+#include <plyfrac/solver/model_parameters.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
@@ -719,7 +719,7 @@ namespace plyfrac
       /// One model per ply material, and whether it has history.
       std::vector<std::shared_ptr<const material::MaterialModel>> models;
       std::vector<bool>                                           inelastic;
-      discretization::MaterialHistory<dim>                                        history;
+      discretization::MaterialHistory<dim>                        history;
       /// Ply frames of the points of cells with history.
       std::vector<material::PointFrame> point_rotation;
       /// Per-cell data of the face terms (stiffness, stress correction,

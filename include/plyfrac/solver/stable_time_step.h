@@ -47,7 +47,7 @@ namespace plyfrac
     estimate_critical_time_step(const SolidModel<dim>              &model,
                                 const contact::SurfaceContact<dim> &contact,
                                 const VectorType                   &mass,
-                                double                             &without_contact);
+                                double &without_contact);
   } // namespace solver
 } // namespace plyfrac
 
