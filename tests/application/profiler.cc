@@ -21,15 +21,6 @@ using namespace plyfrac_tests;
 
 namespace
 {
-  void
-  check(const std::string &what, const bool ok)
-  {
-    if (!ok)
-      ++failures();
-    if (root())
-      std::cout << what << ": " << (ok ? "ok" : "FAILED") << std::endl;
-  }
-
   /// The line of the wall-time table that names @p phase ("" if none).
   std::string
   table_line(const std::string &table, const std::string &phase)
