@@ -27,8 +27,8 @@ namespace plyfrac
     /**
      * Parameters of subsection "Discrete elements": the DE region (cells
      * with FE_DGQ, every face a potential discontinuity) and the interior
-     * penalty of the intact coupling (design.md sections 1 and 4). The
-     * interlaminar law of its subsection "Interlaminar" is
+     * penalty of the intact coupling (doc/theory/de_faces.md, eqs.
+     * (D.3)-(D.5)). The interlaminar law of its subsection "Interlaminar" is
      * interface::InterlaminarParameters.
      */
     struct DiscreteRegionParameters
@@ -44,7 +44,7 @@ namespace plyfrac
        */
       double penalty = 0.;
       /**
-       * Open the faces of cracked DE cells (design.md section 4, seed
+       * Open the faces of cracked DE cells (doc/theory/crack_insertion.md, seed
        * section 4): once a point of a DE cell of an inelastic ply passes its
        * material's crack limit, the cell's faces to other DE cells of the
        * same ply whose outward normal lies within 45 degrees of the crack

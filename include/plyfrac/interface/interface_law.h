@@ -14,7 +14,7 @@ namespace plyfrac
   namespace interface
   {
     /**
-     * @name Interface constitutive laws (design.md section 4)
+     * @name Interface constitutive laws (doc/theory/interface_laws.md)
      *
      * A local law of one interface point (face quadrature point), in the
      * interface's local frame, without any mesh. Conventions used by every
@@ -305,10 +305,10 @@ namespace plyfrac
     };
 
     /**
-     * Interface of a local interface law (design.md section 4): jump and
-     * history in, traction, tangent and history out, in the local frame (see
-     * the conventions above). Implementations are const and hold no mutable
-     * data, hence safe to call from many threads.
+     * Interface of a local interface law (doc/theory/interface_laws.md, eqs.
+     * (I.2)-(I.5)): jump and history in, traction, tangent and history out, in
+     * the local frame (see the conventions above). Implementations are const
+     * and hold no mutable data, hence safe to call from many threads.
      *
      * Common to every law:
      * - Onset criterion (<t_n>/N)^2 + (|t_s|/S)^2 >= 1 (onset_index()).

@@ -16,7 +16,7 @@ namespace plyfrac
      * Parameters of subsection "Discrete elements/Interlaminar": the law of
      * the interlaminar faces (DE cells of different plies), its strengths,
      * energies, penalties and friction, and the box of pre-existing
-     * delamination (design.md section 4). The DE region itself is
+     * delamination (doc/theory/interface_laws.md). The DE region itself is
      * discretization::DiscreteRegionParameters (subsection "Discrete
      * elements").
      */

@@ -17,7 +17,8 @@ namespace plyfrac
      * decreases. In pure mode I the peak is N and the opening at zero
      * traction 2 G_Ic / N (mode II: S, 2 G_IIc / S). The elastic branch
      * makes the interface compliant (it opens N / Kn = 3.1e-4 mm at the
-     * peak with the defaults): kept for comparison (design.md section 4).
+     * peak with the defaults): kept for comparison
+     * (doc/theory/interface_laws.md, eq. (I.11)).
      */
     class PenaltyBondLaw : public InterfaceLaw
     {

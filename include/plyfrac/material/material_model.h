@@ -13,9 +13,9 @@ namespace plyfrac
   {
     /**
      * Failure mode of a material point, chosen once, at the onset of
-     * softening (design.md section 3, "regularise per failure mode"). The
-     * numeric values are stored in MaterialState::failure_mode and shipped
-     * through pack()/unpack(): do not renumber.
+     * softening (doc/theory/material.md, section 5, "regularise per failure
+     * mode"). The numeric values are stored in MaterialState::failure_mode and
+     * shipped through pack()/unpack(): do not renumber.
      */
     enum class FailureMode : unsigned int
     {
@@ -155,7 +155,8 @@ namespace plyfrac
       /**
        * Largest cell size h (mm) for which softening in @p mode can be
        * regularised without snap-back at the material point: 2 E Gf / f^2
-       * (design.md section 3). Infinity for models without softening.
+       * (doc/theory/material.md, section 5). Infinity for models without
+       * softening.
        */
       virtual double
       max_characteristic_length(const FailureMode mode) const;
@@ -167,16 +168,16 @@ namespace plyfrac
       /**
        * Fibre-based crack normal (ply frame, unit): across the fibres (e1)
        * when a fibre mode governs, otherwise in the 2-3 plane so that the
-       * crack plane contains the fibres (design.md section 3, crack
-       * direction (a)).
+       * crack plane contains the fibres (doc/theory/material.md, section 7,
+       * crack direction (a)).
        */
       virtual Eigen::Vector3d
       fibre_crack_normal(const MaterialState &state) const;
 
       /**
        * Acoustic-tensor crack normal (ply frame, unit): the n minimising
-       * det(n.D.n) for the tangent @p tangent (MPa), design.md section 3,
-       * crack direction (b); 3-D sweep + Newton on the sphere.
+       * det(n.D.n) for the tangent @p tangent (MPa), doc/theory/material.md,
+       * section 7(b), crack direction (b); 3-D sweep + Newton on the sphere.
        */
       virtual Eigen::Vector3d
       acoustic_crack_normal(const Matrix6 &tangent) const;

@@ -17,7 +17,8 @@ namespace plyfrac
 {
   namespace material
   {
-    /// How the crack normal of a softening point is chosen (design.md 3).
+    /// How the crack normal of a softening point is chosen
+    /// (doc/theory/material.md, section 7).
     enum class CrackDirectionMethod
     {
       /// Along or across the fibres, by failure mode.
