@@ -123,7 +123,7 @@ namespace plyfrac
         , hanging_constraints(hanging)
         , parameters(parameters)
         , discrete(discrete)
-        , interlaminar(interlaminar)
+        , interlaminar_parameters(interlaminar)
         , degree(degree)
         , thickness_scale(thickness_scale)
         , coupling(coupling)
@@ -458,7 +458,7 @@ namespace plyfrac
           side.reinit(tied.cell, tied.face_no);
           interface::FaceRecord<dim> record;
           record.tied           = true;
-          const bool precracked = interlaminar.in_initial_crack(
+          const bool precracked = interlaminar_parameters.in_initial_crack(
             tied.cell->face(tied.face_no)->center());
           record.committed.assign(
             side.n_quadrature_points,

@@ -30,7 +30,7 @@ namespace plyfrac
         : space(space)
         , hanging_constraints(hanging)
         , discrete(discrete)
-        , interlaminar(interlaminar)
+        , interlaminar_parameters(interlaminar)
         , degree(degree)
         , opened_faces_by_search(opened_faces_by_search)
         , thickness_scale(thickness_scale)
@@ -79,8 +79,8 @@ namespace plyfrac
               bool       found_any   = false;
               bool       found_crack = false;
               const bool precracked =
-                !same_ply &&
-                interlaminar.in_initial_crack(cell->face(f_no)->center());
+                !same_ply && interlaminar_parameters.in_initial_crack(
+                               cell->face(f_no)->center());
               for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
                 {
                   const auto *old =
@@ -231,7 +231,7 @@ namespace plyfrac
                   if (record->committed.empty())
                     {
                       const bool precracked =
-                        crack || interlaminar.in_initial_crack(
+                        crack || interlaminar_parameters.in_initial_crack(
                                    cell->face(f_no)->center());
                       record->committed.assign(
                         s0.n_quadrature_points,

@@ -125,16 +125,16 @@ namespace plyfrac
       }
 
     private:
-      MPI_Comm                                              comm;
-      const discretization::FESpace<dim>                   &space;
-      const dealii::AffineConstraints<double>              &hanging_constraints;
-      const ContactParameters<dim>                         &parameters;
-      const discretization::DiscreteRegionParameters       &discrete;
-      const interface::InterlaminarParameters              &interlaminar;
-      const unsigned int                                    degree;
-      const double                                          thickness_scale;
-      const discretization::CellCouplingData<dim>          &coupling;
-      interface::InterfaceRegistry<dim>                    &registry;
+      MPI_Comm                                        comm;
+      const discretization::FESpace<dim>             &space;
+      const dealii::AffineConstraints<double>        &hanging_constraints;
+      const ContactParameters<dim>                   &parameters;
+      const discretization::DiscreteRegionParameters &discrete;
+      const interface::InterlaminarParameters        &interlaminar_parameters;
+      const unsigned int                              degree;
+      const double                                    thickness_scale;
+      const discretization::CellCouplingData<dim>    &coupling;
+      interface::InterfaceRegistry<dim>              &registry;
       const std::map<dealii::types::global_dof_index, int> &dirichlet_dofs;
 
       /// One tied Gauss point (Contact/Tied surfaces): its side 0 is a

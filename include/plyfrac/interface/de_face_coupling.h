@@ -86,7 +86,7 @@ namespace plyfrac
       const discretization::FESpace<dim>             &space;
       const dealii::AffineConstraints<double>        &hanging_constraints;
       const discretization::DiscreteRegionParameters &discrete;
-      const InterlaminarParameters                   &interlaminar;
+      const InterlaminarParameters                   &interlaminar_parameters;
       const unsigned int                              degree;
       const bool                                      opened_faces_by_search;
       const double                                    thickness_scale;
