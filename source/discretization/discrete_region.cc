@@ -1,3 +1,4 @@
+#include <plyfrac/base/entry_parsing.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/discrete_region.h>
 
@@ -10,39 +11,6 @@ namespace plyfrac
   namespace discretization
   {
     using namespace dealii;
-
-    namespace
-    {
-      /// "x, y[, z]" as a point (mm); throws InputError for @p entry.
-      Point<3>
-      parse_point(const std::string &text,
-                  const std::string &entry,
-                  const unsigned int dim)
-      {
-        const std::string section = "Discrete elements";
-        const auto        parts   = Utilities::split_string_list(text);
-        if (parts.size() != dim)
-          throw InputError(section,
-                           entry,
-                           "'" + text + "' must have " + std::to_string(dim) +
-                             " coordinates (mm)");
-        Point<3> p;
-        for (unsigned int d = 0; d < dim; ++d)
-          try
-            {
-              p[d] = Utilities::string_to_double(parts[d]);
-            }
-          catch (...)
-            {
-              throw InputError(section,
-                               entry,
-                               "'" + parts[d] + "' is not a number");
-            }
-        return p;
-      }
-    } // namespace
-
-
 
     void
     DiscreteRegionParameters::declare_parameters(ParameterHandler &prm)
@@ -140,8 +108,14 @@ namespace plyfrac
                          "Region = plies needs at least one ply");
       if (region == RegionType::box)
         {
-          box_min = parse_point(prm.get("Box min"), "Box min", dim);
-          box_max = parse_point(prm.get("Box max"), "Box max", dim);
+          box_min = parse_point(prm.get("Box min"),
+                                "Discrete elements",
+                                "Box min",
+                                dim);
+          box_max = parse_point(prm.get("Box max"),
+                                "Discrete elements",
+                                "Box max",
+                                dim);
           for (unsigned int d = 0; d < dim; ++d)
             if (!(box_max[d] > box_min[d]))
               throw InputError("Discrete elements",

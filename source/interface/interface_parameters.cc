@@ -1,3 +1,4 @@
+#include <plyfrac/base/entry_parsing.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/interface/interface_parameters.h>
 
@@ -15,32 +16,6 @@ namespace plyfrac
     {
       const std::string section = "Discrete elements/Interlaminar";
 
-      /// "x, y[, z]" as a point (mm); throws InputError for @p entry.
-      Point<3>
-      parse_point(const std::string &text,
-                  const std::string &entry,
-                  const unsigned int dim)
-      {
-        const auto parts = Utilities::split_string_list(text);
-        if (parts.size() != dim)
-          throw InputError(section,
-                           entry,
-                           "'" + text + "' must have " + std::to_string(dim) +
-                             " coordinates (mm)");
-        Point<3> p;
-        for (unsigned int d = 0; d < dim; ++d)
-          try
-            {
-              p[d] = Utilities::string_to_double(parts[d]);
-            }
-          catch (...)
-            {
-              throw InputError(section,
-                               entry,
-                               "'" + parts[d] + "' is not a number");
-            }
-        return p;
-      }
     } // namespace
 
 
@@ -118,10 +93,14 @@ namespace plyfrac
                           !prm.get("Initial crack max").empty();
       if (has_initial_crack)
         {
-          initial_crack_min =
-            parse_point(prm.get("Initial crack min"), "Initial crack min", dim);
-          initial_crack_max =
-            parse_point(prm.get("Initial crack max"), "Initial crack max", dim);
+          initial_crack_min = parse_point(prm.get("Initial crack min"),
+                                          section,
+                                          "Initial crack min",
+                                          dim);
+          initial_crack_max = parse_point(prm.get("Initial crack max"),
+                                          section,
+                                          "Initial crack max",
+                                          dim);
         }
       for (unsigned int d = 0; has_initial_crack && d < dim; ++d)
         if (!(initial_crack_max[d] > initial_crack_min[d]))

@@ -3,6 +3,7 @@
 
 #include <plyfrac/base/input_error.h>
 
+#include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
 #include <deal.II/base/utilities.h>
@@ -43,6 +44,40 @@ namespace plyfrac
     for (unsigned int d = 0; d < dim; ++d)
       v[d] = values[d];
     return v;
+  }
+
+
+
+  /**
+   * Exactly @p dim comma-separated coordinates (mm) as a point, the others
+   * zero; throws InputError naming @p section / @p entry and the faulty
+   * part.
+   */
+  inline dealii::Point<3>
+  parse_point(const std::string &text,
+              const std::string &section,
+              const std::string &entry,
+              const unsigned int dim)
+  {
+    const auto parts = dealii::Utilities::split_string_list(text);
+    if (parts.size() != dim)
+      throw InputError(section,
+                       entry,
+                       "'" + text + "' must have " + std::to_string(dim) +
+                         " coordinates (mm)");
+    dealii::Point<3> p;
+    for (unsigned int d = 0; d < dim; ++d)
+      try
+        {
+          p[d] = dealii::Utilities::string_to_double(parts[d]);
+        }
+      catch (...)
+        {
+          throw InputError(section,
+                           entry,
+                           "'" + parts[d] + "' is not a number");
+        }
+    return p;
   }
 
 
