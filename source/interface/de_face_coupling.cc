@@ -137,7 +137,8 @@ namespace plyfrac
       std::vector<Tensor<1, dim>> jumps;
       std::vector<Tensor<1, dim>> mean_traction;
       // d({sigma} n)/du_j of the consistency term: the elastic traction
-      // less the sides' plastic correction (cell_tangent_correction).
+      // less the sides' plastic correction
+      // (CellCouplingData::tangent_correction).
       std::vector<Tensor<1, dim>> consistency_traction;
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -180,7 +181,7 @@ namespace plyfrac
               // The residual of internal_force() (update_states) uses the
               // material stress in the consistency flux: the sides' mean
               // plastic correction is removed (its derivative enters the
-              // tangent through cell_tangent_correction).
+              // tangent through CellCouplingData::tangent_correction).
               SymmetricTensor<2, dim> stress_correction;
               if (update_states &&
                   coupling.stress_correction.size() ==
@@ -336,7 +337,8 @@ namespace plyfrac
         if (cell->is_locally_owned())
           for (const unsigned int f_no : cell->face_indices())
             {
-              // (Tied faces at the boundary: add_tie_opening().)
+              // (Tied faces at the boundary:
+              // TiedSurfaces::add_process_zone_opening().)
               if (cell->at_boundary(f_no))
                 continue;
               const auto record =

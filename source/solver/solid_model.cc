@@ -67,7 +67,7 @@ namespace plyfrac
 
     /**
      * Cell by cell, the mean over the cell of (C - D) eps(phi_j) at its
-     * plastic points (SolidModel::cell_tangent_correction), summed in the
+     * plastic points (CellCouplingData::tangent_correction), summed in the
      * tangent loops that evaluate D anyway.
      */
     template <int dim>

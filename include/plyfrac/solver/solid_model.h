@@ -726,10 +726,10 @@ namespace plyfrac
       /// secant weights, tangent correction, inelastic plies).
       mutable discretization::CellCouplingData<dim> coupling;
 
-      /// Sums of cell_tangent_correction, filled in the tangent loops.
+      /// Sums of coupling.tangent_correction, filled in the tangent loops.
       struct TangentCorrectionSum;
 
-      /// Clear cell_tangent_correction; false if the model needs none.
+      /// Clear coupling.tangent_correction; false if the model needs none.
       bool
       begin_tangent_correction() const;
 
