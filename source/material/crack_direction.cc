@@ -46,6 +46,60 @@ namespace plyfrac
 
 
 
+    Eigen::Vector3d
+    crack_plane_normal(const FailureMode          mode,
+                       const Vector6             &stress_ply,
+                       const CrackPlaneStrengths &strengths)
+    {
+      if (mode == FailureMode::fibre_tension ||
+          mode == FailureMode::fibre_compression)
+        return Eigen::Vector3d::UnitX();
+      const double s22 = stress_ply[1], s33 = stress_ply[2],
+                   s12 = stress_ply[3], s23 = stress_ply[4],
+                   s31 = stress_ply[5];
+      const auto measure = [&](const double t) {
+        const double c = std::cos(t), s = std::sin(t);
+        const double normal = s22 * c * c + s33 * s * s + 2. * s23 * c * s;
+        const double longitudinal = s12 * c + s31 * s;
+        const double transverse   = (s33 - s22) * s * c + s23 * (c * c - s * s);
+        const double Y            = strengths.Yt * c * c + strengths.Zt * s * s;
+        const double SL = strengths.S12 * c * c + strengths.S31 * s * s;
+        const double n  = std::max(normal, 0.) / Y;
+        return n * n + longitudinal * longitudinal / (SL * SL) +
+               transverse * transverse / (strengths.S23 * strengths.S23);
+      };
+      // Sweep t in [-90, 90) degrees by 1 degree, then golden section
+      // around the best; t = 0 (the in-plane normal e2) wins ties.
+      const double step   = M_PI / 180.;
+      double       best_t = 0., best_f = measure(0.);
+      for (int k = -90; k < 90; ++k)
+        {
+          const double f = measure(k * step);
+          if (f > best_f * (1. + 1e-9))
+            {
+              best_f = f;
+              best_t = k * step;
+            }
+        }
+      if (best_t != 0.)
+        {
+          double       a = best_t - step, b = best_t + step;
+          const double g = 0.5 * (std::sqrt(5.) - 1.);
+          for (unsigned int i = 0; i < 60; ++i)
+            {
+              const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+              if (measure(x1) > measure(x2))
+                b = x2;
+              else
+                a = x1;
+            }
+          best_t = 0.5 * (a + b);
+        }
+      return Eigen::Vector3d(0., std::cos(best_t), std::sin(best_t));
+    }
+
+
+
     Eigen::Matrix3d
     acoustic_tensor(const Matrix6         &D,
                     const Eigen::Vector3d &n,

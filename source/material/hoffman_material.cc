@@ -1,3 +1,4 @@
+#include <plyfrac/material/crack_direction.h>
 #include <plyfrac/material/hoffman_material.h>
 
 #include <Eigen/Eigenvalues>
@@ -766,6 +767,69 @@ namespace plyfrac
               FailureMode::matrix_tension,
               FailureMode::matrix_compression,
               FailureMode::shear};
+    }
+    CrackProperties
+    HoffmanMaterial::crack_properties(const FailureMode mode) const
+    {
+      const PlyStrengths     &f = parameters.strengths;
+      const FractureEnergies &G = parameters.fracture_energies;
+      CrackProperties         p;
+      p.shear_strength = f.S12;
+      p.shear_modulus  = parameters.elastic.G12;
+      if (mode == FailureMode::fibre_tension ||
+          mode == FailureMode::fibre_compression)
+        {
+          const bool tension = mode == FailureMode::fibre_tension;
+          p.normal_strength  = tension ? f.Xt : f.Xc;
+          p.mode_I_energy    = G.of(mode);
+          p.mode_II_energy   = G.of(mode);
+          p.normal_modulus   = parameters.elastic.E1;
+          p.sign             = tension ? 1. : -1.;
+          return p;
+        }
+      p.normal_strength = f.Yt;
+      p.mode_I_energy   = G.matrix_tension;
+      p.mode_II_energy  = mode == FailureMode::matrix_compression ?
+                            G.matrix_compression :
+                            G.shear;
+      p.normal_modulus  = parameters.elastic.E2;
+      return p;
+    }
+
+
+
+    FailureMode
+    HoffmanMaterial::onset_mode(const Vector6 &stress) const
+    {
+      return select_failure_mode(stress);
+    }
+
+
+
+    Eigen::Vector3d
+    HoffmanMaterial::onset_normal(const FailureMode mode,
+                                  const Vector6    &stress) const
+    {
+      const PlyStrengths &f = parameters.strengths;
+      CrackPlaneStrengths strengths;
+      strengths.Yt  = f.Yt;
+      strengths.Zt  = f.Zt;
+      strengths.S12 = f.S12;
+      strengths.S31 = f.S31;
+      strengths.S23 = f.S23;
+      return crack_plane_normal(mode, stress, strengths);
+    }
+
+
+
+    Matrix6
+    HoffmanMaterial::localisation_tangent(const Vector6    &stress,
+                                          const FailureMode mode,
+                                          const double      h) const
+    {
+      const double s_peak =
+        1. + parameters.hardening_modulus * parameters.kappa_peak;
+      return softening_tangent(stress, s_peak, mode, parameters.kappa_peak, h);
     }
   } // namespace material
 } // namespace plyfrac

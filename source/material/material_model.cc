@@ -53,6 +53,11 @@ namespace plyfrac
       for (unsigned int i = 0; i < 3; ++i)
         data[k++] = crack_normal[i];
       data[k++] = band_width;
+      for (unsigned int i = 0; i < 3; ++i)
+        data[k++] = crack_opening[i];
+      data[k++] = crack_normal_strength;
+      data[k++] = crack_shear_strength;
+      data[k++] = crack_sign;
     }
 
 
@@ -76,6 +81,11 @@ namespace plyfrac
       for (unsigned int i = 0; i < 3; ++i)
         crack_normal[i] = data[k++];
       band_width = data[k++];
+      for (unsigned int i = 0; i < 3; ++i)
+        crack_opening[i] = data[k++];
+      crack_normal_strength = data[k++];
+      crack_shear_strength  = data[k++];
+      crack_sign            = data[k++];
     }
 
 
@@ -108,6 +118,69 @@ namespace plyfrac
     MaterialModel::fibre_crack_normal(const MaterialState &state) const
     {
       return material::fibre_crack_normal(state.mode(), state.stress);
+    }
+
+
+
+    MaterialResponse
+    MaterialModel::update_with_onset_normal(const Vector6       &strain,
+                                            const MaterialState &old_state,
+                                            MaterialState       &new_state,
+                                            const double         h,
+                                            const Eigen::Vector3d &) const
+    {
+      return update(strain, old_state, new_state, h);
+    }
+
+
+
+    bool
+    MaterialModel::places_cracks() const
+    {
+      return false;
+    }
+
+
+
+    CrackProperties
+    MaterialModel::crack_properties(const FailureMode) const
+    {
+      return CrackProperties();
+    }
+
+
+
+    FailureMode
+    MaterialModel::onset_mode(const Vector6 &) const
+    {
+      return FailureMode::none;
+    }
+
+
+
+    Eigen::Vector3d
+    MaterialModel::onset_normal(const FailureMode, const Vector6 &) const
+    {
+      return Eigen::Vector3d::UnitY();
+    }
+
+
+
+    Vector6
+    MaterialModel::onset_stress(const Vector6 &,
+                                const MaterialState &old_state) const
+    {
+      return old_state.stress;
+    }
+
+
+
+    Matrix6
+    MaterialModel::localisation_tangent(const Vector6 &,
+                                        const FailureMode,
+                                        const double) const
+    {
+      return elastic_stiffness();
     }
 
 
@@ -145,7 +218,8 @@ namespace plyfrac
                         MaterialState             &new_state,
                         const double               characteristic_length_mm,
                         const double               tolerance_MPa,
-                        const unsigned int         max_iterations)
+                        const unsigned int         max_iterations,
+                        const Eigen::Vector3d     *onset_normal)
     {
       const Matrix6 T = stress_to_global(R);
 
@@ -164,10 +238,17 @@ namespace plyfrac
       for (unsigned int it = 0;; ++it)
         {
           const Vector6 strain_ply = T.transpose() * result.strain;
-          result.ply_response      = model.update(strain_ply,
+          result.ply_response =
+            onset_normal ?
+              model.update_with_onset_normal(strain_ply,
                                              old_state,
                                              new_state,
-                                             characteristic_length_mm);
+                                             characteristic_length_mm,
+                                             *onset_normal) :
+              model.update(strain_ply,
+                           old_state,
+                           new_state,
+                           characteristic_length_mm);
           result.stress            = T * result.ply_response.stress;
           D_global = T * result.ply_response.tangent * T.transpose();
 

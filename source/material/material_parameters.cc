@@ -39,6 +39,26 @@ namespace plyfrac
                           Bool(),
                           "Hoffman: false = perfect plasticity, no "
                           "softening after the peak.");
+        prm.declare_entry(
+          "Softening model",
+          "smeared crack",
+          Selection("smeared crack|seed"),
+          "Hoffman and Rankine: what fails after the onset. 'smeared crack' "
+          "= a crack opens in the crack frame with a mixed-mode bilinear law "
+          "that dissipates the fracture energy per crack area "
+          "(doc/theory/material.md, section 8); 'seed' = the seed's "
+          "softening: homothetic Hoffman plasticity, Rankine scalar damage.");
+        prm.declare_entry("Mixed-mode exponent",
+                          "1.45",
+                          Double(0.),
+                          "Smeared crack: Benzeggagh-Kenane exponent eta of "
+                          "G_c = G_I + (G_II - G_I) B^eta (dimensionless).");
+        prm.declare_entry("Crack penalty factor",
+                          "1e4",
+                          Double(10.),
+                          "Smeared crack: the crack's stiffness before it "
+                          "softens is this factor times E_n / h "
+                          "(dimensionless; it adds the compliance 1/factor).");
         prm.declare_entry("Residual softening factor",
                           "1e-3",
                           Double(1e-12, 1.),
@@ -123,6 +143,12 @@ namespace plyfrac
         m.crack_direction = prm.get("Crack direction") == "acoustic tensor"
                               ? CrackDirectionMethod::acoustic_tensor
                               : CrackDirectionMethod::fibre;
+
+        m.softening_model = prm.get("Softening model");
+        m.smeared_crack.mixed_mode_exponent =
+          prm.get_double("Mixed-mode exponent");
+        m.smeared_crack.penalty_factor = prm.get_double("Crack penalty factor");
+        m.smeared_crack.crack_limit    = prm.get_double("Crack limit");
 
         HoffmanParameters &h = m.hoffman;
         h.elastic            = m.elastic;
@@ -211,15 +237,26 @@ namespace plyfrac
           return std::make_shared<const LinearElasticMaterial>(m.elastic);
         });
         r.add("Hoffman",
-              "anisotropic plasticity with homothetic softening, seed eqs. "
-              "1-5 and 16-17",
-              [](const MaterialParameters &m) {
-                return std::make_shared<const HoffmanMaterial>(m.hoffman);
+              "the anisotropic Hoffman criterion, seed eqs. 1-5, with a "
+              "smeared crack or the seed's homothetic softening",
+              [](const MaterialParameters &m)
+                -> std::shared_ptr<const MaterialModel> {
+                auto hoffman = std::make_shared<const HoffmanMaterial>(m.hoffman);
+                if (m.softening_model == "smeared crack" && m.hoffman.softening)
+                  return std::make_shared<const SmearedCrackMaterial>(
+                    hoffman, m.smeared_crack);
+                return hoffman;
               });
         r.add("Rankine",
-              "maximum principal stress with linear softening",
-              [](const MaterialParameters &m) {
-                return std::make_shared<const RankineMaterial>(m.rankine);
+              "maximum principal stress with a smeared crack or the seed's "
+              "scalar damage",
+              [](const MaterialParameters &m)
+                -> std::shared_ptr<const MaterialModel> {
+                auto rankine = std::make_shared<const RankineMaterial>(m.rankine);
+                if (m.softening_model == "smeared crack")
+                  return std::make_shared<const SmearedCrackMaterial>(
+                    rankine, m.smeared_crack);
+                return rankine;
               });
         return r;
       }();

@@ -155,7 +155,8 @@ namespace plyfrac
                             const material::MaterialState       &old_state,
                             material::MaterialState             &new_state,
                             const double                         h,
-                            const bool                           want_tangent)
+                            const bool                           want_tangent,
+                            const Eigen::Vector3d               *onset_normal)
     {
       PointResponse<dim> result;
       const Vector6      eps = voigt_strain<dim>(strain);
@@ -173,7 +174,10 @@ namespace plyfrac
               prescribed,
               old_state,
               new_state,
-              h);
+              h,
+              1e-9,
+              30,
+              onset_normal);
           result.material = mixed.ply_response;
           if (!mixed.converged && result.material.converged)
             {
@@ -186,13 +190,48 @@ namespace plyfrac
         }
       else
         {
+          const Vector6 eps_ply = frame.T.transpose() * eps;
           result.material =
-            model.update(frame.T.transpose() * eps, old_state, new_state, h);
+            onset_normal ?
+              model.update_with_onset_normal(
+                eps_ply, old_state, new_state, h, *onset_normal) :
+              model.update(eps_ply, old_state, new_state, h);
           sigma    = frame.T * result.material.stress;
           D_global = frame.T * result.material.tangent * frame.T.transpose();
         }
 
-      if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
+      const bool onset =
+        old_state.failure_mode == 0 && new_state.failure_mode != 0;
+      if (model.places_cracks() && onset && !onset_normal &&
+          crack_method == material::CrackDirectionMethod::acoustic_tensor)
+        {
+          // The normal of the localisation analysis at the onset stress,
+          // then the update again with the crack along it.
+          const Matrix6 D = model.localisation_tangent(
+            model.onset_stress(frame.T.transpose() * eps, old_state),
+            new_state.mode(),
+            h);
+          Eigen::Vector3d n;
+          if (dim == 3)
+            n = model.acoustic_crack_normal(D);
+          else
+            n = frame.R.transpose() *
+                material::acoustic_normal_2d(frame.T * D * frame.T.transpose(),
+                                             Eigen::Vector3d::UnitX(),
+                                             Eigen::Vector3d::UnitY())
+                  .normal;
+          return evaluate_material_point<dim>(model,
+                                              crack_method,
+                                              frame,
+                                              assumption,
+                                              strain,
+                                              old_state,
+                                              new_state,
+                                              h,
+                                              want_tangent,
+                                              &n);
+        }
+      if (!model.places_cracks() && onset &&
           (new_state.crack_normal.squaredNorm() == 0. ||
            crack_method == material::CrackDirectionMethod::acoustic_tensor))
         new_state.crack_normal = onset_crack_normal(model,
@@ -232,7 +271,8 @@ namespace plyfrac
                                const material::MaterialState &,
                                material::MaterialState &,
                                const double,
-                               const bool);
+                               const bool,
+                               const Eigen::Vector3d *);
     template PointResponse<3>
     evaluate_material_point<3>(const material::MaterialModel &,
                                const material::CrackDirectionMethod,
@@ -242,6 +282,7 @@ namespace plyfrac
                                const material::MaterialState &,
                                material::MaterialState &,
                                const double,
-                               const bool);
+                               const bool,
+                               const Eigen::Vector3d *);
   } // namespace material
 } // namespace plyfrac

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -189,6 +190,37 @@ namespace plyfrac
     RankineMaterial::failure_modes() const
     {
       return {FailureMode::principal_stress};
+    }
+    CrackProperties
+    RankineMaterial::crack_properties(const FailureMode) const
+    {
+      const OrthotropicElasticConstants &e = parameters.elastic;
+      CrackProperties                    p;
+      p.normal_strength = parameters.tensile_strength;
+      p.shear_strength  = parameters.tensile_strength;
+      p.mode_I_energy   = parameters.fracture_energy;
+      p.mode_II_energy  = parameters.fracture_energy;
+      p.normal_modulus  = std::min({e.E1, e.E2, e.E3});
+      p.shear_modulus   = std::min({e.G12, e.G13, e.G23});
+      return p;
+    }
+
+
+
+    FailureMode
+    RankineMaterial::onset_mode(const Vector6 &) const
+    {
+      return FailureMode::principal_stress;
+    }
+
+
+
+    Eigen::Vector3d
+    RankineMaterial::onset_normal(const FailureMode, const Vector6 &stress) const
+    {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(
+        to_tensor(stress));
+      return eig.eigenvectors().col(2);
     }
   } // namespace material
 } // namespace plyfrac

@@ -280,11 +280,16 @@ namespace plyfrac
             const double h =
               std::pow(cell->measure(), 1. / dim) / parameters.degree;
             cell_size[cell->active_cell_index()] = h;
-            const unsigned int material          = ply_of(cell).material;
+            // The widest band the cell can give a crack: its extent along
+            // the worst normal, the diameter (shared by the degree's
+            // points), the quantity the band width of point_stress()
+            // never exceeds.
+            const double widest = cell->diameter() / parameters.degree;
+            const unsigned int material = ply_of(cell).material;
             if (inelastic[material])
               for (const unsigned int mode : failure_modes(material))
                 if (models[material]->cell_too_large(
-                      h, static_cast<material::FailureMode>(mode)))
+                      widest, static_cast<material::FailureMode>(mode)))
                   too_large[material * 8 + mode] = true;
           }
       warnings.clear();
@@ -298,10 +303,11 @@ namespace plyfrac
                 "Warning: cells of material '" + parameters.materials[m].name +
                 "' are larger than " +
                 std::to_string(models[m]->max_characteristic_length(f)) +
-                " mm, the largest crack band that " +
+                " mm (cell diameter / degree), the widest crack band that " +
                 material::failure_mode_name(f) +
-                " softening can regularise (2 E Gf / f^2): it snaps back at "
-                "the material point; refine the mesh there");
+                " softening can regularise (the smaller of 2 E G_I / N^2 and "
+                "2 G G_II / S^2 of the crack): it snaps back at the material "
+                "point; refine the mesh there");
           }
     }
 
@@ -663,7 +669,7 @@ namespace plyfrac
         }
       const material::MaterialState &old_state =
         history.committed_state(cell_index, q);
-      const auto evaluate = [&](const double h) {
+      const auto evaluate = [&](const double h, const Eigen::Vector3d *n) {
         return material::evaluate_material_point<dim>(
           *models[material_index],
           parameters.materials[material_index].crack_direction,
@@ -673,16 +679,24 @@ namespace plyfrac
           old_state,
           new_state,
           h,
-          tangent != nullptr);
+          tangent != nullptr,
+          n);
       };
-      // The band width of the last iterate, if softening began there: kept
-      // for the following iterates of the step so that h does not depend
-      // on the strain and D_ct stays the exact derivative.
-      const double frozen = history.trial_state(cell_index, q).band_width;
-      const double h      = old_state.band_width > 0. ? old_state.band_width
-                            : frozen > 0.             ? frozen
-                                                      : cell_size[cell_index];
-      material::PointResponse<dim> r = evaluate(h);
+      // The band width (and crack normal) of the last iterate, if softening
+      // began there: kept for the following iterates of the step so that h
+      // and n do not depend on the strain and D_ct stays the exact
+      // derivative.
+      const material::MaterialState &trial = history.trial_state(cell_index, q);
+      const double                   frozen = trial.band_width;
+      const bool frozen_normal = old_state.failure_mode == 0 && frozen > 0. &&
+                                 trial.failure_mode != 0 &&
+                                 models[material_index]->places_cracks();
+      const Eigen::Vector3d frozen_n = trial.crack_normal;
+      const double          h = old_state.band_width > 0. ? old_state.band_width
+                                : frozen > 0.             ? frozen
+                                                          : cell_size[cell_index];
+      material::PointResponse<dim> r =
+        evaluate(h, frozen_normal ? &frozen_n : nullptr);
       if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
           frozen > 0.)
         new_state.band_width = frozen;
@@ -691,9 +705,9 @@ namespace plyfrac
           // Onset of softening: the band is as wide as the cell along the
           // crack normal (in 2-D its in-plane part; a normal out of the
           // plane keeps measure^(1/dim)).
-          const Eigen::Vector3d n =
-            point_rotation[k].R * new_state.crack_normal;
-          Tensor<1, dim> n_model;
+          const Eigen::Vector3d n_ply = new_state.crack_normal;
+          const Eigen::Vector3d n     = point_rotation[k].R * n_ply;
+          Tensor<1, dim>        n_model;
           for (unsigned int d = 0; d < dim; ++d)
             n_model[d] = n[d];
           double width = h;
@@ -710,7 +724,9 @@ namespace plyfrac
               width = (hi - lo) / parameters.degree;
             }
           if (std::abs(width - h) > 1e-12 * h)
-            r = evaluate(width);
+            r = evaluate(width,
+                         models[material_index]->places_cracks() ? &n_ply :
+                                                                   nullptr);
           new_state.band_width = width;
         }
       stress = r.stress;

@@ -18,6 +18,34 @@ namespace plyfrac
     Eigen::Vector3d
     fibre_crack_normal(const FailureMode mode, const Vector6 &stress_ply);
 
+    /// Strengths (MPa) that weigh the tractions on a candidate crack plane.
+    struct CrackPlaneStrengths
+    {
+      /// Normal strengths of planes with normal e2 and e3.
+      double Yt = 66.5, Zt = 66.5;
+      /// Longitudinal shear strengths of planes with normal e2 and e3.
+      double S12 = 133.7, S31 = 133.7;
+      /// Transverse shear strength (2-3).
+      double S23 = 133.7;
+    };
+
+    /**
+     * Failure-plane crack normal (doc/theory/material.md, section 7(a)),
+     * ply frame: e1 (crack across the fibres) for the fibre modes; otherwise
+     * the plane contains the fibres and its normal n = (0, cos t, sin t)
+     * maximises the traction measure
+     *   F(t) = (<t_n>/Y(t))^2 + (t_L/S_L(t))^2 + (t_T/S23)^2
+     * of the stress @p stress_ply (MPa): t_n the normal traction, t_L the
+     * longitudinal and t_T the transverse shear traction, Y(t) = Yt c^2 +
+     * Zt s^2, S_L(t) = S12 c^2 + S31 s^2 (the action plane of Puck or LaRC
+     * without friction). A through-thickness tilt is chosen only when it
+     * raises F: among equal maxima, the in-plane normal e2 wins. Unit vector.
+     */
+    Eigen::Vector3d
+    crack_plane_normal(const FailureMode          mode,
+                       const Vector6             &stress_ply,
+                       const CrackPlaneStrengths &strengths);
+
     /**
      * Acoustic tensor A_jk(n, m) = n_i D_ijkl m_l (MPa) of a Voigt tangent
      * @p D (engineering shear, so D_ijkl = D(voigt(ij), voigt(kl))).

@@ -217,6 +217,30 @@ namespace plyfrac
       std::string
       name() const override;
 
+      /**
+       * The crack of a mode (doc/theory/material.md, section 8): a fibre
+       * crack (normal e1) has strength Xt (opens) or Xc (crushes), shear
+       * strength S12 and the fibre energy for both parts; a matrix crack has
+       * Yt, S12, G_Ic = Matrix tension and G_IIc = Shear (matrix
+       * compression: its own energy as G_IIc).
+       */
+      CrackProperties
+      crack_properties(const FailureMode mode) const override;
+
+      /// select_failure_mode().
+      FailureMode
+      onset_mode(const Vector6 &stress) const override;
+
+      /// material::crack_plane_normal with the ply strengths.
+      Eigen::Vector3d
+      onset_normal(const FailureMode mode, const Vector6 &stress) const override;
+
+      /// The homothetic softening tangent at the onset stress.
+      Matrix6
+      localisation_tangent(const Vector6    &stress,
+                           const FailureMode mode,
+                           const double      h) const override;
+
       /// The five ply modes (fibre tension .. shear).
       std::vector<FailureMode>
       failure_modes() const override;

@@ -73,10 +73,23 @@ namespace plyfrac
        * The material models take h as an argument and never change it.
        */
       double band_width = 0.;
+      /**
+       * Smeared crack: opening vector w of the crack (mm), ply frame; the
+       * crack strain is sym(n (x) w) / h (doc/theory/material.md, section 8).
+       */
+      Eigen::Vector3d crack_opening = Eigen::Vector3d::Zero();
+      /**
+       * Smeared crack: normal and shear strengths N*, S* (MPa) of the crack,
+       * fixed at the onset so that the onset traction lies on its criterion.
+       */
+      double crack_normal_strength = 0.;
+      double crack_shear_strength  = 0.;
+      /// Smeared crack: +1 if the crack opens in tension, -1 if it crushes.
+      double crack_sign = 1.;
 
       /// Number of doubles written by pack().
       static constexpr unsigned int n_doubles =
-        6 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 3 + 1;
+        6 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 3 + 1 + 3 + 1 + 1 + 1;
 
       /// Write the state into data[0 .. n_doubles).
       void
@@ -92,6 +105,30 @@ namespace plyfrac
       {
         return static_cast<FailureMode>(failure_mode);
       }
+    };
+
+    /**
+     * What a crack of one failure mode is made of (doc/theory/material.md,
+     * section 8): the strengths and energies of its normal (mode I) and
+     * sliding (mode II) parts, the moduli that bound the band width, and
+     * whether it opens (+1) or crushes (-1) along its normal.
+     */
+    struct CrackProperties
+    {
+      /// Normal strength N (MPa).
+      double normal_strength = 0.;
+      /// Shear strength S (MPa).
+      double shear_strength = 0.;
+      /// Mode I fracture energy G_I (N/mm).
+      double mode_I_energy = 0.;
+      /// Mode II fracture energy G_II (N/mm).
+      double mode_II_energy = 0.;
+      /// Uniaxial modulus across the crack (MPa).
+      double normal_modulus = 0.;
+      /// Shear modulus of sliding on the crack (MPa).
+      double shear_modulus = 0.;
+      /// +1: the crack opens in tension; -1: it crushes in compression.
+      double sign = 1.;
     };
 
     /**
@@ -139,6 +176,66 @@ namespace plyfrac
              const MaterialState &old_state,
              MaterialState       &new_state,
              const double         characteristic_length_mm) const = 0;
+
+      /**
+       * update() with the crack normal of a softening onset imposed
+       * (@p onset_normal, ply frame, unit): models that open a crack in the
+       * step use it instead of their own rule (the mesh layer's acoustic
+       * tensor rule, or a normal frozen over a step's iterates). The default
+       * ignores it.
+       */
+      virtual MaterialResponse
+      update_with_onset_normal(const Vector6         &total_strain_ply,
+                               const MaterialState   &old_state,
+                               MaterialState         &new_state,
+                               const double           characteristic_length_mm,
+                               const Eigen::Vector3d &onset_normal) const;
+
+      /**
+       * True if the model fixes the crack normal itself at the onset of
+       * softening (the smeared crack); the mesh layer then leaves
+       * MaterialState::crack_normal alone.
+       */
+      virtual bool
+      places_cracks() const;
+
+      /**
+       * The crack a failure in @p mode opens (criterion models: Hoffman,
+       * Rankine); zero strengths for models that do not crack.
+       */
+      virtual CrackProperties
+      crack_properties(const FailureMode mode) const;
+
+      /// Failure mode of an onset stress (MPa); none unless overridden.
+      virtual FailureMode
+      onset_mode(const Vector6 &stress) const;
+
+      /**
+       * Crack normal (ply frame, unit) of an onset stress (MPa) in @p mode
+       * by the model's own rule: the fibre rule of material::crack_plane_normal
+       * for ply criteria, the major principal direction for Rankine.
+       */
+      virtual Eigen::Vector3d
+      onset_normal(const FailureMode mode, const Vector6 &stress) const;
+
+      /**
+       * The tangent (MPa) whose acoustic tensor gives the localisation
+       * direction at an onset stress (the softening tangent of the
+       * criterion); the elastic stiffness unless overridden.
+       */
+      virtual Matrix6
+      localisation_tangent(const Vector6    &stress,
+                           const FailureMode mode,
+                           const double      h) const;
+
+      /**
+       * The stress (MPa, ply frame) at which a step from @p old_state to
+       * @p total_strain_ply meets the failure surface; the old stress unless
+       * overridden.
+       */
+      virtual Vector6
+      onset_stress(const Vector6       &total_strain_ply,
+                   const MaterialState &old_state) const;
 
       /// Elastic stiffness C (MPa), ply frame.
       virtual Matrix6
@@ -246,7 +343,8 @@ namespace plyfrac
                         MaterialState             &new_state,
                         const double               characteristic_length_mm,
                         const double               tolerance_MPa  = 1e-9,
-                        const unsigned int         max_iterations = 30);
+                        const unsigned int         max_iterations = 30,
+                        const Eigen::Vector3d     *onset_normal   = nullptr);
   } // namespace material
 } // namespace plyfrac
 

@@ -5,6 +5,7 @@
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/hoffman_material.h>
 #include <plyfrac/material/rankine_material.h>
+#include <plyfrac/material/smeared_crack.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -46,6 +47,10 @@ namespace plyfrac
       HoffmanParameters hoffman;
       /// Rankine strength and fracture energy (MPa, N/mm).
       RankineParameters    rankine;
+      /// "smeared crack" (default) or "seed" (doc/theory/material.md, 8).
+      std::string softening_model = "smeared crack";
+      /// Parameters of the smeared crack.
+      SmearedCrackParameters smeared_crack;
       CrackDirectionMethod crack_direction = CrackDirectionMethod::fibre;
 
       /// The material point model these parameters describe (throws

@@ -63,7 +63,12 @@ namespace plyfrac
      * sigma_zz = sigma_yz = sigma_zx = 0 (material::solve_mixed_control,
      * condensed tangent). At the onset of softening the crack normal is
      * fixed by @p crack_method (ply frame, stored in new_state). @p h is the
-     * crack-band width (mm).
+     * crack-band width (mm). A model that places its own cracks
+     * (MaterialModel::places_cracks) takes @p onset_normal_ply (ply frame)
+     * as the normal of a crack opening in this step if given; otherwise the
+     * fibre method leaves the normal to the model and the acoustic-tensor
+     * method computes it from the model's localisation tangent at the onset
+     * stress and repeats the update with it.
      */
     template <int dim>
     PointResponse<dim>
@@ -75,7 +80,8 @@ namespace plyfrac
                             const material::MaterialState         &old_state,
                             material::MaterialState               &new_state,
                             const double                           h,
-                            const bool want_tangent);
+                            const bool                             want_tangent,
+                            const Eigen::Vector3d *onset_normal_ply = nullptr);
   } // namespace material
 } // namespace plyfrac
 

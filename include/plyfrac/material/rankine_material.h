@@ -72,6 +72,18 @@ namespace plyfrac
       std::string
       name() const override;
 
+      /// A crack of strength f_t in both parts and energy G_f in both modes.
+      CrackProperties
+      crack_properties(const FailureMode mode) const override;
+
+      /// principal_stress.
+      FailureMode
+      onset_mode(const Vector6 &stress) const override;
+
+      /// The major principal direction of @p stress.
+      Eigen::Vector3d
+      onset_normal(const FailureMode mode, const Vector6 &stress) const override;
+
       /// principal_stress.
       std::vector<FailureMode>
       failure_modes() const override;
