@@ -392,10 +392,34 @@ namespace plyfrac
           // Onset within this step: the crack is fixed at the stress where
           // the elastic path from the old state meets the failure surface.
           const Vector6 e_old = C.ldlt().solve(old_state.stress);
-          const double  a     = onset_fraction(e_old, strain);
-          MaterialState onset = old_state;
-          open_crack(onset, C * (e_old + a * (strain - e_old)), normal);
-          return solve_crack(strain, onset, new_state, h);
+          const auto    onset_update = [&](const Vector6         &e,
+                                        const Eigen::Vector3d *n,
+                                        MaterialState         &state) {
+            const double  a     = onset_fraction(e_old, e);
+            MaterialState onset = old_state;
+            open_crack(onset, C * (e_old + a * (e - e_old)), n);
+            return solve_crack(e, onset, state, h);
+          };
+          MaterialResponse r = onset_update(strain, normal, new_state);
+          if (!r.converged)
+            return r;
+          // The onset point, and with it the crack's strengths, moves with
+          // the strain: the tangent of this one step is the central
+          // difference of the whole onset update (same normal).
+          const Eigen::Vector3d n     = new_state.crack_normal;
+          const double          delta = 1e-8;
+          for (unsigned int j = 0; j < 6; ++j)
+            {
+              Vector6 e_plus = strain, e_minus = strain;
+              e_plus[j] += delta;
+              e_minus[j] -= delta;
+              MaterialState          scratch;
+              const MaterialResponse plus  = onset_update(e_plus, &n, scratch);
+              const MaterialResponse minus = onset_update(e_minus, &n, scratch);
+              if (plus.converged && minus.converged)
+                r.tangent.col(j) = (plus.stress - minus.stress) / (2. * delta);
+            }
+          return r;
         }
       return solve_crack(strain, old_state, new_state, h);
     }

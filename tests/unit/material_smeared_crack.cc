@@ -343,10 +343,9 @@ main()
     e[1]            = 66.5 / E2 * 1.001;
     e[3]            = 0.2 * 133.7 / 6184.;
     MaterialState fresh;
-    // The onset step fixes the crack's normal and strengths at the onset
-    // stress and does not differentiate them: reported, not checked.
-    std::printf("  onset step: FD error %.1e (normal and strengths frozen)\n",
-                tangent_error(mo, fresh, e, h));
+    // The onset step: a central difference of the whole onset update.
+    check("onset step: FD error < 1e-5",
+          tangent_error(mo, fresh, e, h) < 1e-5);
     MaterialState s1;
     mo.update(e, fresh, s1, h);
     Vector6 e2 = e;
