@@ -169,7 +169,9 @@ namespace plyfrac_tests
       return run.model_3d;
   }
   /**
-   * The bend of prm/bend_120.prm (T300/1034-C, Hoffman with softening,
+   * The bend of prm/bend_120.prm (T300/1034-C, Hoffman with the seed's
+   * homothetic softening, Softening model = seed: these tests pin the seed
+   * model; the smeared crack is tested in application/crack_bands,
    * inner radius 10 mm, 120 degrees, plane strain, width 10 mm, the whole
    * bend DE with the bilinear interlaminar law, base clamped, a patch
    * load of -1 N per unit t on the top end face, Q2 DG cells, one per
@@ -192,7 +194,7 @@ namespace plyfrac_tests
            std::to_string(arc_cells) +
            "\n  end\nend\n"
            "subsection Materials\n  subsection T300-1034C\n"
-           "    set Model = Hoffman\n  end\nend\n"
+           "    set Model = Hoffman\n    set Softening model = seed\n  end\nend\n"
            "subsection Finite elements\n  set Degree = 2\nend\n"
            "subsection Discrete elements\n  set Region = all\n"
            "  subsection Interlaminar\n    set Law = bilinear\n  end\nend\n"

@@ -100,6 +100,73 @@ namespace plyfrac
 
 
 
+    Eigen::Vector3d
+    crack_plane_normal_in_plane(const FailureMode          mode,
+                                const Vector6             &stress_ply,
+                                const CrackPlaneStrengths &strengths,
+                                const Eigen::Vector3d     &u,
+                                const Eigen::Vector3d     &v)
+    {
+      const Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d fibre_in_plane =
+        e1.dot(u) * u + e1.dot(v) * v; // the fibres' part in the plane
+      const bool fibre_mode = mode == FailureMode::fibre_tension ||
+                              mode == FailureMode::fibre_compression;
+      if (fibre_in_plane.norm() > 0.5)
+        {
+          if (fibre_mode)
+            return fibre_in_plane.normalized();
+          // Across the fibres, in the plane.
+          const Eigen::Vector3d w = u.cross(v);
+          return w.cross(fibre_in_plane).normalized();
+        }
+      // Fibres across the plane: every in-plane normal contains them;
+      // the one of the largest traction measure.
+      Eigen::Matrix3d sigma;
+      sigma << stress_ply[0], stress_ply[3], stress_ply[5], stress_ply[3],
+        stress_ply[1], stress_ply[4], stress_ply[5], stress_ply[4],
+        stress_ply[2];
+      const auto measure = [&](const double t) {
+        const Eigen::Vector3d n  = std::cos(t) * u + std::sin(t) * v;
+        const Eigen::Vector3d tr = sigma * n;
+        const double          tn = tr.dot(n);
+        const Eigen::Vector3d ts = tr - tn * n;
+        const double          tL = ts.dot(e1);
+        const double          tT = (ts - tL * e1).norm();
+        const double c2 = n[1] * n[1], s2 = n[2] * n[2], w = c2 + s2;
+        const double Y  = (strengths.Yt * c2 + strengths.Zt * s2) / w;
+        const double SL = (strengths.S12 * c2 + strengths.S31 * s2) / w;
+        const double a  = std::max(tn, 0.) / Y;
+        return a * a + tL * tL / (SL * SL) +
+               tT * tT / (strengths.S23 * strengths.S23);
+      };
+      const double step   = M_PI / 180.;
+      double       best_t = 0., best_f = -1.;
+      for (int k = 0; k < 180; ++k)
+        {
+          const double f = measure(k * step);
+          if (f > best_f * (1. + 1e-9))
+            {
+              best_f = f;
+              best_t = k * step;
+            }
+        }
+      double       a = best_t - step, b = best_t + step;
+      const double g = 0.5 * (std::sqrt(5.) - 1.);
+      for (unsigned int i = 0; i < 60; ++i)
+        {
+          const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+          if (measure(x1) > measure(x2))
+            b = x2;
+          else
+            a = x1;
+        }
+      const double t = 0.5 * (a + b);
+      return std::cos(t) * u + std::sin(t) * v;
+    }
+
+
+
     Eigen::Matrix3d
     acoustic_tensor(const Matrix6         &D,
                     const Eigen::Vector3d &n,

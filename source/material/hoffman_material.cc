@@ -822,6 +822,24 @@ namespace plyfrac
 
 
 
+    Eigen::Vector3d
+    HoffmanMaterial::onset_normal_in_plane(const FailureMode      mode,
+                                           const Vector6         &stress,
+                                           const Eigen::Vector3d &u,
+                                           const Eigen::Vector3d &v) const
+    {
+      const PlyStrengths &f = parameters.strengths;
+      CrackPlaneStrengths strengths;
+      strengths.Yt  = f.Yt;
+      strengths.Zt  = f.Zt;
+      strengths.S12 = f.S12;
+      strengths.S31 = f.S31;
+      strengths.S23 = f.S23;
+      return crack_plane_normal_in_plane(mode, stress, strengths, u, v);
+    }
+
+
+
     Matrix6
     HoffmanMaterial::localisation_tangent(const Vector6    &stress,
                                           const FailureMode mode,

@@ -166,6 +166,19 @@ namespace plyfrac
 
 
 
+    Eigen::Vector3d
+    MaterialModel::onset_normal_in_plane(const FailureMode      mode,
+                                         const Vector6         &stress,
+                                         const Eigen::Vector3d &u,
+                                         const Eigen::Vector3d &v) const
+    {
+      const Eigen::Vector3d n = onset_normal(mode, stress);
+      const Eigen::Vector3d p = n.dot(u) * u + n.dot(v) * v;
+      return p.norm() > 1e-12 ? Eigen::Vector3d(p.normalized()) : u;
+    }
+
+
+
     Vector6
     MaterialModel::onset_stress(const Vector6 &,
                                 const MaterialState &old_state) const

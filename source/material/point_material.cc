@@ -231,6 +231,26 @@ namespace plyfrac
                                               want_tangent,
                                               &n);
         }
+      if (model.places_cracks() && onset && !onset_normal && dim == 2)
+        {
+          // 2-D: the crack's normal must lie in the model plane; the
+          // criterion's rule restricted to it, then the update again.
+          const Eigen::Vector3d n = model.onset_normal_in_plane(
+            new_state.mode(),
+            model.onset_stress(frame.T.transpose() * eps, old_state),
+            frame.R.transpose() * Eigen::Vector3d::UnitX(),
+            frame.R.transpose() * Eigen::Vector3d::UnitY());
+          return evaluate_material_point<dim>(model,
+                                              crack_method,
+                                              frame,
+                                              assumption,
+                                              strain,
+                                              old_state,
+                                              new_state,
+                                              h,
+                                              want_tangent,
+                                              &n);
+        }
       if (!model.places_cracks() && onset &&
           (new_state.crack_normal.squaredNorm() == 0. ||
            crack_method == material::CrackDirectionMethod::acoustic_tensor))

@@ -212,6 +212,17 @@ namespace plyfrac
 
 
 
+    Eigen::Vector3d
+    SmearedCrackMaterial::onset_normal_in_plane(const FailureMode      mode,
+                                                const Vector6         &stress,
+                                                const Eigen::Vector3d &u,
+                                                const Eigen::Vector3d &v) const
+    {
+      return criterion->onset_normal_in_plane(mode, stress, u, v);
+    }
+
+
+
     Matrix6
     SmearedCrackMaterial::localisation_tangent(const Vector6    &stress,
                                                const FailureMode mode,
@@ -449,12 +460,25 @@ namespace plyfrac
         law_response = law.evaluate(w, base.damage);
         return Eigen::Vector3d(t_e - A * w / h - law_response.traction);
       };
-      Eigen::Vector3d  w = base.crack_opening;
-      CrackLawResponse lr;
-      Eigen::Vector3d  R         = residual(w, lr);
-      bool             converged = R.norm() <= parameters.tolerance * scale;
-      unsigned int     it        = 0;
-      for (; !converged && it < parameters.max_iterations; ++it)
+      // Starts: the old opening, then (a snap-back at the point can hide
+      // the solution from it) the opening of a fully cracked point.
+      Eigen::Vector3d full = h * A.fullPivLu().solve(t_e);
+      if (base.crack_sign * full.dot(n) < 0.)
+        full = (A / h + law.evaluate(Eigen::Vector3d::Zero(), 1.).stiffness)
+                 .fullPivLu()
+                 .solve(t_e);
+      const Eigen::Vector3d starts[2] = {base.crack_opening, full};
+      Eigen::Vector3d       w;
+      CrackLawResponse      lr;
+      Eigen::Vector3d       R;
+      bool                  converged = false;
+      unsigned int          it        = 0;
+      for (unsigned int start = 0; start < 2 && !converged; ++start)
+      {
+      w         = starts[start];
+      R         = residual(w, lr);
+      converged = R.norm() <= parameters.tolerance * scale;
+      for (unsigned int k = 0; !converged && k < parameters.max_iterations; ++k, ++it)
         {
           const Eigen::Matrix3d J = A / h + lr.stiffness;
           const Eigen::Vector3d dw = J.fullPivLu().solve(R);
@@ -471,6 +495,7 @@ namespace plyfrac
           lr        = trial_response;
           converged = R.norm() <= parameters.tolerance * scale;
         }
+      }
       result.iterations = it;
       if (!converged || !std::isfinite(R.norm()))
         {

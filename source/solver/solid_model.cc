@@ -721,7 +721,12 @@ namespace plyfrac
                   lo             = std::min(lo, x);
                   hi             = std::max(hi, x);
                 }
-              width = (hi - lo) / parameters.degree;
+              // The seed's band is the cell's share of one point row
+              // (extent / degree); a smeared crack opens in every point of
+              // the cell it crosses, so its band is the whole extent.
+              width = (hi - lo) / (models[material_index]->places_cracks() ?
+                                     1. :
+                                     parameters.degree);
             }
           if (std::abs(width - h) > 1e-12 * h)
             r = evaluate(width,

@@ -216,7 +216,7 @@ namespace
       "  set Width = 1\n  subsection Laminate\n    set Length = 1\n"
       "    set Cells along length = 4\n  end\nend\n"
       "subsection Materials\n  subsection T300-1034C\n"
-      "    set Model = Hoffman\n  end\nend\n"
+      "    set Model = Hoffman\n    set Softening model = seed\n  end\nend\n"
       "subsection Finite elements\n  set Degree = 1\nend\n"
       "subsection Discrete elements\n  set Region = box\n"
       "  set Box min = 0, 0\n  set Box max = 0.3, 1\nend\n"

@@ -33,7 +33,7 @@ main(int argc, char **argv)
   const std::string                        text =
     small_dcb_text(0.45, 45) +
     "subsection Materials\n  subsection IM7-8552\n"
-    "    set Model = Hoffman\n  end\nend\n"
+    "    set Model = Hoffman\n    set Softening model = seed\n  end\nend\n"
     "subsection Solver\n  subsection Refinement\n"
     "    set Failure index threshold = 0.1\n    set Interval = 2\n"
     "    set Levels = 1\n  end\nend\n";

@@ -50,12 +50,12 @@ namespace
       << "  subsection Laminate\n    set Length = " << L
       << "\n    set Cells along length = 8\n  end\nend\n"
       << "subsection Materials\n  set Names = Weak, Strong\n"
-      << "  subsection Weak\n    set Model = Hoffman\n    set nu12 = 0\n"
+      << "  subsection Weak\n    set Model = Hoffman\n    set Softening model = seed\n    set nu12 = 0\n"
       << "    set Softening = false\n"
       << "    subsection Strengths\n      set Yt = " << Yt_weak
       << "\n      set Zt = " << Yt_weak
       << "\n      set Xc = " << 1730. + Yt_weak << "\n    end\n  end\n"
-      << "  subsection Strong\n    set Model = Hoffman\n    set nu12 = 0\n"
+      << "  subsection Strong\n    set Model = Hoffman\n    set Softening model = seed\n    set nu12 = 0\n"
       << "    set Softening = false\n  end\nend\n"
       << "subsection Finite elements\n  set Degree = 1\nend\n"
       << "subsection Boundary conditions\n"

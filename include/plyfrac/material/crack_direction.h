@@ -47,6 +47,21 @@ namespace plyfrac
                        const CrackPlaneStrengths &strengths);
 
     /**
+     * The same rule with the normal restricted to the plane spanned by the
+     * orthonormal ply-frame vectors @p u, @p v (a 2-D model's plane): a
+     * fibre crack's normal is the fibre direction's part in the plane; a
+     * matrix crack's normal is the in-plane direction across the fibres
+     * when the fibres lie in the plane, otherwise (fibres across the plane)
+     * the in-plane direction that maximises F.
+     */
+    Eigen::Vector3d
+    crack_plane_normal_in_plane(const FailureMode          mode,
+                                const Vector6             &stress_ply,
+                                const CrackPlaneStrengths &strengths,
+                                const Eigen::Vector3d     &u,
+                                const Eigen::Vector3d     &v);
+
+    /**
      * Acoustic tensor A_jk(n, m) = n_i D_ijkl m_l (MPa) of a Voigt tangent
      * @p D (engineering shear, so D_ijkl = D(voigt(ij), voigt(kl))).
      */

@@ -235,6 +235,12 @@ namespace plyfrac
       Eigen::Vector3d
       onset_normal(const FailureMode mode, const Vector6 &stress) const override;
 
+      Eigen::Vector3d
+      onset_normal_in_plane(const FailureMode      mode,
+                            const Vector6         &stress,
+                            const Eigen::Vector3d &u,
+                            const Eigen::Vector3d &v) const override;
+
       /// The homothetic softening tangent at the onset stress.
       Matrix6
       localisation_tangent(const Vector6    &stress,

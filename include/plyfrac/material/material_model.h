@@ -219,6 +219,17 @@ namespace plyfrac
       onset_normal(const FailureMode mode, const Vector6 &stress) const;
 
       /**
+       * onset_normal() restricted to the plane spanned by the orthonormal
+       * ply-frame vectors @p u, @p v (a 2-D model's plane); the in-plane
+       * part of onset_normal() unless overridden.
+       */
+      virtual Eigen::Vector3d
+      onset_normal_in_plane(const FailureMode      mode,
+                            const Vector6         &stress,
+                            const Eigen::Vector3d &u,
+                            const Eigen::Vector3d &v) const;
+
+      /**
        * The tangent (MPa) whose acoustic tensor gives the localisation
        * direction at an onset stress (the softening tangent of the
        * criterion); the elastic stiffness unless overridden.
