@@ -56,7 +56,7 @@ namespace plyfrac
         return Eigen::Vector3d::UnitX();
       const double s22 = stress_ply[1], s33 = stress_ply[2],
                    s12 = stress_ply[3], s23 = stress_ply[4],
-                   s31 = stress_ply[5];
+                   s31   = stress_ply[5];
       const auto measure = [&](const double t) {
         const double c = std::cos(t), s = std::sin(t);
         const double normal = s22 * c * c + s33 * s * s + 2. * s23 * c * s;
@@ -81,6 +81,12 @@ namespace plyfrac
               best_t = k * step;
             }
         }
+      // The in-plane normal e2 unless a plane tilted through the thickness
+      // is clearly more critical (F, a stress squared, 1/0.9 times larger):
+      // small through-thickness tractions do not turn a crack that the
+      // in-plane stresses open.
+      if (measure(0.) >= 0.9 * best_f)
+        best_t = 0.;
       if (best_t != 0.)
         {
           double       a = best_t - step, b = best_t + step;
@@ -133,10 +139,10 @@ namespace plyfrac
         const Eigen::Vector3d ts = tr - tn * n;
         const double          tL = ts.dot(e1);
         const double          tT = (ts - tL * e1).norm();
-        const double c2 = n[1] * n[1], s2 = n[2] * n[2], w = c2 + s2;
-        const double Y  = (strengths.Yt * c2 + strengths.Zt * s2) / w;
-        const double SL = (strengths.S12 * c2 + strengths.S31 * s2) / w;
-        const double a  = std::max(tn, 0.) / Y;
+        const double          c2 = n[1] * n[1], s2 = n[2] * n[2], w = c2 + s2;
+        const double          Y = (strengths.Yt * c2 + strengths.Zt * s2) / w;
+        const double SL         = (strengths.S12 * c2 + strengths.S31 * s2) / w;
+        const double a          = std::max(tn, 0.) / Y;
         return a * a + tL * tL / (SL * SL) +
                tT * tT / (strengths.S23 * strengths.S23);
       };

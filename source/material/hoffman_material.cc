@@ -768,6 +768,25 @@ namespace plyfrac
               FailureMode::matrix_compression,
               FailureMode::shear};
     }
+    namespace
+    {
+      /// The strengths that weigh the tractions of a candidate crack plane.
+      CrackPlaneStrengths
+      plane_strengths(const HoffmanParameters &parameters)
+      {
+        const PlyStrengths &f = parameters.strengths;
+        CrackPlaneStrengths strengths;
+        strengths.Yt  = f.Yt;
+        strengths.Zt  = f.Zt;
+        strengths.S12 = f.S12;
+        strengths.S31 = f.S31;
+        strengths.S23 = f.S23;
+        return strengths;
+      }
+    } // namespace
+
+
+
     CrackProperties
     HoffmanMaterial::crack_properties(const FailureMode mode) const
     {
@@ -789,9 +808,9 @@ namespace plyfrac
         }
       p.normal_strength = f.Yt;
       p.mode_I_energy   = G.matrix_tension;
-      p.mode_II_energy  = mode == FailureMode::matrix_compression ?
-                            G.matrix_compression :
-                            G.shear;
+      p.mode_II_energy  = mode == FailureMode::matrix_compression
+                            ? G.matrix_compression
+                            : G.shear;
       p.normal_modulus  = parameters.elastic.E2;
       return p;
     }
@@ -810,14 +829,7 @@ namespace plyfrac
     HoffmanMaterial::onset_normal(const FailureMode mode,
                                   const Vector6    &stress) const
     {
-      const PlyStrengths &f = parameters.strengths;
-      CrackPlaneStrengths strengths;
-      strengths.Yt  = f.Yt;
-      strengths.Zt  = f.Zt;
-      strengths.S12 = f.S12;
-      strengths.S31 = f.S31;
-      strengths.S23 = f.S23;
-      return crack_plane_normal(mode, stress, strengths);
+      return crack_plane_normal(mode, stress, plane_strengths(parameters));
     }
 
 
@@ -828,14 +840,8 @@ namespace plyfrac
                                            const Eigen::Vector3d &u,
                                            const Eigen::Vector3d &v) const
     {
-      const PlyStrengths &f = parameters.strengths;
-      CrackPlaneStrengths strengths;
-      strengths.Yt  = f.Yt;
-      strengths.Zt  = f.Zt;
-      strengths.S12 = f.S12;
-      strengths.S31 = f.S31;
-      strengths.S23 = f.S23;
-      return crack_plane_normal_in_plane(mode, stress, strengths, u, v);
+      return crack_plane_normal_in_plane(
+        mode, stress, plane_strengths(parameters), u, v);
     }
 
 

@@ -247,28 +247,30 @@ namespace plyfrac
       MixedControlResult result;
       result.strain = strain_global;
 
-      Matrix6 D_global = Matrix6::Zero();
-      for (unsigned int it = 0;; ++it)
-        {
-          const Vector6 strain_ply = T.transpose() * result.strain;
-          result.ply_response =
-            onset_normal ?
-              model.update_with_onset_normal(strain_ply,
+      Matrix6    D_global = Matrix6::Zero();
+      const auto evaluate = [&](const Vector6 &strain) {
+        const Vector6 strain_ply = T.transpose() * strain;
+        result.ply_response =
+          onset_normal
+            ? model.update_with_onset_normal(strain_ply,
                                              old_state,
                                              new_state,
                                              characteristic_length_mm,
-                                             *onset_normal) :
-              model.update(strain_ply,
+                                             *onset_normal)
+            : model.update(strain_ply,
                            old_state,
                            new_state,
                            characteristic_length_mm);
-          result.stress            = T * result.ply_response.stress;
-          D_global = T * result.ply_response.tangent * T.transpose();
-
-          double residual = 0.;
-          for (unsigned int k = 0; k < n_free; ++k)
-            residual =
-              std::max(residual, std::abs(result.stress[free_index[k]]));
+        result.stress   = T * result.ply_response.stress;
+        D_global        = T * result.ply_response.tangent * T.transpose();
+        double residual = 0.;
+        for (unsigned int k = 0; k < n_free; ++k)
+          residual = std::max(residual, std::abs(result.stress[free_index[k]]));
+        return residual;
+      };
+      double residual = evaluate(result.strain);
+      for (unsigned int it = 0;; ++it)
+        {
           result.residuals.push_back(residual);
           result.iterations = it;
           if (!std::isfinite(residual))
@@ -290,9 +292,24 @@ namespace plyfrac
                 Dff(a, b) = D_global(free_index[a], free_index[b]);
             }
           const Eigen::VectorXd d = Dff.fullPivLu().solve(-rf);
-          for (unsigned int a = 0; a < n_free; ++a)
-            if (std::isfinite(d[a]))
-              result.strain[free_index[a]] += d[a];
+          // Backtracking: a kink of the response (onset, a crack closing)
+          // can make the full step overshoot into a cycle.
+          const Vector6 start = result.strain;
+          double        step  = 1.;
+          for (unsigned int k = 0;; ++k)
+            {
+              result.strain = start;
+              for (unsigned int a = 0; a < n_free; ++a)
+                if (std::isfinite(d[a]))
+                  result.strain[free_index[a]] += step * d[a];
+              const double trial = evaluate(result.strain);
+              if (trial < residual || k == 8)
+                {
+                  residual = trial;
+                  break;
+                }
+              step *= 0.5;
+            }
         }
       result.converged = result.converged && result.ply_response.converged;
 

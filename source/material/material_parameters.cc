@@ -241,7 +241,8 @@ namespace plyfrac
               "smeared crack or the seed's homothetic softening",
               [](const MaterialParameters &m)
                 -> std::shared_ptr<const MaterialModel> {
-                auto hoffman = std::make_shared<const HoffmanMaterial>(m.hoffman);
+                auto hoffman =
+                  std::make_shared<const HoffmanMaterial>(m.hoffman);
                 if (m.softening_model == "smeared crack" && m.hoffman.softening)
                   return std::make_shared<const SmearedCrackMaterial>(
                     hoffman, m.smeared_crack);
@@ -252,7 +253,8 @@ namespace plyfrac
               "scalar damage",
               [](const MaterialParameters &m)
                 -> std::shared_ptr<const MaterialModel> {
-                auto rankine = std::make_shared<const RankineMaterial>(m.rankine);
+                auto rankine =
+                  std::make_shared<const RankineMaterial>(m.rankine);
                 if (m.softening_model == "smeared crack")
                   return std::make_shared<const SmearedCrackMaterial>(
                     rankine, m.smeared_crack);

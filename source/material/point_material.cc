@@ -99,6 +99,37 @@ namespace plyfrac
                                        Eigen::Vector3d::UnitY());
         return frame.R.transpose() * a.normal;
       }
+
+      /**
+       * Crack normal (ply frame) of a model that places its cracks, where
+       * its own rule does not apply: the acoustic tensor of its
+       * localisation tangent at the onset stress @p sigma (MPa), or, in a
+       * 2-D model, its rule restricted to the model plane.
+       */
+      Eigen::Vector3d
+      placed_crack_normal(const material::MaterialModel       &model,
+                          const material::CrackDirectionMethod method,
+                          const PointFrame                    &frame,
+                          const material::FailureMode          mode,
+                          const Vector6                       &sigma,
+                          const double                         h,
+                          const int                            dim)
+      {
+        const Eigen::Vector3d u =
+          frame.R.transpose() * Eigen::Vector3d::UnitX();
+        const Eigen::Vector3d v =
+          frame.R.transpose() * Eigen::Vector3d::UnitY();
+        if (method == material::CrackDirectionMethod::fibre)
+          return model.onset_normal_in_plane(mode, sigma, u, v);
+        const Matrix6 D = model.localisation_tangent(sigma, mode, h);
+        if (dim == 3)
+          return model.acoustic_crack_normal(D);
+        return frame.R.transpose() *
+               material::acoustic_normal_2d(frame.T * D * frame.T.transpose(),
+                                            Eigen::Vector3d::UnitX(),
+                                            Eigen::Vector3d::UnitY())
+                 .normal;
+      }
     } // namespace
 
 
@@ -159,7 +190,8 @@ namespace plyfrac
                             const Eigen::Vector3d               *onset_normal)
     {
       PointResponse<dim> result;
-      const Vector6      eps = voigt_strain<dim>(strain);
+      const Vector6      eps        = voigt_strain<dim>(strain);
+      Vector6            ply_strain = frame.T.transpose() * eps;
       Vector6            sigma;
       Matrix6            D_global;
       if (dim == 2 && assumption == material::PlaneAssumption::plane_stress)
@@ -185,17 +217,16 @@ namespace plyfrac
               result.material.failure_reason =
                 "the out-of-plane stresses of plane stress did not vanish";
             }
-          sigma    = mixed.stress;
-          D_global = mixed.tangent;
+          sigma      = mixed.stress;
+          D_global   = mixed.tangent;
+          ply_strain = frame.T.transpose() * mixed.strain;
         }
       else
         {
-          const Vector6 eps_ply = frame.T.transpose() * eps;
           result.material =
-            onset_normal ?
-              model.update_with_onset_normal(
-                eps_ply, old_state, new_state, h, *onset_normal) :
-              model.update(eps_ply, old_state, new_state, h);
+            onset_normal ? model.update_with_onset_normal(
+                             ply_strain, old_state, new_state, h, *onset_normal)
+                         : model.update(ply_strain, old_state, new_state, h);
           sigma    = frame.T * result.material.stress;
           D_global = frame.T * result.material.tangent * frame.T.transpose();
         }
@@ -203,43 +234,20 @@ namespace plyfrac
       const bool onset =
         old_state.failure_mode == 0 && new_state.failure_mode != 0;
       if (model.places_cracks() && onset && !onset_normal &&
-          crack_method == material::CrackDirectionMethod::acoustic_tensor)
+          (dim == 2 ||
+           crack_method == material::CrackDirectionMethod::acoustic_tensor))
         {
-          // The normal of the localisation analysis at the onset stress,
-          // then the update again with the crack along it.
-          const Matrix6 D = model.localisation_tangent(
-            model.onset_stress(frame.T.transpose() * eps, old_state),
-            new_state.mode(),
-            h);
-          Eigen::Vector3d n;
-          if (dim == 3)
-            n = model.acoustic_crack_normal(D);
-          else
-            n = frame.R.transpose() *
-                material::acoustic_normal_2d(frame.T * D * frame.T.transpose(),
-                                             Eigen::Vector3d::UnitX(),
-                                             Eigen::Vector3d::UnitY())
-                  .normal;
-          return evaluate_material_point<dim>(model,
-                                              crack_method,
-                                              frame,
-                                              assumption,
-                                              strain,
-                                              old_state,
-                                              new_state,
-                                              h,
-                                              want_tangent,
-                                              &n);
-        }
-      if (model.places_cracks() && onset && !onset_normal && dim == 2)
-        {
-          // 2-D: the crack's normal must lie in the model plane; the
-          // criterion's rule restricted to it, then the update again.
-          const Eigen::Vector3d n = model.onset_normal_in_plane(
-            new_state.mode(),
-            model.onset_stress(frame.T.transpose() * eps, old_state),
-            frame.R.transpose() * Eigen::Vector3d::UnitX(),
-            frame.R.transpose() * Eigen::Vector3d::UnitY());
+          // The normal the model's own rule cannot choose (the acoustic
+          // tensor's, or one in the plane of a 2-D model), then the update
+          // again with the crack along it.
+          const Eigen::Vector3d n =
+            placed_crack_normal(model,
+                                crack_method,
+                                frame,
+                                new_state.mode(),
+                                model.onset_stress(ply_strain, old_state),
+                                h,
+                                dim);
           return evaluate_material_point<dim>(model,
                                               crack_method,
                                               frame,

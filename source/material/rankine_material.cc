@@ -216,7 +216,8 @@ namespace plyfrac
 
 
     Eigen::Vector3d
-    RankineMaterial::onset_normal(const FailureMode, const Vector6 &stress) const
+    RankineMaterial::onset_normal(const FailureMode,
+                                  const Vector6 &stress) const
     {
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(
         to_tensor(stress));

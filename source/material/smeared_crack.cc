@@ -87,22 +87,22 @@ namespace plyfrac
     CrackLawResponse
     CrackLaw::evaluate(const Eigen::Vector3d &w, const double old_damage) const
     {
-      CrackLawResponse r;
-      const double     w_n    = w.dot(n);
-      const double     opened = sign * w_n; // > 0: the crack opens
-      const double     a      = std::max(opened, 0.);
-      const double     c      = std::min(opened, 0.);
-      const Eigen::Vector3d w_s   = w - w_n * n;
-      const double          b2    = w_s.squaredNorm();
-      const double          delta = std::sqrt(a * a + b2);
-      const double          B     = delta > 0. ? b2 / (delta * delta) : 0.;
+      CrackLawResponse      r;
+      const double          w_n       = w.dot(n);
+      const double          opened    = sign * w_n; // > 0: the crack opens
+      const double          a         = std::max(opened, 0.);
+      const double          c         = std::min(opened, 0.);
+      const Eigen::Vector3d w_s       = w - w_n * n;
+      const double          b2        = w_s.squaredNorm();
+      const double          delta     = std::sqrt(a * a + b2);
+      const double          B         = delta > 0. ? b2 / (delta * delta) : 0.;
       const auto [delta0, ddelta0_dB] = onset_opening(B);
       const double G_c                = fracture_energy(B);
       const double dG_c_dB =
         B > 0. ? eta * (G_II - G_I) * std::pow(B, eta - 1.) : 0.;
-      const double deltaf     = 2. * G_c / (K * delta0);
-      const double ddeltaf_dB = 2. * dG_c_dB / (K * delta0) -
-                                deltaf * ddelta0_dB / delta0;
+      const double deltaf = 2. * G_c / (K * delta0);
+      const double ddeltaf_dB =
+        2. * dG_c_dB / (K * delta0) - deltaf * ddelta0_dB / delta0;
       r.mode_mix          = B;
       r.effective_opening = delta;
       r.onset_opening     = delta0;
@@ -110,11 +110,11 @@ namespace plyfrac
       r.fracture_energy   = G_c;
 
       double trial = 0.;
-      if (delta >= deltaf)
-        trial = 1.;
-      else if (delta > delta0)
-        trial = deltaf * (delta - delta0) / (delta * (deltaf - delta0));
-      const bool   loading = trial > old_damage && trial < 1.;
+      if (delta > delta0)
+        trial =
+          std::min(deltaf * (delta - delta0) / (delta * (deltaf - delta0)),
+                   max_damage);
+      const bool   loading = trial > old_damage && trial < max_damage;
       const double d       = std::max(old_damage, trial);
       r.damage             = d;
 
@@ -129,9 +129,8 @@ namespace plyfrac
           const Eigen::Vector3d ddelta_dw = active / delta;
           const Eigen::Vector3d dB_dw =
             (2. * w_s - 2. * B * active) / (delta * delta);
-          const double span = deltaf - delta0;
-          const double dd_ddelta =
-            deltaf * delta0 / (delta * delta * span);
+          const double span      = deltaf - delta0;
+          const double dd_ddelta = deltaf * delta0 / (delta * delta * span);
           const double dd_ddelta0 =
             deltaf * (delta - deltaf) / (delta * span * span);
           const double dd_ddeltaf =
@@ -278,9 +277,9 @@ namespace plyfrac
     SmearedCrackMaterial::crack_law(const MaterialState &state,
                                     const double         h) const
     {
-      const Eigen::Vector3d &n = state.crack_normal;
-      const CrackProperties  p = crack_properties(state.mode());
-      const double E_n = n.dot(acoustic_tensor(C, n, n) * n);
+      const Eigen::Vector3d &n   = state.crack_normal;
+      const CrackProperties  p   = crack_properties(state.mode());
+      const double           E_n = n.dot(acoustic_tensor(C, n, n) * n);
       return CrackLaw(n,
                       state.crack_sign,
                       state.crack_normal_strength,
@@ -329,7 +328,7 @@ namespace plyfrac
       double lo = 0., hi = 1.;
       for (unsigned int i = 0; i < 60; ++i)
         {
-          const double mid = 0.5 * (lo + hi);
+          const double mid            = 0.5 * (lo + hi);
           (index(mid) < 1. ? lo : hi) = mid;
         }
       return hi;
@@ -356,7 +355,7 @@ namespace plyfrac
     {
       const FailureMode mode = onset_mode(sigma);
       state.failure_mode     = static_cast<unsigned int>(mode);
-      Eigen::Vector3d n = normal ? *normal : onset_normal(mode, sigma);
+      Eigen::Vector3d n      = normal ? *normal : onset_normal(mode, sigma);
       n.normalize();
       const CrackProperties p = crack_properties(mode);
       // Traction on the crack at onset, its opening and sliding parts.
@@ -365,10 +364,10 @@ namespace plyfrac
       const double          ts = (t - t.dot(n) * n).norm();
       // The crack's strengths scaled so that the onset traction lies on
       // its quadratic criterion (never below 1e-3 of the material's).
-      const double scale = std::max(
-        std::sqrt(std::pow(tn / p.normal_strength, 2) +
-                  std::pow(ts / p.shear_strength, 2)),
-        1e-3);
+      const double scale =
+        std::max(std::sqrt(std::pow(tn / p.normal_strength, 2) +
+                           std::pow(ts / p.shear_strength, 2)),
+                 1e-3);
       state.crack_normal          = n;
       state.crack_sign            = p.sign;
       state.crack_normal_strength = scale * p.normal_strength;
@@ -395,14 +394,14 @@ namespace plyfrac
           if (new_state.failure_index < 1.)
             {
               MaterialResponse r;
-              r.stress        = sigma_trial;
-              r.tangent       = C;
+              r.stress         = sigma_trial;
+              r.tangent        = C;
               new_state.stress = sigma_trial;
               return r;
             }
           // Onset within this step: the crack is fixed at the stress where
           // the elastic path from the old state meets the failure surface.
-          const Vector6 e_old = C.ldlt().solve(old_state.stress);
+          const Vector6 e_old        = C.ldlt().solve(old_state.stress);
           const auto    onset_update = [&](const Vector6         &e,
                                         const Eigen::Vector3d *n,
                                         MaterialState         &state) {
@@ -444,14 +443,13 @@ namespace plyfrac
                                       const double         h) const
     {
       MaterialResponse                  result;
-      const Eigen::Vector3d            &n   = base.crack_normal;
-      const Eigen::Matrix<double, 6, 3> Nw  = opening_to_strain(n);
-      const CrackLaw                    law = crack_law(base, h);
-      const Eigen::Matrix3d             A   = Nw.transpose() * C * Nw;
-      const Eigen::Vector3d             t_e = Nw.transpose() * (C * strain);
-      const double                      scale =
-        std::max({base.crack_normal_strength, base.crack_shear_strength,
-                  t_e.norm()});
+      const Eigen::Vector3d            &n     = base.crack_normal;
+      const Eigen::Matrix<double, 6, 3> Nw    = opening_to_strain(n);
+      const CrackLaw                    law   = crack_law(base, h);
+      const Eigen::Matrix3d             A     = Nw.transpose() * C * Nw;
+      const Eigen::Vector3d             t_e   = Nw.transpose() * (C * strain);
+      const double                      scale = std::max(
+        {base.crack_normal_strength, base.crack_shear_strength, t_e.norm()});
 
       // Local Newton on the opening w: R(w) = t_e - A w / h - t(w) = 0,
       // with backtracking on |R|.
@@ -474,28 +472,29 @@ namespace plyfrac
       bool                  converged = false;
       unsigned int          it        = 0;
       for (unsigned int start = 0; start < 2 && !converged; ++start)
-      {
-      w         = starts[start];
-      R         = residual(w, lr);
-      converged = R.norm() <= parameters.tolerance * scale;
-      for (unsigned int k = 0; !converged && k < parameters.max_iterations; ++k, ++it)
         {
-          const Eigen::Matrix3d J = A / h + lr.stiffness;
-          const Eigen::Vector3d dw = J.fullPivLu().solve(R);
-          double                step = 1.;
-          CrackLawResponse      trial_response;
-          Eigen::Vector3d       R_trial = residual(w + dw, trial_response);
-          for (unsigned int k = 0; k < 30 && R_trial.norm() > R.norm(); ++k)
-            {
-              step *= 0.5;
-              R_trial = residual(w + step * dw, trial_response);
-            }
-          w += step * dw;
-          R         = R_trial;
-          lr        = trial_response;
+          w         = starts[start];
+          R         = residual(w, lr);
           converged = R.norm() <= parameters.tolerance * scale;
+          for (unsigned int k = 0; !converged && k < parameters.max_iterations;
+               ++k, ++it)
+            {
+              const Eigen::Matrix3d J    = A / h + lr.stiffness;
+              const Eigen::Vector3d dw   = J.fullPivLu().solve(R);
+              double                step = 1.;
+              CrackLawResponse      trial_response;
+              Eigen::Vector3d       R_trial = residual(w + dw, trial_response);
+              for (unsigned int k = 0; k < 30 && R_trial.norm() > R.norm(); ++k)
+                {
+                  step *= 0.5;
+                  R_trial = residual(w + step * dw, trial_response);
+                }
+              w += step * dw;
+              R         = R_trial;
+              lr        = trial_response;
+              converged = R.norm() <= parameters.tolerance * scale;
+            }
         }
-      }
       result.iterations = it;
       if (!converged || !std::isfinite(R.norm()))
         {
@@ -504,18 +503,18 @@ namespace plyfrac
             "the smeared crack's local equilibrium did not converge (|R| = " +
             std::to_string(R.norm()) + " MPa after " + std::to_string(it) +
             " iterations)";
-          new_state        = base;
-          result.stress    = base.stress;
-          result.tangent   = C;
+          new_state      = base;
+          result.stress  = base.stress;
+          result.tangent = C;
           return result;
         }
 
       const Vector6 crack_strain = Nw * w / h;
       const Vector6 sigma        = C * (strain - crack_strain);
       // D = C - C N (A + h dt/dw)^{-1} N^T C: the exact derivative.
-      const Eigen::Matrix3d M  = A + h * lr.stiffness;
+      const Eigen::Matrix3d             M  = A + h * lr.stiffness;
       const Eigen::Matrix<double, 6, 3> CN = C * Nw;
-      result.stress  = sigma;
+      result.stress                        = sigma;
       result.tangent = C - CN * M.fullPivLu().solve(CN.transpose());
 
       new_state                = base;
@@ -524,16 +523,16 @@ namespace plyfrac
       new_state.crack_opening  = w;
       new_state.damage         = lr.damage;
       new_state.dissipated_energy =
-        base.dissipated_energy +
-        lr.fracture_energy *
-          (law.progress(lr.damage, lr.mode_mix) -
-           law.progress(base.damage, lr.mode_mix)) /
-          h;
-      new_state.kappa = std::max(base.kappa, lr.effective_opening);
+        base.dissipated_energy + lr.fracture_energy *
+                                   (law.progress(lr.damage, lr.mode_mix) -
+                                    law.progress(base.damage, lr.mode_mix)) /
+                                   h;
+      new_state.kappa              = std::max(base.kappa, lr.effective_opening);
       new_state.softening          = 1. - lr.damage;
       new_state.fracture_indicator = lr.damage;
       new_state.cracked =
-        base.cracked || lr.damage >= parameters.crack_limit * (1. - 1e-12);
+        base.cracked ||
+        lr.damage >= std::min(parameters.crack_limit, CrackLaw::max_damage);
       new_state.failure_index = criterion->failure_index(sigma);
       return result;
     }

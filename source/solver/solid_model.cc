@@ -284,7 +284,7 @@ namespace plyfrac
             // the worst normal, the diameter (shared by the degree's
             // points), the quantity the band width of point_stress()
             // never exceeds.
-            const double widest = cell->diameter() / parameters.degree;
+            const double       widest   = cell->diameter() / parameters.degree;
             const unsigned int material = ply_of(cell).material;
             if (inelastic[material])
               for (const unsigned int mode : failure_modes(material))
@@ -694,7 +694,7 @@ namespace plyfrac
       const Eigen::Vector3d frozen_n = trial.crack_normal;
       const double          h = old_state.band_width > 0. ? old_state.band_width
                                 : frozen > 0.             ? frozen
-                                                          : cell_size[cell_index];
+                                              : cell_size[cell_index];
       material::PointResponse<dim> r =
         evaluate(h, frozen_normal ? &frozen_n : nullptr);
       if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
@@ -724,14 +724,14 @@ namespace plyfrac
               // The seed's band is the cell's share of one point row
               // (extent / degree); a smeared crack opens in every point of
               // the cell it crosses, so its band is the whole extent.
-              width = (hi - lo) / (models[material_index]->places_cracks() ?
-                                     1. :
-                                     parameters.degree);
+              width = (hi - lo) / (models[material_index]->places_cracks()
+                                     ? 1.
+                                     : parameters.degree);
             }
           if (std::abs(width - h) > 1e-12 * h)
             r = evaluate(width,
-                         models[material_index]->places_cracks() ? &n_ply :
-                                                                   nullptr);
+                         models[material_index]->places_cracks() ? &n_ply
+                                                                 : nullptr);
           new_state.band_width = width;
         }
       stress = r.stress;

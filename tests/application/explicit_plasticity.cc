@@ -38,8 +38,8 @@ namespace
       << "\n    set Cells along length = " << cells << "\n  end\nend\n"
       << "subsection Finite elements\n  set Degree = 1\nend\n"
       << "subsection Materials\n  subsection T300-1034C\n"
-      << "    set Model = Hoffman\n    set Softening model = seed\n    set Softening = " << softening
-      << "\n  end\nend\n"
+      << "    set Model = Hoffman\n    set Softening model = seed\n    set Softening = "
+      << softening << "\n  end\nend\n"
       << "subsection Boundary conditions\n  set Symmetry = 0:x, 2:y\n"
       << "  set Prescribed displacement = 1:x:" << motion << "\nend\n"
       << "subsection Solver\n  set Type = explicit\n  set End time = "

@@ -5,9 +5,9 @@
 // peak) and the work of the stress, the energy the state books and the
 // closed form G/h agree (1e-3) in mode I (transverse tension), mode II
 // (in-plane shear) and a mixed mode (Benzeggagh-Kenane, 1 %); a crack at
-// 45 degrees to the ply axes (Rankine); closure at the elastic modulus (1e-3) and no new
-// traction on reopening; the tangent against central differences (1e-6)
-// on every branch; a fuzz of random steps; the crack-plane rule; the
+// 45 degrees to the ply axes (Rankine); closure at the elastic modulus (1e-3)
+// and no new traction on reopening; the tangent against central differences
+// (1e-6) on every branch; a fuzz of random steps; the crack-plane rule; the
 // cell-size bound.
 
 #include <plyfrac/material/crack_direction.h>
@@ -102,14 +102,14 @@ namespace
     double       last   = 0.;
     {
       MaterialState      scratch;
-      MixedControlResult m = solve_mixed_control(
-        model, R, strain, prescribed, r.state, scratch, h);
+      MixedControlResult m =
+        solve_mixed_control(model, R, strain, prescribed, r.state, scratch, h);
       last   = m.stress.dot(direction) / norm;
       strain = m.strain;
     }
     for (unsigned int k = 0; k < steps; ++k)
       {
-        Vector6 next = strain + step_size * direction / norm;
+        Vector6            next = strain + step_size * direction / norm;
         MaterialState      new_state;
         MixedControlResult m = solve_mixed_control(
           model, R, next, prescribed, r.state, new_state, h);
@@ -117,8 +117,8 @@ namespace
           r.converged = false;
         const double s = m.stress.dot(direction) / norm;
         r.work += 0.5 * (s + last) * step_size;
-        r.peak = std::max(r.peak, s);
-        last   = s;
+        r.peak  = std::max(r.peak, s);
+        last    = s;
         r.state = new_state;
         strain  = m.strain;
       }
@@ -127,7 +127,8 @@ namespace
     return r;
   }
 
-  const std::array<bool, 6> only(const unsigned int i, const int j = -1)
+  const std::array<bool, 6>
+  only(const unsigned int i, const int j = -1)
   {
     std::array<bool, 6> p = {{false, false, false, false, false, false}};
     p[i]                  = true;
@@ -153,7 +154,7 @@ namespace
                 const double         h)
   {
     MaterialState          s;
-    const MaterialResponse r = model.update(strain, old_state, s, h);
+    const MaterialResponse r     = model.update(strain, old_state, s, h);
     double                 error = 0.;
     const double           scale = r.tangent.norm();
     for (unsigned int j = 0; j < 6; ++j)
@@ -164,16 +165,16 @@ namespace
           model.update(strain + d * unit(j), old_state, a, h).stress;
         const Vector6 sm =
           model.update(strain - d * unit(j), old_state, b, h).stress;
-        error = std::max(error,
-                         ((sp - sm) / (2. * d) - r.tangent.col(j)).norm() /
-                           scale);
+        error =
+          std::max(error,
+                   ((sp - sm) / (2. * d) - r.tangent.col(j)).norm() / scale);
       }
     return error;
   }
 
   /// Uniaxial transverse tension, pure shear and closure of one model.
   void
-  modes(const std::string &name,
+  modes(const std::string   &name,
         const MaterialModel &model,
         const double         f_normal,
         const double         f_shear,
@@ -185,9 +186,15 @@ namespace
     const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
     // Mode I: eps_22, to 8 times the opening at which the crack is free.
     const double e_f = 2. * G_I / (f_normal * h);
-    PathResult   t   = run_path(
-      model, I, unit(1), only(1), 8000, 2. * e_f / 8000., h, MaterialState(),
-      Vector6::Zero());
+    PathResult   t   = run_path(model,
+                            I,
+                            unit(1),
+                            only(1),
+                            8000,
+                            2. * e_f / 8000.,
+                            h,
+                            MaterialState(),
+                            Vector6::Zero());
     check(name + " mode I: every step converged", t.converged);
     // The peak is the strength by construction; the sampled maximum misses
     // it by at most one step of the softening branch.
@@ -205,14 +212,13 @@ namespace
 
     // Closure: back to eps_22 = -2e-3, the crack carries it at E2.
     const double     back = (t.strain[1] + 2e-3) / 400.;
-    const PathResult c    = run_path(
-      model, I, -unit(1), only(1), 400, back, h, t.state, t.strain);
-    const PathResult c2 = run_path(
-      model, I, -unit(1), only(1), 1, 1e-5, h, c.state, c.strain);
+    const PathResult c =
+      run_path(model, I, -unit(1), only(1), 400, back, h, t.state, t.strain);
+    const PathResult c2 =
+      run_path(model, I, -unit(1), only(1), 1, 1e-5, h, c.state, c.strain);
     // (run_path reports the stress along its direction, here -e2.)
     const double slope = (c2.final_stress - c.final_stress) / 1e-5;
-    check(name + " closure: compressive stress",
-          c.final_stress > E2 * 1e-3);
+    check(name + " closure: compressive stress", c.final_stress > E2 * 1e-3);
     check_relative(name + " closure slope (MPa)", slope, E2, 1e-3);
     // Reopening: no new traction.
     const PathResult o = run_path(
@@ -225,9 +231,15 @@ namespace
 
     // Mode II: gamma_12.
     const double g_f = 2. * G_II / (f_shear * h);
-    PathResult   s   = run_path(
-      model, I, unit(3), only(3), 8000, 2. * g_f / 8000., h, MaterialState(),
-      Vector6::Zero());
+    PathResult   s   = run_path(model,
+                            I,
+                            unit(3),
+                            only(3),
+                            8000,
+                            2. * g_f / 8000.,
+                            h,
+                            MaterialState(),
+                            Vector6::Zero());
     check(name + " mode II: every step converged", s.converged);
     check_relative(name + " mode II peak (MPa)", s.peak, f_shear, 1e-3);
     check(name + " mode II: stress falls below 1e-3 of the peak",
@@ -245,16 +257,16 @@ namespace
 int
 main()
 {
-  const auto hoffman_26 = std::make_shared<const HoffmanMaterial>(
-    hoffman_parameters(26.8));
-  const auto hoffman_268 = std::make_shared<const HoffmanMaterial>(
-    hoffman_parameters(268.));
-  const auto crack_26  = smeared(hoffman_26);
-  const auto crack_268 = smeared(hoffman_268);
-  const HoffmanParameters p26 = hoffman_parameters(26.8);
-  const double            E2  = p26.elastic.E2;
-  const double            GI  = p26.fracture_energies.matrix_tension;
-  const double            GII = p26.fracture_energies.shear;
+  const auto hoffman_26 =
+    std::make_shared<const HoffmanMaterial>(hoffman_parameters(26.8));
+  const auto hoffman_268 =
+    std::make_shared<const HoffmanMaterial>(hoffman_parameters(268.));
+  const auto              crack_26  = smeared(hoffman_26);
+  const auto              crack_268 = smeared(hoffman_268);
+  const HoffmanParameters p26       = hoffman_parameters(26.8);
+  const double            E2        = p26.elastic.E2;
+  const double            GI        = p26.fracture_energies.matrix_tension;
+  const double            GII       = p26.fracture_energies.shear;
 
   std::printf("# Hoffman (Yc = 26.8 MPa), smeared crack, h = 0.25 mm\n");
   modes("Hoffman 26.8", *crack_26, 66.5, 133.7, GI, GII, E2);
@@ -262,7 +274,7 @@ main()
   modes("Hoffman 268", *crack_268, 66.5, 133.7, GI, GII, E2);
 
   RankineParameters rp;
-  rp.elastic = OrthotropicElasticConstants();
+  rp.elastic         = OrthotropicElasticConstants();
   const auto rankine = smeared(std::make_shared<const RankineMaterial>(rp));
   std::printf("# Rankine, smeared crack, h = 0.25 mm\n");
   modes("Rankine", *rankine, 66.5, 66.5, 0.277, 0.277, E2);
@@ -278,11 +290,11 @@ main()
     pm.elastic.G12       = pm.elastic.E2;
     const auto mixed_model =
       smeared(std::make_shared<const HoffmanMaterial>(pm));
-    const double h    = 0.25;
-    Vector6      dir  = Vector6::Zero();
-    dir[1]            = 1.;
-    dir[3]            = 2.;
-    const PathResult m = run_path(*mixed_model,
+    const double h           = 0.25;
+    Vector6      dir         = Vector6::Zero();
+    dir[1]                   = 1.;
+    dir[3]                   = 2.;
+    const PathResult      m  = run_path(*mixed_model,
                                   Eigen::Matrix3d::Identity(),
                                   dir,
                                   only(1, 3),
@@ -315,14 +327,20 @@ main()
     RankineParameters iso;
     iso.elastic = OrthotropicElasticConstants::transversely_isotropic(
       11400., 11400., 11400. / 2.6, 0.3, 0.3);
-    const auto model = smeared(std::make_shared<const RankineMaterial>(iso));
+    const auto   model = smeared(std::make_shared<const RankineMaterial>(iso));
     const double c = std::cos(M_PI / 4.), s = std::sin(M_PI / 4.);
     Eigen::Matrix3d R;
     R << c, -s, 0., s, c, 0., 0., 0., 1.;
     const double     h = 0.25, e_f = 2. * 0.277 / (66.5 * h);
-    const PathResult t = run_path(
-      *model, R, unit(0), only(0), 8000, 2. * e_f / 8000., h, MaterialState(),
-      Vector6::Zero());
+    const PathResult t = run_path(*model,
+                                  R,
+                                  unit(0),
+                                  only(0),
+                                  8000,
+                                  2. * e_f / 8000.,
+                                  h,
+                                  MaterialState(),
+                                  Vector6::Zero());
     // The crack normal in the global frame.
     const Eigen::Vector3d n = R * t.state.crack_normal;
     check_relative("45 degrees peak (MPa)", t.peak, 66.5, 1e-3);
@@ -344,8 +362,7 @@ main()
     e[3]            = 0.2 * 133.7 / 6184.;
     MaterialState fresh;
     // The onset step: a central difference of the whole onset update.
-    check("onset step: FD error < 1e-5",
-          tangent_error(mo, fresh, e, h) < 1e-5);
+    check("onset step: FD error < 1e-5", tangent_error(mo, fresh, e, h) < 1e-5);
     MaterialState s1;
     mo.update(e, fresh, s1, h);
     Vector6 e2 = e;
@@ -361,8 +378,7 @@ main()
     check("unloading: FD error < 1e-6", tangent_error(mo, s2, e3, h) < 1e-6);
     Vector6 e4 = e2;
     e4[1]      = -2e-3;
-    check("closed crack: FD error < 1e-6",
-          tangent_error(mo, s2, e4, h) < 1e-6);
+    check("closed crack: FD error < 1e-6", tangent_error(mo, s2, e4, h) < 1e-6);
     Vector6 e5 = e2 * 20.;
     check("fully cracked: FD error < 1e-6",
           tangent_error(mo, s2, e5, h) < 1e-6);
@@ -385,8 +401,7 @@ main()
           {
             const Vector6          es = e * step / 4. * (1. + 0.3 * u(rng));
             const MaterialResponse r  = crack_26->update(es, state, next, 0.2);
-            if (!r.converged || !r.stress.allFinite() ||
-                !r.tangent.allFinite())
+            if (!r.converged || !r.stress.allFinite() || !r.tangent.allFinite())
               ++n_bad;
             state  = next;
             e_prev = es;
@@ -397,7 +412,8 @@ main()
             Vector6 d;
             for (unsigned int i = 0; i < 6; ++i)
               d[i] = 1e-4 * u(rng);
-            worst = std::max(worst, tangent_error(*crack_26, state, e_prev + d, 0.2));
+            worst =
+              std::max(worst, tangent_error(*crack_26, state, e_prev + d, 0.2));
           }
       }
     std::printf("# fuzz: 300 random 4-step paths, %u with a crack, worst FD "
@@ -412,12 +428,17 @@ main()
   // Crack plane rule.
   {
     CrackPlaneStrengths f;
-    Vector6             s = Vector6::Zero();
-    s[2]                  = 0.06;
-    s[3]                  = -129.;
+    Vector6             s   = Vector6::Zero();
+    s[2]                    = 0.06;
+    s[3]                    = -129.;
     const Eigen::Vector3d n = crack_plane_normal(FailureMode::shear, s, f);
     check("in-plane shear with a small sigma_33: normal in the ply plane",
           std::abs(n[2]) < 1e-9 && std::abs(std::abs(n[1]) - 1.) < 1e-9);
+    s[5]                     = 5.;
+    const Eigen::Vector3d n2 = crack_plane_normal(FailureMode::shear, s, f);
+    check("in-plane shear with small sigma_33, sigma_31: normal in the ply "
+          "plane",
+          std::abs(n2[2]) < 1e-9);
     s.setZero();
     s[1] = -26.8;
     const Eigen::Vector3d m =
@@ -436,9 +457,8 @@ main()
 
   // Cell-size bound: min(2 E2 G_I / Yt^2, 2 G12 G_II / S12^2).
   {
-    const double expected =
-      std::min(2. * 11400. * 0.277 / (66.5 * 66.5),
-               2. * 6184. * 0.788 / (133.7 * 133.7));
+    const double expected = std::min(2. * 11400. * 0.277 / (66.5 * 66.5),
+                                     2. * 6184. * 0.788 / (133.7 * 133.7));
     check_relative("max band width, matrix tension (mm)",
                    crack_26->max_characteristic_length(
                      FailureMode::matrix_tension),

@@ -38,8 +38,10 @@ namespace plyfrac
      * of the stress @p stress_ply (MPa): t_n the normal traction, t_L the
      * longitudinal and t_T the transverse shear traction, Y(t) = Yt c^2 +
      * Zt s^2, S_L(t) = S12 c^2 + S31 s^2 (the action plane of Puck or LaRC
-     * without friction). A through-thickness tilt is chosen only when it
-     * raises F: among equal maxima, the in-plane normal e2 wins. Unit vector.
+     * without friction). The in-plane normal e2 is kept unless a tilted
+     * plane has F above F(e2) / 0.9: a crack tilts through the thickness
+     * only where the through-thickness tractions are what fails. Unit
+     * vector.
      */
     Eigen::Vector3d
     crack_plane_normal(const FailureMode          mode,

@@ -233,7 +233,8 @@ namespace plyfrac
 
       /// material::crack_plane_normal with the ply strengths.
       Eigen::Vector3d
-      onset_normal(const FailureMode mode, const Vector6 &stress) const override;
+      onset_normal(const FailureMode mode,
+                   const Vector6    &stress) const override;
 
       Eigen::Vector3d
       onset_normal_in_plane(const FailureMode      mode,

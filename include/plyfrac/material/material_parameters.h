@@ -46,12 +46,12 @@ namespace plyfrac
       /// Hoffman strengths, fracture energies and softening (MPa, N/mm).
       HoffmanParameters hoffman;
       /// Rankine strength and fracture energy (MPa, N/mm).
-      RankineParameters    rankine;
+      RankineParameters rankine;
       /// "smeared crack" (default) or "seed" (doc/theory/material.md, 8).
       std::string softening_model = "smeared crack";
       /// Parameters of the smeared crack.
       SmearedCrackParameters smeared_crack;
-      CrackDirectionMethod crack_direction = CrackDirectionMethod::fibre;
+      CrackDirectionMethod   crack_direction = CrackDirectionMethod::fibre;
 
       /// The material point model these parameters describe (throws
       /// std::invalid_argument if the model's own checks fail).

@@ -82,7 +82,8 @@ namespace plyfrac
 
       /// The major principal direction of @p stress.
       Eigen::Vector3d
-      onset_normal(const FailureMode mode, const Vector6 &stress) const override;
+      onset_normal(const FailureMode mode,
+                   const Vector6    &stress) const override;
 
       /// principal_stress.
       std::vector<FailureMode>

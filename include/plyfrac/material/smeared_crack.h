@@ -39,7 +39,7 @@ namespace plyfrac
       Eigen::Vector3d traction = Eigen::Vector3d::Zero();
       /// dt/dw (MPa/mm), ply frame.
       Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();
-      /// Damage d in [0, 1] after this opening (max with the old one).
+      /// Damage d in [0, max_damage] after this opening (max with the old).
       double damage = 0.;
       /// Mode II share B = |w_s|^2 / (<w_n>^2 + |w_s|^2) of the opening.
       double mode_mix = 0.;
@@ -62,6 +62,14 @@ namespace plyfrac
     class CrackLaw
     {
     public:
+      /**
+       * Largest damage: a fully cracked point keeps K (1 - d) = 1e-9 K of
+       * its crack stiffness (about 0.5 MPa/mm for a 0.25 mm band), so that
+       * a fragment held only by cracks keeps a regular tangent; the energy
+       * it leaves undissipated is 1e-9 G_c.
+       */
+      static constexpr double max_damage = 1. - 1e-9;
+
       /**
        * @p n unit crack normal, @p sign +1 (opens) or -1 (crushes),
        * @p N, @p S the crack's strengths (MPa), @p G_I, @p G_II the mode
@@ -130,11 +138,12 @@ namespace plyfrac
              const double         characteristic_length_mm) const override;
 
       MaterialResponse
-      update_with_onset_normal(const Vector6         &total_strain_ply,
-                               const MaterialState   &old_state,
-                               MaterialState         &new_state,
-                               const double           characteristic_length_mm,
-                               const Eigen::Vector3d &onset_normal) const override;
+      update_with_onset_normal(
+        const Vector6         &total_strain_ply,
+        const MaterialState   &old_state,
+        MaterialState         &new_state,
+        const double           characteristic_length_mm,
+        const Eigen::Vector3d &onset_normal) const override;
 
       bool
       places_cracks() const override;
@@ -162,7 +171,8 @@ namespace plyfrac
       onset_mode(const Vector6 &stress) const override;
 
       Eigen::Vector3d
-      onset_normal(const FailureMode mode, const Vector6 &stress) const override;
+      onset_normal(const FailureMode mode,
+                   const Vector6    &stress) const override;
 
       Eigen::Vector3d
       onset_normal_in_plane(const FailureMode      mode,
