@@ -305,9 +305,9 @@ namespace plyfrac
                 std::to_string(models[m]->max_characteristic_length(f)) +
                 " mm (cell diameter / degree), the widest crack band that " +
                 material::failure_mode_name(f) +
-                " softening can regularise (the smaller of 2 E G_I / N^2 and "
-                "2 G G_II / S^2 of the crack): it snaps back at the material "
-                "point; refine the mesh there");
+                " softening can regularise (2 E G / f^2 of the mode; a smeared "
+                "crack takes the smaller of its opening and sliding bounds): "
+                "it snaps back at the material point; refine the mesh there");
           }
     }
 

@@ -112,6 +112,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <functional>
 #include <sstream>
 
@@ -355,10 +356,14 @@ namespace
       r.last = r.force.back();
     if (after)
       after(model);
-    const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-        .count();
-    std::cerr << name << ": " << seconds << " s" << std::endl;
+    // Wall time per run on request (PLYFRAC_TIMES set): ctest merges stderr
+    // into the compared output, so never by default.
+    if (std::getenv("PLYFRAC_TIMES"))
+      std::cerr << name << ": "
+                << std::chrono::duration<double>(
+                     std::chrono::steady_clock::now() - start)
+                     .count()
+                << " s" << std::endl;
     if (root())
       {
         std::cout << "# " << name << ": " << r.n_cells << " cells, " << r.n_dofs

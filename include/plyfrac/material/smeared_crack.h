@@ -63,12 +63,13 @@ namespace plyfrac
     {
     public:
       /**
-       * Largest damage: a fully cracked point keeps K (1 - d) = 1e-9 K of
-       * its crack stiffness (about 0.5 MPa/mm for a 0.25 mm band), so that
-       * a fragment held only by cracks keeps a regular tangent; the energy
-       * it leaves undissipated is 1e-9 G_c.
+       * Largest damage: a fully cracked point keeps K (1 - d) = 1e-12 K
+       * (1e-8 of its band's E/h with the default penalty) of its crack
+       * stiffness, so that a fragment held only by cracks keeps a regular
+       * tangent; it leaves about 1e-12 delta_f/delta_0 (1e-7) of G_c
+       * undissipated.
        */
-      static constexpr double max_damage = 1. - 1e-9;
+      static constexpr double max_damage = 1. - 1e-12;
 
       /**
        * @p n unit crack normal, @p sign +1 (opens) or -1 (crushes),
