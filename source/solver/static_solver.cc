@@ -196,6 +196,27 @@ namespace plyfrac
             "it");
       };
 
+      // Factorise the tangent; a factorisation that fails (Amesos reports
+      // a singular or non-finite matrix by an error code) is the same
+      // failure as a singular solve, with its cause, and leads to a
+      // cut-back like it.
+      auto factorise = [&](TrilinosWrappers::SolverDirect &direct) {
+        try
+          {
+            direct.initialize(K);
+          }
+        catch (const std::exception &)
+          {
+            throw RunError(
+              "the direct solver (" + prm.direct_solver_package +
+              ") could not factorise the tangent: it is singular or has "
+              "entries that are not finite; if some part of the model (a "
+              "fragment or a ply whose interfaces all failed) has lost all "
+              "its supports, set Solver/Static/Stabilisation (e.g. 1e-10) to "
+              "hold it");
+          }
+      };
+
       // Norm of the residual on the free DoFs.
       auto free_residual_norm = [&]() {
         double sum = 0.;
@@ -506,7 +527,7 @@ namespace plyfrac
                 SolverControl                  control_direct;
                 TrilinosWrappers::SolverDirect direct(control_direct,
                                                       direct_data);
-                direct.initialize(K);
+                factorise(direct);
                 direct.solve(a, rhs);
                 direct.solve(b, rhs_b);
                 refine_direct_solution(direct, a, rhs);
@@ -845,7 +866,7 @@ namespace plyfrac
                           SolverControl                  control_direct;
                           TrilinosWrappers::SolverDirect direct(control_direct,
                                                                 direct_data);
-                          direct.initialize(K);
+                          factorise(direct);
                           direct.solve(du, rhs);
                           refine_direct_solution(direct, du, rhs);
                           ++linear_iterations;
