@@ -759,6 +759,23 @@ namespace plyfrac
                       // step of the load point.
                       const double moved =
                         std::abs(load_point_vector * u - control_done);
+                      // A zone increment that throws the load point far
+                      // beyond its nominal step has lost the path (the
+                      // zone's opening no longer measures the softening):
+                      // never accepted, cut back like a failed Newton.
+                      const double nominal_move =
+                        std::abs(control_total) / prm.load_steps;
+                      if (zone && moved > 50. * nominal_move)
+                        throw RunError(
+                          "path following at load step " +
+                          std::to_string(step) +
+                          ": the process zone's increment moved the load "
+                          "point by " +
+                          std::to_string(moved) +
+                          " mm, more than 50 times "
+                          "its nominal step of " +
+                          std::to_string(nominal_move) +
+                          " mm; use more Solver/Static/Load steps");
                       if (zone && moved > 0.)
                         opening_per_step =
                           std::clamp(d * std::abs(control_total) /
