@@ -58,6 +58,10 @@ namespace plyfrac
       data[k++] = crack_normal_strength;
       data[k++] = crack_shear_strength;
       data[k++] = crack_sign;
+      for (unsigned int i = 0; i < 3; ++i)
+        data[k++] = crack_strain_direction[i];
+      for (unsigned int i = 0; i < 3; ++i)
+        data[k++] = crack_point[i];
     }
 
 
@@ -86,6 +90,10 @@ namespace plyfrac
       crack_normal_strength = data[k++];
       crack_shear_strength  = data[k++];
       crack_sign            = data[k++];
+      for (unsigned int i = 0; i < 3; ++i)
+        crack_strain_direction[i] = data[k++];
+      for (unsigned int i = 0; i < 3; ++i)
+        crack_point[i] = data[k++];
     }
 
 

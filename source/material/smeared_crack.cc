@@ -31,6 +31,20 @@ namespace plyfrac
         N(5, 2)                       = n[0];
         return N;
       }
+
+
+      /**
+       * The map from the opening w to h times the crack strain: sym(n (x) w)
+       * for a band, sym(b (x) w) for a crack embedded in its cell (b = h
+       * grad(phi), doc/theory/material.md, section 8.6).
+       */
+      Eigen::Matrix<double, 6, 3>
+      crack_strain_map(const MaterialState &state, const Eigen::Vector3d &n)
+      {
+        return opening_to_strain(state.crack_strain_direction.squaredNorm() > 0.
+                                   ? state.crack_strain_direction
+                                   : n);
+      }
     } // namespace
 
 
@@ -317,11 +331,31 @@ namespace plyfrac
 
 
     double
-    SmearedCrackMaterial::onset_fraction(const Vector6 &e_old,
-                                         const Vector6 &e_new) const
+    SmearedCrackMaterial::onset_index(const Vector6       &sigma,
+                                      const MaterialState &state) const
+    {
+      const double f = criterion->failure_index(sigma);
+      if (state.failure_mode != 0 || state.crack_normal.squaredNorm() == 0.)
+        return f;
+      const Eigen::Vector3d n  = state.crack_normal.normalized();
+      const CrackProperties p  = crack_properties(onset_mode(sigma));
+      const Eigen::Vector3d t  = opening_to_strain(n).transpose() * sigma;
+      const double          tn = std::max(p.sign * t.dot(n), 0.);
+      const double          ts = (t - t.dot(n) * n).norm();
+      return std::max(f,
+                      std::pow(tn / p.normal_strength, 2) +
+                        std::pow(ts / p.shear_strength, 2));
+    }
+
+
+
+    double
+    SmearedCrackMaterial::onset_fraction(const Vector6       &e_old,
+                                         const Vector6       &e_new,
+                                         const MaterialState &state) const
     {
       const auto index = [&](const double a) {
-        return criterion->failure_index(C * (e_old + a * (e_new - e_old)));
+        return onset_index(C * (e_old + a * (e_new - e_old)), state);
       };
       if (index(0.) >= 1.)
         return 0.;
@@ -343,7 +377,8 @@ namespace plyfrac
       if (old_state.failure_mode != 0)
         return old_state.stress;
       const Vector6 e_old = C.ldlt().solve(old_state.stress);
-      return C * (e_old + onset_fraction(e_old, strain) * (strain - e_old));
+      return C * (e_old +
+                  onset_fraction(e_old, strain, old_state) * (strain - e_old));
     }
 
 
@@ -359,7 +394,7 @@ namespace plyfrac
       n.normalize();
       const CrackProperties p = crack_properties(mode);
       // Traction on the crack at onset, its opening and sliding parts.
-      const Eigen::Vector3d t  = opening_to_strain(n).transpose() * sigma;
+      const Eigen::Vector3d t  = crack_strain_map(state, n).transpose() * sigma;
       const double          tn = std::max(p.sign * t.dot(n), 0.);
       const double          ts = (t - t.dot(n) * n).norm();
       // The crack's strengths scaled so that the onset traction lies on
@@ -390,7 +425,7 @@ namespace plyfrac
       if (old_state.failure_mode == 0)
         {
           const Vector6 sigma_trial = C * strain;
-          new_state.failure_index   = criterion->failure_index(sigma_trial);
+          new_state.failure_index   = onset_index(sigma_trial, old_state);
           if (new_state.failure_index < 1.)
             {
               MaterialResponse r;
@@ -405,7 +440,7 @@ namespace plyfrac
           const auto    onset_update = [&](const Vector6         &e,
                                         const Eigen::Vector3d *n,
                                         MaterialState         &state) {
-            const double  a     = onset_fraction(e_old, e);
+            const double  a     = onset_fraction(e_old, e, old_state);
             MaterialState onset = old_state;
             open_crack(onset, C * (e_old + a * (e - e_old)), n);
             return solve_crack(e, onset, state, h);
@@ -444,7 +479,7 @@ namespace plyfrac
     {
       MaterialResponse                  result;
       const Eigen::Vector3d            &n     = base.crack_normal;
-      const Eigen::Matrix<double, 6, 3> Nw    = opening_to_strain(n);
+      const Eigen::Matrix<double, 6, 3> Nw    = crack_strain_map(base, n);
       const CrackLaw                    law   = crack_law(base, h);
       const Eigen::Matrix3d             A     = Nw.transpose() * C * Nw;
       const Eigen::Vector3d             t_e   = Nw.transpose() * (C * strain);

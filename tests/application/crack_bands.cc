@@ -69,8 +69,10 @@
 //    they fail today, see main()). (a) A 3-D plate (x-y, 0.0625 mm thick, one
 //    cell through z, z = 0 on symmetry) of one Hoffman ply (Yc = 268) whose
 //    fibres run at 30 or 45 degrees to x, 0.25 mm wide, 0.875 (30) or 0.625
-//    mm (45) long: softening in the cells within 0.0625 mm of the fibre
-//    line through the centre, the 2 x 2 centre cells 5 % weaker (the
+//    mm (45) long: softening in the cells within 0.15625 mm (2.5 coarse
+//    cells) of the fibre line through the centre, so that the cells a
+//    crack on the plane of any of them cuts soften too, the 2 x 2 centre
+//    cells 5 % weaker (the
 //    seed), the other cells elastic; x = 0 and x = L gripped (u_y = 0),
 //    x = L pulled along x to 0.04 mm in 250 steps. The crack runs along the
 //    fibres through the centre across the width: A = (W / sin a) t. The
@@ -88,8 +90,8 @@
 //    and 18 x 18 cells. References: last force < 2 % of the peak, W and the
 //    dissipated energy = G_c x A (5 %), the two meshes' dissipated
 //    energies within 3 % of each other, and (a) every point past half its
-//    softening within 2 h of the fibre line through the centre (the crack
-//    runs along the fibres). The model's own cracked area is printed.
+//    softening within 3 h_0 of the fibre line through the centre (in the
+//    band). The model's own cracked area is printed.
 // 5. Crack normals: the 3-D shear band (a 90-degree ply, the band a column
 //    normal to x, 6.4 mm long in y, 0.08 mm thick, Q1, h = 0.08; x = 0
 //    clamped, x = L moved along y): in-plane shear sigma_12 (S12), sliding
@@ -128,7 +130,7 @@ namespace
 
   /// Diagnostic: print a map of the largest fracture indicator per cell
   /// (0-9, '.' = intact) of the plates and the square.
-  constexpr bool print_maps = false;
+  const bool print_maps = std::getenv("PLYFRAC_MAPS") != nullptr;
 
   constexpr double Yt = 66.5, S = 133.7, G_I = 0.277, G_II = 0.788, eta = 1.45;
 
@@ -401,6 +403,65 @@ namespace
       }
     for (unsigned int j = ny; j-- > 0;)
       std::cout << "  | " << rows[j] << std::endl;
+    if (std::string(std::getenv("PLYFRAC_MAPS")) != "2")
+      return;
+    // The failure mode per cell (1-6, the largest), 'S' where a point is
+    // past its strength but kept elastic (crack tracking).
+    std::vector<std::string> modes(ny, std::string(nx, '.'));
+    for (const auto &cell : model.triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (unsigned int q = 0; q < (1u << dim); ++q)
+          {
+            const auto        &state = model.material_state(cell, q);
+            const unsigned int i =
+                                 std::min<unsigned int>(nx - 1,
+                                                        cell->center()[0] / h),
+                               j =
+                                 std::min<unsigned int>(ny - 1,
+                                                        cell->center()[1] / h);
+            if (state.failure_mode != 0)
+              modes[j][i] =
+                std::max<char>(modes[j][i] == 'S' ? '0' : modes[j][i],
+                               '0' + state.failure_mode);
+            else if (state.failure_index >= 1. && modes[j][i] == '.')
+              modes[j][i] = 'S';
+          }
+    for (unsigned int j = ny; j-- > 0;)
+      std::cout << "  | " << modes[j] << std::endl;
+    // Which crack plane (a letter per distinct point on it) each cell uses.
+    std::vector<std::string> planes(ny, std::string(nx, '.'));
+    std::vector<std::pair<Eigen::Vector3d, char>> seen;
+    for (const auto &cell : model.triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (unsigned int q = 0; q < (1u << dim); ++q)
+          {
+            const auto &state = model.material_state(cell, q);
+            if (state.failure_mode == 0 ||
+                state.crack_strain_direction.squaredNorm() == 0.)
+              continue;
+            char letter = 0;
+            for (const auto &s : seen)
+              if ((s.first - state.crack_point).norm() < 1e-12)
+                letter = s.second;
+            if (letter == 0)
+              {
+                letter = 'a' + seen.size() % 26;
+                seen.emplace_back(state.crack_point, letter);
+                std::cout << "  plane " << letter << ": point "
+                          << state.crack_point.transpose() << ", normal (ply) "
+                          << state.crack_normal.transpose() << ", mode "
+                          << state.failure_mode << std::endl;
+              }
+            const unsigned int i =
+                                 std::min<unsigned int>(nx - 1,
+                                                        cell->center()[0] / h),
+                               j =
+                                 std::min<unsigned int>(ny - 1,
+                                                        cell->center()[1] / h);
+            planes[j][i] = letter;
+          }
+    for (unsigned int j = ny; j-- > 0;)
+      std::cout << "  | " << planes[j] << std::endl;
   }
 
   /// Peak, last force and energies of a run against strength x A and
@@ -611,8 +672,9 @@ namespace
 
   /**
    * Case 4(a): a 3-D plate of one ply at @p angle degrees to x, pulled
-   * along x between grips: softening in the cells within 1.5 h_0 (h_0 =
-   * 0.0625 mm, the coarse cells) of the fibre line through the centre,
+   * along x between grips: softening in the cells within 2.5 h_0 (h_0 =
+   * 0.0625 mm, the coarse cells) of the fibre line through the centre (a
+   * crack on the plane of any of them has the cells it cuts in the band),
    * the 2 x 2 centre cells 5 % weaker, the rest elastic.
    */
   double
@@ -628,9 +690,9 @@ namespace
     mesh.z   = axis_nodes({{t, 1}});
     mesh.tag = [=](unsigned int i, unsigned int j, unsigned int) {
       const double x = (i + 0.5) * h - 0.5 * Lx, y = (j + 0.5) * h - 0.5 * W;
-      return std::hypot(x, y) < 0.75 * h   ? 3u
-             : line_distance(x, y, a) < h0 ? 2u
-                                           : 1u;
+      return std::hypot(x, y) < 0.75 * h         ? 3u
+             : line_distance(x, y, a) < 2.5 * h0 ? 2u
+                                                 : 1u;
     };
     mesh.side_tags = {{10, 11, 12, 13, 14, 15}};
     write_box_mesh("crack_bands.msh", mesh, 3);
@@ -685,10 +747,11 @@ namespace
                    0.05,
                    4);
     check_range("  largest distance of a cracking point from the fibre "
-                "line through the centre (/ h)",
-                max_distance / h,
+                "line through the centre (mm; the softening band and half "
+                "a cell)",
+                max_distance,
                 0.,
-                2.,
+                3. * h0,
                 3);
     return r.dissipated;
   }
@@ -831,14 +894,18 @@ main(int argc, char **argv)
               << std::endl;
 
   // Arguments: the numbers of the cases to run. Default (the ctest run):
-  // 1, 2, 3, 5 and 6. Case 4, the bands oblique to the cells, fails today:
-  // a fixed smeared crack in a staircase of Q1 cells locks (the force stays
-  // at its peak while the band's cells crack); it runs with the argument 4
-  // and is the open part of issue 19 (doc/theory/material.md, section 8).
+  // 1, 2, 3, 5 and 6. Case 4, the bands oblique to the cells (4a the
+  // plies, 4b the Rankine square), fails today: with the crack embedded in
+  // its Q1 cells and tracked, the 45 degree ply separates on both meshes
+  // with the energy within 4 % (drift 5 %), but in the 30 degree ply cracks
+  // start at the grips and the square's corners hold its crack
+  // (doc/theory/material.md, section 8, "Crack tracking"). It runs with the
+  // argument 4 (4a, 4b) and is the open part of issue 19; PLYFRAC_MAPS=1
+  // prints the cracked cells, PLYFRAC_MAPS=2 also the modes and planes.
   const std::vector<std::string> arguments(argv + 1, argv + argc);
   const auto                     wanted = [&](const std::string &c) {
     if (arguments.empty())
-      return c != "4";
+      return c[0] != '4';
     return std::find(arguments.begin(), arguments.end(), c) != arguments.end();
   };
   const std::vector<Law> laws = {hoffman_seed, hoffman_268, rankine};
@@ -870,27 +937,25 @@ main(int argc, char **argv)
 
   if (wanted("4") && root())
     std::cout << "# 4. bands at 30 and 45 degrees to the cells" << std::endl;
-  if (wanted("4"))
+  // The dissipated energy of the fine mesh against the coarse one.
+  const auto check_drift = [](const double coarse, const double fine) {
+    check_relative("  drift of the dissipated energy h -> h/2 (mJ; "
+                   "reference h)",
+                   fine,
+                   coarse,
+                   0.03,
+                   4);
+  };
+  if (wanted("4") || wanted("4a"))
+    for (const double angle : {30., 45.})
+      {
+        const double coarse = off_axis_plate(hoffman_268, angle, 0);
+        check_drift(coarse, off_axis_plate(hoffman_268, angle, 1));
+      }
+  if (wanted("4") || wanted("4b"))
     {
-      for (const double angle : {30., 45.})
-        {
-          const double coarse = off_axis_plate(hoffman_268, angle, 0);
-          const double fine   = off_axis_plate(hoffman_268, angle, 1);
-          check_relative("  drift of the dissipated energy h -> h/2 (mJ; "
-                         "reference h)",
-                         fine,
-                         coarse,
-                         0.03,
-                         4);
-        }
       const double coarse = rankine_square(9);
-      const double fine   = rankine_square(18);
-      check_relative("  drift of the dissipated energy h -> h/2 (mJ; "
-                     "reference h)",
-                     fine,
-                     coarse,
-                     0.03,
-                     4);
+      check_drift(coarse, rankine_square(18));
     }
 
   if (wanted("5") && root())

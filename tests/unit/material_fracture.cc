@@ -442,20 +442,22 @@ main()
         a.plastic_strain[i] = 0.1 * i + 0.01;
         a.stress[i]         = 10. * i - 3.;
       }
-    a.kappa                 = 0.5;
-    a.softening             = 0.25;
-    a.failure_mode          = 5;
-    a.failure_index         = 0.9;
-    a.fracture_indicator    = 0.75;
-    a.cracked               = true;
-    a.dissipated_energy     = 1.5;
-    a.damage                = 0.3;
-    a.crack_normal          = Eigen::Vector3d(0., 0.6, 0.8);
-    a.band_width            = 0.4;
-    a.crack_opening         = Eigen::Vector3d(1e-3, -2e-3, 3e-3);
-    a.crack_normal_strength = 60.;
-    a.crack_shear_strength  = 120.;
-    a.crack_sign            = -1.;
+    a.kappa                  = 0.5;
+    a.softening              = 0.25;
+    a.failure_mode           = 5;
+    a.failure_index          = 0.9;
+    a.fracture_indicator     = 0.75;
+    a.cracked                = true;
+    a.dissipated_energy      = 1.5;
+    a.damage                 = 0.3;
+    a.crack_normal           = Eigen::Vector3d(0., 0.6, 0.8);
+    a.band_width             = 0.4;
+    a.crack_opening          = Eigen::Vector3d(1e-3, -2e-3, 3e-3);
+    a.crack_normal_strength  = 60.;
+    a.crack_shear_strength   = 120.;
+    a.crack_sign             = -1.;
+    a.crack_strain_direction = Eigen::Vector3d(0.1, 1.2, -0.3);
+    a.crack_point            = Eigen::Vector3d(4., 5., 6.);
     double buffer[MaterialState::n_doubles];
     a.pack(buffer);
     MaterialState b;
@@ -468,7 +470,9 @@ main()
     std::printf("MaterialState::n_doubles = %u\n", MaterialState::n_doubles);
     check("pack/unpack round trip",
           same && b.cracked && b.mode() == FailureMode::shear &&
-            b.crack_opening == a.crack_opening && b.crack_sign == -1.);
+            b.crack_opening == a.crack_opening && b.crack_sign == -1. &&
+            b.crack_strain_direction == a.crack_strain_direction &&
+            b.crack_point == a.crack_point);
 
     const LinearElasticMaterial elastic{OrthotropicElasticConstants()};
     Vector6                     eps;

@@ -75,7 +75,8 @@ namespace plyfrac
       double band_width = 0.;
       /**
        * Smeared crack: opening vector w of the crack (mm), ply frame; the
-       * crack strain is sym(n (x) w) / h (doc/theory/material.md, section 8).
+       * crack strain is sym(n (x) w) / h (doc/theory/material.md, section 8),
+       * sym(b (x) w) / h in a cell with an embedded crack.
        */
       Eigen::Vector3d crack_opening = Eigen::Vector3d::Zero();
       /**
@@ -86,10 +87,23 @@ namespace plyfrac
       double crack_shear_strength  = 0.;
       /// Smeared crack: +1 if the crack opens in tension, -1 if it crushes.
       double crack_sign = 1.;
+      /**
+       * Smeared crack embedded in a cell (doc/theory/material.md, section
+       * 8.6): the vector b (ply frame, dimensionless) of the crack strain
+       * sym(b (x) w) / h, b = h grad(phi) at this point, phi the cell's
+       * nodal split across the crack. Zero for the plain band, where b = n.
+       */
+      Eigen::Vector3d crack_strain_direction = Eigen::Vector3d::Zero();
+      /**
+       * Smeared crack embedded in a cell: a point of the crack's plane (mm,
+       * model frame), set by the mesh layer with crack_strain_direction;
+       * the material models never read it.
+       */
+      Eigen::Vector3d crack_point = Eigen::Vector3d::Zero();
 
       /// Number of doubles written by pack().
       static constexpr unsigned int n_doubles =
-        6 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 3 + 1 + 3 + 1 + 1 + 1;
+        6 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 3 + 1 + 3 + 1 + 1 + 1 + 3 + 3;
 
       /// Write the state into data[0 .. n_doubles).
       void

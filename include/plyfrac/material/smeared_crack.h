@@ -216,12 +216,24 @@ namespace plyfrac
                   const Eigen::Vector3d *normal) const;
 
       /**
-       * Onset within the step: the fraction a of the strain increment at
-       * which the elastic trial reaches failure index 1, by bisection.
+       * The index whose value 1 opens the crack at @p sigma (MPa): the
+       * criterion's failure index; for an intact @p state whose
+       * crack_normal the mesh layer set (a neighbour's crack runs into the
+       * cell on that plane), the larger of it and the crack's quadratic
+       * traction index (<s t_n>/N)^2 + (t_s/S)^2 on that plane
+       * (doc/theory/material.md, section 8, "Crack tracking").
        */
       double
-      onset_fraction(const Vector6 &old_elastic_strain,
-                     const Vector6 &new_elastic_strain) const;
+      onset_index(const Vector6 &sigma, const MaterialState &state) const;
+
+      /**
+       * Onset within the step: the fraction a of the strain increment at
+       * which the elastic trial reaches onset index 1, by bisection.
+       */
+      double
+      onset_fraction(const Vector6       &old_elastic_strain,
+                     const Vector6       &new_elastic_strain,
+                     const MaterialState &state) const;
 
       /// Fix the crack of @p state at the onset stress @p sigma (MPa).
       void

@@ -6,6 +6,7 @@
 #include <plyfrac/contact/tied_surfaces.h>
 #include <plyfrac/discretization/cell_coupling_data.h>
 #include <plyfrac/discretization/crack_faces.h>
+#include <plyfrac/discretization/embedded_crack.h>
 #include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/discretization/fe_space.h>
 #include <plyfrac/discretization/force_term.h>
@@ -689,6 +690,37 @@ namespace plyfrac
         material::MaterialState               &new_state,
         dealii::SymmetricTensor<2, dim>       &stress,
         dealii::SymmetricTensor<4, dim>       *tangent) const;
+
+      /// Whether the smeared cracks of @p material_index are embedded in
+      /// their cells (Q1 plies of a crack-placing model).
+      bool
+      embeds_cracks(const unsigned int material_index) const;
+
+      /**
+       * Crack tracking (doc/theory/material.md, section 8, "Crack
+       * tracking"): the plane of a crack opening at point @p q of @p cell
+       * with the unit model-frame normal @p normal (nullptr: any normal).
+       * The plane of a crack already open in the cell (converged, or at
+       * another point in this Newton iterate); else that of a crack of a
+       * face neighbour if it crosses the cell (the crack runs on); with
+       * @p new_cracks, else a parallel crack's or the cell's own plane.
+       * Invalid where the point must stay elastic (or, without
+       * @p new_cracks, where no crack runs into the cell).
+       */
+      discretization::CrackPlane<dim>
+      embedded_crack_plane(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const unsigned int                                            q,
+        const dealii::Tensor<1, dim>                                 *normal,
+        const bool new_cracks) const;
+
+      /// The embedded crack of a converged or trial @p state at point @p k
+      /// (cell * n_q_points + q): its plane, if it has one.
+      bool
+      state_crack_plane(const material::MaterialState   &state,
+                        const unsigned int               k,
+                        discretization::CrackPlane<dim> &plane) const;
+
       void
       setup_mass();
       void
