@@ -30,21 +30,32 @@ namespace plyfrac
 
 
     template <int dim>
-    CrackPlane<dim>
-    own_crack_plane(const typename Triangulation<dim>::cell_iterator &cell,
-                    const Tensor<1, dim>                             &normal)
+    double
+    cell_extent(const typename Triangulation<dim>::cell_iterator &cell,
+                const Tensor<1, dim>                             &direction)
     {
       double lo = 1e300, hi = -1e300;
       for (const unsigned int v : cell->vertex_indices())
         {
-          const double x = cell->vertex(v) * normal;
+          const double x = cell->vertex(v) * direction;
           lo             = std::min(lo, x);
           hi             = std::max(hi, x);
         }
+      return hi - lo;
+    }
+
+
+
+    template <int dim>
+    CrackPlane<dim>
+    own_crack_plane(const typename Triangulation<dim>::cell_iterator &cell,
+                    const Tensor<1, dim>                             &normal)
+    {
       CrackPlane<dim> plane;
       plane.normal = normal;
-      plane.point  = cell->center() + 0.1 * (hi - lo) * normal;
-      plane.valid  = true;
+      plane.point =
+        cell->center() + 0.1 * cell_extent<dim>(cell, normal) * normal;
+      plane.valid = true;
       return plane;
     }
 
@@ -89,6 +100,12 @@ namespace plyfrac
 
 
 
+    template double
+    cell_extent<2>(const Triangulation<2>::cell_iterator &,
+                   const Tensor<1, 2> &);
+    template double
+    cell_extent<3>(const Triangulation<3>::cell_iterator &,
+                   const Tensor<1, 3> &);
     template CrackPlane<2>
     own_crack_plane<2>(const Triangulation<2>::cell_iterator &,
                        const Tensor<1, 2> &);

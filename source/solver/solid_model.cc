@@ -813,19 +813,13 @@ namespace plyfrac
           if (n_model.norm() > 0.5)
             {
               n_model /= n_model.norm();
-              double lo = 1e300, hi = -1e300;
-              for (const unsigned int v : cell->vertex_indices())
-                {
-                  const double x = cell->vertex(v) * n_model;
-                  lo             = std::min(lo, x);
-                  hi             = std::max(hi, x);
-                }
               // The seed's band is the cell's share of one point row
               // (extent / degree); a smeared crack opens in every point of
               // the cell it crosses, so its band is the whole extent.
-              width = (hi - lo) / (models[material_index]->places_cracks()
-                                     ? 1.
-                                     : parameters.degree);
+              width =
+                discretization::cell_extent<dim>(cell, n_model) /
+                (models[material_index]->places_cracks() ? 1.
+                                                         : parameters.degree);
             }
           if (std::abs(width - h) > 1e-12 * h)
             r = evaluate(old_state,
@@ -897,6 +891,22 @@ namespace plyfrac
       const auto parallel = [&](const discretization::CrackPlane<dim> &p) {
         return !normal || std::abs(p.normal * *normal) > std::cos(M_PI / 6.);
       };
+      // Calls stop(plane) for the crack planes of the converged and trial
+      // states of @p other (owned, of an inelastic ply) until it returns
+      // true; whether it did.
+      const auto for_each_crack_plane = [&](const auto &other,
+                                            const auto &stop) {
+        if (!other->is_locally_owned() || !inelastic[ply_of(other).material])
+          return false;
+        const unsigned int              n = other->active_cell_index();
+        discretization::CrackPlane<dim> p;
+        for (unsigned int k = 0; k < n_q_points; ++k)
+          for (const material::MaterialState *state :
+               {&history.committed_state(n, k), &history.trial_state(n, k)})
+            if (state_crack_plane(*state, n * n_q_points + k, p) && stop(p))
+              return true;
+        return false;
+      };
       discretization::CrackPlane<dim> plane;
       const unsigned int              c = cell->active_cell_index();
       for (unsigned int p = 0; p < n_q_points; ++p)
@@ -914,55 +924,33 @@ namespace plyfrac
           }
       bool next_to_crack = false;
       for (const unsigned int f : cell->face_indices())
-        {
-          if (cell->at_boundary(f) || cell->neighbor(f)->has_children())
-            continue;
-          const auto neighbor = cell->neighbor(f);
-          if (!neighbor->is_locally_owned() ||
-              !inelastic[ply_of(neighbor).material])
-            continue;
-          const unsigned int n = neighbor->active_cell_index();
-          for (unsigned int p = 0; p < n_q_points; ++p)
-            for (const material::MaterialState *state :
-                 {&history.committed_state(n, p), &history.trial_state(n, p)})
-              if (state_crack_plane(*state, n * n_q_points + p, plane))
-                {
-                  if (parallel(plane) &&
-                      discretization::plane_crosses_cell<dim>(cell, plane))
-                    return plane;
-                  next_to_crack = true;
-                }
-        }
+        if (!cell->at_boundary(f) && !cell->neighbor(f)->has_children() &&
+            for_each_crack_plane(cell->neighbor(f), [&](const auto &p) {
+              next_to_crack = true;
+              plane         = p;
+              return parallel(p) &&
+                     discretization::plane_crosses_cell<dim>(cell, p);
+            }))
+          return plane;
       if (next_to_crack || !new_cracks)
         return discretization::CrackPlane<dim>();
       // A new crack: onto the plane of a parallel crack (of any ply) that
       // crosses the cell, and none within two cell extents of one (cracks
       // that would grow side by side and bridge).
-      double lo = 1e300, hi = -1e300;
-      for (const unsigned int v : cell->vertex_indices())
-        {
-          lo = std::min(lo, cell->vertex(v) * *normal);
-          hi = std::max(hi, cell->vertex(v) * *normal);
-        }
+      const double extent = discretization::cell_extent<dim>(cell, *normal);
       for (const auto &other : space->dof_handler.active_cell_iterators())
-        {
-          if (!other->is_locally_owned() || other == cell ||
-              !inelastic[ply_of(other).material])
-            continue;
-          const unsigned int n = other->active_cell_index();
-          for (unsigned int p = 0; p < n_q_points; ++p)
-            for (const material::MaterialState *state :
-                 {&history.committed_state(n, p), &history.trial_state(n, p)})
-              if (state_crack_plane(*state, n * n_q_points + p, plane) &&
-                  parallel(plane))
-                {
-                  if (discretization::plane_crosses_cell<dim>(cell, plane))
-                    return plane;
-                  if (std::abs((cell->center() - plane.point) * plane.normal) <
-                      2. * (hi - lo))
-                    return discretization::CrackPlane<dim>();
-                }
-        }
+        if (other->is_locally_owned() && other != cell &&
+            for_each_crack_plane(other, [&](const auto &p) {
+              if (!parallel(p))
+                return false;
+              plane = p;
+              return discretization::plane_crosses_cell<dim>(cell, p) ||
+                     std::abs((cell->center() - p.point) * p.normal) <
+                       2. * extent;
+            }))
+          return discretization::plane_crosses_cell<dim>(cell, plane)
+                   ? plane
+                   : discretization::CrackPlane<dim>();
       return discretization::own_crack_plane<dim>(cell, *normal);
     }
 

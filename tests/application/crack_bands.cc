@@ -405,6 +405,11 @@ namespace
       std::cout << "  | " << rows[j] << std::endl;
     if (std::string(std::getenv("PLYFRAC_MAPS")) != "2")
       return;
+    // The map's column and row of a cell centre.
+    const auto map_cell = [&](const dealii::Point<dim> &x) {
+      return std::make_pair(std::min<unsigned int>(nx - 1, x[0] / h),
+                            std::min<unsigned int>(ny - 1, x[1] / h));
+    };
     // The failure mode per cell (1-6, the largest), 'S' where a point is
     // past its strength but kept elastic (crack tracking).
     std::vector<std::string> modes(ny, std::string(nx, '.'));
@@ -412,13 +417,8 @@ namespace
       if (cell->is_locally_owned())
         for (unsigned int q = 0; q < (1u << dim); ++q)
           {
-            const auto        &state = model.material_state(cell, q);
-            const unsigned int i =
-                                 std::min<unsigned int>(nx - 1,
-                                                        cell->center()[0] / h),
-                               j =
-                                 std::min<unsigned int>(ny - 1,
-                                                        cell->center()[1] / h);
+            const auto &state = model.material_state(cell, q);
+            const auto [i, j] = map_cell(cell->center());
             if (state.failure_mode != 0)
               modes[j][i] =
                 std::max<char>(modes[j][i] == 'S' ? '0' : modes[j][i],
@@ -452,13 +452,8 @@ namespace
                           << state.crack_normal.transpose() << ", mode "
                           << state.failure_mode << std::endl;
               }
-            const unsigned int i =
-                                 std::min<unsigned int>(nx - 1,
-                                                        cell->center()[0] / h),
-                               j =
-                                 std::min<unsigned int>(ny - 1,
-                                                        cell->center()[1] / h);
-            planes[j][i] = letter;
+            const auto [i, j] = map_cell(cell->center());
+            planes[j][i]      = letter;
           }
     for (unsigned int j = ny; j-- > 0;)
       std::cout << "  | " << planes[j] << std::endl;

@@ -31,6 +31,15 @@ namespace plyfrac
     };
 
     /**
+     * The extent (mm) of @p cell along the unit vector @p direction: the
+     * spread of its vertices' projections.
+     */
+    template <int dim>
+    double
+    cell_extent(const typename dealii::Triangulation<dim>::cell_iterator &cell,
+                const dealii::Tensor<1, dim> &direction);
+
+    /**
      * The plane through the cell that a crack of normal @p normal starts on
      * when no crack of a neighbour runs into the cell: through the centre,
      * shifted along the normal by a tenth of the cell's extent so that it
