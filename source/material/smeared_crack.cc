@@ -36,7 +36,8 @@ namespace plyfrac
       /**
        * The map from the opening w to h times the crack strain: sym(n (x) w)
        * for a band, sym(b (x) w) for a crack embedded in its cell (b = h
-       * grad(phi), doc/theory/material.md, section 8.6).
+       * grad(phi), doc/theory/material.md, section 8, "Embedded in its
+       * cell").
        */
       Eigen::Matrix<double, 6, 3>
       crack_strain_map(const MaterialState &state, const Eigen::Vector3d &n)

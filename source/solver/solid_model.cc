@@ -795,7 +795,7 @@ namespace plyfrac
         {
           if (new_state.failure_mode == 0)
             return material::MaterialResponse();
-          // Onset of an embedded crack (doc/theory/material.md, 8.6).
+          // Onset of an embedded crack (doc/theory/material.md, section 8).
           r = evaluate(embedded_base, embedded_base.band_width, &plane_normal);
           new_state.band_width = embedded_base.band_width;
         }
@@ -892,11 +892,14 @@ namespace plyfrac
         return !normal || std::abs(p.normal * *normal) > std::cos(M_PI / 6.);
       };
       // Calls stop(plane) for the crack planes of the converged and trial
-      // states of @p other (owned, of an inelastic ply) until it returns
-      // true; whether it did.
-      const auto for_each_crack_plane = [&](const auto &other,
+      // states of @p other (owned, of an inelastic ply with the fibres of
+      // the cell's: cracks do not run into a ply of another angle) until
+      // it returns true; whether it did.
+      const double angle                = ply_of(cell).angle;
+      const auto   for_each_crack_plane = [&](const auto &other,
                                             const auto &stop) {
-        if (!other->is_locally_owned() || !inelastic[ply_of(other).material])
+        if (!other->is_locally_owned() || !inelastic[ply_of(other).material] ||
+            ply_of(other).angle != angle)
           return false;
         const unsigned int              n = other->active_cell_index();
         discretization::CrackPlane<dim> p;
@@ -934,7 +937,7 @@ namespace plyfrac
           return plane;
       if (next_to_crack || !new_cracks)
         return discretization::CrackPlane<dim>();
-      // A new crack: onto the plane of a parallel crack (of any ply) that
+      // A new crack: onto the plane of a parallel crack that
       // crosses the cell, and none within two cell extents of one (cracks
       // that would grow side by side and bridge).
       const double extent = discretization::cell_extent<dim>(cell, *normal);
