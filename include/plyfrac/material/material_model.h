@@ -89,9 +89,10 @@ namespace plyfrac
       double crack_sign = 1.;
       /**
        * Smeared crack embedded in a cell (doc/theory/material.md, section
-       * 8.6): the vector b (ply frame, dimensionless) of the crack strain
-       * sym(b (x) w) / h, b = h grad(phi) at this point, phi the cell's
-       * nodal split across the crack. Zero for the plain band, where b = n.
+       * 8, "Embedded in its cell"): the vector b (ply frame, dimensionless)
+       * of the crack strain sym(b (x) w) / h, b = h grad(phi) at this
+       * point, phi the cell's nodal split across the crack. Zero for the
+       * plain band, where b = n.
        */
       Eigen::Vector3d crack_strain_direction = Eigen::Vector3d::Zero();
       /**
