@@ -90,8 +90,11 @@ namespace plyfrac
           volume += values.JxW(q);
           integral += result.strain_direction[q] * values.JxW(q);
         }
+      // A plane that only grazes the cell carries (almost) no crack area:
+      // no kinematics (band_width 0), never an infinite band.
       const double area = integral * plane.normal;
-      Assert(area > 0., ExcMessage("The crack plane does not cut the cell."));
+      if (!(area > 1e-9 * volume / cell->diameter()))
+        return EmbeddedCrackKinematics<dim>();
       result.band_width = volume / area;
       for (auto &b : result.strain_direction)
         b *= result.band_width;

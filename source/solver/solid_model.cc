@@ -740,10 +740,18 @@ namespace plyfrac
         // The positive side is the one the crack normal points to.
         if (plane.normal * n_model < 0.)
           plane.normal *= -1.;
-        if (!plane.valid)
+        const unsigned int fe_index = cell->active_fe_index();
+        const discretization::EmbeddedCrackKinematics<dim> kinematics =
+          plane.valid ? discretization::embedded_crack_kinematics<dim>(
+                          space->mapping[fe_index],
+                          space->quadrature[fe_index],
+                          cell,
+                          plane)
+                                    : discretization::EmbeddedCrackKinematics<dim>();
+        if (kinematics.band_width == 0.)
           {
             // Crack tracking: a cell next to a crack that does not run
-            // into it stays elastic.
+            // into it (or that a plane only grazes) stays elastic.
             const double index      = new_state.failure_index;
             new_state               = old_state;
             new_state.failure_index = index;
@@ -752,10 +760,6 @@ namespace plyfrac
               *tangent = point_stiffness[k];
             return true;
           }
-        const unsigned int fe_index = cell->active_fe_index();
-        const discretization::EmbeddedCrackKinematics<dim> kinematics =
-          discretization::embedded_crack_kinematics<dim>(
-            space->mapping[fe_index], space->quadrature[fe_index], cell, plane);
         Eigen::Vector3d b = Eigen::Vector3d::Zero(), x = b, m = b;
         for (unsigned int d = 0; d < dim; ++d)
           {

@@ -54,7 +54,9 @@ namespace plyfrac
     /**
      * The kinematics of a crack on @p plane embedded in the Q1 @p cell, at
      * the points of @p quadrature mapped by @p mapping. The plane must cut
-     * the cell (plane_crosses_cell()).
+     * the cell (plane_crosses_cell()); if it only grazes it (crack area
+     * below 1e-9 of the cell's volume / diameter) the result is empty,
+     * band_width 0.
      */
     template <int dim>
     EmbeddedCrackKinematics<dim>
