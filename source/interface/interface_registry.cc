@@ -149,30 +149,38 @@ namespace plyfrac
 
 
     template <int dim>
-    std::array<double, 4>
+    InterfaceStatistics
     InterfaceRegistry<dim>::statistics() const
     {
-      double local[4] = {0., 0., 0., 0.}, global[4];
+      double local[5] = {0., 0., 0., 0., 0.}, global[5];
       for (const auto &[key, record] : records)
         for (unsigned int q = 0; q < record.committed.size(); ++q)
           {
             const auto &state = record.committed[q];
             local[0] += 1.;
             if (record.crack)
-              local[3] += record.area[q];
-            else if (state.status != InterfaceStatus::bonded)
+              local[4] += record.area[q];
+            else if (state.status == InterfaceStatus::failed)
               local[1] += record.area[q];
+            else if (state.status == InterfaceStatus::softening)
+              local[2] += record.area[q];
             // Extrinsic laws book the energy of a fictitious penalty spring
             // at onset (onset_energy) that the intact coupling never
             // stored: the model's dissipation is the work from onset.
             const double fictitious =
               law(record).extrinsic() ? state.onset_energy : 0.;
-            local[2] += (std::max(state.dissipated_energy - fictitious, 0.) +
+            local[3] += (std::max(state.dissipated_energy - fictitious, 0.) +
                          state.friction_work) *
                         record.area[q];
           }
       Utilities::MPI::sum(local, comm, global);
-      return {{global[0], global[1], global[2], global[3]}};
+      InterfaceStatistics s;
+      s.n_points          = global[0];
+      s.delaminated_area  = global[1];
+      s.damaged_area      = global[2];
+      s.dissipated_energy = global[3];
+      s.opened_crack_area = global[4];
+      return s;
     }
 
 

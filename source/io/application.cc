@@ -68,8 +68,10 @@ namespace plyfrac
         for (const auto &r : last.reactions)
           out << "Reaction on boundary " << int(r.first) << " (N): " << r.second
               << "\n";
-        if (last.delaminated_area > 0.)
-          out << "Delaminated area: " << last.delaminated_area << " mm^2\n";
+        if (last.delaminated_area > 0. || last.damaged_area > 0.)
+          out << "Delaminated area (failed): " << last.delaminated_area
+              << " mm^2; damaged (softening): " << last.damaged_area
+              << " mm^2\n";
         if (last.opened_crack_area > 0.)
           out << "Opened crack faces: " << last.opened_crack_area << " mm^2\n";
         if (last.has_contact)

@@ -104,12 +104,14 @@ namespace plyfrac
 
 
       void
-      declare_all(ParameterHandler &prm, const std::vector<std::string> &names)
+      declare_all(ParameterHandler               &prm,
+                  const std::vector<std::string> &names,
+                  const solver::LoadCounts       &loads)
       {
         declare_top_level(prm);
         geometry::GeometryParameters::declare_parameters(prm);
         material::MaterialParameters::declare_parameters(prm, names);
-        solver::LoadingParameters<3>::declare_parameters(prm);
+        solver::LoadingParameters<3>::declare_parameters(prm, loads);
         solver::SolverParameters::declare_parameters(prm);
         contact::ContactParameters<3>::declare_parameters(prm);
         discretization::DiscreteRegionParameters::declare_parameters(prm);
@@ -189,6 +191,7 @@ namespace plyfrac
       void
       parse_model(ParameterHandler               &prm,
                   const std::vector<std::string> &names,
+                  const solver::LoadCounts       &loads,
                   const std::string              &input_directory,
                   const std::vector<Point<3>>    &probes,
                   solver::ModelParameters<dim>   &model)
@@ -209,7 +212,7 @@ namespace plyfrac
         prm.leave_subsection();
         model.materials = material::MaterialParameters::parse_parameters(prm);
         model.geometry.parse_parameters(prm, names, dim, input_directory);
-        model.loading.parse_parameters(prm);
+        model.loading.parse_parameters(prm, loads);
         model.solver.parse_parameters(prm);
         model.contact.parse_parameters(prm);
         if (model.contact.active() &&
@@ -285,7 +288,17 @@ namespace plyfrac
         }
 
         ParameterHandler prm;
-        declare_all(prm, names);
+        // The numbered loads ("Loads/Point load 2", ...) the text gives.
+        solver::LoadCounts loads;
+        try
+          {
+            loads = solver::LoadCounts::scan(text);
+          }
+        catch (const std::invalid_argument &e)
+          {
+            throw InputFileError(name + ", " + e.what());
+          }
+        declare_all(prm, names, loads);
         try
           {
             std::istringstream in(text);
@@ -311,9 +324,11 @@ namespace plyfrac
               parse_points(prm.get("Probe points"), run.dimension);
             prm.leave_subsection();
             if (run.dimension == 2)
-              parse_model(prm, names, input_directory, probes, run.model_2d);
+              parse_model(
+                prm, names, loads, input_directory, probes, run.model_2d);
             else
-              parse_model(prm, names, input_directory, probes, run.model_3d);
+              parse_model(
+                prm, names, loads, input_directory, probes, run.model_3d);
           }
         catch (const InputError &e)
           {
@@ -366,7 +381,7 @@ namespace plyfrac
     default_parameters()
     {
       ParameterHandler prm;
-      declare_all(prm, {"T300-1034C"});
+      declare_all(prm, {"T300-1034C"}, solver::LoadCounts());
       std::ostringstream out;
       prm.print_parameters(out, ParameterHandler::PRM);
       return out.str();

@@ -86,7 +86,8 @@ namespace plyfrac
 
     template <int dim>
     void
-    LoadingParameters<dim>::declare_parameters(ParameterHandler &prm)
+    LoadingParameters<dim>::declare_parameters(ParameterHandler &prm,
+                                               const LoadCounts &counts)
     {
       prm.enter_subsection("Boundary conditions");
       prm.declare_entry("Clamped",
@@ -118,63 +119,79 @@ namespace plyfrac
       prm.leave_subsection();
 
       prm.enter_subsection("Loads");
-      prm.enter_subsection("Point load");
-      prm.declare_entry("Position",
-                        "0, 0, 0",
-                        Patterns::List(Patterns::Double(), 2, 3),
-                        "Point (mm); the load acts on the nearest mesh "
-                        "vertex.");
-      declare_vector(prm, "Force", "Force vector (N).");
-      prm.declare_entry("History",
-                        "constant",
-                        Patterns::Anything(),
-                        history_help);
-      prm.leave_subsection();
-      prm.enter_subsection("Patch load");
-      prm.declare_entry("Boundary id",
-                        "-1",
-                        Patterns::Integer(-1),
-                        "Boundary id carrying the patch load (-1 = none).");
-      declare_vector(prm, "Patch center", "Centre of the patch box (mm).");
-      prm.declare_entry("Patch size",
-                        "1e30, 1e30, 1e30",
-                        Patterns::List(Patterns::Double(0.), 2, 3),
-                        "Extent of the patch box (mm): faces of the boundary "
-                        "id whose centres lie inside carry the load.");
-      declare_vector(prm,
-                     "Total force",
-                     "Total force (N), spread as a uniform traction "
-                     "(MPa) over the patch.");
-      prm.declare_entry("History",
-                        "constant",
-                        Patterns::Anything(),
-                        history_help);
-      prm.leave_subsection();
-      prm.enter_subsection("Boundary traction");
-      prm.declare_entry("Boundary id",
-                        "-1",
-                        Patterns::Integer(-1),
-                        "Boundary id carrying the traction (-1 = none).");
-      prm.declare_entry(
-        "Traction",
-        "0; 0; 0",
-        Patterns::Anything(),
-        "Traction vector (MPa) as expressions in x, y (and z in 3-D; mm), "
-        "one per component separated by ';', e.g. '0; -2*x' (a third "
-        "component is ignored in 2-D). Functions as in deal.II's "
-        "FunctionParser, with if(condition, a, b).");
-      prm.declare_entry("History",
-                        "constant",
-                        Patterns::Anything(),
-                        history_help);
-      prm.leave_subsection();
-      prm.enter_subsection("Body force");
-      declare_vector(prm, "Force density", "Body force density (N/mm^3).");
-      prm.declare_entry("History",
-                        "constant",
-                        Patterns::Anything(),
-                        history_help);
-      prm.leave_subsection();
+      for (unsigned int k = 0; k < counts.point; ++k)
+        {
+          prm.enter_subsection(section_name("Point load", k));
+          prm.declare_entry("Position",
+                            "0, 0, 0",
+                            Patterns::List(Patterns::Double(), 2, 3),
+                            "Point (mm); the load acts on the nearest mesh "
+                            "vertex.");
+          declare_vector(prm, "Force", "Force vector (N); 0 = none.");
+          prm.declare_entry("History",
+                            "constant",
+                            Patterns::Anything(),
+                            history_help);
+          prm.leave_subsection();
+        }
+      for (unsigned int k = 0; k < counts.patch; ++k)
+        {
+          prm.enter_subsection(section_name("Patch load", k));
+          prm.declare_entry("Boundary id",
+                            "-1",
+                            Patterns::Integer(-1),
+                            "Boundary id carrying the patch load (-1 = "
+                            "none).");
+          declare_vector(prm, "Patch center", "Centre of the patch box (mm).");
+          prm.declare_entry("Patch size",
+                            "1e30, 1e30, 1e30",
+                            Patterns::List(Patterns::Double(0.), 2, 3),
+                            "Extent of the patch box (mm): faces of the "
+                            "boundary id whose centres lie inside carry the "
+                            "load.");
+          declare_vector(prm,
+                         "Total force",
+                         "Total force (N), spread as a uniform traction "
+                         "(MPa) over the patch.");
+          prm.declare_entry("History",
+                            "constant",
+                            Patterns::Anything(),
+                            history_help);
+          prm.leave_subsection();
+        }
+      for (unsigned int k = 0; k < counts.traction; ++k)
+        {
+          prm.enter_subsection(section_name("Boundary traction", k));
+          prm.declare_entry("Boundary id",
+                            "-1",
+                            Patterns::Integer(-1),
+                            "Boundary id carrying the traction (-1 = none).");
+          prm.declare_entry(
+            "Traction",
+            "0; 0; 0",
+            Patterns::Anything(),
+            "Traction vector (MPa) as expressions in x, y (and z in 3-D; "
+            "mm), one per component separated by ';', e.g. '0; -2*x' (a "
+            "third component is ignored in 2-D). Functions as in deal.II's "
+            "FunctionParser, with if(condition, a, b).");
+          prm.declare_entry("History",
+                            "constant",
+                            Patterns::Anything(),
+                            history_help);
+          prm.leave_subsection();
+        }
+      for (unsigned int k = 0; k < counts.body; ++k)
+        {
+          prm.enter_subsection(section_name("Body force", k));
+          declare_vector(prm,
+                         "Force density",
+                         "Body force density (N/mm^3); 0 = none.");
+          prm.declare_entry("History",
+                            "constant",
+                            Patterns::Anything(),
+                            history_help);
+          prm.leave_subsection();
+        }
       prm.leave_subsection();
 
       prm.enter_subsection("Initial conditions");
@@ -192,7 +209,8 @@ namespace plyfrac
 
     template <int dim>
     void
-    LoadingParameters<dim>::parse_parameters(ParameterHandler &prm)
+    LoadingParameters<dim>::parse_parameters(ParameterHandler &prm,
+                                             const LoadCounts &counts)
     {
       const std::string bc = "Boundary conditions";
       prm.enter_subsection(bc);
@@ -270,32 +288,62 @@ namespace plyfrac
       prm.leave_subsection();
 
       prm.enter_subsection("Loads");
-      prm.enter_subsection("Point load");
-      point_position =
-        Point<dim>(parse_vector<dim>(prm, "Loads/Point load", "Position"));
-      point_force   = parse_vector<dim>(prm, "Loads/Point load", "Force");
-      point_history = parse_history(prm, "Loads/Point load", "History");
-      prm.leave_subsection();
-      prm.enter_subsection("Patch load");
-      patch_boundary = prm.get_integer("Boundary id");
-      patch_center =
-        Point<dim>(parse_vector<dim>(prm, "Loads/Patch load", "Patch center"));
-      patch_size    = parse_vector<dim>(prm, "Loads/Patch load", "Patch size");
-      patch_force   = parse_vector<dim>(prm, "Loads/Patch load", "Total force");
-      patch_history = parse_history(prm, "Loads/Patch load", "History");
-      prm.leave_subsection();
-      prm.enter_subsection("Boundary traction");
-      traction_boundary = prm.get_integer("Boundary id");
-      traction          = parse_vector_field(prm.get("Traction"),
-                                    "Loads/Boundary traction",
-                                    "Traction");
-      traction_history =
-        parse_history(prm, "Loads/Boundary traction", "History");
-      prm.leave_subsection();
-      prm.enter_subsection("Body force");
-      body_force = parse_vector<dim>(prm, "Loads/Body force", "Force density");
-      body_history = parse_history(prm, "Loads/Body force", "History");
-      prm.leave_subsection();
+      point_loads.clear();
+      for (unsigned int k = 0; k < counts.point; ++k)
+        {
+          PointLoad<dim> load;
+          load.section = "Loads/" + section_name("Point load", k);
+          prm.enter_subsection(section_name("Point load", k));
+          load.position =
+            Point<dim>(parse_vector<dim>(prm, load.section, "Position"));
+          load.force   = parse_vector<dim>(prm, load.section, "Force");
+          load.history = parse_history(prm, load.section, "History");
+          prm.leave_subsection();
+          if (load.force.norm() > 0.)
+            point_loads.push_back(load);
+        }
+      patch_loads.clear();
+      for (unsigned int k = 0; k < counts.patch; ++k)
+        {
+          PatchLoad<dim> load;
+          load.section = "Loads/" + section_name("Patch load", k);
+          prm.enter_subsection(section_name("Patch load", k));
+          load.boundary = prm.get_integer("Boundary id");
+          load.center =
+            Point<dim>(parse_vector<dim>(prm, load.section, "Patch center"));
+          load.size    = parse_vector<dim>(prm, load.section, "Patch size");
+          load.force   = parse_vector<dim>(prm, load.section, "Total force");
+          load.history = parse_history(prm, load.section, "History");
+          prm.leave_subsection();
+          if (load.boundary >= 0 && load.force.norm() > 0.)
+            patch_loads.push_back(load);
+        }
+      traction_loads.clear();
+      for (unsigned int k = 0; k < counts.traction; ++k)
+        {
+          TractionLoad<dim> load;
+          load.section = "Loads/" + section_name("Boundary traction", k);
+          prm.enter_subsection(section_name("Boundary traction", k));
+          load.boundary = prm.get_integer("Boundary id");
+          load.traction =
+            parse_vector_field(prm.get("Traction"), load.section, "Traction");
+          load.history = parse_history(prm, load.section, "History");
+          prm.leave_subsection();
+          if (load.boundary >= 0)
+            traction_loads.push_back(load);
+        }
+      body_forces.clear();
+      for (unsigned int k = 0; k < counts.body; ++k)
+        {
+          BodyForce<dim> load;
+          load.section = "Loads/" + section_name("Body force", k);
+          prm.enter_subsection(section_name("Body force", k));
+          load.density = parse_vector<dim>(prm, load.section, "Force density");
+          load.history = parse_history(prm, load.section, "History");
+          prm.leave_subsection();
+          if (load.density.norm() > 0.)
+            body_forces.push_back(load);
+        }
       prm.leave_subsection();
 
       prm.enter_subsection("Initial conditions");
@@ -305,6 +353,73 @@ namespace plyfrac
           ? nullptr
           : parse_vector_field(velocity, "Initial conditions", "Velocity");
       prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    std::string
+    LoadingParameters<dim>::section_name(const std::string &kind,
+                                         const unsigned int k)
+    {
+      return k == 0 ? kind : kind + " " + std::to_string(k + 1);
+    }
+
+
+
+    LoadCounts
+    LoadCounts::scan(const std::string &text)
+    {
+      LoadCounts         counts;
+      std::istringstream in(text);
+      std::string        line;
+      const std::pair<const char *, unsigned int LoadCounts::*> kinds[] = {
+        {"Point load", &LoadCounts::point},
+        {"Patch load", &LoadCounts::patch},
+        {"Boundary traction", &LoadCounts::traction},
+        {"Body force", &LoadCounts::body}};
+      const unsigned int max_loads   = 100;
+      unsigned int       line_number = 0;
+      while (std::getline(in, line))
+        {
+          ++line_number;
+          // "subsection <kind> <N>", any spacing, a comment after '#'.
+          line = Utilities::trim(line.substr(0, line.find('#')));
+          std::istringstream words(line);
+          std::string        word;
+          if (!(words >> word) || word != "subsection")
+            continue;
+          std::string rest;
+          std::getline(words, rest);
+          rest                   = Utilities::trim(rest);
+          const std::size_t last = rest.find_last_of(' ');
+          if (last == std::string::npos)
+            continue;
+          const std::string number = rest.substr(last + 1);
+          if (number.empty() ||
+              number.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+          const std::string kind = Utilities::trim(rest.substr(0, last));
+          for (const auto &[name, member] : kinds)
+            if (kind == name)
+              {
+                const std::string where =
+                  "line " + std::to_string(line_number) + ", subsection 'Loads/" +
+                  kind + " " + number + "': ";
+                if (number.size() > 3 || std::stoul(number) > max_loads)
+                  throw std::invalid_argument(
+                    where + "at most " + std::to_string(max_loads) +
+                    " loads of a kind");
+                if (std::stoul(number) < 2)
+                  throw std::invalid_argument(
+                    where + "the first load of a kind is 'subsection " + kind +
+                    "' (no number), the further ones '" + kind + " 2', '" +
+                    kind + " 3', ...");
+                counts.*member =
+                  std::max<unsigned int>(counts.*member, std::stoul(number));
+              }
+        }
+      return counts;
     }
 
 

@@ -1304,7 +1304,7 @@ namespace plyfrac
     double
     SolidModel<dim>::dissipated_energy() const
     {
-      const double interfaces = interface_statistics()[2];
+      const double interfaces = interface_statistics().dissipated_energy;
       if (!has_material_history())
         return interfaces;
       hp::FEValues<dim> hp_values(space->mapping,
@@ -1816,217 +1816,22 @@ namespace plyfrac
 
     template <int dim>
     void
-    SolidModel<dim>::setup_point_load()
-    {
-      const auto &loading = parameters.loading;
-      // Point load on the nearest vertex: every rank proposes its nearest
-      // vertex of an owned cell, the globally nearest one wins (ties to the
-      // lowest rank).
-      if (loading.point_force.norm() > 0.)
-        {
-          double                                         best = 1e300;
-          typename DoFHandler<dim>::active_cell_iterator best_cell;
-          unsigned int                                   best_vertex = 0;
-          for (const auto &cell : space->dof_handler.active_cell_iterators())
-            if (cell->is_locally_owned())
-              for (const unsigned int v : cell->vertex_indices())
-                {
-                  const double d =
-                    cell->vertex(v).distance(loading.point_position);
-                  if (d < best - 1e-12)
-                    {
-                      best        = d;
-                      best_cell   = cell;
-                      best_vertex = v;
-                    }
-                }
-          const double       global_best = Utilities::MPI::min(best, comm);
-          const unsigned int my_rank = Utilities::MPI::this_mpi_process(comm);
-          const unsigned int candidate =
-            (best <= global_best * (1. + 1e-12) + 1e-14
-               ? my_rank
-               : numbers::invalid_unsigned_int);
-          const unsigned int winner = Utilities::MPI::min(candidate, comm);
-          if (winner == my_rank)
-            {
-              // The node of that cell at the vertex (FE_Q and FE_DGQ).
-              const auto                          &fe = best_cell->get_fe();
-              std::vector<types::global_dof_index> cell_dofs(
-                fe.n_dofs_per_cell());
-              best_cell->get_dof_indices(cell_dofs);
-              const Point<dim> vertex =
-                GeometryInfo<dim>::unit_cell_vertex(best_vertex);
-              for (unsigned int i = 0; i < cell_dofs.size(); ++i)
-                if (fe.get_unit_support_points()[i].distance(vertex) < 1e-12)
-                  point_load_vector(cell_dofs[i]) +=
-                    loading.point_force[fe.system_to_component_index(i).first];
-            }
-          point_load_vector.compress(VectorOperation::add);
-        }
-    }
-
-
-
-    template <int dim>
-    void
-    SolidModel<dim>::setup_traction_load()
-    {
-      const auto &loading = parameters.loading;
-      initialize_vector(traction_load_vector);
-      traction_total = Tensor<1, dim>();
-      if (loading.traction_boundary < 0)
-        return;
-      hp::FEFaceValues<dim>                hp_face(space->mapping,
-                                    space->fe,
-                                    space->face_quadrature,
-                                    update_values | update_JxW_values |
-                                      update_quadrature_points);
-      const FEValuesExtractors::Vector     displacement(0);
-      std::vector<types::global_dof_index> dofs;
-      Vector<double>                       local, value(dim);
-      double                               area = 0.;
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                static_cast<int>(cell->face(f)->boundary_id()) ==
-                  loading.traction_boundary)
-              {
-                hp_face.reinit(cell, f);
-                const auto        &fv = hp_face.get_present_fe_values();
-                const unsigned int n  = fv.dofs_per_cell;
-                local.reinit(n);
-                for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-                  {
-                    loading.traction->vector_value(fv.quadrature_point(q),
-                                                   value);
-                    Tensor<1, dim> traction;
-                    for (unsigned int d = 0; d < dim; ++d)
-                      traction[d] = value(d);
-                    const double dA = fv.JxW(q) * thickness_scale();
-                    traction_total += dA * traction;
-                    area += dA;
-                    for (unsigned int i = 0; i < n; ++i)
-                      local(i) += traction * fv[displacement].value(i, q) * dA;
-                  }
-                dofs.resize(n);
-                cell->get_dof_indices(dofs);
-                hanging_constraints.distribute_local_to_global(
-                  local, dofs, traction_load_vector);
-              }
-      traction_load_vector.compress(VectorOperation::add);
-      traction_total = Utilities::MPI::sum(traction_total, comm);
-      if (!(Utilities::MPI::sum(area, comm) > 0.))
-        throw InputError("Loads/Boundary traction",
-                         "Boundary id",
-                         "no boundary face has id " +
-                           std::to_string(loading.traction_boundary));
-    }
-
-
-
-    template <int dim>
-    void
     SolidModel<dim>::setup_loads()
     {
-      const auto &loading = parameters.loading;
-      initialize_vector(point_load_vector);
-      initialize_vector(patch_load_vector);
-      initialize_vector(body_load_vector);
+      external_loads.setup(parameters.loading,
+                           *space,
+                           hanging_constraints,
+                           thickness_scale(),
+                           comm);
+      setup_probes();
+    }
 
-      setup_point_load();
-      setup_traction_load();
 
-      // Patch and body loads by quadrature.
-      hp::FEFaceValues<dim>                hp_face(space->mapping,
-                                    space->fe,
-                                    space->face_quadrature,
-                                    update_values | update_JxW_values |
-                                      update_quadrature_points);
-      hp::FEValues<dim>                    hp_values(space->mapping,
-                                  space->fe,
-                                  space->quadrature,
-                                  update_values | update_JxW_values);
-      const FEValuesExtractors::Vector     displacement(0);
-      std::vector<types::global_dof_index> dofs;
-      Vector<double>                       local;
-      auto                                 in_patch = [&](const Point<dim> &c) {
-        for (unsigned int d = 0; d < dim; ++d)
-          if (std::abs(c[d] - loading.patch_center[d]) >
-              0.5 * loading.patch_size[d] * (1. + 1e-12))
-            return false;
-        return true;
-      };
-      double patch_area  = 0.;
-      double body_volume = 0.;
-      if (loading.patch_boundary >= 0)
-        for (const auto &cell : space->dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary() &&
-                  static_cast<int>(cell->face(f)->boundary_id()) ==
-                    loading.patch_boundary &&
-                  in_patch(cell->face(f)->center()))
-                {
-                  hp_face.reinit(cell, f);
-                  const auto &fv = hp_face.get_present_fe_values();
-                  for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-                    patch_area += fv.JxW(q) * thickness_scale();
-                }
-      patch_area = Utilities::MPI::sum(patch_area, comm);
-      if (loading.patch_boundary >= 0 && loading.patch_force.norm() > 0. &&
-          !(patch_area > 0.))
-        throw InputError("Loads/Patch load",
-                         "Patch center",
-                         "no face of boundary id " +
-                           std::to_string(loading.patch_boundary) +
-                           " has its centre inside the patch box");
 
-      for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            const unsigned int n = cell->get_fe().n_dofs_per_cell();
-            dofs.resize(n);
-            cell->get_dof_indices(dofs);
-            if (patch_area > 0.)
-              for (const unsigned int f : cell->face_indices())
-                if (cell->face(f)->at_boundary() &&
-                    static_cast<int>(cell->face(f)->boundary_id()) ==
-                      loading.patch_boundary &&
-                    in_patch(cell->face(f)->center()))
-                  {
-                    hp_face.reinit(cell, f);
-                    const auto &fv = hp_face.get_present_fe_values();
-                    local.reinit(n);
-                    const Tensor<1, dim> traction =
-                      loading.patch_force / patch_area;
-                    for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
-                      for (unsigned int i = 0; i < n; ++i)
-                        local(i) += traction * fv[displacement].value(i, q) *
-                                    fv.JxW(q) * thickness_scale();
-                    hanging_constraints.distribute_local_to_global(
-                      local, dofs, patch_load_vector);
-                  }
-            if (loading.body_force.norm() > 0.)
-              {
-                hp_values.reinit(cell);
-                const auto &v = hp_values.get_present_fe_values();
-                for (unsigned int q = 0; q < v.n_quadrature_points; ++q)
-                  body_volume += v.JxW(q) * thickness_scale();
-                local.reinit(n);
-                for (unsigned int q = 0; q < v.n_quadrature_points; ++q)
-                  for (unsigned int i = 0; i < n; ++i)
-                    local(i) += loading.body_force *
-                                v[displacement].value(i, q) * v.JxW(q) *
-                                thickness_scale();
-                hanging_constraints.distribute_local_to_global(
-                  local, dofs, body_load_vector);
-              }
-          }
-      patch_load_vector.compress(VectorOperation::add);
-      body_load_vector.compress(VectorOperation::add);
-      body_total = Utilities::MPI::sum(body_volume, comm) * loading.body_force;
-
+    template <int dim>
+    void
+    SolidModel<dim>::setup_probes()
+    {
       // Probe locations.
       probe_locations.clear();
       for (const Point<dim> &p : parameters.probes)
@@ -2070,12 +1875,7 @@ namespace plyfrac
     void
     SolidModel<dim>::external_force(const double t, VectorType &f) const
     {
-      const auto &loading = parameters.loading;
-      f                   = 0.;
-      f.add(loading.point_history.value(t), point_load_vector);
-      f.add(loading.patch_history.value(t), patch_load_vector);
-      f.add(loading.body_history.value(t), body_load_vector);
-      f.add(loading.traction_history.value(t), traction_load_vector);
+      external_loads.force(t, f);
     }
 
 
@@ -2084,13 +1884,7 @@ namespace plyfrac
     Tensor<1, dim>
     SolidModel<dim>::applied_load(const double t) const
     {
-      const auto    &loading = parameters.loading;
-      Tensor<1, dim> total =
-        loading.point_history.value(t) * loading.point_force +
-        loading.patch_history.value(t) * loading.patch_force;
-      total += loading.body_history.value(t) * body_total;
-      total += loading.traction_history.value(t) * traction_total;
-      return total;
+      return external_loads.total(t);
     }
 
 
@@ -2314,7 +2108,7 @@ namespace plyfrac
 
 
     template <int dim>
-    std::array<double, 4>
+    interface::InterfaceStatistics
     SolidModel<dim>::interface_statistics() const
     {
       return registry.statistics();

@@ -119,8 +119,10 @@ namespace plyfrac
         "first assembly) towards its position at the last converged "
         "increment: a free fragment stays where it was, a supported part "
         "feels a force of order s times its load per increment. "
-        "Dimensionless; 1e-8 to 1e-6 is enough; 0 = none. The largest "
-        "spring force over the load is reported.");
+        "Dimensionless; 0 = none. The springs are stiff against a slender "
+        "structure (on a 20 mm cantilever ply s = 1e-8 changed the tip "
+        "deflection by 2e-4, s = 1e-10 by less than 1e-6): keep s at 1e-10 "
+        "or below. The largest spring force over the load is reported.");
       prm.declare_entry("Newton log",
                         "false",
                         Patterns::Bool(),

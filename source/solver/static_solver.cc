@@ -604,8 +604,9 @@ namespace plyfrac
         r.dissipated_energy   = model.dissipated_energy();
         r.tied_points         = model.n_tied_points();
         const auto interfaces = model.interface_statistics();
-        r.delaminated_area    = interfaces[1];
-        r.opened_crack_area   = interfaces[3];
+        r.delaminated_area    = interfaces.delaminated_area;
+        r.damaged_area        = interfaces.damaged_area;
+        r.opened_crack_area   = interfaces.opened_crack_area;
         if (model.has_material_history())
           r.cracked_area = model.cracked_area_by_ply();
         r.plastic_points    = material_statistics.n_plastic;

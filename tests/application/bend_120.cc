@@ -111,9 +111,12 @@ main(int argc, char **argv)
       if (-recorder.reports[k].applied_load[1] < 0.65 * peak)
         back = std::min(back, recorder.reports[k].load_point_displacement);
     }
-  const double delaminated_at_peak =
-    recorder.reports[peak_index].delaminated_area;
-  const double delaminated_at_end = recorder.reports.back().delaminated_area;
+  // Interlaminar faces past onset: damaged or delaminated.
+  const auto past_onset = [](const solver::StepReport<2> &r) {
+    return r.delaminated_area + r.damaged_area;
+  };
+  const double delaminated_at_peak = past_onset(recorder.reports[peak_index]);
+  const double delaminated_at_end  = past_onset(recorder.reports.back());
   const bool   said_why =
     stop.empty() || stop.find("did not converge") != std::string::npos;
 
@@ -140,7 +143,7 @@ main(int argc, char **argv)
   check("... while the load point moves back by more than 0.05 mm "
         "(snap-back)",
         back < peak_displacement - 0.05);
-  check("no delamination up to the peak, some after it",
+  check("no interface past onset up to the peak, some after it",
         delaminated_at_peak == 0. && delaminated_at_end > 0.);
   check("the run reaches its end or says why it stopped", said_why);
   check("some ply points soften (crack area weighted by the fracture "

@@ -44,7 +44,7 @@ namespace
             values.push_back(reaction.second[d]);
       }
     values.push_back(recorder.reports.back().dissipated_energy);
-    values.push_back(model.interface_statistics()[1]);
+    values.push_back(model.interface_statistics().delaminated_area);
     // Locations of the failed interface points, from every rank, sorted.
     std::vector<std::array<double, dim>> failed;
     for (const auto &p : model.interface_points())

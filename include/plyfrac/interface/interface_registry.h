@@ -63,6 +63,26 @@ namespace plyfrac
     };
 
     /**
+     * Sums over the points of the faces with a history (all ranks). Areas
+     * in mm^2 (times the width in 2-D), energy in mJ.
+     */
+    struct InterfaceStatistics
+    {
+      /// Number of interface points.
+      double n_points = 0.;
+      /// Delaminated: interlaminar area whose points have failed (damage 1;
+      /// contact and friction only).
+      double delaminated_area = 0.;
+      /// Damaged: interlaminar area whose points are past onset and still
+      /// soften (0 <= damage < 1, the process zone).
+      double damaged_area = 0.;
+      /// Energy dissipated by the laws and by friction (mJ).
+      double dissipated_energy = 0.;
+      /// Area of the crack faces opened inside plies.
+      double opened_crack_area = 0.;
+    };
+
+    /**
      * The registry of interface points: the interlaminar law and the law of
      * opened crack faces, and the record of every face with a history,
      * keyed by (active cell index, face number) of its canonical side. It
@@ -214,11 +234,10 @@ namespace plyfrac
       update_held_branches(const double tolerance, const bool log);
 
       /**
-       * All ranks: (number of points, delaminated interlaminar area in
-       * mm^2, energy dissipated by the laws and friction in mJ, area of the
-       * opened crack faces in mm^2). Collective.
+       * Sums over the interface points of all ranks (see
+       * InterfaceStatistics). Collective.
        */
-      std::array<double, 4>
+      InterfaceStatistics
       statistics() const;
 
       /**

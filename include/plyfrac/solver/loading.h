@@ -10,6 +10,7 @@
 #include <deal.II/base/types.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace plyfrac
@@ -26,9 +27,77 @@ namespace plyfrac
       TimeFunction history;
     };
 
+    /// A force (N) on the mesh vertex nearest to a point (mm).
+    template <int dim>
+    struct PointLoad
+    {
+      dealii::Point<dim>     position;
+      dealii::Tensor<1, dim> force;
+      TimeFunction           history;
+      /// Its subsection, for messages ("Loads/<kind>" or "Loads/<kind> N").
+      std::string section;
+    };
+
+    /// A total force (N) spread uniformly over the faces of a boundary id
+    /// whose centres lie in a box (centre and size in mm).
+    template <int dim>
+    struct PatchLoad
+    {
+      /// -1 = none.
+      int                    boundary = -1;
+      dealii::Point<dim>     center;
+      dealii::Tensor<1, dim> size;
+      dealii::Tensor<1, dim> force;
+      TimeFunction           history;
+      /// Its subsection, for messages ("Loads/<kind>" or "Loads/<kind> N").
+      std::string section;
+    };
+
+    /// A traction (MPa): dim expressions in x, y (, z) (mm) on the faces
+    /// of a boundary id, scaled by the history.
+    template <int dim>
+    struct TractionLoad
+    {
+      /// -1 = none.
+      int                                          boundary = -1;
+      std::shared_ptr<dealii::FunctionParser<dim>> traction;
+      TimeFunction                                 history;
+      /// Its subsection, for messages ("Loads/<kind>" or "Loads/<kind> N").
+      std::string section;
+    };
+
+    /// A body force density (N/mm^3).
+    template <int dim>
+    struct BodyForce
+    {
+      dealii::Tensor<1, dim> density;
+      TimeFunction           history;
+      /// Its subsection, for messages ("Loads/<kind>" or "Loads/<kind> N").
+      std::string section;
+    };
+
+    /**
+     * How many loads of each kind a parameter file gives: "Loads/Point
+     * load" is the first point load, "Loads/Point load 2", "Point load
+     * 3", ... the further ones (likewise for "Patch load", "Boundary
+     * traction" and "Body force"). Found by LoadCounts::scan() in the
+     * text of the file, before the parameters are declared.
+     */
+    struct LoadCounts
+    {
+      unsigned int point = 1, patch = 1, traction = 1, body = 1;
+
+      /// The largest number N of every "subsection <kind> N" line of
+      /// @p text (at least 1 per kind). Throws std::invalid_argument naming
+      /// the line for N < 2 or N > 100.
+      static LoadCounts
+      scan(const std::string &text);
+    };
+
     /**
      * Boundary conditions and loads: subsections "Boundary conditions" and
-     * "Loads". Forces are totals in N (in 2-D over the model's width).
+     * "Loads". Forces are totals in N (in 2-D over the model's width). Any
+     * number of loads of each kind, each with its own history.
      */
     template <int dim>
     struct LoadingParameters
@@ -42,38 +111,29 @@ namespace plyfrac
       /// every node there (to remove a rigid-body mode).
       std::vector<std::pair<dealii::Point<dim>, unsigned int>> pinned;
 
-      // Point load (N) at the mesh vertex nearest to the position (mm).
-      dealii::Point<dim>     point_position;
-      dealii::Tensor<1, dim> point_force;
-      TimeFunction           point_history;
-
-      // Patch load: total force (N) spread uniformly over the faces of a
-      // boundary id whose centres lie in a box (centre, size in mm).
-      int                    patch_boundary = -1;
-      dealii::Point<dim>     patch_center;
-      dealii::Tensor<1, dim> patch_size;
-      dealii::Tensor<1, dim> patch_force;
-      TimeFunction           patch_history;
-
-      // Boundary traction (MPa): dim expressions in x, y (, z) (mm) on the
-      // faces of a boundary id, scaled by the history.
-      int                                          traction_boundary = -1;
-      std::shared_ptr<dealii::FunctionParser<dim>> traction;
-      TimeFunction                                 traction_history;
-
-      // Body force density (N/mm^3).
-      dealii::Tensor<1, dim> body_force;
-      TimeFunction           body_history;
+      /// The loads of each kind that act (a zero force, a boundary id -1 or
+      /// a zero density gives none).
+      std::vector<PointLoad<dim>>    point_loads;
+      std::vector<PatchLoad<dim>>    patch_loads;
+      std::vector<TractionLoad<dim>> traction_loads;
+      std::vector<BodyForce<dim>>    body_forces;
 
       /// Initial velocity (mm/s): dim expressions in x, y (, z) (mm) of
       /// subsection "Initial conditions"; null = at rest.
       std::shared_ptr<dealii::FunctionParser<dim>> initial_velocity;
 
       static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      declare_parameters(dealii::ParameterHandler &prm,
+                         const LoadCounts         &counts = LoadCounts());
       /// Throws InputError naming the entry.
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      parse_parameters(dealii::ParameterHandler &prm,
+                       const LoadCounts         &counts = LoadCounts());
+
+      /// "Point load", "Point load 2", ...: the subsection of load @p k
+      /// (from 0) of a kind.
+      static std::string
+      section_name(const std::string &kind, const unsigned int k);
 
     private:
       void

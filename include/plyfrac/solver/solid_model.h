@@ -17,6 +17,7 @@
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/material_model.h>
 #include <plyfrac/material/point_material.h>
+#include <plyfrac/solver/external_loads.h>
 #include <plyfrac/solver/model_parameters.h>
 
 #include <deal.II/base/mpi.h>
@@ -426,10 +427,10 @@ namespace plyfrac
       /// Wall time per phase of the run (printed at its end).
       mutable Profiler profiler;
 
-      /// Faces with a history, all ranks: (number of points, delaminated
-      /// interlaminar area in mm^2, energy dissipated by the interface laws
-      /// and friction in mJ, area of the opened crack faces in mm^2).
-      std::array<double, 4>
+      /// Faces with a history, all ranks: areas of delaminated and damaged
+      /// interlaminar faces and of opened crack faces (mm^2), the energy
+      /// the interface laws and friction dissipated (mJ). Collective.
+      interface::InterfaceStatistics
       interface_statistics() const;
 
       /**
@@ -727,14 +728,12 @@ namespace plyfrac
       setup_dirichlet_dofs();
       void
       setup_dof_lists();
+      /// The external loads and the probes.
       void
       setup_loads();
-      /// Point load vector (nearest vertex) of setup_loads().
+      /// The cell and reference point of each probe (one rank each).
       void
-      setup_point_load();
-      /// Boundary traction vector and its total of setup_loads().
-      void
-      setup_traction_load();
+      setup_probes();
       /// Zero conditions of the pinned points in setup_dirichlet_dofs().
       void
       mark_pinned_points();
@@ -795,12 +794,7 @@ namespace plyfrac
         std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>>
         reaction_dofs;
 
-      VectorType point_load_vector, patch_load_vector, body_load_vector,
-        traction_load_vector;
-      /// Total body force at load factor 1 (N).
-      dealii::Tensor<1, dim> body_total;
-      /// Total boundary traction force at load factor 1 (N).
-      dealii::Tensor<1, dim> traction_total;
+      ExternalLoads<dim> external_loads;
 
       struct ProbeLocation
       {

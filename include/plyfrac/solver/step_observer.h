@@ -34,8 +34,12 @@ namespace plyfrac
       /// Energy dissipated by the ply material (mJ), part of the internal
       /// work internal_energy.
       double dissipated_energy = 0.;
-      /// Area of interlaminar faces past onset (mm^2; x width in 2-D).
+      /// Delaminated: area of failed interlaminar faces, contact and
+      /// friction only (mm^2; x width in 2-D).
       double delaminated_area = 0.;
+      /// Damaged: area of interlaminar faces past onset that still soften
+      /// (the process zone; mm^2; x width in 2-D).
+      double damaged_area = 0.;
       /// Area of the crack faces opened inside plies (mm^2; x width in
       /// 2-D; Discrete elements/Open faces of cracked cells).
       double opened_crack_area = 0.;
