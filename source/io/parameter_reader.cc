@@ -214,6 +214,11 @@ namespace plyfrac
         model.geometry.parse_parameters(prm, names, dim, input_directory);
         model.loading.parse_parameters(prm, loads);
         model.solver.parse_parameters(prm);
+        if (model.solver.type == solver::SolverType::static_implicit &&
+            (model.solver.path_following || model.solver.load_point_control))
+          model.loading.check_monotonic_histories(
+            model.solver.end_time,
+            model.solver.path_following ? "crack opening" : "load point");
         model.contact.parse_parameters(prm);
         if (model.contact.active() &&
             model.solver.type != solver::SolverType::explicit_dynamics)

@@ -358,6 +358,40 @@ namespace plyfrac
 
 
     template <int dim>
+    void
+    LoadingParameters<dim>::check_monotonic_histories(
+      const double       end_time,
+      const std::string &mode) const
+    {
+      const std::string why =
+        "Path following = " + mode +
+        " solves for the load factor t, which falls in a snap-back: every "
+        "history must be monotonic over [0, End time] (this one rises and "
+        "falls); run a reversing history without path following, or split "
+        "the run";
+      const auto check = [&](const TimeFunction &h, const std::string &section) {
+        if (!h.monotonic(end_time))
+          throw InputError(section, "History", why);
+      };
+      for (const auto &load : point_loads)
+        check(load.history, load.section);
+      for (const auto &load : patch_loads)
+        check(load.history, load.section);
+      for (const auto &load : traction_loads)
+        check(load.history, load.section);
+      for (const auto &load : body_forces)
+        check(load.history, load.section);
+      for (const PrescribedDisplacement &p : prescribed)
+        if (!p.history.monotonic(end_time))
+          throw InputError("Boundary conditions",
+                           "Prescribed displacement",
+                           "the history of boundary " +
+                             std::to_string(p.boundary) + ": " + why);
+    }
+
+
+
+    template <int dim>
     std::string
     LoadingParameters<dim>::section_name(const std::string &kind,
                                          const unsigned int k)

@@ -3,8 +3,10 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace plyfrac
 {
@@ -119,6 +121,30 @@ namespace plyfrac
     TimeFunction::depends_on_time() const
     {
       return kind != Kind::constant;
+    }
+
+
+
+    bool
+    TimeFunction::monotonic(const double t_end) const
+    {
+      // Sampled: a reversal shorter than t_end / 4000 goes unseen.
+      const unsigned int  n = 4000;
+      std::vector<double> h(n + 1);
+      double              largest = 0.;
+      for (unsigned int i = 0; i <= n; ++i)
+        {
+          h[i]    = value(t_end * i / n);
+          largest = std::max(largest, std::abs(h[i]));
+        }
+      const double tolerance = 1e-12 * largest;
+      bool         rises = false, falls = false;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          rises = rises || h[i + 1] > h[i] + tolerance;
+          falls = falls || h[i + 1] < h[i] - tolerance;
+        }
+      return !(rises && falls);
     }
   } // namespace solver
 } // namespace plyfrac

@@ -180,6 +180,31 @@ main(int argc, char **argv)
                good + "subsection Initial conditions\n"
                       "  set Velocity = 1000\nend\n",
                "Velocity");
+  // Issue 24: path following with a history that reverses (open, close,
+  // reopen) is refused at setup, naming the entry.
+  expect_error("crack-opening path following, a prescribed displacement "
+               "that reverses",
+               replace(good,
+                       "  set Clamped = 0\n",
+                       "  set Clamped = 0\n"
+                       "  set Prescribed displacement = 1:y:0.1:sin(6*t)\n") +
+                 "subsection Solver\n  set Type = static\n"
+                 "  subsection Static\n"
+                 "    set Path following = crack opening\n  end\nend\n",
+               "Prescribed displacement");
+  expect_error("load-point path following, a second patch load that "
+               "reverses",
+               good +
+                 "subsection Loads\n  subsection Patch load\n"
+                 "    set Boundary id = 1\n    set Total force = 0, -1\n"
+                 "    set History = t\n  end\n"
+                 "  subsection Patch load 2\n    set Boundary id = 1\n"
+                 "    set Total force = 1, 0\n"
+                 "    set History = triangle(0.5, 1)\n  end\nend\n"
+                 "subsection Solver\n  set Type = static\n"
+                 "  subsection Static\n    set Path following = load point\n"
+                 "    set Load point displacement = 0.1\n  end\nend\n",
+               "Loads/Patch load 2/History");
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }

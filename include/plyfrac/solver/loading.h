@@ -130,6 +130,18 @@ namespace plyfrac
       parse_parameters(dealii::ParameterHandler &prm,
                        const LoadCounts         &counts = LoadCounts());
 
+      /**
+       * Path following solves for the load factor t, which may fall in a
+       * snap-back: the state is then a function of the loads only if each
+       * history is monotonic in t. Throws InputError naming the first load
+       * or prescribed displacement whose history rises and falls over [0,
+       * @p end_time] (s); @p mode names the Solver/Static/Path following
+       * choice in the message.
+       */
+      void
+      check_monotonic_histories(const double       end_time,
+                                const std::string &mode) const;
+
       /// "Point load", "Point load 2", ...: the subsection of load @p k
       /// (from 0) of a kind.
       static std::string

@@ -31,6 +31,11 @@ namespace plyfrac
       bool
       depends_on_time() const;
 
+      /// True if the factor never both rises and falls over [0, @p t_end]
+      /// (s), sampled at 4001 times.
+      bool
+      monotonic(const double t_end) const;
+
     private:
       enum class Kind
       {
