@@ -216,9 +216,10 @@ namespace plyfrac
         model.solver.parse_parameters(prm);
         if (model.solver.type == solver::SolverType::static_implicit &&
             (model.solver.path_following || model.solver.load_point_control))
-          model.loading.check_monotonic_histories(
-            model.solver.end_time,
-            model.solver.path_following ? "crack opening" : "load point");
+          model.loading.check_monotonic_histories(model.solver.end_time,
+                                                  model.solver.path_following
+                                                    ? "crack opening"
+                                                    : "load point");
         model.contact.parse_parameters(prm);
         if (model.contact.active() &&
             model.solver.type != solver::SolverType::explicit_dynamics)

@@ -13,11 +13,11 @@ namespace plyfrac
 
     template <int dim>
     void
-    ExternalLoads<dim>::setup(const LoadingParameters<dim>     &loading,
+    ExternalLoads<dim>::setup(const LoadingParameters<dim>       &loading,
                               const discretization::FESpace<dim> &fe_space,
-                              const AffineConstraints<double> &hanging,
-                              const double                     thickness_scale,
-                              const MPI_Comm                   communicator)
+                              const AffineConstraints<double>    &hanging,
+                              const double   thickness_scale,
+                              const MPI_Comm communicator)
     {
       space       = &fe_space;
       constraints = &hanging;
@@ -99,11 +99,10 @@ namespace plyfrac
             }
       const double       global_best = Utilities::MPI::min(best, comm);
       const unsigned int my_rank     = Utilities::MPI::this_mpi_process(comm);
-      const unsigned int candidate =
-        (best <= global_best * (1. + 1e-12) + 1e-14
-           ? my_rank
-           : numbers::invalid_unsigned_int);
-      const unsigned int winner = Utilities::MPI::min(candidate, comm);
+      const unsigned int candidate = (best <= global_best * (1. + 1e-12) + 1e-14
+                                        ? my_rank
+                                        : numbers::invalid_unsigned_int);
+      const unsigned int winner    = Utilities::MPI::min(candidate, comm);
       if (winner == my_rank)
         {
           // The node of that cell at the vertex (FE_Q and FE_DGQ).
@@ -137,7 +136,7 @@ namespace plyfrac
                                     space->fe,
                                     space->face_quadrature,
                                     update_values | update_JxW_values);
-      const auto patch_faces = [&](const auto &action) {
+      const auto            patch_faces = [&](const auto &action) {
         for (const auto &cell : space->dof_handler.active_cell_iterators())
           if (cell->is_locally_owned())
             for (const unsigned int f : cell->face_indices())
@@ -189,7 +188,7 @@ namespace plyfrac
     void
     ExternalLoads<dim>::add_traction_load(const TractionLoad<dim> &traction)
     {
-      Load &load = new_load(traction.history);
+      Load                                &load = new_load(traction.history);
       hp::FEFaceValues<dim>                hp_face(space->mapping,
                                     space->fe,
                                     space->face_quadrature,
@@ -244,8 +243,8 @@ namespace plyfrac
     void
     ExternalLoads<dim>::add_body_force(const BodyForce<dim> &body)
     {
-      Load             &load = new_load(body.history);
-      hp::FEValues<dim> hp_values(space->mapping,
+      Load                                &load = new_load(body.history);
+      hp::FEValues<dim>                    hp_values(space->mapping,
                                   space->fe,
                                   space->quadrature,
                                   update_values | update_JxW_values);

@@ -369,7 +369,8 @@ namespace plyfrac
         "history must be monotonic over [0, End time] (this one rises and "
         "falls); run a reversing history without path following, or split "
         "the run";
-      const auto check = [&](const TimeFunction &h, const std::string &section) {
+      const auto check = [&](const TimeFunction &h,
+                             const std::string  &section) {
         if (!h.monotonic(end_time))
           throw InputError(section, "History", why);
       };
@@ -404,9 +405,9 @@ namespace plyfrac
     LoadCounts
     LoadCounts::scan(const std::string &text)
     {
-      LoadCounts         counts;
-      std::istringstream in(text);
-      std::string        line;
+      LoadCounts                                                counts;
+      std::istringstream                                        in(text);
+      std::string                                               line;
       const std::pair<const char *, unsigned int LoadCounts::*> kinds[] = {
         {"Point load", &LoadCounts::point},
         {"Patch load", &LoadCounts::patch},
@@ -438,12 +439,12 @@ namespace plyfrac
             if (kind == name)
               {
                 const std::string where =
-                  "line " + std::to_string(line_number) + ", subsection 'Loads/" +
-                  kind + " " + number + "': ";
+                  "line " + std::to_string(line_number) +
+                  ", subsection 'Loads/" + kind + " " + number + "': ";
                 if (number.size() > 3 || std::stoul(number) > max_loads)
-                  throw std::invalid_argument(
-                    where + "at most " + std::to_string(max_loads) +
-                    " loads of a kind");
+                  throw std::invalid_argument(where + "at most " +
+                                              std::to_string(max_loads) +
+                                              " loads of a kind");
                 if (std::stoul(number) < 2)
                   throw std::invalid_argument(
                     where + "the first load of a kind is 'subsection " + kind +

@@ -2109,8 +2109,7 @@ namespace plyfrac
 
     template <int dim>
     interface::InterfaceStatistics
-    SolidModel<dim>::interface_statistics() const
-    {
+    SolidModel<dim>::interface_statistics() const {
       return registry.statistics();
     }
 

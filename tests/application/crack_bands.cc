@@ -65,7 +65,8 @@
 //    dissipated 0.91 G_c(0.5) A, the energy of the mix it went through.
 //    The strip therefore has E33 = G13 and no Poisson coupling, and the
 //    mix stays 0.5 throughout.
-// 4. Bands off the cells (not in the ctest run: run with the argument 4;
+// 4. Bands off the cells (not in the ctest run: run with the argument 4,
+//    or 4a, 4a30, 4a45, 4b for a part;
 //    they fail today, see main()). (a) A 3-D plate (x-y, 0.0625 mm thick, one
 //    cell through z, z = 0 on symmetry) of one Hoffman ply (Yc = 268) whose
 //    fibres run at 30 or 45 degrees to x, 0.25 mm wide, 0.875 (30) or 0.625
@@ -941,9 +942,11 @@ main(int argc, char **argv)
                    0.03,
                    4);
   };
-  if (wanted("4") || wanted("4a"))
+  if (wanted("4") || wanted("4a") || wanted("4a30") || wanted("4a45"))
     for (const double angle : {30., 45.})
       {
+        if (wanted(angle < 40. ? "4a45" : "4a30"))
+          continue;
         const double coarse = off_axis_plate(hoffman_268, angle, 0);
         check_drift(coarse, off_axis_plate(hoffman_268, angle, 1));
       }

@@ -232,8 +232,9 @@ main(int argc, char **argv)
     double p = 0.;
     for (const auto &r : rec.reports)
       p = std::max(p, r.reactions.at(3)[1]);
-    return std::array<double, 3>{
-      {p, rec.reports.back().dissipated_energy, m.interface_statistics().delaminated_area}};
+    return std::array<double, 3>{{p,
+                                  rec.reports.back().dissipated_energy,
+                                  m.interface_statistics().delaminated_area}};
   };
   const auto matching = opened(false), hanging = opened(true);
   std::cout << "# Plies one level apart (hanging interlaminar faces)"

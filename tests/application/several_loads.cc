@@ -65,14 +65,14 @@ namespace
                                "    set Total force = 0, -20\n"
                                "    set History = t*t\n"
                                "  end\n";
-  const std::string weight = "  subsection Body force 2 # the second\n"
-                             "    set Force density = 0, -0.01\n"
-                             "    set History = t\n"
-                             "  end\n";
-  const std::string axial = "  subsection Point load 3\n"
-                            "    set Position = 100, 1.5\n"
-                            "    set Force = 5, 0\n"
-                            "  end\n";
+  const std::string weight   = "  subsection Body force 2 # the second\n"
+                               "    set Force density = 0, -0.01\n"
+                               "    set History = t\n"
+                               "  end\n";
+  const std::string axial    = "  subsection Point load 3\n"
+                               "    set Position = 100, 1.5\n"
+                               "    set Force = 5, 0\n"
+                               "  end\n";
 
   std::string
   with_loads(const std::string &loads)
@@ -164,9 +164,13 @@ main(int argc, char **argv)
       const double expected_y = -10. * t - 20. * t * t - 0.01 * volume * t;
       std::ostringstream label;
       label << "t = " << t << " s: applied load";
-      check_relative(label.str() + " y (N)", r.applied_load[1], expected_y,
+      check_relative(label.str() + " y (N)",
+                     r.applied_load[1],
+                     expected_y,
                      1e-12);
-      check_relative(label.str() + " x (N)", r.applied_load[0], expected_x,
+      check_relative(label.str() + " x (N)",
+                     r.applied_load[0],
+                     expected_x,
                      1e-12);
       const auto reaction = r.reactions.at(0);
       // Balanced to the Newton tolerance (1e-9 of the force norm, which
@@ -178,10 +182,9 @@ main(int argc, char **argv)
 
   const auto [EI, c_s] = section();
   const double L = 100., a = 50., P = -10., Q = -20., w = -0.01 * 30.;
-  const double reference =
-    P * L * L * L / (3. * EI) + c_s * P * L +
-    Q * a * a * (3. * L - a) / (6. * EI) + c_s * Q * a +
-    w * L * L * L * L / (8. * EI) + c_s * w * L * L / 2.;
+  const double reference = P * L * L * L / (3. * EI) + c_s * P * L +
+                           Q * a * a * (3. * L - a) / (6. * EI) + c_s * Q * a +
+                           w * L * L * L * L / (8. * EI) + c_s * w * L * L / 2.;
   check_relative("tip deflection at t = 1 against beam theory (mm)",
                  tip_deflection(all),
                  reference,
