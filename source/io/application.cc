@@ -53,6 +53,36 @@ namespace plyfrac
 
 
 
+      /**
+       * The energy audit of a state (mJ): kinetic + internal work (stored
+       * plus dissipated) + damping work + energy taken by contact = work of
+       * the loads and supports + initial kinetic energy, and the error
+       * relative to the energy put in.
+       */
+      template <int dim>
+      void
+      print_energy_balance(const solver::StepReport<dim> &last,
+                           std::ostream                  &out)
+      {
+        const double put_in = last.external_work + last.initial_energy;
+        out << "Energy balance (mJ): kinetic " << last.kinetic_energy
+            << " + internal work " << last.internal_energy;
+        if (last.damping_work != 0.)
+          out << " + damping " << last.damping_work;
+        if (last.has_contact)
+          out << " + contact " << last.contact_energy;
+        out << " = external work " << last.external_work;
+        if (last.initial_energy != 0.)
+          out << " + initial kinetic " << last.initial_energy;
+        out << "; error " << last.energy_error();
+        if (std::abs(put_in) > 0.)
+          out << " (" << 100. * last.energy_error() / std::abs(put_in)
+              << " % of the energy put in)";
+        out << "\n";
+      }
+
+
+
       template <int dim>
       void
       print_summary(const solver::StepReport<dim> &last, std::ostream &out)
@@ -88,6 +118,7 @@ namespace plyfrac
           out << "Energy dissipated by the ply material and the interfaces: "
               << last.dissipated_energy << " mJ of " << last.internal_energy
               << " mJ internal work\n";
+        print_energy_balance(last, out);
       }
 
 
@@ -112,47 +143,21 @@ namespace plyfrac
 
 
 
+      /// Run the model's solver and print its figures and the summary.
       template <int dim>
-      int
-      run_model(const RunParameters                &run,
-                const solver::ModelParameters<dim> &parameters,
-                MPI_Comm                            comm,
-                std::ostream                       &terminal)
+      void
+      run_solver(const RunParameters                &run,
+                 const solver::ModelParameters<dim> &parameters,
+                 solver::SolidModel<dim>            &model,
+                 OutputWriter<dim>                  &writer,
+                 MPI_Comm                            comm,
+                 std::ostream                       &terminal)
       {
         const bool         root = Utilities::MPI::this_mpi_process(comm) == 0;
         ConditionalOStream out(terminal, root);
-        Timer              total;
-        total.start();
-
-        solver::SolidModel<dim> model(parameters, comm);
-        model.setup();
-        // Explicit load-point control needs loads that change with t:
-        // checked here, before anything is written.
-        if (parameters.solver.type == solver::SolverType::explicit_dynamics)
-          solver::LoadPointControl<dim>(model, parameters.solver)
-            .setup(model.lumped_mass(), 1.);
-
-        // Only now, with valid input and a valid model, touch the disk.
-        if (root)
-          {
-            std::filesystem::create_directories(run.output.directory);
-            std::ofstream(run.output.directory + "/original.prm")
-              << run.input_text;
-            std::ofstream(run.output.directory + "/parameters.prm")
-              << run.full_parameters;
-          }
-        MPI_Barrier(comm);
-
         const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
         const auto n_cells = model.triangulation.n_global_active_cells();
         const auto n_dofs  = model.space->dof_handler.n_dofs();
-        out << "plyfrac " << dim << "-D: " << n_cells << " cells, " << n_dofs
-            << " DoFs, degree " << parameters.degree << ", " << n_ranks
-            << " MPI rank(s)" << std::endl;
-        for (const std::string &warning : model.setup_warnings())
-          out << warning << std::endl;
-
-        OutputWriter<dim> writer(run.output, comm, terminal);
         if (parameters.solver.type == solver::SolverType::explicit_dynamics)
           {
             const auto s = solver::run_explicit(model, writer);
@@ -210,6 +215,65 @@ namespace plyfrac
                   << " iteration (AMG setup included), "
                   << "assembly " << s.wall_seconds_assembly << " s"
                   << std::endl;
+          }
+      }
+
+
+
+      template <int dim>
+      int
+      run_model(const RunParameters                &run,
+                const solver::ModelParameters<dim> &parameters,
+                MPI_Comm                            comm,
+                std::ostream                       &terminal)
+      {
+        const bool         root = Utilities::MPI::this_mpi_process(comm) == 0;
+        ConditionalOStream out(terminal, root);
+        Timer              total;
+        total.start();
+
+        solver::SolidModel<dim> model(parameters, comm);
+        model.setup();
+        // Explicit load-point control needs loads that change with t:
+        // checked here, before anything is written.
+        if (parameters.solver.type == solver::SolverType::explicit_dynamics)
+          solver::LoadPointControl<dim>(model, parameters.solver)
+            .setup(model.lumped_mass(), 1.);
+
+        // Only now, with valid input and a valid model, touch the disk.
+        if (root)
+          {
+            std::filesystem::create_directories(run.output.directory);
+            std::ofstream(run.output.directory + "/original.prm")
+              << run.input_text;
+            std::ofstream(run.output.directory + "/parameters.prm")
+              << run.full_parameters;
+          }
+        MPI_Barrier(comm);
+
+        const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+        const auto n_cells = model.triangulation.n_global_active_cells();
+        const auto n_dofs  = model.space->dof_handler.n_dofs();
+        out << "plyfrac " << dim << "-D: " << n_cells << " cells, " << n_dofs
+            << " DoFs, degree " << parameters.degree << ", " << n_ranks
+            << " MPI rank(s)" << std::endl;
+        for (const std::string &warning : model.setup_warnings())
+          out << warning << std::endl;
+
+        OutputWriter<dim> writer(run.output, comm, terminal);
+        try
+          {
+            run_solver(run, parameters, model, writer, comm, terminal);
+          }
+        catch (const RunError &)
+          {
+            // The reason follows (run_parameters); first the state reached.
+            if (root && writer.has_report())
+              {
+                terminal << "The run failed; the last state it reached:\n";
+                print_summary(writer.last_report(), terminal);
+              }
+            throw;
           }
         if (run.output.print_timing)
           {

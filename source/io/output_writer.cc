@@ -54,6 +54,7 @@ namespace plyfrac
     {
       const auto timing = model.profiler.scope(Profiler::Phase::output);
       last              = r;
+      ++n_reports;
       if (fields_due)
         write_fields(model, r, displacement, velocity);
       if (statistics_due)

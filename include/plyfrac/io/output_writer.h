@@ -74,6 +74,14 @@ namespace plyfrac
         return last;
       }
 
+      /// True once a step has been reported (a run that fails in its
+      /// first step has none).
+      bool
+      has_report() const
+      {
+        return n_reports > 0;
+      }
+
     private:
       void
       write_fields(const solver::SolidModel<dim> &model,
@@ -114,6 +122,7 @@ namespace plyfrac
       dealii::Timer                      wall;
       double                             last_progress = 0.;
       solver::StepReport<dim>            last;
+      unsigned int                       n_reports = 0;
     };
   } // namespace io
 } // namespace plyfrac

@@ -1,0 +1,91 @@
+#!/bin/bash
+# Re-run of the seed cases with the smeared crack (the default ply
+# softening, doc/theory/material.md section 8) instead of the seed's
+# homothetic softening the shipped prm files pin (issue 19). Prints the
+# figures doc/cases/bend_120.md and plate_impact.md quote under "Smeared
+# crack".
+#
+# Usage, from the repository root after the build:
+#   doc/cases/smeared_crack_rerun.sh [plyfrac binary] [output folder]
+# Defaults: build/plyfrac, output/smeared_crack. About 35 min on one core
+# (the 96-cell implicit bend alone takes about 20 min). Set QUICK=1 to skip
+# the 96-cell implicit bend.
+set -euo pipefail
+plyfrac=$(realpath "${1:-build/plyfrac}")
+out=$(realpath -m "${2:-output/smeared_crack}")
+mkdir -p "$out"
+
+# A variant of prm/$1.prm: smeared crack, its own output folder ($2), and
+# the sed expressions $3 ...
+variant() {
+  local source=$1 name=$2
+  shift 2
+  sed -e 's/^ *set Softening model = seed/    set Softening model = smeared crack/' \
+      -e "s#^\( *set Directory *=\).*#\1 $out/$name#" "$@" \
+      "prm/$source.prm" > "$out/$name.prm"
+}
+
+# Peak of -load_y_N over load_point_displacement_mm, and the last row's
+# dissipated energy, delaminated and damaged areas.
+bend_summary() {
+  local csv=$1
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+           { P = -$c["load_y_N"]; d = $c["load_point_displacement_mm"];
+             if (P > peak) { peak = P; at = d; dam = $c["damaged_area_mm2"] + $c["delaminated_area_mm2"] }
+             last = $0 }
+           END { split(last, r, ",");
+                 printf "  peak %.1f N at %.3f mm (interface area past onset there %.1f mm^2)\n", peak, at, dam;
+                 printf "  last state: %.1f N at %.3f mm, dissipated %.2f mJ of %.1f mJ internal work, delaminated %.1f mm^2, damaged %.1f mm^2\n",
+                   -r[c["load_y_N"]], r[c["load_point_displacement_mm"]], r[c["dissipated_energy_mJ"]],
+                   r[c["internal_energy_mJ"]], r[c["delaminated_area_mm2"]], r[c["damaged_area_mm2"]] }' "$csv"
+}
+
+# Softening ply points of the last fracture map: the share of their crack
+# area (times the fracture indicator) in the 90 degree plies 4-7 within 40
+# degrees of the base, and the failure modes.
+localisation() {
+  local map
+  map=$(ls "$1"/solution_fracture_*.csv | tail -1)
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+           { a = $c["area_mm2"] * $c["fracture_indicator"]; total += a;
+             theta = atan2($c["y_mm"], $c["x_mm"]) * 180 / 3.14159265358979;
+             if ($c["ply"] >= 4 && $c["ply"] <= 7 && theta < 40) located += a;
+             mode[$c["failure_mode"]] += a; if ($c["cracked"] == 1) cracked += $c["area_mm2"] }
+           END { printf "  %d softening points; share in plies 4-7 within 40 deg of the base %.2f; cracked area %.2f mm^2; by failure mode (4 = matrix compression):", NR - 1, located / total, cracked;
+                 for (m in mode) printf " %s: %.1f", m, mode[m]; printf "\n" }' "$map"
+}
+
+run() {
+  local name=$1
+  echo "== $name"
+  (cd "$out" && "$plyfrac" "$name.prm" > "$name.log" 2>&1) || true
+  grep -E "the run failed|Quasi-static:|Final time" "$out/$name.log" | sed 's/^/  /' || true
+}
+
+variant bend_120 bend_120_48 -e 's/set Cells along arc = 96/set Cells along arc = 48/'
+variant bend_120 bend_120_96
+variant bend_120_explicit bend_120_explicit
+variant plate_impact plate_impact
+variant plate_impact plate_impact_268 \
+  -e 's/^\( *set Softening model = smeared crack\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/'
+
+run bend_120_48
+bend_summary "$out/bend_120_48/statistics.csv"
+localisation "$out/bend_120_48"
+if [ -z "${QUICK:-}" ]; then
+  run bend_120_96
+  bend_summary "$out/bend_120_96/statistics.csv"
+  localisation "$out/bend_120_96"
+fi
+run bend_120_explicit
+bend_summary "$out/bend_120_explicit/statistics.csv"
+localisation "$out/bend_120_explicit"
+for name in plate_impact plate_impact_268; do
+  run $name
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+           { e = $c["energy_error_mJ"]; if (e < 0) e = -e; if (e > err) err = e; last = $0 }
+           END { split(last, r, ",");
+                 printf "  dissipated %.3f mJ of %.2f mJ internal work, delaminated %.2f mm^2, damaged %.2f mm^2, opened crack faces %.2f mm^2 (quarter), largest |energy error| %.4f mJ\n",
+                   r[c["dissipated_energy_mJ"]], r[c["internal_energy_mJ"]], r[c["delaminated_area_mm2"]],
+                   r[c["damaged_area_mm2"]], r[c["opened_crack_area_mm2"]], err }' "$out/$name/statistics.csv"
+done
