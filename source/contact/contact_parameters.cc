@@ -78,6 +78,20 @@ namespace plyfrac
                         "Coulomb friction coefficient mu (dimensionless): a "
                         "point slips when its tangential traction reaches mu "
                         "times its contact pressure.");
+      prm.declare_entry(
+        "Normal damping ratio",
+        "0",
+        Patterns::Double(0., 1.),
+        "Viscous damping of the contact pressure, as a fraction of the "
+        "critical damping c = 2 sqrt(eps_n rho h / 2) of a contact point's "
+        "penalty spring eps_n (MPa/mm) against the surface layer of its cell "
+        "(width h in mm, the largest density rho of the materials in "
+        "t/mm^3): the pressure is eps_n (-g) - c dg/dt, never negative "
+        "(dimensionless; 0 = undamped). Undamped, a body resting on "
+        "another under a steady load bounces on the penalty springs "
+        "(chatter); 0.5 removes most of it (user guide, \"Contact "
+        "between bodies\"). It dissipates energy at every impact and lowers "
+        "the rebound.");
       prm.declare_entry("Search buffer",
                         "0",
                         Patterns::Double(0.),
@@ -144,6 +158,7 @@ namespace plyfrac
       penalty_factor   = prm.get_double("Penalty factor");
       tangential_ratio = prm.get_double("Tangential penalty ratio");
       friction         = prm.get_double("Friction coefficient");
+      damping_ratio    = prm.get_double("Normal damping ratio");
       buffer           = prm.get_double("Search buffer");
       safety_fraction  = prm.get_double("Safety fraction");
       prm.enter_subsection("Impactor");

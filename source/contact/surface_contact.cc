@@ -41,6 +41,19 @@ namespace plyfrac
 
 
 
+      /// Largest density of the materials (t/mm^3).
+      double
+      largest_density(
+        const std::vector<material::MaterialParameters> &materials)
+      {
+        double rho = 0.;
+        for (const auto &m : materials)
+          rho = std::max(rho, m.density);
+        return rho;
+      }
+
+
+
       /// Largest Young's modulus of the materials (MPa).
       double
       largest_modulus(
@@ -94,6 +107,7 @@ namespace plyfrac
       if (!active())
         return;
       const double modulus      = largest_modulus(*context.materials);
+      const double density      = largest_density(*context.materials);
       double       largest_face = 0.;
       double       narrowest    = std::numeric_limits<double>::max();
       const auto   add_face     = [&](const auto              &cell,
@@ -130,6 +144,8 @@ namespace plyfrac
           face.shapes = shape_table(face, false);
         const double width = cell->measure() / cell->face(f)->measure();
         face.penalty       = parameters.penalty_factor * modulus / width;
+        face.damping       = parameters.damping_ratio * 2. *
+                       std::sqrt(face.penalty * density * width / 2.);
         largest_face = std::max(largest_face, cell->face(f)->diameter());
         if (face.search)
           {
@@ -158,7 +174,12 @@ namespace plyfrac
       // and opposite forces also where the meshes differ.
       narrowest = Utilities::MPI::min(narrowest, context.comm);
       for (const unsigned int k : searched)
-        faces[k].penalty = parameters.penalty_factor * modulus / narrowest;
+        {
+          // The damping keeps its ratio to the critical one of the face.
+          faces[k].damping *= std::sqrt(parameters.penalty_factor * modulus /
+                                        narrowest / faces[k].penalty);
+          faces[k].penalty = parameters.penalty_factor * modulus / narrowest;
+        }
       if (!searched.empty() || !parameters.surfaces.empty() ||
           parameters.opened_faces)
         {
@@ -412,16 +433,41 @@ namespace plyfrac
 
     template <int dim>
     void
-    SurfaceContact<dim>::forces(const VectorType &u, VectorType &f)
+    SurfaceContact<dim>::forces(const VectorType &u,
+                                const double      dt,
+                                VectorType       &f)
     {
       if (search)
         update_search(u);
       const auto timing =
         context.profiler->scope(Profiler::Phase::contact_forces);
-      f                         = 0.;
-      const double  mu          = parameters.friction;
-      double        dissipation = 0., stored = 0.;
-      std::uint64_t in_contact = 0, slipping = 0;
+      f                                   = 0.;
+      const double            mu          = parameters.friction;
+      double                  dissipation = 0., stored = 0., damping_work = 0.;
+      decltype(previous_gaps) gaps;
+      // The contact pressure at a point of @p face with gap g < 0 (key:
+      // the point against its partner): the penalty plus the normal
+      // damping on the gap's rate since the last call (a point that just
+      // touched comes from g = 0), never negative.
+      const auto pressure =
+        [&](
+          const SurfaceFace &face,
+          const std::tuple<contact::FaceId, contact::FaceId, unsigned int> &key,
+          const double                                                      g,
+          const double weight) {
+          gaps[key]              = g;
+          const double p_elastic = -face.penalty * g;
+          if (!(dt > 0.) || face.damping == 0.)
+            return p_elastic;
+          const auto   it       = previous_gaps.find(key);
+          const double previous = (it == previous_gaps.end() ? 0. : it->second);
+          const double rate     = (g - previous) / dt;
+          const double p        = std::max(0., p_elastic - face.damping * rate);
+          // Work the damping pressure takes: -(p - p_elastic) dg.
+          damping_work += 0.5 * (p - p_elastic) * (previous - g) * weight;
+          return p;
+        };
+      std::uint64_t                                in_contact = 0, slipping = 0;
       std::map<types::boundary_id, Tensor<1, dim>> surface_force;
       for (const types::boundary_id id : parameters.surfaces)
         surface_force[id] = Tensor<1, dim>();
@@ -482,9 +528,13 @@ namespace plyfrac
                     continue;
                   touched = true;
                   ++in_contact;
-                  const double   p        = -eps * best.gap;
+                  const double p =
+                    pressure(face,
+                             std::make_tuple(own.id, partner->id, q),
+                             best.gap,
+                             w[q]);
                   Tensor<1, dim> traction = p * best.normal;
-                  stored += 0.25 * p * p / eps * w[q];
+                  stored += 0.25 * best.gap * best.gap * eps * w[q];
                   if (mu > 0. && eps_t > 0.)
                     {
                       const auto key = std::make_tuple(own.id, partner->id, q);
@@ -554,11 +604,17 @@ namespace plyfrac
                   const double         r = d.norm();
                   if (!(r < R) || r == 0.)
                     continue;
-                  touched                    = true;
-                  const double         p     = face.penalty * (R - r);
+                  touched = true;
+                  // The impactor's key: no face has an id of
+                  // invalid_unsigned_int.
+                  const double p = pressure(
+                    face,
+                    std::make_tuple(own.id, contact::invalid_face_id, q),
+                    r - R,
+                    2. * w[q]);
                   const Tensor<1, dim> force = (p * w[q] / r) * d;
                   impactor_force -= force;
-                  stored += 0.5 * p * p / face.penalty * w[q];
+                  stored += 0.5 * (R - r) * (R - r) * face.penalty * w[q];
                   ++in_contact;
                   add_point_force(face, q, force, cell_force);
                 }
@@ -574,8 +630,11 @@ namespace plyfrac
         }
       f.compress(VectorOperation::add);
 
+      previous_gaps.swap(gaps);
       stats.friction_dissipation +=
         Utilities::MPI::sum(dissipation, context.comm);
+      stats.damping_dissipation +=
+        Utilities::MPI::sum(damping_work, context.comm);
       stats.stored_energy       = Utilities::MPI::sum(stored, context.comm);
       stats.n_points_in_contact = Utilities::MPI::sum(in_contact, context.comm);
       stats.n_slipping_points   = Utilities::MPI::sum(slipping, context.comm);

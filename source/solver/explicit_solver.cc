@@ -104,7 +104,7 @@ namespace plyfrac
         plastic_points = statistics.n_plastic;
         model.external_force(control.active() ? 0. : time, f_ext);
         if (contact.active())
-          contact.forces(u, f_contact);
+          contact.forces(u, dt, f_contact);
       };
       unsigned int n_local = u.locally_owned_size();
       const auto  &weight  = model.energy_weights();

@@ -157,7 +157,13 @@ namespace plyfrac
         return dt;
       const double lambda_k = 4. / (dt * dt);
       const double lambda_c = contact.max_eigenvalue(mass);
-      return dt * std::sqrt(lambda_k / (lambda_k + lambda_c));
+      // Central differences with the normal damping on the rate of the
+      // last step: dt = 2 / omega (sqrt(1 + xi^2) - xi), with the contact
+      // part's damping c / m = 2 zeta sqrt(lambda_c) as the ratio xi of
+      // omega = sqrt(lambda_k + lambda_c).
+      const double omega = std::sqrt(lambda_k + lambda_c);
+      const double xi = contact.damping_ratio() * std::sqrt(lambda_c) / omega;
+      return 2. / omega * (std::sqrt(1. + xi * xi) - xi);
     }
 
 

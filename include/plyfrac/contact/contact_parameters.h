@@ -42,6 +42,10 @@ namespace plyfrac
       double tangential_ratio = 1.;
       /// Coulomb friction coefficient (dimensionless).
       double friction = 0.;
+      /// Normal contact damping as a fraction of the critical damping of a
+      /// contact point's penalty spring against its cell's surface layer
+      /// (dimensionless).
+      double damping_ratio = 0.;
       /// Search buffer (mm); 0 = the largest contact face's diameter.
       double buffer = 0.;
       /// A new search when a face moved by this fraction of the buffer.

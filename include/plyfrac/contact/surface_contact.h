@@ -29,6 +29,8 @@ namespace plyfrac
       std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> force;
       /// Energy dissipated by friction so far (mJ).
       double friction_dissipation = 0.;
+      /// Work of the normal damping (mJ, positive when it dissipates).
+      double damping_dissipation = 0.;
       /// Penalty energy stored now (mJ).
       double stored_energy = 0.;
       /// Impactor: contact force on it (N), centre (mm), velocity (mm/s).
@@ -78,13 +80,22 @@ namespace plyfrac
       void
       reinit();
 
+      /// Contact/Normal damping ratio (dimensionless).
+      double
+      damping_ratio() const
+      {
+        return parameters.damping_ratio;
+      }
+
       /**
        * Contact forces (N) at the displacement @p u (with ghost values)
        * into @p f (zeroed first; condensed, compressed), and the force on
-       * the impactor; updates the friction anchors. Collective.
+       * the impactor; updates the friction anchors. The normal damping
+       * takes the rate of each point's gap from its gap at the previous
+       * call, @p dt (s) earlier (dt = 0: no damping). Collective.
        */
       void
-      forces(const VectorType &u, VectorType &f);
+      forces(const VectorType &u, const double dt, VectorType &f);
 
       /// Bound of the largest eigenvalue of M^-1 K_contact (1/s^2) for the
       /// lumped mass @p mass (Gershgorin); add it to that of M^-1 K.
@@ -166,6 +177,9 @@ namespace plyfrac
         std::shared_ptr<const ShapeTable> shapes;
         /// Normal penalty (MPa/mm).
         double penalty;
+        /// Normal damping (MPa s/mm): Normal damping ratio x the critical
+        /// damping of the penalty against the cell's surface layer.
+        double damping = 0.;
         bool   impactor;
         bool   search;
       };
@@ -210,6 +224,13 @@ namespace plyfrac
         dealii::Point<dim - 1> reference_point;
         bool                   touched = false;
       };
+
+      /// Gap (mm; negative: penetration) of each sample point in contact
+      /// at the previous call, per (face, partner face or the impactor,
+      /// point): the normal damping's rate.
+      std::map<std::tuple<contact::FaceId, contact::FaceId, unsigned int>,
+               double>
+        previous_gaps;
 
       /// The model's part that contact sees.
       const ContactContext<dim>              context;
