@@ -19,7 +19,8 @@
 //    closes within 1 % of the work of gravity.
 // With the argument "friction": mu = 0.3, against a = g (sin theta - mu
 // cos theta) = 2356.3 mm/s^2 (not in the ctest run; it fails: see
-// doc/user_guide.md, "Contact between bodies").
+// doc/user_guide.md, "Contact between bodies"); "friction-beta": the same
+// with Rayleigh beta = 3e-8 s.
 // On 1 and 2 ranks.
 #include <cmath>
 
@@ -32,7 +33,7 @@ namespace
   const double g = 9810., theta = M_PI / 6., rho = 7.85e-9;
 
   std::string
-  incline_text(const double friction)
+  incline_text(const double friction, const double rayleigh_beta)
   {
     const double fx = rho * g * std::sin(theta),
                  fy = -rho * g * std::cos(theta);
@@ -56,6 +57,9 @@ namespace
            dealii::Utilities::to_string(friction) +
            "\nend\n"
            "subsection Solver\n  set Type = explicit\n  set End time = 2e-4\n"
+           "  subsection Explicit\n    set Rayleigh beta = " +
+           dealii::Utilities::to_string(rayleigh_beta) +
+           "\n  end\n"
            "end\n"
            "subsection Output\n  set Probe points = 2, 1.5\nend\n";
   }
@@ -98,10 +102,10 @@ namespace
   }
 
   void
-  slide(const double mu)
+  slide(const double mu, const double rayleigh_beta)
   {
-    solver::SolidModel<2> model(model_from_text<2>(incline_text(mu)),
-                                MPI_COMM_WORLD);
+    solver::SolidModel<2> model(
+      model_from_text<2>(incline_text(mu, rayleigh_beta)), MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder(true);
     solver::run_explicit(model, recorder);
@@ -140,7 +144,12 @@ main(int argc, char **argv)
   write_blocks_mesh("incline.msh",
                     {{0., 0., 6., 1., 24, 4, 1, 0, 0, 30, 31},
                      {1., 1., 2., 1., 8, 4, 2, 0, 0, 41, 42}});
-  const bool friction = argc > 1 && std::string(argv[1]) == "friction";
-  slide(friction ? 0.3 : 0.);
+  const std::string argument = argc > 1 ? argv[1] : "";
+  if (argument == "friction")
+    slide(0.3, 0.);
+  else if (argument == "friction-beta")
+    slide(0.3, 3e-8);
+  else
+    slide(0., 0.);
   return failures();
 }
