@@ -9,7 +9,8 @@
 #   doc/cases/smeared_crack_rerun.sh [plyfrac binary] [output folder]
 # Defaults: build/plyfrac, output/smeared_crack. About 35 min on one core
 # (the 96-cell implicit bend alone takes about 20 min). Set QUICK=1 to skip
-# the 96-cell implicit bend.
+# the 96-cell implicit bend; ALL=1 adds the bend with Yc = Zc = 268 MPa to
+# 4 mm in 100 steps, stopped after 15 min (its path following stalls).
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
 out=$(realpath -m "${2:-output/smeared_crack}")
@@ -66,6 +67,10 @@ variant bend_120 bend_120_48 -e 's/set Cells along arc = 96/set Cells along arc 
 variant bend_120 bend_120_96
 variant bend_120_explicit bend_120_explicit
 variant plate_impact plate_impact
+variant bend_120 bend_120_268 \
+  -e 's/^\( *set Softening model = smeared crack\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/' \
+  -e 's/set Load steps              = 60/set Load steps              = 100/' \
+  -e 's/set Load point displacement = 1.2 /set Load point displacement = 4 /'
 variant plate_impact plate_impact_268 \
   -e 's/^\( *set Softening model = smeared crack\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/'
 
@@ -76,6 +81,18 @@ if [ -z "${QUICK:-}" ]; then
   run bend_120_96
   bend_summary "$out/bend_120_96/statistics.csv"
   localisation "$out/bend_120_96"
+fi
+if [ -n "${ALL:-}" ]; then
+  echo "== bend_120_268 (stopped after 15 min)"
+  (cd "$out" && timeout 900 "$plyfrac" bend_120_268.prm > bend_120_268.log 2>&1) || true
+  bend_summary "$out/bend_120_268/statistics.csv"
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+           $c["dissipated_energy_mJ"] > 0 && !seen { seen = 1;
+             printf "  first dissipation at %.3f mm (%.1f N)\n", $c["load_point_displacement_mm"], -$c["load_y_N"] }
+           $c["damaged_area_mm2"] + $c["delaminated_area_mm2"] > 0 && !onset { onset = 1;
+             printf "  first interface past onset at %.3f mm (%.1f N)\n", $c["load_point_displacement_mm"], -$c["load_y_N"] }' \
+    "$out/bend_120_268/statistics.csv"
+  localisation "$out/bend_120_268"
 fi
 run bend_120_explicit
 bend_summary "$out/bend_120_explicit/statistics.csv"
