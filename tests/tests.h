@@ -67,6 +67,53 @@ namespace plyfrac_tests
                 << (ok ? "ok" : "FAILED") << std::endl;
   }
 
+  /// Bending stiffness and Timoshenko shear compliance of a beam section.
+  struct LayeredSection
+  {
+    /// EI (N mm^2).
+    double bending_stiffness;
+    /// int tau^2 / G b dy per unit shear force squared (mm/N per mm of
+    /// beam): the shear deflection of a length L under V is c_s V L.
+    double shear_compliance;
+  };
+
+  /**
+   * The 3 mm [0/90/0] section of 1 mm layers (the cantilever; the bend's
+   * four-ply groups) of width @p b (mm): Young's moduli along the beam
+   * @p E0 and @p E90 (MPa) of the outer and middle layers, shear moduli
+   * @p G0 and @p G90, the layered shear stress tau(y) = V Q(y) / (EI b)
+   * integrated numerically (energy form).
+   */
+  inline LayeredSection
+  three_layer_section(const double E0,
+                      const double E90,
+                      const double G0,
+                      const double G90,
+                      const double b)
+  {
+    const int           n  = 30000;
+    const double        dy = 3. / n;
+    std::vector<double> y(n), E(n), G(n);
+    double              EI = 0.;
+    for (int i = 0; i < n; ++i)
+      {
+        y[i]                = (i + 0.5) * dy;
+        const bool zero_ply = (y[i] < 1. || y[i] > 2.);
+        E[i]                = zero_ply ? E0 : E90;
+        G[i]                = zero_ply ? G0 : G90;
+        EI += b * E[i] * (y[i] - 1.5) * (y[i] - 1.5) * dy;
+      }
+    double first_moment = 0., c_s = 0.;
+    for (int i = n - 1; i >= 0; --i)
+      {
+        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
+        const double tau = first_moment / EI;
+        c_s += b * tau * tau / G[i] * dy;
+        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
+      }
+    return {EI, c_s};
+  }
+
   /// Print "name: ok|FAILED" for a condition (value not printed).
   inline void
   check(const std::string &name, const bool ok)

@@ -54,28 +54,11 @@ namespace
     const double bending_integral = alpha / 2. + std::sin(2. * alpha) / 4. -
                                     2. * c * std::sin(alpha) + c * c * alpha;
     const double shear_integral = alpha / 2. - std::sin(2. * alpha) / 4.;
-    // Layered section, y from the inner surface (0) to 3 mm.
-    const int           n  = 30000;
-    const double        dy = 3. / n;
-    std::vector<double> y(n), E(n), G(n);
-    double              EI = 0.;
-    for (int i = 0; i < n; ++i)
-      {
-        y[i]                = (i + 0.5) * dy;
-        const bool zero_ply = (y[i] < 1. || y[i] > 2.);
-        E[i]                = zero_ply ? 147833. : 11480.;
-        G[i]                = zero_ply ? 6184. : 4380.;
-        EI += b * E[i] * (y[i] - 1.5) * (y[i] - 1.5) * dy;
-      }
-    double first_moment = 0., f_s = 0.;
-    for (int i = n - 1; i >= 0; --i)
-      {
-        first_moment += 0.5 * E[i] * (y[i] - 1.5) * b * dy;
-        const double tau = first_moment / (EI * b); // per unit shear force
-        f_s += tau * tau * b / G[i] * dy;
-        first_moment += 0.5 * E[i] * (y[i] - 1.5) * b * dy;
-      }
-    return R * R * R / EI * bending_integral + f_s * R * shear_integral;
+    // Layered section, plane strain moduli along the arc.
+    const LayeredSection s =
+      three_layer_section(147833., 11480., 6184., 4380., b);
+    return R * R * R / s.bending_stiffness * bending_integral +
+           s.shear_compliance * R * shear_integral;
   }
 } // namespace
 

@@ -31,28 +31,10 @@ namespace
   std::pair<double, double>
   beam_deflection(const double E0, const double E90)
   {
-    const double        b = 10., L = 100., P = 10., G0 = 6184., G90 = 4380.;
-    const int           n  = 30000;
-    const double        dy = 3. / n;
-    std::vector<double> y(n), E(n), G(n);
-    double              EI = 0.;
-    for (int i = 0; i < n; ++i)
-      {
-        y[i]                = (i + 0.5) * dy;
-        const bool zero_ply = (y[i] < 1. || y[i] > 2.);
-        E[i]                = zero_ply ? E0 : E90;
-        G[i]                = zero_ply ? G0 : G90;
-        EI += b * E[i] * (y[i] - 1.5) * (y[i] - 1.5) * dy;
-      }
-    double first_moment = 0., shear = 0.;
-    for (int i = n - 1; i >= 0; --i)
-      {
-        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
-        const double tau = P / EI * first_moment;
-        shear += L * b / P * tau * tau / G[i] * dy;
-        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
-      }
-    return {P * L * L * L / (3. * EI), shear};
+    const double         b = 10., L = 100., P = 10.;
+    const LayeredSection s = three_layer_section(E0, E90, 6184., 4380., b);
+    return {P * L * L * L / (3. * s.bending_stiffness),
+            s.shear_compliance * P * L};
   }
 
   std::string

@@ -102,36 +102,6 @@ namespace
     return r.reports.back().probes.at(0)[1];
   }
 
-  /// Bending stiffness EI (N mm^2) and the shear compliance c_s (mm per N
-  /// and mm of loaded length) of the plane stress section.
-  std::pair<double, double>
-  section()
-  {
-    const double        b = 10., E0 = 146800., E90 = 11400.;
-    const double        G0 = 6184., G90 = 4380.;
-    const int           n  = 30000;
-    const double        dy = 3. / n;
-    std::vector<double> y(n), E(n), G(n);
-    double              EI = 0.;
-    for (int i = 0; i < n; ++i)
-      {
-        y[i]                = (i + 0.5) * dy;
-        const bool zero_ply = (y[i] < 1. || y[i] > 2.);
-        E[i]                = zero_ply ? E0 : E90;
-        G[i]                = zero_ply ? G0 : G90;
-        EI += b * E[i] * (y[i] - 1.5) * (y[i] - 1.5) * dy;
-      }
-    // tau(y) per unit shear force; c_s = int tau^2 / G b dy.
-    double first_moment = 0., c_s = 0.;
-    for (int i = n - 1; i >= 0; --i)
-      {
-        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
-        const double tau = first_moment / EI;
-        c_s += b * tau * tau / G[i] * dy;
-        first_moment += 0.5 * E[i] * (y[i] - 1.5) * dy;
-      }
-    return {EI, c_s};
-  }
 } // namespace
 
 int
@@ -180,7 +150,12 @@ main(int argc, char **argv)
               std::abs(reaction[1] + expected_y) < 1e-7 * std::abs(expected_y));
     }
 
-  const auto [EI, c_s] = section();
+  // Plane stress: E_x = E1 in the 0 degree layers, E2 in the 90 degree
+  // one; G13 and G23.
+  const LayeredSection s =
+    three_layer_section(146800., 11400., 6184., 4380., 10.);
+  const double EI  = s.bending_stiffness;
+  const double c_s = s.shear_compliance;
   const double L = 100., a = 50., P = -10., Q = -20., w = -0.01 * 30.;
   const double reference = P * L * L * L / (3. * EI) + c_s * P * L +
                            Q * a * a * (3. * L - a) / (6. * EI) + c_s * Q * a +
