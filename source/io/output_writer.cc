@@ -69,6 +69,10 @@ namespace plyfrac
                                         const solver::StepReport<dim> &r)
     {
       const auto timing = model.profiler.scope(Profiler::Phase::output);
+      // The last converged state, also inside a load step (the summary of
+      // a run that fails in a snap-back).
+      last = r;
+      ++n_reports;
       write_statistics(r);
     }
 

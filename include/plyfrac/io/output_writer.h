@@ -67,7 +67,8 @@ namespace plyfrac
       void
       message(const std::string &text) override;
 
-      /// The last report, for the run's summary.
+      /// The last report (of a load step or of an increment inside one),
+      /// for the run's summary.
       const solver::StepReport<dim> &
       last_report() const
       {

@@ -1,27 +1,30 @@
 #!/bin/bash
-# Re-run of the seed cases with the smeared crack (the default ply
-# softening, doc/theory/material.md section 8) instead of the seed's
-# homothetic softening the shipped prm files pin (issue 19). Prints the
-# figures doc/cases/bend_120.md and plate_impact.md quote under "Smeared
-# crack".
+# The seed cases (the bend of doc/cases/bend_120.md, the plate of
+# doc/cases/plate_impact.md) with a chosen ply softening, and the figures
+# those pages quote. SOFTENING=seed (the shipped prm files' choice) or
+# SOFTENING="smeared crack" (the default of the code; the pages' sections
+# "Smeared crack"); the script writes variants of the prm files with that
+# Softening model and their own output folders.
 #
 # Usage, from the repository root after the build:
-#   doc/cases/smeared_crack_rerun.sh [plyfrac binary] [output folder]
-# Defaults: build/plyfrac, output/smeared_crack. About 35 min on one core
-# (the 96-cell implicit bend alone takes about 20 min). Set QUICK=1 to skip
-# the 96-cell implicit bend; ALL=1 adds the bend with Yc = Zc = 268 MPa to
-# 4 mm in 100 steps, stopped after 15 min (its path following stalls).
+#   SOFTENING=seed doc/cases/rerun_seed_cases.sh [plyfrac binary] [output folder]
+# Defaults: smeared crack, build/plyfrac, output/seed_cases. About 35 min
+# on one core with the smeared crack (its 96-cell implicit bend alone
+# takes about 20 min), 15 min with the seed's softening. QUICK=1 skips
+# the 96-cell implicit bend; ALL=1 adds the bend with Yc = Zc = 268 MPa
+# to 4 mm in 100 steps, stopped after 15 min.
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
-out=$(realpath -m "${2:-output/smeared_crack}")
+out=$(realpath -m "${2:-output/seed_cases}")
+softening=${SOFTENING:-smeared crack}
 mkdir -p "$out"
 
-# A variant of prm/$1.prm: smeared crack, its own output folder ($2), and
+# A variant of prm/$1.prm: the chosen softening, its own output folder ($2), and
 # the sed expressions $3 ...
 variant() {
   local source=$1 name=$2
   shift 2
-  sed -e 's/^ *set Softening model = seed/    set Softening model = smeared crack/' \
+  sed -e "s/^ *set Softening model = seed/    set Softening model = $softening/" \
       -e "s#^\( *set Directory *=\).*#\1 $out/$name#" "$@" \
       "prm/$source.prm" > "$out/$name.prm"
 }
@@ -46,7 +49,11 @@ bend_summary() {
 # degrees of the base, and the failure modes.
 localisation() {
   local map
-  map=$(ls "$1"/solution_fracture_*.csv | tail -1)
+  map=$(ls "$1"/solution_fracture_*.csv 2> /dev/null | tail -1 || true)
+  if [ -z "$map" ]; then
+    echo "  no fracture map (none is written before the first field output with a softening point)"
+    return 0
+  fi
   awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
            { a = $c["area_mm2"] * $c["fracture_indicator"]; total += a;
              theta = atan2($c["y_mm"], $c["x_mm"]) * 180 / 3.14159265358979;
@@ -68,11 +75,11 @@ variant bend_120 bend_120_96
 variant bend_120_explicit bend_120_explicit
 variant plate_impact plate_impact
 variant bend_120 bend_120_268 \
-  -e 's/^\( *set Softening model = smeared crack\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/' \
+  -e 's/^\( *set Softening model = .*\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/' \
   -e 's/set Load steps              = 60/set Load steps              = 100/' \
   -e 's/set Load point displacement = 1.2 /set Load point displacement = 4 /'
 variant plate_impact plate_impact_268 \
-  -e 's/^\( *set Softening model = smeared crack\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/'
+  -e 's/^\( *set Softening model = .*\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/'
 
 run bend_120_48
 bend_summary "$out/bend_120_48/statistics.csv"
