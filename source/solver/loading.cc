@@ -80,6 +80,17 @@ namespace plyfrac
       const std::string history_help =
         " Time history: constant, ramp(T), triangle(t_peak, t_end), "
         "smoothstep(T) or an expression in t (times in s).";
+
+
+
+      void
+      declare_history(ParameterHandler &prm)
+      {
+        prm.declare_entry("History",
+                          "constant",
+                          Patterns::Anything(),
+                          history_help);
+      }
     } // namespace
 
 
@@ -128,10 +139,7 @@ namespace plyfrac
                             "Point (mm); the load acts on the nearest mesh "
                             "vertex.");
           declare_vector(prm, "Force", "Force vector (N); 0 = none.");
-          prm.declare_entry("History",
-                            "constant",
-                            Patterns::Anything(),
-                            history_help);
+          declare_history(prm);
           prm.leave_subsection();
         }
       for (unsigned int k = 0; k < counts.patch; ++k)
@@ -153,10 +161,7 @@ namespace plyfrac
                          "Total force",
                          "Total force (N), spread as a uniform traction "
                          "(MPa) over the patch.");
-          prm.declare_entry("History",
-                            "constant",
-                            Patterns::Anything(),
-                            history_help);
+          declare_history(prm);
           prm.leave_subsection();
         }
       for (unsigned int k = 0; k < counts.traction; ++k)
@@ -174,10 +179,7 @@ namespace plyfrac
             "mm), one per component separated by ';', e.g. '0; -2*x' (a "
             "third component is ignored in 2-D). Functions as in deal.II's "
             "FunctionParser, with if(condition, a, b).");
-          prm.declare_entry("History",
-                            "constant",
-                            Patterns::Anything(),
-                            history_help);
+          declare_history(prm);
           prm.leave_subsection();
         }
       for (unsigned int k = 0; k < counts.body; ++k)
@@ -186,10 +188,7 @@ namespace plyfrac
           declare_vector(prm,
                          "Force density",
                          "Body force density (N/mm^3); 0 = none.");
-          prm.declare_entry("History",
-                            "constant",
-                            Patterns::Anything(),
-                            history_help);
+          declare_history(prm);
           prm.leave_subsection();
         }
       prm.leave_subsection();
