@@ -91,6 +91,9 @@ namespace plyfrac
         using C = std::vector<StatisticsColumn<dim>>;
         static const std::vector<StatisticsEntry<dim>> entries = {
           column<dim>("step", "", [](const R &r) { return count(r.step); }),
+          column<dim>("increment",
+                      "",
+                      [](const R &r) { return count(r.increment); }),
           column<dim>("time_s", "s", [](const R &r) { return r.time; }),
           column<dim>("time_step_s",
                       "s",
@@ -143,8 +146,7 @@ namespace plyfrac
                                       &R::reactions,
                                       nullptr);
           },
-          // Probe displacements (mm); empty in the rows of path-following
-          // increments, which have no probes.
+          // Probe displacements (mm).
           [](const R &first) {
             C columns;
             for (unsigned int p = 0; p < first.probes.size(); ++p)

@@ -969,12 +969,15 @@ namespace plyfrac
               // Increments of path following inside the step (a snap-back
               // lies between two nominal steps) go to the statistics too.
               if (following && step_unfinished())
-                observer.report_increment(model,
-                                          step_report(step,
-                                                      t,
-                                                      iteration,
-                                                      linear_iterations,
-                                                      residual_norms));
+                {
+                  StepReport<dim> r = step_report(
+                    step, t, iteration, linear_iterations, residual_norms);
+                  r.increment = increments_in_step;
+                  u.update_ghost_values();
+                  r.probes = model.probe_values(u);
+                  u.zero_out_ghost_values();
+                  observer.report_increment(model, r);
+                }
             }
           summary.steps = step;
           if (collapsed)

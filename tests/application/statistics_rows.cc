@@ -1,15 +1,18 @@
 // statistics.csv has one table of columns (source/io/statistics_columns.cc;
 // issue 24, item 2): header and rows come from the same entries, so every
 // row has every column. The rows of path-following increments (between two
-// full reports) used to lack the probe columns; now they have them, empty.
+// full reports) used to lack the probe columns; now they have them, with
+// their values, and the column `increment` marks them (0 in the report of
+// a load step, k in its k-th increment before it).
 //
 // The snap-back of application/path_following (two 2 mm plies, 1 x 1 mm,
 // the extrinsic bilinear interlaminar law, the top pulled through the
 // thickness, crack-opening path following in 100 load steps) with a probe
 // at the top, written through io::OutputWriter (statistics only) and read
 // back. Checks: every row has as many fields as the header; there are
-// increment rows (a step number repeated, probe fields empty); the 101 full
-// reports (steps 0 to 100) have their probe fields.
+// increment rows (a step number repeated, increment > 0); the last row of
+// each step is its report (increment 0), 101 of them (steps 0 to 100);
+// every row has its probe fields.
 #include <plyfrac/io/output_writer.h>
 
 #include <unistd.h>
@@ -83,48 +86,64 @@ main(int argc, char **argv)
   std::vector<std::string> header;
   if (std::getline(csv, line))
     header = fields_of(line);
-  unsigned int probe = 0;
-  while (probe < header.size() && header[probe] != "probe0_ux_mm")
-    ++probe;
-  // (step, whether the probe fields are set) of the rows of full width.
-  unsigned int                              rows = 0, other_width = 0;
-  std::vector<std::pair<std::string, bool>> steps;
+  const auto column = [&](const std::string &name) {
+    unsigned int c = 0;
+    while (c < header.size() && header[c] != name)
+      ++c;
+    return c;
+  };
+  const unsigned int probe = column("probe0_ux_mm");
+  const unsigned int mark  = column("increment");
+  // (step, increment, whether the probe fields are set) of the rows of
+  // full width.
+  struct Row
+  {
+    std::string step, increment;
+    bool        probed;
+  };
+  unsigned int     rows = 0, other_width = 0;
+  std::vector<Row> steps;
   while (std::getline(csv, line))
     {
       const auto fields = fields_of(line);
       ++rows;
       if (fields.size() != header.size())
         ++other_width;
-      else if (probe < header.size())
-        steps.emplace_back(fields[0], !fields[probe].empty());
+      else if (probe < header.size() && mark < header.size())
+        steps.push_back({fields[0], fields[mark], !fields[probe].empty()});
     }
   // The last row of a step is its full report; the rows before it with the
   // same step number are increments.
-  unsigned int increments = 0, full = 0, misplaced = 0;
+  unsigned int increments = 0, full = 0, misplaced = 0, unprobed = 0;
   for (unsigned int k = 0; k < steps.size(); ++k)
     {
       const bool last_of_step =
-        k + 1 == steps.size() || steps[k + 1].first != steps[k].first;
+        k + 1 == steps.size() || steps[k + 1].step != steps[k].step;
       if (last_of_step)
         ++full;
       else
         ++increments;
-      if (steps[k].second != last_of_step)
+      if ((steps[k].increment == "0") != last_of_step)
         ++misplaced;
+      if (!steps[k].probed)
+        ++unprobed;
     }
 
   std::cout << "# statistics.csv of a snap-back traced by path following"
             << std::endl;
   std::cout << "header: " << header.size() << " fields" << std::endl;
-  check("the header has the probe columns", probe + 1 < header.size());
+  check("the header has the probe and increment columns",
+        probe + 1 < header.size() && mark < header.size());
   std::cout << "rows with a different number of fields: " << other_width
             << std::endl;
   check("every row has as many fields as the header",
         rows > 0 && other_width == 0);
   std::cout << "full-report rows: " << full << std::endl;
   check("increment rows inside the load steps", increments > 0);
-  check("probe fields set in the full reports, empty in the increments",
+  check("increment 0 in the last row of each step (its report), > 0 in "
+        "the rows before it",
         misplaced == 0);
+  check("probe fields set in every row", unprobed == 0);
   check("101 full reports (steps 0 to 100)", full == 101);
 
   std::filesystem::remove_all(folder);

@@ -19,7 +19,11 @@ namespace plyfrac
     template <int dim>
     struct StepReport
     {
-      unsigned int step           = 0;
+      unsigned int step = 0;
+      /// 0: the report of load step (or time step) `step`; k > 0: the k-th
+      /// path-following increment inside that load step, before its
+      /// report (static).
+      unsigned int increment      = 0;
       double       time           = 0.;
       double       time_step      = 0.;
       double       kinetic_energy = 0.;
