@@ -443,29 +443,29 @@ namespace plyfrac
         context.profiler->scope(Profiler::Phase::contact_forces);
       f                                   = 0.;
       const double            mu          = parameters.friction;
-      double                  dissipation = 0., stored = 0., damping_work = 0.;
+      double                  dissipation = 0., stored = 0.;
       decltype(previous_gaps) gaps;
       // The contact pressure at a point of @p face with gap g < 0 (key:
       // the point against its partner): the penalty plus the normal
       // damping on the gap's rate since the last call (a point that just
-      // touched comes from g = 0), never negative.
+      // touched comes from g = 0), never negative. Its work is part of the
+      // contact forces' work (contact_energy_mJ). Without damping no gap
+      // is kept.
       const auto pressure =
         [&](
           const SurfaceFace &face,
           const std::tuple<contact::FaceId, contact::FaceId, unsigned int> &key,
-          const double                                                      g,
-          const double weight) {
-          gaps[key]              = g;
+          const double                                                      g) {
           const double p_elastic = -face.penalty * g;
-          if (!(dt > 0.) || face.damping == 0.)
+          if (face.damping == 0.)
+            return p_elastic;
+          gaps[key] = g;
+          if (!(dt > 0.))
             return p_elastic;
           const auto   it       = previous_gaps.find(key);
           const double previous = (it == previous_gaps.end() ? 0. : it->second);
           const double rate     = (g - previous) / dt;
-          const double p        = std::max(0., p_elastic - face.damping * rate);
-          // Work the damping pressure takes: -(p - p_elastic) dg.
-          damping_work += 0.5 * (p - p_elastic) * (previous - g) * weight;
-          return p;
+          return std::max(0., p_elastic - face.damping * rate);
         };
       std::uint64_t                                in_contact = 0, slipping = 0;
       std::map<types::boundary_id, Tensor<1, dim>> surface_force;
@@ -531,8 +531,7 @@ namespace plyfrac
                   const double p =
                     pressure(face,
                              std::make_tuple(own.id, partner->id, q),
-                             best.gap,
-                             w[q]);
+                             best.gap);
                   Tensor<1, dim> traction = p * best.normal;
                   stored += 0.25 * best.gap * best.gap * eps * w[q];
                   if (mu > 0. && eps_t > 0.)
@@ -605,13 +604,11 @@ namespace plyfrac
                   if (!(r < R) || r == 0.)
                     continue;
                   touched = true;
-                  // The impactor's key: no face has an id of
-                  // invalid_unsigned_int.
+                  // The impactor's key: no face has the invalid id.
                   const double p = pressure(
                     face,
                     std::make_tuple(own.id, contact::invalid_face_id, q),
-                    r - R,
-                    2. * w[q]);
+                    r - R);
                   const Tensor<1, dim> force = (p * w[q] / r) * d;
                   impactor_force -= force;
                   stored += 0.5 * (R - r) * (R - r) * face.penalty * w[q];
@@ -633,8 +630,6 @@ namespace plyfrac
       previous_gaps.swap(gaps);
       stats.friction_dissipation +=
         Utilities::MPI::sum(dissipation, context.comm);
-      stats.damping_dissipation +=
-        Utilities::MPI::sum(damping_work, context.comm);
       stats.stored_energy       = Utilities::MPI::sum(stored, context.comm);
       stats.n_points_in_contact = Utilities::MPI::sum(in_contact, context.comm);
       stats.n_slipping_points   = Utilities::MPI::sum(slipping, context.comm);

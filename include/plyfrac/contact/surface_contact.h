@@ -29,8 +29,6 @@ namespace plyfrac
       std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> force;
       /// Energy dissipated by friction so far (mJ).
       double friction_dissipation = 0.;
-      /// Work of the normal damping (mJ, positive when it dissipates).
-      double damping_dissipation = 0.;
       /// Penalty energy stored now (mJ).
       double stored_energy = 0.;
       /// Impactor: contact force on it (N), centre (mm), velocity (mm/s).
