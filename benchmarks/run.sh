@@ -13,7 +13,7 @@ work="$(mktemp -d)"
 cd "$work"
 for n in 1 2; do
   echo "== explicit plate, $n rank(s)"
-  mpirun -np $n "$build/plyfrac" "$here/plate_explicit.prm" | grep -E "cells|Explicit|Throughput"
+  mpirun -np $n "$build/plyfrac" "$here/plate_explicit.prm" | grep -E "cells|Explicit|Throughput|kernel"
 done
 for n in 1 2; do
   echo "== static plate, $n rank(s)"

@@ -525,7 +525,7 @@ namespace plyfrac
 
     template <int dim>
     void
-    TiedSurfaces<dim>::add(const discretization::Evaluation &evaluation) const
+    TiedSurfaces<dim>::add(const discretization::Evaluation &evaluation)
     {
       const VectorType                &u           = *evaluation.u;
       const VectorType                *du          = evaluation.du;

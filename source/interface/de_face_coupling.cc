@@ -113,7 +113,7 @@ namespace plyfrac
 
     template <int dim>
     void
-    DEFaceCoupling<dim>::add(const discretization::Evaluation &evaluation) const
+    DEFaceCoupling<dim>::add(const discretization::Evaluation &evaluation)
     {
       const VectorType                &u           = *evaluation.u;
       const VectorType                *du          = evaluation.du;

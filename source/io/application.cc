@@ -191,6 +191,11 @@ namespace plyfrac
                     << vertices * s.steps / core_seconds << " vertex-steps/s ("
                     << s.wall_seconds_stepping << " s stepping, " << vertices
                     << " vertices)" << std::endl;
+                out << "Bulk kernel data: "
+                    << Utilities::MPI::sum(
+                         model.bulk_plies().kernel_bytes_per_cell(), comm) /
+                         n_ranks
+                    << " bytes per cell" << std::endl;
               }
           }
         else

@@ -1,15 +1,9 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/static_solver.h>
+#include <plyfrac/solver/tangent_solver.h>
 
 #include <deal.II/base/timer.h>
-#include <deal.II/dofs/dof_tools.h>
-#include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/solver_gmres.h>
-#include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 
-#include <Teuchos_ParameterList.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -22,65 +16,6 @@ namespace plyfrac
   namespace solver
   {
     using namespace dealii;
-
-    namespace
-    {
-      /**
-       * Rigid-body modes (dim translations, 1 or 3 rotations) at the support
-       * points of the locally owned DoFs, stored mode after mode as ML's
-       * "null space: vectors" expects.
-       */
-      template <int dim>
-      std::vector<double>
-      rigid_body_modes(const SolidModel<dim> &model)
-      {
-        const auto                                   &space = *model.space;
-        std::map<types::global_dof_index, Point<dim>> support_points;
-        DoFTools::map_dofs_to_support_points(space.mapping,
-                                             space.dof_handler,
-                                             support_points);
-        const unsigned int  n_modes = (dim == 2 ? 3 : 6);
-        const unsigned int  n_local = space.locally_owned_dofs.n_elements();
-        std::vector<double> modes(n_modes * n_local, 0.);
-        // Component of each owned DoF (by local index), from the cells.
-        std::vector<unsigned int>            component(n_local, 0);
-        std::vector<types::global_dof_index> dofs;
-        for (const auto &cell : space.dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned() || cell->is_ghost())
-            {
-              dofs.resize(cell->get_fe().n_dofs_per_cell());
-              cell->get_dof_indices(dofs);
-              for (unsigned int i = 0; i < dofs.size(); ++i)
-                if (space.locally_owned_dofs.is_element(dofs[i]))
-                  component[space.locally_owned_dofs.index_within_set(
-                    dofs[i])] =
-                    cell->get_fe().system_to_component_index(i).first;
-            }
-        unsigned int local = 0;
-        for (const auto i : space.locally_owned_dofs)
-          {
-            const Point<dim>  &x       = support_points[i];
-            const unsigned int c       = component[local];
-            modes[c * n_local + local] = 1.;
-            if (dim == 2)
-              modes[2 * n_local + local] = (c == 0 ? -x[1] : x[0]);
-            else
-              {
-                // Rotations about z, x, y.
-                const double rz[3]         = {-x[1], x[0], 0.};
-                const double rx[3]         = {0., -x[2], x[1]};
-                const double ry[3]         = {x[2], 0., -x[0]};
-                modes[3 * n_local + local] = rz[c];
-                modes[4 * n_local + local] = rx[c];
-                modes[5 * n_local + local] = ry[c];
-              }
-            ++local;
-          }
-        return modes;
-      }
-    } // namespace
-
-
 
     template <int dim>
     StaticSummary
@@ -98,7 +33,10 @@ namespace plyfrac
       AffineConstraints<double> homogeneous, inhomogeneous;
       model.make_constraints(0., homogeneous, true);
       TrilinosWrappers::SparseMatrix K;
-      std::vector<double>            modes = rigid_body_modes(model);
+      TangentSolver<dim>             linear(prm,
+                                model.tangent_may_be_unsymmetric(),
+                                model.comm);
+      linear.setup(model);
 
       double     W_ext = 0., W_int = 0.;
       VectorType f_ext_old, f_int_old;
@@ -112,19 +50,8 @@ namespace plyfrac
       model.initialize_vector(spring);
       bool spring_set = false;
 
-      const bool use_direct = prm.linear_solver == "direct";
-      const bool use_gmres =
-        prm.linear_solver == "GMRES" ||
-        (prm.linear_solver == "auto" && model.tangent_may_be_unsymmetric());
-      summary.linear_solver =
-        use_direct
-          ? (prm.direct_solver_package == "Amesos_Klu" ? "direct (KLU)"
-                                                       : "direct (MUMPS)")
-        : use_gmres ? "GMRES"
-                    : "CG";
+      summary.linear_solver = linear.name();
 
-      const TrilinosWrappers::SolverDirect::AdditionalData direct_data(
-        false, prm.direct_solver_package);
       // Diagnostic: every residual and cut-back (Solver/Static/Newton log).
       const bool debug_newton = prm.newton_log;
       // Softening interface points keep their loading/unloading branch
@@ -166,57 +93,6 @@ namespace plyfrac
             K.compress(VectorOperation::add);
           }
       };
-      // A direct solve of a singular tangent (a part without supports
-      // under a force that does not vanish) gives no solution: the linear
-      // residual K x - b stays above 1e-4 of b after two steps of iterative
-      // refinement (which remove the round-off of a merely ill-conditioned
-      // tangent, e.g. a stabilised fragment), or x is not finite.
-      auto refine_direct_solution = [&](TrilinosWrappers::SolverDirect &direct,
-                                        VectorType                     &x,
-                                        const VectorType               &b) {
-        VectorType misfit(b), correction(b);
-        double     relative = 0.;
-        for (unsigned int k = 0; k < 3; ++k)
-          {
-            K.vmult(misfit, x);
-            misfit.sadd(-1., b);
-            relative = misfit.l2_norm() / std::max(b.l2_norm(), 1e-300);
-            if (!std::isfinite(relative) || relative < 1e-10 || k == 2)
-              break;
-            direct.solve(correction, misfit);
-            x += correction;
-          }
-        if (!std::isfinite(relative) || relative > 1e-4)
-          throw RunError(
-            "the direct solver found the tangent singular (linear residual " +
-            std::to_string(relative) +
-            " of the right-hand side): some part of the model (a fragment "
-            "or a ply whose interfaces all failed) has lost all its "
-            "supports; set Solver/Static/Stabilisation (e.g. 1e-10) to hold "
-            "it");
-      };
-
-      // Factorise the tangent; a factorisation that fails (Amesos reports
-      // a singular or non-finite matrix by an error code) is the same
-      // failure as a singular solve, with its cause, and leads to a
-      // cut-back like it.
-      auto factorise = [&](TrilinosWrappers::SolverDirect &direct) {
-        try
-          {
-            direct.initialize(K);
-          }
-        catch (const std::exception &)
-          {
-            throw RunError(
-              "the direct solver (" + prm.direct_solver_package +
-              ") could not factorise the tangent: it is singular or has "
-              "entries that are not finite; if some part of the model (a "
-              "fragment or a ply whose interfaces all failed) has lost all "
-              "its supports, set Solver/Static/Stabilisation (e.g. 1e-10) to "
-              "hold it");
-          }
-      };
-
       // Norm of the residual on the free DoFs.
       auto free_residual_norm = [&]() {
         double sum = 0.;
@@ -269,61 +145,6 @@ namespace plyfrac
           trial_norm(best_alpha);
         return best_alpha;
       };
-
-      // AMG-preconditioned CG or GMRES on K du = rhs; returns the Krylov
-      // iterations, throws RunError (naming step and iteration) on failure.
-      auto krylov_solve = [&](const TrilinosWrappers::SparseMatrix &K,
-                              const VectorType                     &rhs,
-                              VectorType                           &du,
-                              const double                          norm,
-                              const unsigned int                    step,
-                              const unsigned int iteration) -> unsigned int {
-        TrilinosWrappers::PreconditionAMG                 amg;
-        TrilinosWrappers::PreconditionAMG::AdditionalData data;
-        data.elliptic              = true;
-        data.higher_order_elements = (model.parameters.degree > 1);
-        data.smoother_sweeps       = 2;
-        data.aggregation_threshold = 0.02;
-        Teuchos::ParameterList              ml;
-        std::unique_ptr<Epetra_MultiVector> constant_modes;
-        data.set_parameters(ml, constant_modes, K);
-        ml.set("null space: type", "pre-computed");
-        ml.set("null space: dimension", dim == 2 ? 3 : 6);
-        ml.set("null space: vectors", modes.data());
-        amg.initialize(K, ml);
-
-        SolverControl control(prm.max_linear_iterations,
-                              prm.linear_tolerance * norm);
-        try
-          {
-            if (use_gmres)
-              {
-                // Right preconditioning: GMRES measures the true
-                // residual.
-                SolverGMRES<VectorType> gmres(
-                  control,
-                  typename SolverGMRES<VectorType>::AdditionalData(100, true));
-                gmres.solve(K, du, rhs, amg);
-              }
-            else
-              {
-                SolverCG<VectorType> cg(control);
-                cg.solve(K, du, rhs, amg);
-              }
-          }
-        catch (const SolverControl::NoConvergence &e)
-          {
-            std::ostringstream s;
-            s << (use_gmres ? "GMRES" : "CG")
-              << " did not converge at load step " << step
-              << ", Newton iteration " << iteration << ": " << e.last_step
-              << " iterations, residual " << e.last_residual << " N (tolerance "
-              << prm.linear_tolerance * norm << " N)";
-            throw RunError(s.str());
-          }
-        return control.last_step();
-      };
-
 
       // Force scale of the Newton tolerance: the largest force norm of the
       // run so far (a fully separated body carries almost no force).
@@ -522,29 +343,15 @@ namespace plyfrac
             model.profiler.start(Profiler::Phase::linear_solve);
             a = 0.;
             b = 0.;
-            if (use_direct)
-              {
-                SolverControl                  control_direct;
-                TrilinosWrappers::SolverDirect direct(control_direct,
-                                                      direct_data);
-                factorise(direct);
-                direct.solve(a, rhs);
-                direct.solve(b, rhs_b);
-                refine_direct_solution(direct, a, rhs);
-                linear_iterations += 2;
-              }
-            else
-              {
-                linear_iterations +=
-                  krylov_solve(K, rhs, a, norm, step, iteration);
-                linear_iterations +=
-                  krylov_solve(K,
-                               rhs_b,
-                               b,
-                               std::max(rhs_b.l2_norm(), 1e-300),
-                               step,
-                               iteration);
-              }
+            linear.factorise(K);
+            linear_iterations +=
+              linear.solve(a, rhs, norm, true, step, iteration);
+            linear_iterations += linear.solve(b,
+                                              rhs_b,
+                                              std::max(rhs_b.l2_norm(), 1e-300),
+                                              false,
+                                              step,
+                                              iteration);
             linear_timer.stop();
             model.profiler.stop(Profiler::Phase::linear_solve);
             homogeneous.distribute(a);
@@ -879,19 +686,9 @@ namespace plyfrac
                       linear_timer.start();
                       model.profiler.start(Profiler::Phase::linear_solve);
                       du = 0.;
-                      if (use_direct)
-                        {
-                          SolverControl                  control_direct;
-                          TrilinosWrappers::SolverDirect direct(control_direct,
-                                                                direct_data);
-                          factorise(direct);
-                          direct.solve(du, rhs);
-                          refine_direct_solution(direct, du, rhs);
-                          ++linear_iterations;
-                        }
-                      else
-                        linear_iterations +=
-                          krylov_solve(K, rhs, du, norm, step, iteration);
+                      linear.factorise(K);
+                      linear_iterations +=
+                        linear.solve(du, rhs, norm, true, step, iteration);
                       linear_timer.stop();
                       model.profiler.stop(Profiler::Phase::linear_solve);
                       homogeneous.distribute(du);
@@ -1028,7 +825,7 @@ namespace plyfrac
               setup_load_point();
               model.make_constraints(0., homogeneous, true);
               K.clear();
-              modes = rigid_body_modes(model);
+              linear.setup(model);
               residual_of(t);
               model.commit_material_state();
               model.insert_cracks();

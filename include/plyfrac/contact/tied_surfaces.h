@@ -80,7 +80,7 @@ namespace plyfrac
       /// The tied points' force (N) and/or tangent (N/mm) of
       /// @p evaluation: each point couples its two cells like a DE face.
       void
-      add(const discretization::Evaluation &evaluation) const override;
+      add(const discretization::Evaluation &evaluation) override;
 
       Profiler::Phase
       phase() const override

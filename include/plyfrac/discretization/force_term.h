@@ -114,8 +114,8 @@ namespace plyfrac
 
     /**
      * One physics that adds to the residual and the tangent of the model
-     * (DE faces, tied surfaces, ...): it declares its couplings in the
-     * sparsity pattern, adds to f and K for an Evaluation, and accepts or
+     * (bulk plies, DE faces, tied surfaces, ...): it declares its couplings in
+     * the sparsity pattern, adds to f and K for an Evaluation, and accepts or
      * rejects the states of a step. The model keeps a list of them and
      * evaluates them in order.
      */
@@ -136,7 +136,7 @@ namespace plyfrac
 
       /// Add the term's force and/or tangent for @p evaluation.
       virtual void
-      add(const Evaluation &evaluation) const = 0;
+      add(const Evaluation &evaluation) = 0;
 
       /// The Profiler phase the term's residual is timed in.
       virtual Profiler::Phase

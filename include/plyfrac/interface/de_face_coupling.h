@@ -53,7 +53,7 @@ namespace plyfrac
       /// residual creates the records of interlaminar faces met for the
       /// first time and updates the trial states.
       void
-      add(const discretization::Evaluation &evaluation) const override;
+      add(const discretization::Evaluation &evaluation) override;
 
       Profiler::Phase
       phase() const override

@@ -17,6 +17,7 @@
 #include <plyfrac/material/elastic_constants.h>
 #include <plyfrac/material/material_model.h>
 #include <plyfrac/material/point_material.h>
+#include <plyfrac/solver/bulk_plies.h>
 #include <plyfrac/solver/external_loads.h>
 #include <plyfrac/solver/model_parameters.h>
 
@@ -49,49 +50,6 @@ namespace plyfrac
   namespace solver
   {
     using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
-
-    /// Cell-averaged fields for output (one entry per active cell).
-    struct CellFields
-    {
-      /// Global stress (MPa), Voigt xx, yy, zz, xy, yz, zx.
-      std::vector<std::array<double, 6>> stress;
-      /// Stress in the ply frame (MPa), Voigt 11, 22, 33, 12, 23, 31.
-      std::vector<std::array<double, 6>> ply_stress;
-      /// Fibre direction (global, unit vector).
-      std::vector<std::array<double, 3>> fibre;
-      /// Largest rotation of a cell (degrees).
-      double max_rotation = 0.;
-      /// Internal variable kappa (cell average; dimensionless).
-      std::vector<double> kappa;
-      /// Equivalent plastic strain sqrt(2/3 eps_p : eps_p) (cell average).
-      std::vector<double> plastic_strain;
-      /// Pre-peak failure index (largest of the cell; 1 at first yield).
-      std::vector<double> failure_index;
-      /// Fracture indicator (largest of the cell; 0 at the peak, 1 fully
-      /// softened).
-      std::vector<double> fracture_indicator;
-      /// Crack normal (global, unit) of the point with the largest fracture
-      /// indicator; zero where nothing softens.
-      std::vector<std::array<double, 3>> crack_normal;
-    };
-
-    /**
-     * What one pass of material updates over the cells did (summed over all
-     * ranks).
-     */
-    struct MaterialUpdateStatistics
-    {
-      /// Points whose return map failed even after sub-stepping.
-      unsigned int n_failed = 0;
-      /// Points that needed sub-steps.
-      unsigned int n_substepped = 0;
-      /// Points on the plastic or softening branch in this update.
-      unsigned int n_plastic = 0;
-      /// Local Newton iterations, summed.
-      double local_iterations = 0.;
-      /// Where and why the first failure happened (empty if none).
-      std::string failure;
-    };
 
     /**
      * The discretised laminate: mesh (p4est), finite element space,
@@ -199,7 +157,7 @@ namespace plyfrac
       bool
       has_material_history() const
       {
-        return !history.empty();
+        return bulk->has_history();
       }
 
       /// Energy dissipated by the ply material, committed states (mJ).
@@ -243,27 +201,42 @@ namespace plyfrac
       refine_ahead_of_cracks(const unsigned int               step,
                              const std::vector<VectorType *> &vectors);
 
+      /// The bulk plies, the first force term (ply points, their history,
+      /// the cell kernel data).
+      BulkPlies<dim> &
+      bulk_plies()
+      {
+        return *bulk;
+      }
+
+      const BulkPlies<dim> &
+      bulk_plies() const
+      {
+        return *bulk;
+      }
+
       /// Committed material state of point @p q of a locally owned cell.
       const material::MaterialState &
       material_state(
         const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
         const unsigned int q) const
       {
-        return history.committed_state(cell->active_cell_index(), q);
+        return bulk->material_history().committed_state(
+          cell->active_cell_index(), q);
       }
 
       /// Crack-band width h (mm) of a cell: measure^(1/dim) / degree.
       double
       characteristic_length(const unsigned int active_cell_index) const
       {
-        return cell_size[active_cell_index];
+        return bulk->characteristic_length(active_cell_index);
       }
 
       /// Warnings found at setup (cells too large for a softening mode).
       const std::vector<std::string> &
       setup_warnings() const
       {
-        return warnings;
+        return bulk->setup_warnings();
       }
 
       /// External force vector at time t (N), condensed like internal_force.
@@ -400,8 +373,7 @@ namespace plyfrac
       bool
       has_inelastic_material() const
       {
-        return std::find(inelastic.begin(), inelastic.end(), true) !=
-               inelastic.end();
+        return bulk->has_history();
       }
 
       /// True in explicit runs (use_secant_face_symmetry()).
@@ -452,21 +424,7 @@ namespace plyfrac
       fe_failure_warning(const double t) const;
 
       /// A ply material point that has begun to soften (a crack band).
-      struct FracturePoint
-      {
-        /// Location (mm) and ply index.
-        dealii::Point<dim> location;
-        unsigned int       ply;
-        /// Crack area (mm^2) the point stands for once cracked: its
-        /// volume (mm^3, the 2-D width included) over its band width.
-        double area;
-        /// material::FailureMode of the softening, fracture indicator (0
-        /// at the peak, 1 fully softened) and whether it passed the crack
-        /// limit.
-        unsigned int failure_mode;
-        double       fracture_indicator;
-        bool         cracked;
-      };
+      using FracturePoint = solver::FracturePoint<dim>;
 
       /// The committed softening points of the locally owned cells.
       std::vector<FracturePoint>
@@ -586,44 +544,9 @@ namespace plyfrac
       }
 
     private:
-      /// What the cell loop of for_each_point() hands to a kernel at one
-      /// quadrature point of a locally owned cell.
-      struct PointData
-      {
-        typename dealii::DoFHandler<dim>::active_cell_iterator cell;
-        /// Index of the cell's ply material.
-        unsigned int material;
-        unsigned int q;
-        /// JxW (mm^dim) times the out-of-plane scale (mm^3 in all cases).
-        double JxW;
-        /// Symmetric gradients of the cell's shape functions at q.
-        const std::vector<dealii::SymmetricTensor<2, dim>> &sym_grad;
-        /// Strain of u, and of du if one was given (else zero).
-        dealii::SymmetricTensor<2, dim> strain, dstrain;
-      };
-
-      /**
-       * The one loop over the locally owned cells and their quadrature
-       * points behind the force, tangent and stiffness evaluations:
-       * start_cell(n) before the points of a cell with n shape functions,
-       * point(PointData) at each point, finish_cell(dofs) after them.
-       */
-      /// Add to @p f (N) the forces of the stress that @p stress_at gives
-      /// for each point (PointData of @p x; MPa): f_i += sigma : eps(phi_i)
-      /// JxW.
-      template <typename StressAt>
-      void
-      add_point_stress_forces(const VectorType &x,
-                              VectorType       &f,
-                              const StressAt   &stress_at) const;
-
-      template <typename StartCell, typename Point, typename FinishCell>
-      void
-      for_each_point(const VectorType &u,
-                     const VectorType *du,
-                     const StartCell  &start_cell,
-                     const Point      &point,
-                     const FinishCell &finish_cell) const;
+      /// The bulk plies (ply points, their history and crack tracking),
+      /// the first force term.
+      std::unique_ptr<BulkPlies<dim>> bulk;
 
       /// The DE faces (interior penalty, transition faces, interlaminar
       /// laws, crack faces); null without a DE region.
@@ -635,9 +558,9 @@ namespace plyfrac
       mutable interface::InterfaceRegistry<dim> registry;
       /// The tied surfaces (Contact/Tied surfaces); null without ties.
       std::unique_ptr<contact::TiedSurfaces<dim>> ties;
-      /// The force terms beyond the bulk plies (DE faces, ties), in their
-      /// order of evaluation; owned by the members above.
-      std::vector<const discretization::ForceTerm *> force_terms;
+      /// The force terms (bulk plies, DE faces, ties) in their order of
+      /// evaluation; owned by the members above.
+      std::vector<discretization::ForceTerm *> force_terms;
       /// Add every force term's part of @p evaluation; with @p timed each
       /// in its Profiler phase.
       void
@@ -666,63 +589,6 @@ namespace plyfrac
       void
       setup_dofs();
       void
-      setup_material_data();
-      void
-      setup_cell_sizes();
-      /// The failure modes (material::FailureMode values) of a material's
-      /// model, for the crack-band size warning.
-      std::vector<unsigned int>
-      failure_modes(const unsigned int material) const;
-
-      /**
-       * Stress (MPa) at point @p q of @p cell for the strain @p strain, and
-       * the tangent if @p tangent is not null: elastic points use the
-       * precomputed stiffness, points with history are updated from the
-       * committed state into @p new_state. At the onset of softening the
-       * crack-band width becomes the cell's extent along the crack normal
-       * (the update is repeated with it), stored in the state.
-       */
-      material::MaterialResponse
-      point_stress(
-        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-        const unsigned int                     material_index,
-        const unsigned int                     q,
-        const dealii::SymmetricTensor<2, dim> &strain,
-        material::MaterialState               &new_state,
-        dealii::SymmetricTensor<2, dim>       &stress,
-        dealii::SymmetricTensor<4, dim>       *tangent) const;
-
-      /// Whether the smeared cracks of @p material_index are embedded in
-      /// their cells (Q1 plies of a crack-placing model).
-      bool
-      embeds_cracks(const unsigned int material_index) const;
-
-      /**
-       * Crack tracking (doc/theory/material.md, section 8, "Crack
-       * tracking"): the plane of a crack opening at point @p q of @p cell
-       * with the unit model-frame normal @p normal (nullptr: any normal).
-       * The plane of a crack already open in the cell (converged, or at
-       * another point in this Newton iterate); else that of a crack of a
-       * face neighbour if it crosses the cell (the crack runs on); with
-       * @p new_cracks, else a parallel crack's or the cell's own plane.
-       * Invalid where the point must stay elastic (or, without
-       * @p new_cracks, where no crack runs into the cell).
-       */
-      discretization::CrackPlane<dim>
-      embedded_crack_plane(
-        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-        const unsigned int                                            q,
-        const dealii::Tensor<1, dim>                                 *normal,
-        const bool new_cracks) const;
-
-      /// The embedded crack of a converged or trial @p state at point @p k
-      /// (cell * n_q_points + q): its plane, if it has one.
-      bool
-      state_crack_plane(const material::MaterialState   &state,
-                        const unsigned int               k,
-                        discretization::CrackPlane<dim> &plane) const;
-
-      void
       setup_mass();
       void
       setup_dirichlet_dofs();
@@ -746,40 +612,9 @@ namespace plyfrac
       double
       thickness_scale() const;
 
-      std::vector<material::Matrix6> ply_stiffness;
-      /// One model per ply material, and whether it has history.
-      std::vector<std::shared_ptr<const material::MaterialModel>> models;
-      std::vector<bool>                                           inelastic;
-      discretization::MaterialHistory<dim>                        history;
-      /// Ply frames of the points of cells with history.
-      std::vector<material::PointFrame> point_rotation;
       /// Per-cell data of the face terms (stiffness, stress correction,
       /// secant weights, tangent correction, inelastic plies).
       mutable discretization::CellCouplingData<dim> coupling;
-
-      /// Sums of coupling.tangent_correction, filled in the tangent loops.
-      struct TangentCorrectionSum;
-
-      /// Clear coupling.tangent_correction; false if the model needs none.
-      bool
-      begin_tangent_correction() const;
-
-      /// Add point @p p (its state and algorithmic tangent @p D) to the
-      /// sums of its cell.
-      void
-      add_tangent_correction(const PointData                       &p,
-                             const material::MaterialState         &state,
-                             const dealii::SymmetricTensor<4, dim> &D,
-                             TangentCorrectionSum &correction) const;
-
-      /// Send the corrections of owned cells to their ghost copies.
-      void
-                               exchange_tangent_correction() const;
-      std::vector<double>      cell_size;
-      std::vector<std::string> warnings;
-      std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;
-      std::vector<dealii::Tensor<2, 3>>            point_frame;
-      unsigned int                                 n_q_points = 0;
 
       VectorType mass;
       /// Dirichlet DoFs (locally relevant) and the index of the prescribed

@@ -1,0 +1,91 @@
+#ifndef plyfrac_solver_tangent_solver_h
+#define plyfrac_solver_tangent_solver_h
+
+#include <plyfrac/solver/solid_model.h>
+
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /**
+     * The linear solve of a Newton step, K x = b with the tangent K (N/mm)
+     * of SolidModel::assemble_stiffness() (Solver/Static/Linear solver):
+     * a direct factorisation (Amesos KLU or MUMPS) with up to two steps of
+     * iterative refinement, or ML AMG (near null space: the rigid-body
+     * modes) with CG, or right-preconditioned GMRES when the tangent may
+     * be unsymmetric. One factorisation (or AMG hierarchy) per tangent
+     * serves every right-hand side of it. Failures throw RunError with
+     * their cause (a singular tangent, a Krylov solve that did not
+     * converge, naming the load step and Newton iteration).
+     */
+    template <int dim>
+    class TangentSolver
+    {
+    public:
+      /// @p unsymmetric: the tangent may be unsymmetric (GMRES in auto).
+      TangentSolver(const SolverParameters &parameters,
+                    const bool              unsymmetric,
+                    MPI_Comm                comm);
+
+      /// The rigid-body modes of the model's current mesh (again after
+      /// every refinement).
+      void
+      setup(const SolidModel<dim> &model);
+
+      /// True for the direct solver.
+      bool
+      direct() const
+      {
+        return use_direct;
+      }
+
+      /// "direct (KLU)", "direct (MUMPS)", "GMRES" or "CG".
+      std::string
+      name() const;
+
+      /// Factorise @p K, or build its AMG hierarchy; K must outlive the
+      /// solves that follow.
+      void
+      factorise(const dealii::TrilinosWrappers::SparseMatrix &K);
+
+      /**
+       * x = K^-1 b for the K of the last factorise(). Direct: with
+       * @p refine, iterative refinement and the singularity check. Krylov:
+       * from x = 0 to the relative tolerance times @p norm (N). Returns
+       * the iterations (1 for a direct solve).
+       */
+      unsigned int
+      solve(VectorType        &x,
+            const VectorType  &b,
+            const double       norm,
+            const bool         refine,
+            const unsigned int step,
+            const unsigned int iteration);
+
+    private:
+      /// Direct: x refined against b, or RunError if K is singular.
+      void
+      refine_direct_solution(VectorType &x, const VectorType &b);
+
+      const SolverParameters                                 &parameters;
+      MPI_Comm                                                comm;
+      const bool                                              use_direct;
+      const bool                                              use_gmres;
+      unsigned int                                            degree = 1;
+      std::vector<double>                                     modes;
+      const dealii::TrilinosWrappers::SparseMatrix           *matrix = nullptr;
+      dealii::SolverControl                                   direct_control;
+      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
+      std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
+    };
+  } // namespace solver
+} // namespace plyfrac
+
+#endif

@@ -1,0 +1,247 @@
+#include <plyfrac/base/input_error.h>
+#include <plyfrac/solver/tangent_solver.h>
+
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+
+#include <Teuchos_ParameterList.hpp>
+#include <cmath>
+#include <sstream>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /**
+       * Rigid-body modes (dim translations, 1 or 3 rotations) at the support
+       * points of the locally owned DoFs, stored mode after mode as ML's
+       * "null space: vectors" expects.
+       */
+      template <int dim>
+      std::vector<double>
+      rigid_body_modes(const SolidModel<dim> &model)
+      {
+        const auto                                   &space = *model.space;
+        std::map<types::global_dof_index, Point<dim>> support_points;
+        DoFTools::map_dofs_to_support_points(space.mapping,
+                                             space.dof_handler,
+                                             support_points);
+        const unsigned int  n_modes = (dim == 2 ? 3 : 6);
+        const unsigned int  n_local = space.locally_owned_dofs.n_elements();
+        std::vector<double> modes(n_modes * n_local, 0.);
+        // Component of each owned DoF (by local index), from the cells.
+        std::vector<unsigned int>            component(n_local, 0);
+        std::vector<types::global_dof_index> dofs;
+        for (const auto &cell : space.dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned() || cell->is_ghost())
+            {
+              dofs.resize(cell->get_fe().n_dofs_per_cell());
+              cell->get_dof_indices(dofs);
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                if (space.locally_owned_dofs.is_element(dofs[i]))
+                  component[space.locally_owned_dofs.index_within_set(
+                    dofs[i])] =
+                    cell->get_fe().system_to_component_index(i).first;
+            }
+        unsigned int local = 0;
+        for (const auto i : space.locally_owned_dofs)
+          {
+            const Point<dim>  &x       = support_points[i];
+            const unsigned int c       = component[local];
+            modes[c * n_local + local] = 1.;
+            if (dim == 2)
+              modes[2 * n_local + local] = (c == 0 ? -x[1] : x[0]);
+            else
+              {
+                // Rotations about z, x, y.
+                const double rz[3]         = {-x[1], x[0], 0.};
+                const double rx[3]         = {0., -x[2], x[1]};
+                const double ry[3]         = {x[2], 0., -x[0]};
+                modes[3 * n_local + local] = rz[c];
+                modes[4 * n_local + local] = rx[c];
+                modes[5 * n_local + local] = ry[c];
+              }
+            ++local;
+          }
+        return modes;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    TangentSolver<dim>::TangentSolver(const SolverParameters &parameters,
+                                      const bool              unsymmetric,
+                                      MPI_Comm                comm)
+        : parameters(parameters)
+        , comm(comm)
+        , use_direct(parameters.linear_solver == "direct")
+        , use_gmres(parameters.linear_solver == "GMRES" ||
+                    (parameters.linear_solver == "auto" && unsymmetric))
+    {}
+
+
+
+    template <int dim>
+    void
+    TangentSolver<dim>::setup(const SolidModel<dim> &model)
+    {
+      degree = model.parameters.degree;
+      modes  = rigid_body_modes(model);
+    }
+
+
+
+    template <int dim>
+    std::string
+    TangentSolver<dim>::name() const
+    {
+      return use_direct  ? (parameters.direct_solver_package == "Amesos_Klu"
+                              ? "direct (KLU)"
+                              : "direct (MUMPS)")
+             : use_gmres ? "GMRES"
+                         : "CG";
+    }
+
+
+
+    template <int dim>
+    void
+    TangentSolver<dim>::factorise(const TrilinosWrappers::SparseMatrix &K)
+    {
+      matrix = &K;
+      if (use_direct)
+        {
+          // A factorisation that fails (Amesos reports a singular or
+          // non-finite matrix by an error code) is the same failure as a
+          // singular solve, with its cause, and leads to a cut-back like
+          // it.
+          direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
+            direct_control,
+            TrilinosWrappers::SolverDirect::AdditionalData(
+              false, parameters.direct_solver_package));
+          try
+            {
+              direct_solver->initialize(K);
+            }
+          catch (const std::exception &)
+            {
+              throw RunError(
+                "the direct solver (" + parameters.direct_solver_package +
+                ") could not factorise the tangent: it is singular or has "
+                "entries that are not finite; if some part of the model (a "
+                "fragment or a ply whose interfaces all failed) has lost all "
+                "its supports, set Solver/Static/Stabilisation (e.g. 1e-10) "
+                "to hold it");
+            }
+          return;
+        }
+      TrilinosWrappers::PreconditionAMG::AdditionalData data;
+      data.elliptic              = true;
+      data.higher_order_elements = (degree > 1);
+      data.smoother_sweeps       = 2;
+      data.aggregation_threshold = 0.02;
+      Teuchos::ParameterList              ml;
+      std::unique_ptr<Epetra_MultiVector> constant_modes;
+      data.set_parameters(ml, constant_modes, K);
+      ml.set("null space: type", "pre-computed");
+      ml.set("null space: dimension", dim == 2 ? 3 : 6);
+      ml.set("null space: vectors", modes.data());
+      amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      amg->initialize(K, ml);
+    }
+
+
+
+    template <int dim>
+    void
+    TangentSolver<dim>::refine_direct_solution(VectorType       &x,
+                                               const VectorType &b)
+    {
+      // A direct solve of a singular tangent (a part without supports
+      // under a force that does not vanish) gives no solution: the linear
+      // residual K x - b stays above 1e-4 of b after two steps of iterative
+      // refinement (which remove the round-off of a merely ill-conditioned
+      // tangent, e.g. a stabilised fragment), or x is not finite.
+      VectorType misfit(b), correction(b);
+      double     relative = 0.;
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          matrix->vmult(misfit, x);
+          misfit.sadd(-1., b);
+          relative = misfit.l2_norm() / std::max(b.l2_norm(), 1e-300);
+          if (!std::isfinite(relative) || relative < 1e-10 || k == 2)
+            break;
+          direct_solver->solve(correction, misfit);
+          x += correction;
+        }
+      if (!std::isfinite(relative) || relative > 1e-4)
+        throw RunError(
+          "the direct solver found the tangent singular (linear residual " +
+          std::to_string(relative) +
+          " of the right-hand side): some part of the model (a fragment "
+          "or a ply whose interfaces all failed) has lost all its "
+          "supports; set Solver/Static/Stabilisation (e.g. 1e-10) to hold "
+          "it");
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    TangentSolver<dim>::solve(VectorType        &x,
+                              const VectorType  &b,
+                              const double       norm,
+                              const bool         refine,
+                              const unsigned int step,
+                              const unsigned int iteration)
+    {
+      if (use_direct)
+        {
+          direct_solver->solve(x, b);
+          if (refine)
+            refine_direct_solution(x, b);
+          return 1;
+        }
+      SolverControl control(parameters.max_linear_iterations,
+                            parameters.linear_tolerance * norm);
+      try
+        {
+          if (use_gmres)
+            {
+              // Right preconditioning: GMRES measures the true residual.
+              SolverGMRES<VectorType> gmres(
+                control,
+                typename SolverGMRES<VectorType>::AdditionalData(100, true));
+              gmres.solve(*matrix, x, b, *amg);
+            }
+          else
+            {
+              SolverCG<VectorType> cg(control);
+              cg.solve(*matrix, x, b, *amg);
+            }
+        }
+      catch (const SolverControl::NoConvergence &e)
+        {
+          std::ostringstream s;
+          s << (use_gmres ? "GMRES" : "CG") << " did not converge at load step "
+            << step << ", Newton iteration " << iteration << ": " << e.last_step
+            << " iterations, residual " << e.last_residual << " N (tolerance "
+            << parameters.linear_tolerance * norm << " N)";
+          throw RunError(s.str());
+        }
+      return control.last_step();
+    }
+
+
+
+    template class TangentSolver<2>;
+    template class TangentSolver<3>;
+  } // namespace solver
+} // namespace plyfrac
