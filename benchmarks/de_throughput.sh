@@ -29,7 +29,7 @@ declare -A seconds steps rate
 for case in fe de de_law; do
   log=$("$build/plyfrac" $case.prm)
   echo "== $case: $(echo "$log" | grep -E 'DoFs')"
-  echo "$log" | grep -E "Explicit:|Throughput"
+  echo "$log" | grep -E "Explicit:|Throughput|Kernel data"
   seconds[$case]=$(echo "$log" | sed -n 's/.*(\([0-9.e+-]*\) s stepping.*/\1/p')
   steps[$case]=$(echo "$log" | sed -n 's/^Explicit: \([0-9]*\) steps.*/\1/p')
   rate[$case]=$(echo "$log" | sed -n 's/^Throughput per core: \([0-9.e+-]*\) cell-steps.*/\1/p')

@@ -5,6 +5,7 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
+#include <deal.II/hp/fe_values.h>
 
 #include <algorithm>
 
@@ -25,6 +26,7 @@ namespace plyfrac
       const discretization::CellCouplingData<dim>     &coupling,
       const std::vector<geometry::Ply>                &plies,
       const bool                                       tracking_enabled,
+      const double                                     thickness_scale,
       InterfaceRegistry<dim>                          &registry)
         : comm(triangulation.get_communicator())
         , triangulation(triangulation)
@@ -34,6 +36,7 @@ namespace plyfrac
         , coupling(coupling)
         , plies(plies)
         , tracking_enabled(tracking_enabled)
+        , thickness_scale(thickness_scale)
         , registry(registry)
     {}
 
@@ -140,8 +143,14 @@ namespace plyfrac
       exchange_to_ghosts(triangulation, crack_face_masks);
 
       // 2. The canonical side of each selected face to a DE cell of the
-      // same ply opens it (its points start failed in DEFaceCoupling::add()).
-      unsigned int opened = 0;
+      // same ply opens it: its record, every point failed.
+      unsigned int          opened = 0;
+      hp::FEFaceValues<dim> face_values(space.mapping,
+                                        space.fe,
+                                        space.face_quadrature,
+                                        update_JxW_values |
+                                          update_normal_vectors |
+                                          update_quadrature_points);
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && space.discrete(cell))
           for (const unsigned int f : cell->face_indices())
@@ -164,7 +173,14 @@ namespace plyfrac
               const auto key = std::make_pair(cell->active_cell_index(), f);
               if (registry.count(key) != 0)
                 continue;
-              registry[key].crack = true;
+              face_values.reinit(cell, f);
+              const auto     &side = face_values.get_present_fe_values();
+              FaceRecord<dim> record;
+              record.crack = true;
+              record.committed.assign(side.n_quadrature_points,
+                                      registry.crack_law()->failed_state());
+              record.fill(side, thickness_scale);
+              registry[key] = std::move(record);
               ++opened;
             }
       return Utilities::MPI::sum(opened, comm);

@@ -101,12 +101,176 @@ namespace plyfrac
                 }
               // Intra-ply faces keep a record only where a crack had
               // opened; interlaminar faces without old points get theirs
-              // at the next force evaluation.
+              // from create_interlaminar_records().
               if ((same_ply && !found_crack) || !found_any)
                 continue;
               record.fill(s0, thickness_scale);
               registry[{cell->active_cell_index(), f_no}] = std::move(record);
             }
+    }
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::create_interlaminar_records()
+    {
+      if (!registry.interlaminar_law())
+        return;
+      discretization::InterfaceValues<dim> face(space,
+                                                update_JxW_values |
+                                                  update_normal_vectors |
+                                                  update_quadrature_points);
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && space.discrete(cell))
+          for (const unsigned int f_no : cell->face_indices())
+            {
+              if (!discretization::is_canonical_face(cell, f_no))
+                continue;
+              const auto neighbor = cell->neighbor(f_no);
+              if (!space.discrete(neighbor) ||
+                  cell->material_id() == neighbor->material_id() ||
+                  registry.find({cell->active_cell_index(), f_no}) !=
+                    registry.end())
+                continue;
+              face.reinit(cell, f_no);
+              const auto     &s0 = face.side(0);
+              FaceRecord<dim> record;
+              const bool precracked = interlaminar_parameters.in_initial_crack(
+                cell->face(f_no)->center());
+              record.committed.assign(
+                s0.n_quadrature_points,
+                precracked ? registry.interlaminar_law()->failed_state()
+                           : registry.interlaminar_law()->initial_state());
+              record.fill(s0, thickness_scale);
+              registry[{cell->active_cell_index(), f_no}] = std::move(record);
+            }
+    }
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::setup_faces()
+    {
+      create_interlaminar_records();
+      kernel_faces.clear();
+      face_dofs.clear();
+      face_local_dofs.clear();
+      face_components.clear();
+      face_points.clear();
+      face_jumps.clear();
+      face_tractions.clear();
+      kernel_ghosts = space.locally_relevant_dofs;
+      kernel_ghosts.subtract_set(space.locally_owned_dofs);
+      const unsigned int n_owned = space.locally_owned_dofs.n_elements();
+      discretization::InterfaceValues<dim> face(space,
+                                                update_values |
+                                                  update_gradients |
+                                                  update_JxW_values |
+                                                  update_normal_vectors |
+                                                  update_quadrature_points);
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f_no : cell->face_indices())
+            {
+              if (!discretization::is_canonical_face(cell, f_no))
+                continue;
+              const auto neighbor = cell->neighbor(f_no);
+              if (!space.discrete(cell) && !space.discrete(neighbor))
+                continue;
+              face.reinit(cell, f_no);
+              const auto        &s0 = face.side(0);
+              const unsigned int n  = face.n_joint_dofs();
+              const unsigned int n0 = face.n_dofs_side0();
+              const unsigned int neighbor_face =
+                discretization::face_number_on_neighbor(cell, f_no);
+              KernelFace k{cell,
+                           neighbor,
+                           f_no,
+                           n,
+                           n0,
+                           s0.n_quadrature_points,
+                           face_dofs.size(),
+                           face_points.size(),
+                           face_jumps.size(),
+                           std::min(width_across(cell, f_no),
+                                    width_across(neighbor, neighbor_face)),
+                           false,
+                           registry.interlaminar_law() &&
+                             space.discrete(cell) && space.discrete(neighbor) &&
+                             cell->material_id() != neighbor->material_id(),
+                           nullptr};
+              const auto found =
+                registry.find({cell->active_cell_index(), f_no});
+              if (found != registry.end())
+                k.record = &found->second;
+              for (const types::global_dof_index g : face.joint_dof_indices())
+                {
+                  k.constrained =
+                    k.constrained || hanging_constraints.is_constrained(g);
+                  face_dofs.push_back(g);
+                  face_local_dofs.push_back(
+                    space.locally_owned_dofs.is_element(g)
+                      ? space.locally_owned_dofs.index_within_set(g)
+                      : n_owned + kernel_ghosts.index_within_set(g));
+                }
+              for (unsigned int i = 0; i < n; ++i)
+                face_components.push_back(
+                  i < n0 ? cell->get_fe().system_to_component_index(i).first
+                         : neighbor->get_fe()
+                             .system_to_component_index(i - n0)
+                             .first);
+              const SymmetricTensor<4, dim> *C[2] = {
+                &coupling.stiffness[cell->active_cell_index()],
+                &coupling.stiffness[neighbor->active_cell_index()]};
+              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
+                {
+                  const Tensor<1, dim> normal = s0.normal_vector(q);
+                  face_points.push_back(
+                    {normal,
+                     s0.JxW(q) * thickness_scale,
+                     0.5 * (acoustic_tensor(*C[0], normal) +
+                            acoustic_tensor(*C[1], normal))});
+                  for (unsigned int i = 0; i < n; ++i)
+                    {
+                      face_jumps.push_back(
+                        face.jump(i, q)[face_components[k.dof_offset + i]]);
+                      face_tractions.push_back(
+                        0.5 * ((*C[face.side_of(i)]) * face.strain(i, q)) *
+                        normal);
+                    }
+                }
+              kernel_faces.push_back(k);
+            }
+    }
+
+
+
+    template <int dim>
+    double
+    DEFaceCoupling<dim>::kernel_bytes_per_face() const
+    {
+      if (kernel_faces.empty())
+        return 0.;
+      const double bytes =
+        kernel_faces.size() * sizeof(KernelFace) +
+        face_dofs.size() * (sizeof(types::global_dof_index) +
+                            sizeof(unsigned int) + sizeof(unsigned char)) +
+        face_points.size() * sizeof(KernelPoint) +
+        face_jumps.size() * (sizeof(double) + sizeof(Tensor<1, dim>));
+      return bytes / kernel_faces.size();
+    }
+
+
+
+    template <int dim>
+    bool
+    DEFaceCoupling<dim>::has_model_layout(const VectorType &v) const
+    {
+      return v.get_partitioner()->locally_owned_range() ==
+               space.locally_owned_dofs &&
+             v.get_partitioner()->ghost_indices() == kernel_ghosts;
     }
 
 
@@ -123,12 +287,13 @@ namespace plyfrac
       const bool update_states = evaluation.updates_states();
       const bool penalty_only_inelastic_faces =
         evaluation.penalty_only_inelastic_faces;
-      discretization::InterfaceValues<dim> face(space,
-                                                update_values |
-                                                  update_gradients |
-                                                  update_JxW_values |
-                                                  update_normal_vectors |
-                                                  update_quadrature_points);
+      // The reference path reads the geometry from the face values.
+      std::unique_ptr<discretization::InterfaceValues<dim>> face_values;
+      if (reference_kernel)
+        face_values = std::make_unique<discretization::InterfaceValues<dim>>(
+          space,
+          update_values | update_gradients | update_JxW_values |
+            update_normal_vectors | update_quadrature_points);
       const double eta = discrete.penalty_factor(degree);
       // A matrix is needed for K and for the linearised action K du.
       const bool                  want_matrix = (K || du);
@@ -140,186 +305,201 @@ namespace plyfrac
       // less the sides' plastic correction
       // (CellCouplingData::tangent_correction).
       std::vector<Tensor<1, dim>> consistency_traction;
-      for (const auto &cell : space.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int f_no : cell->face_indices())
+      const bool local_gather = !reference_kernel && has_model_layout(u) &&
+                                (!du || has_model_layout(*du));
+      const bool local_scatter = !reference_kernel && f && has_model_layout(*f);
+      std::vector<types::global_dof_index> joint_dofs;
+      // Each face once, from its canonical side (setup_faces()).
+      for (KernelFace &k : kernel_faces)
+        {
+          const auto         &cell        = k.cell;
+          const auto         &neighbor    = k.neighbor;
+          const unsigned int  f_no        = k.face_no;
+          const unsigned int  n           = k.n;
+          const unsigned int  n0          = k.n0;
+          const unsigned int *local_index = &face_local_dofs[k.dof_offset];
+          joint_dofs.assign(face_dofs.begin() + k.dof_offset,
+                            face_dofs.begin() + k.dof_offset + n);
+          if (reference_kernel)
+            face_values->reinit(cell, f_no);
+          const auto gather = [&](const VectorType &v, Vector<double> &local) {
+            local.reinit(n);
+            if (local_gather)
+              {
+                for (unsigned int i = 0; i < n; ++i)
+                  local(i) = v.local_element(local_index[i]);
+                return;
+              }
+            side_u.reinit(n0);
+            cell->get_dof_values(v, side_u);
+            for (unsigned int i = 0; i < n0; ++i)
+              local(i) = side_u(i);
+            side_u.reinit(n - n0);
+            neighbor->get_dof_values(v, side_u);
+            for (unsigned int i = n0; i < n; ++i)
+              local(i) = side_u(i - n0);
+          };
+          gather(u, local_u);
+          if (du)
+            gather(*du, local_du);
+
+          const SymmetricTensor<4, dim> *C[2] = {
+            &coupling.stiffness[cell->active_cell_index()],
+            &coupling.stiffness[neighbor->active_cell_index()]};
+          const double h = k.h;
+          // The residual of internal_force() (update_states) uses the
+          // material stress in the consistency flux: the sides' mean
+          // plastic correction is removed (its derivative enters the
+          // tangent through CellCouplingData::tangent_correction).
+          SymmetricTensor<2, dim> stress_correction;
+          if (update_states &&
+              coupling.stress_correction.size() ==
+                space.dof_handler.get_triangulation().n_active_cells())
+            stress_correction =
+              0.5 * (coupling.stress_correction[cell->active_cell_index()] +
+                     coupling.stress_correction[neighbor->active_cell_index()]);
+          // The symmetry term of faces next to inelastic plies: see
+          // use_secant_face_symmetry().
+          const bool inelastic_face =
+            coupling.inelastic(cell) || coupling.inelastic(neighbor);
+          // Explicit: the smaller secant ratio w of the two cells (1
+          // while elastic).
+          const bool secant_known =
+            coupling.symmetry_weight.size() ==
+            space.dof_handler.get_triangulation().n_active_cells();
+          const FaceTermWeights weights = face_term_weights(
+            inelastic_face,
+            penalty_only_inelastic_faces,
+            update_states || want_matrix,
+            coupling.secant_face_symmetry,
+            secant_known
+              ? std::min(
+                  coupling.symmetry_weight[cell->active_cell_index()],
+                  coupling.symmetry_weight[neighbor->active_cell_index()])
+              : -1.);
+
+          // Interlaminar faces with a law, and opened crack faces,
+          // carry a history per point. The records of interlaminar
+          // faces exist from setup_faces(); a crack face gets its own
+          // when it opens (records are not erased until the next
+          // refinement).
+          if (!k.record && registry.crack_law())
             {
-              // Each face once, from its canonical side.
-              if (!discretization::is_canonical_face(cell, f_no))
-                continue;
-              const auto neighbor = cell->neighbor(f_no);
-              if (!space.discrete(cell) && !space.discrete(neighbor))
-                continue;
-
-              face.reinit(cell, f_no);
-              const auto        &s0     = face.side(0);
-              const unsigned int n      = face.n_joint_dofs();
-              const unsigned int n0     = face.n_dofs_side0();
-              const auto         gather = [&](const VectorType &v,
-                                      Vector<double>   &local) {
-                local.reinit(n);
-                side_u.reinit(n0);
-                cell->get_dof_values(v, side_u);
-                for (unsigned int i = 0; i < n0; ++i)
-                  local(i) = side_u(i);
-                side_u.reinit(n - n0);
-                neighbor->get_dof_values(v, side_u);
-                for (unsigned int i = n0; i < n; ++i)
-                  local(i) = side_u(i - n0);
-              };
-              gather(u, local_u);
-              if (du)
-                gather(*du, local_du);
-
-              const SymmetricTensor<4, dim> *C[2] = {
-                &coupling.stiffness[cell->active_cell_index()],
-                &coupling.stiffness[neighbor->active_cell_index()]};
-              const unsigned int neighbor_face =
-                discretization::face_number_on_neighbor(cell, f_no);
-              const double h = std::min(width_across(cell, f_no),
-                                        width_across(neighbor, neighbor_face));
-              // The residual of internal_force() (update_states) uses the
-              // material stress in the consistency flux: the sides' mean
-              // plastic correction is removed (its derivative enters the
-              // tangent through CellCouplingData::tangent_correction).
-              SymmetricTensor<2, dim> stress_correction;
-              if (update_states &&
-                  coupling.stress_correction.size() ==
-                    space.dof_handler.get_triangulation().n_active_cells())
-                stress_correction =
-                  0.5 *
-                  (coupling.stress_correction[cell->active_cell_index()] +
-                   coupling.stress_correction[neighbor->active_cell_index()]);
-              // The symmetry term of faces next to inelastic plies: see
-              // use_secant_face_symmetry().
-              const bool inelastic_face =
-                coupling.inelastic(cell) || coupling.inelastic(neighbor);
-              // Explicit: the smaller secant ratio w of the two cells (1
-              // while elastic).
-              const bool secant_known =
-                coupling.symmetry_weight.size() ==
-                space.dof_handler.get_triangulation().n_active_cells();
-              const FaceTermWeights weights = face_term_weights(
-                inelastic_face,
-                penalty_only_inelastic_faces,
-                update_states || want_matrix,
-                coupling.secant_face_symmetry,
-                secant_known
-                  ? std::min(
-                      coupling.symmetry_weight[cell->active_cell_index()],
-                      coupling.symmetry_weight[neighbor->active_cell_index()])
-                  : -1.);
-
-              // Interlaminar faces with a law, and opened crack faces,
-              // carry a history per point.
-              const auto opened =
+              const auto found =
                 registry.find({cell->active_cell_index(), f_no});
-              const bool crack =
-                opened != registry.end() && opened->second.crack;
-              const bool interlaminar =
-                crack || (registry.interlaminar_law() && space.discrete(cell) &&
-                          space.discrete(neighbor) &&
-                          cell->material_id() != neighbor->material_id());
-              FaceRecord<dim> *record = nullptr;
-              // An opened face meets its partner through the contact
-              // search (Contact/Opened DE faces): no coupling here.
-              if (opened != registry.end() && opened->second.open &&
-                  opened_faces_by_search)
-                continue;
-              if (interlaminar)
-                {
-                  record = &registry[{cell->active_cell_index(), f_no}];
-                  if (record->committed.empty())
-                    {
-                      const bool precracked =
-                        crack || interlaminar_parameters.in_initial_crack(
-                                   cell->face(f_no)->center());
-                      record->committed.assign(
-                        s0.n_quadrature_points,
-                        precracked ? registry.law(*record).failed_state()
-                                   : registry.law(*record).initial_state());
-                      record->fill(s0, thickness_scale);
-                    }
-                }
-
-              if (f)
-                local_f.reinit(n);
-              if (want_matrix)
-                local_K.reinit(n, n);
-              jumps.resize(n);
-              mean_traction.resize(n);
-              consistency_traction.resize(n);
-              const std::vector<SymmetricTensor<2, dim>>
-                *tangent_correction[2] = {nullptr, nullptr};
-              if (want_matrix &&
-                  coupling.tangent_correction.size() ==
-                    space.dof_handler.get_triangulation().n_active_cells())
-                {
-                  const auto &c0 =
-                    coupling.tangent_correction[cell->active_cell_index()];
-                  const auto &c1 =
-                    coupling.tangent_correction[neighbor->active_cell_index()];
-                  if (c0.size() == n0)
-                    tangent_correction[0] = &c0;
-                  if (c1.size() == n - n0)
-                    tangent_correction[1] = &c1;
-                }
-              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
-                {
-                  const Tensor<1, dim> normal = s0.normal_vector(q);
-                  const double         JxW    = s0.JxW(q) * thickness_scale;
-                  const Tensor<2, dim> A =
-                    0.5 * (acoustic_tensor(*C[0], normal) +
-                           acoustic_tensor(*C[1], normal));
-                  Tensor<1, dim> jump_u, traction_u;
-                  for (unsigned int i = 0; i < n; ++i)
-                    {
-                      jumps[i] = face.jump(i, q);
-                      mean_traction[i] =
-                        0.5 * ((*C[face.side_of(i)]) * face.strain(i, q)) *
-                        normal;
-                      jump_u += local_u(i) * jumps[i];
-                      traction_u += local_u(i) * mean_traction[i];
-                      consistency_traction[i] = mean_traction[i];
-                      const unsigned int side = face.side_of(i);
-                      if (tangent_correction[side])
-                        consistency_traction[i] -=
-                          0.5 *
-                          ((*tangent_correction[side])[side == 0 ? i : i - n0] *
-                           normal);
-                    }
-                  traction_u -= stress_correction * normal;
-
-                  FacePoint<dim> point;
-                  point.n                    = n;
-                  point.jumps                = &jumps;
-                  point.mean_traction        = &mean_traction;
-                  point.consistency_traction = &consistency_traction;
-                  point.normal               = normal;
-                  point.jump_u               = jump_u;
-                  point.traction_u           = traction_u;
-                  point.A                    = A;
-                  point.penalty              = eta / h;
-                  point.JxW                  = JxW;
-                  point.symmetry_weight      = weights.symmetry;
-                  point.consistency_weight   = weights.consistency;
-                  add_face_point(point,
-                                 registry,
-                                 interlaminar ? record : nullptr,
-                                 q,
-                                 update_states,
-                                 (f && !du) ? &local_f : nullptr,
-                                 want_matrix ? &local_K : nullptr);
-                }
-              if (f && du)
-                local_K.vmult(local_f, local_du);
-              if (f)
-                hanging_constraints.distribute_local_to_global(
-                  local_f, face.joint_dof_indices(), *f);
-              if (K)
-                constraints->distribute_local_to_global(
-                  local_K, face.joint_dof_indices(), *K);
+              if (found != registry.end())
+                k.record = &found->second;
             }
+          const bool crack        = k.record && k.record->crack;
+          const bool interlaminar = crack || k.interlaminar;
+          AssertThrow(!interlaminar || k.record,
+                      ExcMessage("an interlaminar face has no record"));
+          FaceRecord<dim> *record = interlaminar ? k.record : nullptr;
+          // An opened face meets its partner through the contact
+          // search (Contact/Opened DE faces): no coupling here.
+          if (k.record && k.record->open && opened_faces_by_search)
+            continue;
+
+          if (f)
+            local_f.reinit(n);
+          if (want_matrix)
+            local_K.reinit(n, n);
+          jumps.resize(n);
+          mean_traction.resize(n);
+          consistency_traction.resize(n);
+          const std::vector<SymmetricTensor<2, dim>> *tangent_correction[2] = {
+            nullptr, nullptr};
+          if (want_matrix &&
+              coupling.tangent_correction.size() ==
+                space.dof_handler.get_triangulation().n_active_cells())
+            {
+              const auto &c0 =
+                coupling.tangent_correction[cell->active_cell_index()];
+              const auto &c1 =
+                coupling.tangent_correction[neighbor->active_cell_index()];
+              if (c0.size() == n0)
+                tangent_correction[0] = &c0;
+              if (c1.size() == n - n0)
+                tangent_correction[1] = &c1;
+            }
+          for (unsigned int q = 0; q < k.n_q; ++q)
+            {
+              const KernelPoint   &kp    = face_points[k.point_offset + q];
+              const std::size_t    shape = k.shape_offset + q * n;
+              const Tensor<1, dim> normal =
+                reference_kernel ? face_values->side(0).normal_vector(q)
+                                 : kp.normal;
+              const double JxW =
+                reference_kernel ? face_values->side(0).JxW(q) * thickness_scale
+                                 : kp.JxW;
+              const Tensor<2, dim> A =
+                reference_kernel
+                  ? Tensor<2, dim>(0.5 * (acoustic_tensor(*C[0], normal) +
+                                          acoustic_tensor(*C[1], normal)))
+                  : kp.A;
+              Tensor<1, dim> jump_u, traction_u;
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  if (reference_kernel)
+                    {
+                      jumps[i] = face_values->jump(i, q);
+                      mean_traction[i] =
+                        0.5 *
+                        ((*C[i < n0 ? 0 : 1]) * face_values->strain(i, q)) *
+                        normal;
+                    }
+                  else
+                    {
+                      jumps[i] = Tensor<1, dim>();
+                      jumps[i][face_components[k.dof_offset + i]] =
+                        face_jumps[shape + i];
+                      mean_traction[i] = face_tractions[shape + i];
+                    }
+                  jump_u += local_u(i) * jumps[i];
+                  traction_u += local_u(i) * mean_traction[i];
+                  consistency_traction[i] = mean_traction[i];
+                  const unsigned int side = (i < n0 ? 0 : 1);
+                  if (tangent_correction[side])
+                    consistency_traction[i] -=
+                      0.5 *
+                      ((*tangent_correction[side])[side == 0 ? i : i - n0] *
+                       normal);
+                }
+              traction_u -= stress_correction * normal;
+
+              FacePoint<dim> point;
+              point.n                    = n;
+              point.jumps                = &jumps;
+              point.mean_traction        = &mean_traction;
+              point.consistency_traction = &consistency_traction;
+              point.normal               = normal;
+              point.jump_u               = jump_u;
+              point.traction_u           = traction_u;
+              point.A                    = A;
+              point.penalty              = eta / h;
+              point.JxW                  = JxW;
+              point.symmetry_weight      = weights.symmetry;
+              point.consistency_weight   = weights.consistency;
+              add_face_point(point,
+                             registry,
+                             interlaminar ? record : nullptr,
+                             q,
+                             update_states,
+                             (f && !du) ? &local_f : nullptr,
+                             want_matrix ? &local_K : nullptr);
+            }
+          if (f && du)
+            local_K.vmult(local_f, local_du);
+          if (f && local_scatter && !k.constrained)
+            for (unsigned int i = 0; i < n; ++i)
+              f->local_element(local_index[i]) += local_f(i);
+          else if (f)
+            hanging_constraints.distribute_local_to_global(local_f,
+                                                           joint_dofs,
+                                                           *f);
+          if (K)
+            constraints->distribute_local_to_global(local_K, joint_dofs, *K);
+        }
     }
 
 

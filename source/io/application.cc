@@ -3,9 +3,8 @@
 #include <plyfrac/io/input_location.h>
 #include <plyfrac/io/output_writer.h>
 #include <plyfrac/io/parameter_reader.h>
-#include <plyfrac/solver/explicit_solver.h>
 #include <plyfrac/solver/load_point_control.h>
-#include <plyfrac/solver/static_solver.h>
+#include <plyfrac/solver/run.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
@@ -158,9 +157,10 @@ namespace plyfrac
         const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
         const auto n_cells = model.triangulation.n_global_active_cells();
         const auto n_dofs  = model.space->dof_handler.n_dofs();
-        if (parameters.solver.type == solver::SolverType::explicit_dynamics)
+        const solver::RunSummary summary = solver::run(model, writer);
+        if (summary.type == solver::SolverType::explicit_dynamics)
           {
-            const auto s = solver::run_explicit(model, writer);
+            const auto &s = summary.explicit_run;
             out << "Explicit: " << s.steps << " steps of " << s.time_step
                 << " s (estimated stable step "
                 << s.estimated_critical_time_step << " s)" << std::endl;
@@ -191,16 +191,20 @@ namespace plyfrac
                     << vertices * s.steps / core_seconds << " vertex-steps/s ("
                     << s.wall_seconds_stepping << " s stepping, " << vertices
                     << " vertices)" << std::endl;
-                out << "Bulk kernel data: "
+                out << "Kernel data: "
                     << Utilities::MPI::sum(
                          model.bulk_plies().kernel_bytes_per_cell(), comm) /
                          n_ranks
-                    << " bytes per cell" << std::endl;
+                    << " bytes per cell, "
+                    << Utilities::MPI::sum(model.kernel_bytes_per_face(),
+                                           comm) /
+                         n_ranks
+                    << " bytes per DE face" << std::endl;
               }
           }
         else
           {
-            const auto s = solver::run_static(model, writer);
+            const auto &s = summary.static_run;
             out << "Static: " << s.steps << " load step(s) in " << s.increments
                 << " increment(s), " << s.cutbacks << " cut-back(s), "
                 << s.newton_iterations << " Newton iteration(s), "

@@ -107,6 +107,7 @@ namespace plyfrac
           coupling,
           parameters.geometry.laminate.plies,
           parameters.discrete.track_cracks,
+          thickness_scale(),
           registry);
       if (has_discrete_region())
         space->is_discrete =
@@ -118,6 +119,8 @@ namespace plyfrac
       bulk->setup_models();
 
       bulk->setup_mesh_data();
+      if (de_faces)
+        de_faces->setup_faces();
       setup_mass();
       setup_dirichlet_dofs();
       setup_dof_lists();
@@ -613,6 +616,26 @@ namespace plyfrac
 
     template <int dim>
     void
+    SolidModel<dim>::use_reference_kernels(const bool reference)
+    {
+      bulk->use_reference_kernel(reference);
+      if (de_faces)
+        de_faces->use_reference_kernel(reference);
+    }
+
+
+
+    template <int dim>
+    double
+    SolidModel<dim>::kernel_bytes_per_face() const
+    {
+      return de_faces ? de_faces->kernel_bytes_per_face() : 0.;
+    }
+
+
+
+    template <int dim>
+    void
     SolidModel<dim>::commit_material_state()
     {
       {
@@ -749,6 +772,8 @@ namespace plyfrac
       // cells' geometry only, but keep the order of setup().
       if (move_faces && de_faces)
         de_faces->rebuild_records(face_transfer);
+      if (de_faces)
+        de_faces->setup_faces();
     }
 
 

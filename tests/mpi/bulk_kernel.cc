@@ -1,16 +1,17 @@
-// The bulk plies' cell kernel (issue 18, item 1) against the reference
-// path it replaces (an hp::FEValues per cell, gather and scatter through
-// the DoF handler and the constraints), where users meet it: a curved 2-D
-// bend (120 degrees, Q2, a DE box over half of the arc: FE, DE and
-// transition faces; the middle ply refined once: hanging nodes) and a
-// 3-D [0/90] Q1 plate with a DE box in its centre and its lower ply
-// refined, both with Hoffman plies. A bending displacement field grows in
-// ten committed steps until points are elastic, softening and cracked;
-// then the internal force, the tangent action, the elastic operator and
-// the assembled tangent of both paths are compared.
+// The cell and face kernels (issue 18, items 1 and 2) against the
+// reference path they replace (an hp::FEValues per cell and the face
+// values per face, gather and scatter through the DoF handler and the
+// constraints), where users meet them: a curved 2-D bend (120 degrees, Q2,
+// a DE box over half of the arc: FE, DE and transition faces; the middle
+// ply refined once: hanging nodes) and a 3-D [0/90] Q1 plate with a DE box
+// in its centre and its lower ply refined, both with Hoffman plies and the
+// bilinear interlaminar law. A bending displacement field grows in ten
+// committed steps until points are elastic, softening and cracked; then
+// the internal force, the tangent action, the elastic operator and the
+// assembled tangent of both paths are compared (bulk plies and DE faces).
 // Check: every ply state occurs; the relative difference of each result
 // (max norm of the difference over max norm of the result) is at most
-// 1e-12 (the kernel reads the same gradients and JxW, so it is 0 here).
+// 1e-12 (the kernels read the same data, so it is 0 here).
 #include <deal.II/base/function.h>
 #include <deal.II/numerics/vector_tools.h>
 
@@ -149,7 +150,7 @@ namespace
                               solver::VectorType &action,
                               solver::VectorType &elastic_operator,
                               dealii::TrilinosWrappers::SparseMatrix &K) {
-      model.bulk_plies().use_reference_kernel(reference);
+      model.use_reference_kernels(reference);
       model.internal_force(u, residual);
       model.tangent_action(u, du, action);
       model.elastic_operator(du, elastic_operator, false);
@@ -166,7 +167,7 @@ namespace
     evaluate(false, f, action, elastic_f, K);
     evaluate(
       true, f_reference, action_reference, elastic_reference, K_reference);
-    model.bulk_plies().use_reference_kernel(false);
+    model.use_reference_kernels(false);
     const double K_norm = K_reference.frobenius_norm();
     K.add(-1., K_reference);
 

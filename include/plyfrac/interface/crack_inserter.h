@@ -35,7 +35,8 @@ namespace plyfrac
        * The referenced objects belong to the model and outlive this one:
        * the committed ply states in @p history, the ply frames of their
        * points (@p point_rotation), the plies (fibre angles) and the
-       * @p registry that receives the opened faces.
+       * @p registry that receives the opened faces. @p thickness_scale: the
+       * width (mm) in 2-D, else 1 (the points' areas).
        */
       CrackInserter(
         const dealii::parallel::distributed::Triangulation<dim> &triangulation,
@@ -45,6 +46,7 @@ namespace plyfrac
         const discretization::CellCouplingData<dim>             &coupling,
         const std::vector<geometry::Ply>                        &plies,
         const bool              tracking_enabled,
+        const double            thickness_scale,
         InterfaceRegistry<dim> &registry);
 
       /**
@@ -53,9 +55,9 @@ namespace plyfrac
        * crack normal (at their point of largest fracture indicator)
        * selects, or, with crack tracking, those of the crack plane they
        * start or continue (crack tracking); the masks go to the ghosts, and
-       * the canonical side of each selected face creates its record
-       * (failed, crack_law). Returns the number of faces opened now, all
-       * ranks.
+       * the canonical side of each selected face creates its whole record
+       * (every point failed, crack_law; locations, normals, areas). Returns the
+       * number of faces opened now, all ranks.
        */
       unsigned int
       insert();
@@ -74,6 +76,7 @@ namespace plyfrac
       const discretization::CellCouplingData<dim>             &coupling;
       const std::vector<geometry::Ply>                        &plies;
       const bool                                               tracking_enabled;
+      const double                                             thickness_scale;
       InterfaceRegistry<dim>                                  &registry;
 
       /**

@@ -62,6 +62,36 @@ namespace plyfrac
       }
 
       /**
+       * The faces of the current mesh, at setup and after every refinement
+       * (after rebuild_records()): the records of the interlaminar faces
+       * (DE cells of different plies, with an interlaminar law) that have
+       * none, every point in the law's initial state or failed inside
+       * Initial crack min/max, so that no record is created inside a force
+       * evaluation; and the kernel data of every face with a DE side (DoF
+       * indices, normals, JxW, the acoustic tensor of the penalty, the
+       * jumps and mean elastic tractions of the shape functions), so that
+       * no FEFaceValues is reinitialised in a step.
+       */
+      void
+      setup_faces();
+
+      /**
+       * With @p reference, every evaluation reinitialises the face values
+       * and gathers and scatters through the DoF handler and the
+       * constraints (the path the kernel data replace); for the test that
+       * both give the same forces and tangents.
+       */
+      void
+      use_reference_kernel(const bool reference)
+      {
+        reference_kernel = reference;
+      }
+
+      /// Memory of the kernel data per face (bytes).
+      double
+      kernel_bytes_per_face() const;
+
+      /**
        * After a refinement: the records of the faces with a history, each
        * point with the state of the nearest old point of its face plane
        * (FaceHistoryTransfer); intra-ply faces only where a crack had
@@ -83,6 +113,57 @@ namespace plyfrac
                                double     &range) const;
 
     private:
+      /// Create the missing records of interlaminar faces.
+      void
+      create_interlaminar_records();
+
+      /// One face with a DE side, evaluated from its canonical side.
+      struct KernelFace
+      {
+        typename dealii::DoFHandler<dim>::active_cell_iterator cell, neighbor;
+        unsigned int                                           face_no;
+        /// Joint DoFs (side 0 first), those of side 0, quadrature points.
+        unsigned int n, n0, n_q;
+        /// Start of the face's entries in face_dofs / face_local_dofs, in
+        /// face_points, and in face_jumps / face_tractions (q-major).
+        std::size_t dof_offset, point_offset, shape_offset;
+        /// Width (mm) of the thinner side across the face (penalty eta/h).
+        double h;
+        /// A joint DoF is constrained (hanging node).
+        bool constrained;
+        /// DE cells of different plies, with an interlaminar law.
+        bool interlaminar;
+        /// The face's record once known (records are never erased between
+        /// refinements).
+        FaceRecord<dim> *record;
+      };
+      /// One face quadrature point.
+      struct KernelPoint
+      {
+        dealii::Tensor<1, dim> normal;
+        /// JxW (mm^(dim-1)) times the out-of-plane scale.
+        double JxW;
+        /// Mean acoustic tensor of the two sides (MPa).
+        dealii::Tensor<2, dim> A;
+      };
+      std::vector<KernelFace>                      kernel_faces;
+      std::vector<dealii::types::global_dof_index> face_dofs;
+      std::vector<unsigned int>                    face_local_dofs;
+      /// Vector component of each joint shape function.
+      std::vector<unsigned char> face_components;
+      std::vector<KernelPoint>   face_points;
+      /// The jump of joint shape function i at q along its component: its
+      /// value on side 0, minus it on side 1.
+      std::vector<double> face_jumps;
+      /// 0.5 (C eps(phi_i)) n of joint shape function i at q (MPa/mm).
+      std::vector<dealii::Tensor<1, dim>> face_tractions;
+      dealii::IndexSet                    kernel_ghosts;
+      bool                                reference_kernel = false;
+
+      /// True if @p v has the ghost layout of the model's vectors.
+      bool
+      has_model_layout(const VectorType &v) const;
+
       const discretization::FESpace<dim>             &space;
       const dealii::AffineConstraints<double>        &hanging_constraints;
       const discretization::DiscreteRegionParameters &discrete;

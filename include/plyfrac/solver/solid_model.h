@@ -215,6 +215,21 @@ namespace plyfrac
         return *bulk;
       }
 
+      /**
+       * With @p reference, the bulk plies and the DE faces read their
+       * geometry from FEValues in every evaluation instead of their kernel
+       * data (BulkPlies::use_reference_kernel(),
+       * interface::DEFaceCoupling::use_reference_kernel()); for the test
+       * that both paths agree.
+       */
+      void
+      use_reference_kernels(const bool reference);
+
+      /// Memory of the DE faces' kernel data per face (bytes; 0 without a
+      /// DE region).
+      double
+      kernel_bytes_per_face() const;
+
       /// Committed material state of point @p q of a locally owned cell.
       const material::MaterialState &
       material_state(
