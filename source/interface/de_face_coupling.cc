@@ -41,6 +41,22 @@ namespace plyfrac
 
 
     template <int dim>
+    template <typename Visit>
+    void
+    DEFaceCoupling<dim>::for_each_face_between_de_cells(
+      const Visit &visit) const
+    {
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && space.discrete(cell))
+          for (const unsigned int f_no : cell->face_indices())
+            if (discretization::is_canonical_face(cell, f_no) &&
+                space.discrete(cell->neighbor(f_no)))
+              visit(cell, f_no, cell->neighbor(f_no));
+    }
+
+
+
+    template <int dim>
     void
     DEFaceCoupling<dim>::rebuild_records(
       const FaceHistoryTransfer<dim> &transfer)
@@ -50,63 +66,53 @@ namespace plyfrac
                                                 update_JxW_values |
                                                   update_normal_vectors |
                                                   update_quadrature_points);
-      for (const auto &cell : space.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && space.discrete(cell))
-          for (const unsigned int f_no : cell->face_indices())
+      for_each_face_between_de_cells(
+        [&](const auto &cell, const unsigned int f_no, const auto &neighbor) {
+          const bool same_ply = cell->material_id() == neighbor->material_id();
+          if ((same_ply && !registry.crack_law()) ||
+              (!same_ply && !registry.interlaminar_law()))
+            return;
+          face.reinit(cell, f_no);
+          const auto        &s0 = face.side(0);
+          const unsigned int neighbor_face =
+            discretization::face_number_on_neighbor(cell, f_no);
+          // The old points of this face lie in its plane, the opposite
+          // faces of its cells at least a cell width away.
+          const double tolerance =
+            0.25 * std::min(width_across(cell, f_no),
+                            width_across(neighbor, neighbor_face));
+          const double    radius = 2. * cell->face(f_no)->diameter();
+          FaceRecord<dim> record;
+          record.crack           = same_ply;
+          bool       found_any   = false;
+          bool       found_crack = false;
+          const bool precracked =
+            !same_ply && interlaminar_parameters.in_initial_crack(
+                           cell->face(f_no)->center());
+          for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
             {
-              if (!discretization::is_canonical_face(cell, f_no))
-                continue;
-              const auto neighbor = cell->neighbor(f_no);
-              if (!space.discrete(neighbor))
-                continue;
-              const bool same_ply =
-                cell->material_id() == neighbor->material_id();
-              if ((same_ply && !registry.crack_law()) ||
-                  (!same_ply && !registry.interlaminar_law()))
-                continue;
-              face.reinit(cell, f_no);
-              const auto        &s0 = face.side(0);
-              const unsigned int neighbor_face =
-                discretization::face_number_on_neighbor(cell, f_no);
-              // The old points of this face lie in its plane, the opposite
-              // faces of its cells at least a cell width away.
-              const double tolerance =
-                0.25 * std::min(width_across(cell, f_no),
-                                width_across(neighbor, neighbor_face));
-              const double    radius = 2. * cell->face(f_no)->diameter();
-              FaceRecord<dim> record;
-              record.crack           = same_ply;
-              bool       found_any   = false;
-              bool       found_crack = false;
-              const bool precracked =
-                !same_ply && interlaminar_parameters.in_initial_crack(
-                               cell->face(f_no)->center());
-              for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
-                {
-                  const auto *old =
-                    transfer.nearest(cell->active_cell_index(),
-                                     neighbor->active_cell_index(),
-                                     s0.quadrature_point(q),
-                                     s0.normal_vector(q),
-                                     tolerance,
-                                     radius);
-                  found_any   = found_any || old;
-                  found_crack = found_crack || (old && old->crack);
-                  record.committed.push_back(
-                    old        ? old->state
-                    : same_ply ? registry.crack_law()->failed_state()
-                    : precracked
-                      ? registry.interlaminar_law()->failed_state()
-                      : registry.interlaminar_law()->initial_state());
-                }
-              // Intra-ply faces keep a record only where a crack had
-              // opened; interlaminar faces without old points get theirs
-              // from create_interlaminar_records().
-              if ((same_ply && !found_crack) || !found_any)
-                continue;
-              record.fill(s0, thickness_scale);
-              registry[{cell->active_cell_index(), f_no}] = std::move(record);
+              const auto *old = transfer.nearest(cell->active_cell_index(),
+                                                 neighbor->active_cell_index(),
+                                                 s0.quadrature_point(q),
+                                                 s0.normal_vector(q),
+                                                 tolerance,
+                                                 radius);
+              found_any       = found_any || old;
+              found_crack     = found_crack || (old && old->crack);
+              record.committed.push_back(
+                old          ? old->state
+                : same_ply   ? registry.crack_law()->failed_state()
+                : precracked ? registry.interlaminar_law()->failed_state()
+                             : registry.interlaminar_law()->initial_state());
             }
+          // Intra-ply faces keep a record only where a crack had
+          // opened; interlaminar faces without old points get theirs
+          // from create_interlaminar_records().
+          if ((same_ply && !found_crack) || !found_any)
+            return;
+          record.fill(s0, thickness_scale);
+          registry[{cell->active_cell_index(), f_no}] = std::move(record);
+        });
     }
 
 
@@ -121,30 +127,24 @@ namespace plyfrac
                                                 update_JxW_values |
                                                   update_normal_vectors |
                                                   update_quadrature_points);
-      for (const auto &cell : space.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && space.discrete(cell))
-          for (const unsigned int f_no : cell->face_indices())
-            {
-              if (!discretization::is_canonical_face(cell, f_no))
-                continue;
-              const auto neighbor = cell->neighbor(f_no);
-              if (!space.discrete(neighbor) ||
-                  cell->material_id() == neighbor->material_id() ||
-                  registry.find({cell->active_cell_index(), f_no}) !=
-                    registry.end())
-                continue;
-              face.reinit(cell, f_no);
-              const auto     &s0 = face.side(0);
-              FaceRecord<dim> record;
-              const bool precracked = interlaminar_parameters.in_initial_crack(
-                cell->face(f_no)->center());
-              record.committed.assign(
-                s0.n_quadrature_points,
-                precracked ? registry.interlaminar_law()->failed_state()
-                           : registry.interlaminar_law()->initial_state());
-              record.fill(s0, thickness_scale);
-              registry[{cell->active_cell_index(), f_no}] = std::move(record);
-            }
+      for_each_face_between_de_cells([&](const auto        &cell,
+                                         const unsigned int f_no,
+                                         const auto        &neighbor) {
+        if (cell->material_id() == neighbor->material_id() ||
+            registry.find({cell->active_cell_index(), f_no}) != registry.end())
+          return;
+        face.reinit(cell, f_no);
+        const auto     &s0 = face.side(0);
+        FaceRecord<dim> record;
+        const bool      precracked =
+          interlaminar_parameters.in_initial_crack(cell->face(f_no)->center());
+        record.committed.assign(
+          s0.n_quadrature_points,
+          precracked ? registry.interlaminar_law()->failed_state()
+                     : registry.interlaminar_law()->initial_state());
+        record.fill(s0, thickness_scale);
+        registry[{cell->active_cell_index(), f_no}] = std::move(record);
+      });
     }
 
 

@@ -158,7 +158,7 @@ namespace plyfrac
             // points), the quantity the band width of point_stress()
             // never exceeds.
             const double       widest   = cell->diameter() / parameters.degree;
-            const unsigned int material = ply_of(cell).material;
+            const unsigned int material = parameters.ply_of(cell).material;
             if (inelastic_material[material])
               for (const unsigned int mode : failure_modes(material))
                 if (models[material]->cell_too_large(
@@ -244,7 +244,7 @@ namespace plyfrac
           {
             hp_values.reinit(cell);
             const auto          &values = hp_values.get_present_fe_values();
-            const geometry::Ply &ply    = ply_of(cell);
+            const geometry::Ply &ply    = parameters.ply_of(cell);
             const unsigned int   base = cell->active_cell_index() * n_q_points;
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
@@ -265,14 +265,14 @@ namespace plyfrac
       // Stiffness at the cell centres (owned and ghost cells), for the
       // interior-penalty face terms and the tied faces.
       const bool face_terms =
-        has_discrete_region() || !parameters.contact.tied.empty();
+        parameters.has_discrete_region() || !parameters.contact.tied.empty();
       coupling.stiffness.assign(face_terms ? triangulation.n_active_cells() : 0,
                                 SymmetricTensor<4, dim>());
       if (face_terms)
         for (const auto &cell : triangulation.active_cell_iterators())
           if (cell->is_locally_owned() || cell->is_ghost())
             {
-              const geometry::Ply &ply = ply_of(cell);
+              const geometry::Ply &ply = parameters.ply_of(cell);
               const Tensor<2, 3>   R =
                 geometry::material_frame(parameters.geometry,
                                          ply,
@@ -354,7 +354,7 @@ namespace plyfrac
             dofs.resize(n);
             cell->get_dof_indices(dofs);
             KernelCell k{cell,
-                         ply_of(cell).material,
+                         parameters.ply_of(cell).material,
                          fe_index,
                          n,
                          kernel_dofs.size(),
@@ -566,7 +566,8 @@ namespace plyfrac
       Vector<double>           local_f;
       material::MaterialState  scratch;
       // Cell means of C eps - sigma for the DE face fluxes.
-      const bool track_correction = has_discrete_region() && has_history();
+      const bool track_correction =
+        parameters.has_discrete_region() && has_history();
       if (track_correction)
         {
           coupling.stress_correction.assign(triangulation.n_active_cells(),
@@ -832,7 +833,7 @@ namespace plyfrac
     bool
     BulkPlies<dim>::begin_tangent_correction() const
     {
-      if (!has_discrete_region() || !has_history())
+      if (!parameters.has_discrete_region() || !has_history())
         return false;
       coupling.tangent_correction.assign(triangulation.n_active_cells(), {});
       return true;
@@ -1056,7 +1057,7 @@ namespace plyfrac
     BulkPlies<dim>::fe_cells_at_failure() const
     {
       unsigned int count = 0;
-      if (has_history() && has_discrete_region() &&
+      if (has_history() && parameters.has_discrete_region() &&
           parameters.discrete.region != discretization::RegionType::all)
         for (const auto &cell : space.dof_handler.active_cell_iterators())
           if (cell->is_locally_owned() && !space.discrete(cell) &&
@@ -1105,7 +1106,7 @@ namespace plyfrac
             hp_values.reinit(cell);
             const auto &values = hp_values.get_present_fe_values();
             values[displacement].get_function_gradients(u, gradients);
-            const geometry::Ply &ply   = ply_of(cell);
+            const geometry::Ply &ply   = parameters.ply_of(cell);
             const unsigned int   base  = cell->active_cell_index() * n_q_points;
             const unsigned int   index = cell->active_cell_index();
             double               volume    = 0.;

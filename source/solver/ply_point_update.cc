@@ -262,12 +262,12 @@ namespace plyfrac
       // states of @p other (owned, of an inelastic ply with the fibres of
       // the cell's: cracks do not run into a ply of another angle) until
       // it returns true; whether it did.
-      const double angle                = ply_of(cell).angle;
+      const double angle                = parameters.ply_of(cell).angle;
       const auto   for_each_crack_plane = [&](const auto &other,
                                             const auto &stop) {
         if (!other->is_locally_owned() ||
-            !inelastic_material[ply_of(other).material] ||
-            ply_of(other).angle != angle)
+            !inelastic_material[parameters.ply_of(other).material] ||
+            parameters.ply_of(other).angle != angle)
           return false;
         const unsigned int              n = other->active_cell_index();
         discretization::CrackPlane<dim> p;

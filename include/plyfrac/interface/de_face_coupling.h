@@ -113,6 +113,12 @@ namespace plyfrac
                                double     &range) const;
 
     private:
+      /// Calls visit(cell, face_no, neighbor) for each face between two DE
+      /// cells, from its canonical side (a locally owned cell).
+      template <typename Visit>
+      void
+      for_each_face_between_de_cells(const Visit &visit) const;
+
       /// Create the missing records of interlaminar faces.
       void
       create_interlaminar_records();

@@ -467,20 +467,6 @@ namespace plyfrac
                              const dealii::SymmetricTensor<4, dim> &D,
                              TangentCorrectionSum &correction) const;
 
-      /// The ply of @p cell (its material id is the ply index).
-      template <typename Iterator>
-      const geometry::Ply &
-      ply_of(const Iterator &cell) const
-      {
-        return parameters.geometry.laminate.plies[cell->material_id()];
-      }
-
-      bool
-      has_discrete_region() const
-      {
-        return parameters.discrete.region != discretization::RegionType::none;
-      }
-
       const ModelParameters<dim>                              &parameters;
       const dealii::parallel::distributed::Triangulation<dim> &triangulation;
       const discretization::FESpace<dim>                      &space;

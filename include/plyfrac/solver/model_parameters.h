@@ -135,6 +135,21 @@ namespace plyfrac
       /// Plies refined once more after the global refinements.
       std::vector<unsigned int>       refined_plies;
       std::vector<dealii::Point<dim>> probes;
+
+      /// The ply of @p cell (its material id is the ply index).
+      template <typename Iterator>
+      const geometry::Ply &
+      ply_of(const Iterator &cell) const
+      {
+        return geometry.laminate.plies[cell->material_id()];
+      }
+
+      /// True if some cells are discrete elements (FE_DGQ).
+      bool
+      has_discrete_region() const
+      {
+        return discrete.region != discretization::RegionType::none;
+      }
     };
   } // namespace solver
 } // namespace plyfrac

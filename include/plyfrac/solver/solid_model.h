@@ -549,13 +549,14 @@ namespace plyfrac
       const geometry::Ply &
       ply_of(const Iterator &cell) const
       {
-        return parameters.geometry.laminate.plies[cell->material_id()];
+        return parameters.ply_of(cell);
       }
 
+      /// True if some cells are discrete elements (FE_DGQ).
       bool
       has_discrete_region() const
       {
-        return parameters.discrete.region != discretization::RegionType::none;
+        return parameters.has_discrete_region();
       }
 
     private:
