@@ -100,9 +100,9 @@ namespace plyfrac
      * weights, tangent correction). Embedded smeared cracks are tracked
      * from cell to cell (doc/theory/material.md, section 8).
      *
-     * Implemented in bulk_plies.cc (setup and the force loops),
-     * ply_point_update.cc (the point update and crack tracking) and
-     * bulk_ply_queries.cc (what the drivers and the output read).
+     * Implemented in bulk_plies.cc (setup, the kernel data, the force
+     * loops and what the drivers and the output read) and
+     * ply_point_update.cc (the point update and crack tracking).
      */
     template <int dim>
     class BulkPlies : public discretization::ForceTerm

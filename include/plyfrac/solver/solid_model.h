@@ -475,8 +475,8 @@ namespace plyfrac
       };
 
       /// The committed state of every locally owned interface point
-      /// (interlaminar faces with a law); empty before the first force
-      /// evaluation.
+      /// (interlaminar faces with a law, from setup on; opened crack faces;
+      /// tied faces).
       std::vector<InterfacePoint>
       interface_points() const;
 
