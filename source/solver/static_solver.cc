@@ -1,4 +1,5 @@
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/solver/line_search.h>
 #include <plyfrac/solver/static_solver.h>
 #include <plyfrac/solver/tangent_solver.h>
 
@@ -102,10 +103,8 @@ namespace plyfrac
         return std::sqrt(Utilities::MPI::sum(sum, model.comm));
       };
 
-      // u += alpha du with alpha = 1, 1/2, ... (at most Line search
-      // halvings) until the residual norm falls below (1 - 1e-4 alpha) times
-      // @p norm; if none does, the alpha of the smallest residual. The
-      // residual (and the trial material states) are left at the accepted u.
+      // The trial iterate of the line search: u = u_base + alpha du, its
+      // residual and norm (backtracking_line_search()).
       VectorType u_base;
       model.initialize_vector(u_base);
       // In path following the load factor moves along: t = t_base + alpha
@@ -124,26 +123,10 @@ namespace plyfrac
       };
       // Returns the accepted alpha.
       auto line_search = [&](const double norm) {
-        u_base            = u;
-        double best_alpha = 1., best = trial_norm(1.), alpha = 1.;
-        if (!(best > (1. - 1e-4) * norm))
-          return 1.;
-        for (unsigned int halving = 0; halving < prm.line_search_halvings;
-             ++halving)
-          {
-            alpha *= 0.5;
-            const double r = trial_norm(alpha);
-            if (!(r > (1. - 1e-4 * alpha) * norm))
-              return alpha;
-            if (r < best)
-              {
-                best       = r;
-                best_alpha = alpha;
-              }
-          }
-        if (best_alpha != alpha)
-          trial_norm(best_alpha);
-        return best_alpha;
+        u_base = u;
+        return backtracking_line_search(norm,
+                                        prm.line_search_halvings,
+                                        trial_norm);
       };
 
       // Force scale of the Newton tolerance: the largest force norm of the
