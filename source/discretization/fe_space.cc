@@ -46,6 +46,8 @@ namespace plyfrac
       locally_owned_dofs = dof_handler.locally_owned_dofs();
       DoFTools::extract_locally_relevant_dofs(dof_handler,
                                               locally_relevant_dofs);
+      ghost_dofs = locally_relevant_dofs;
+      ghost_dofs.subtract_set(locally_owned_dofs);
     }
 
 

@@ -161,9 +161,6 @@ namespace plyfrac
       face_points.clear();
       face_jumps.clear();
       face_tractions.clear();
-      kernel_ghosts = space.locally_relevant_dofs;
-      kernel_ghosts.subtract_set(space.locally_owned_dofs);
-      const unsigned int n_owned = space.locally_owned_dofs.n_elements();
       discretization::InterfaceValues<dim> face(space,
                                                 update_values |
                                                   update_gradients |
@@ -210,10 +207,7 @@ namespace plyfrac
                   k.constrained =
                     k.constrained || hanging_constraints.is_constrained(g);
                   face_dofs.push_back(g);
-                  face_local_dofs.push_back(
-                    space.locally_owned_dofs.is_element(g)
-                      ? space.locally_owned_dofs.index_within_set(g)
-                      : n_owned + kernel_ghosts.index_within_set(g));
+                  face_local_dofs.push_back(space.local_index(g));
                 }
               for (unsigned int i = 0; i < n; ++i)
                 face_components.push_back(
@@ -265,17 +259,6 @@ namespace plyfrac
 
 
     template <int dim>
-    bool
-    DEFaceCoupling<dim>::has_model_layout(const VectorType &v) const
-    {
-      return v.get_partitioner()->locally_owned_range() ==
-               space.locally_owned_dofs &&
-             v.get_partitioner()->ghost_indices() == kernel_ghosts;
-    }
-
-
-
-    template <int dim>
     void
     DEFaceCoupling<dim>::add(const discretization::Evaluation &evaluation)
     {
@@ -305,9 +288,11 @@ namespace plyfrac
       // less the sides' plastic correction
       // (CellCouplingData::tangent_correction).
       std::vector<Tensor<1, dim>> consistency_traction;
-      const bool local_gather = !reference_kernel && has_model_layout(u) &&
-                                (!du || has_model_layout(*du));
-      const bool local_scatter = !reference_kernel && f && has_model_layout(*f);
+      const bool                  local_gather = !reference_kernel &&
+                                space.has_model_layout(u) &&
+                                (!du || space.has_model_layout(*du));
+      const bool local_scatter =
+        !reference_kernel && f && space.has_model_layout(*f);
       std::vector<types::global_dof_index> joint_dofs;
       // Each face once, from its canonical side (setup_faces()).
       for (KernelFace &k : kernel_faces)

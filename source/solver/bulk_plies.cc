@@ -330,9 +330,6 @@ namespace plyfrac
                 std::max(kernel_n_scalar[k], index.second + 1);
             }
         }
-      kernel_ghosts = space.locally_relevant_dofs;
-      kernel_ghosts.subtract_set(space.locally_owned_dofs);
-      const unsigned int n_owned = space.locally_owned_dofs.n_elements();
 
       kernel_cells.clear();
       kernel_dofs.clear();
@@ -364,10 +361,7 @@ namespace plyfrac
               {
                 k.constrained = k.constrained || hanging.is_constrained(g);
                 kernel_dofs.push_back(g);
-                kernel_local_dofs.push_back(
-                  space.locally_owned_dofs.is_element(g)
-                    ? space.locally_owned_dofs.index_within_set(g)
-                    : n_owned + kernel_ghosts.index_within_set(g));
+                kernel_local_dofs.push_back(space.local_index(g));
               }
             // The scalar gradient of each scalar shape function, read from
             // the first vector shape function that carries it.
@@ -407,17 +401,6 @@ namespace plyfrac
 
 
     template <int dim>
-    bool
-    BulkPlies<dim>::has_model_layout(const VectorType &v) const
-    {
-      return v.get_partitioner()->locally_owned_range() ==
-               space.locally_owned_dofs &&
-             v.get_partitioner()->ghost_indices() == kernel_ghosts;
-    }
-
-
-
-    template <int dim>
     void
     BulkPlies<dim>::distribute(const Vector<double> &local_f,
                                const CellDoFs       &dofs,
@@ -442,10 +425,11 @@ namespace plyfrac
                                    const Point      &point,
                                    const FinishCell &finish_cell) const
     {
-      const bool local_gather = !reference_kernel && has_model_layout(u) &&
-                                (!du || has_model_layout(*du));
+      const bool local_gather = !reference_kernel &&
+                                space.has_model_layout(u) &&
+                                (!du || space.has_model_layout(*du));
       const bool local_scatter =
-        !reference_kernel && target && has_model_layout(*target);
+        !reference_kernel && target && space.has_model_layout(*target);
       // The reference path reads the geometry from an hp::FEValues.
       std::unique_ptr<hp::FEValues<dim>> hp_values;
       if (reference_kernel)

@@ -7,6 +7,7 @@
 #include <deal.II/hp/fe_collection.h>
 #include <deal.II/hp/mapping_collection.h>
 #include <deal.II/hp/q_collection.h>
+#include <deal.II/lac/la_parallel_vector.h>
 
 #include <functional>
 
@@ -53,6 +54,31 @@ namespace plyfrac
         return cell->active_fe_index() == discontinuous_index;
       }
 
+      /**
+       * Index of the (locally relevant) DoF @p g in the local storage of a
+       * vector with the model's layout (owned DoFs first, then the ghosts
+       * in increasing order): what local_element() takes.
+       */
+      unsigned int
+      local_index(const dealii::types::global_dof_index g) const
+      {
+        return locally_owned_dofs.is_element(g)
+                 ? locally_owned_dofs.index_within_set(g)
+                 : locally_owned_dofs.n_elements() +
+                     ghost_dofs.index_within_set(g);
+      }
+
+      /// True if @p v has the model's layout (owned and ghost DoFs of
+      /// distribute_dofs()), so that local_index() applies to it.
+      bool
+      has_model_layout(
+        const dealii::LinearAlgebra::distributed::Vector<double> &v) const
+      {
+        return v.get_partitioner()->locally_owned_range() ==
+                 locally_owned_dofs &&
+               v.get_partitioner()->ghost_indices() == ghost_dofs;
+      }
+
       /// Which (locally owned) cells belong to the DE region; none if empty.
       std::function<bool(
         const typename dealii::Triangulation<dim>::active_cell_iterator &)>
@@ -67,6 +93,8 @@ namespace plyfrac
       dealii::DoFHandler<dim>            dof_handler;
       dealii::IndexSet                   locally_owned_dofs;
       dealii::IndexSet                   locally_relevant_dofs;
+      /// The relevant DoFs that are not owned.
+      dealii::IndexSet ghost_dofs;
     };
   } // namespace discretization
 } // namespace plyfrac

@@ -163,12 +163,7 @@ namespace plyfrac
       std::vector<double> face_jumps;
       /// 0.5 (C eps(phi_i)) n of joint shape function i at q (MPa/mm).
       std::vector<dealii::Tensor<1, dim>> face_tractions;
-      dealii::IndexSet                    kernel_ghosts;
       bool                                reference_kernel = false;
-
-      /// True if @p v has the ghost layout of the model's vectors.
-      bool
-      has_model_layout(const VectorType &v) const;
 
       const discretization::FESpace<dim>             &space;
       const dealii::AffineConstraints<double>        &hanging_constraints;

@@ -310,10 +310,6 @@ namespace plyfrac
       void
       setup_kernel_data();
 
-      /// True if @p v has the ghost layout of the model's vectors (the
-      /// local indices of the kernel data apply).
-      bool
-      has_model_layout(const VectorType &v) const;
 
       /// One locally owned cell of the cell loop.
       struct KernelCell
@@ -339,8 +335,6 @@ namespace plyfrac
       std::vector<std::vector<std::pair<unsigned int, unsigned int>>>
                                 kernel_shape_index;
       std::vector<unsigned int> kernel_n_scalar;
-      /// The ghost DoFs of the model's vectors (the layout check).
-      dealii::IndexSet kernel_ghosts;
 
       /// Read the geometry from an hp::FEValues in every evaluation (the
       /// reference path of use_reference_kernel()).
