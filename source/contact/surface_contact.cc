@@ -433,15 +433,24 @@ namespace plyfrac
 
     template <int dim>
     void
-    SurfaceContact<dim>::forces(const VectorType &u,
-                                const double      dt,
-                                VectorType       &f)
+    SurfaceContact<dim>::add(const discretization::Evaluation &evaluation)
+    {
+      if (evaluation.mode == discretization::Evaluation::Mode::residual)
+        add_forces(*evaluation.u, evaluation.dt, *evaluation.f);
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::add_forces(const VectorType &u,
+                                    const double      dt,
+                                    VectorType       &f)
     {
       if (search)
         update_search(u);
       const auto timing =
         context.profiler->scope(Profiler::Phase::contact_forces);
-      f                                   = 0.;
       const double            mu          = parameters.friction;
       double                  dissipation = 0., stored = 0.;
       decltype(previous_gaps) gaps;

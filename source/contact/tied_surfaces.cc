@@ -527,6 +527,8 @@ namespace plyfrac
     void
     TiedSurfaces<dim>::add(const discretization::Evaluation &evaluation)
     {
+      if (!evaluation.of_internal_forces())
+        return;
       const VectorType                &u           = *evaluation.u;
       const VectorType                *du          = evaluation.du;
       VectorType                      *f           = evaluation.f;
@@ -609,7 +611,7 @@ namespace plyfrac
                   inelastic_face,
                   penalty_only_inelastic_faces,
                   update_states || want_matrix,
-                  coupling.secant_face_symmetry,
+                  evaluation.formulation.secant_face_symmetry,
                   secant_known ? coupling.symmetry_weight[cell_index] : -1.);
               point.symmetry_weight    = weights.symmetry;
               point.consistency_weight = weights.consistency;
@@ -617,13 +619,15 @@ namespace plyfrac
                 local_f.reinit(n);
               if (want_matrix)
                 local_K.reinit(n, n);
-              interface::add_face_point(point,
-                                        registry,
-                                        record,
-                                        q,
-                                        update_states,
-                                        (f && !du) ? &local_f : nullptr,
-                                        want_matrix ? &local_K : nullptr);
+              interface::add_face_point(
+                point,
+                registry,
+                record,
+                q,
+                update_states,
+                evaluation.formulation.hold_softening_branches,
+                (f && !du) ? &local_f : nullptr,
+                want_matrix ? &local_K : nullptr);
               if (f && du)
                 local_K.vmult(local_f, local_du);
               if (f)

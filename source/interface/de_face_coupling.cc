@@ -262,6 +262,8 @@ namespace plyfrac
     void
     DEFaceCoupling<dim>::add(const discretization::Evaluation &evaluation)
     {
+      if (!evaluation.of_internal_forces())
+        return;
       const VectorType                &u           = *evaluation.u;
       const VectorType                *du          = evaluation.du;
       VectorType                      *f           = evaluation.f;
@@ -344,7 +346,7 @@ namespace plyfrac
               0.5 * (coupling.stress_correction[cell->active_cell_index()] +
                      coupling.stress_correction[neighbor->active_cell_index()]);
           // The symmetry term of faces next to inelastic plies: see
-          // use_secant_face_symmetry().
+          // Formulation::secant_face_symmetry.
           const bool inelastic_face =
             coupling.inelastic(cell) || coupling.inelastic(neighbor);
           // Explicit: the smaller secant ratio w of the two cells (1
@@ -356,7 +358,7 @@ namespace plyfrac
             inelastic_face,
             penalty_only_inelastic_faces,
             update_states || want_matrix,
-            coupling.secant_face_symmetry,
+            evaluation.formulation.secant_face_symmetry,
             secant_known
               ? std::min(
                   coupling.symmetry_weight[cell->active_cell_index()],
@@ -470,6 +472,7 @@ namespace plyfrac
                              interlaminar ? record : nullptr,
                              q,
                              update_states,
+                             evaluation.formulation.hold_softening_branches,
                              (f && !du) ? &local_f : nullptr,
                              want_matrix ? &local_K : nullptr);
             }

@@ -17,6 +17,7 @@ namespace plyfrac
                    FaceRecord<dim>              *record,
                    const unsigned int            q,
                    const bool                    update_states,
+                   const bool                    hold_branches,
                    Vector<double>               *local_f,
                    FullMatrix<double>           *local_K)
     {
@@ -49,13 +50,12 @@ namespace plyfrac
               record->committed[q],
               state,
               true,
-              registry.branches_held() ? record->held[q]
-                                       : SofteningBranch::automatic);
+              hold_branches ? record->held[q] : SofteningBranch::automatic);
           // Full damage reached by a Newton iterate sticks for the rest of
           // the step (the active-set check undoes it if the converged jump
           // is short of it): Newton otherwise crossed the kink at lambda_f
           // back and forth and crept with the line search.
-          if (update_states && registry.branches_held() &&
+          if (update_states && hold_branches &&
               record->held[q] == SofteningBranch::loading &&
               r.branch == SofteningBranch::failure)
             record->held[q] = SofteningBranch::failure;
@@ -113,6 +113,7 @@ namespace plyfrac
                       FaceRecord<2> *,
                       const unsigned int,
                       const bool,
+                      const bool,
                       Vector<double> *,
                       FullMatrix<double> *);
     template void
@@ -120,6 +121,7 @@ namespace plyfrac
                       const InterfaceRegistry<3> &,
                       FaceRecord<3> *,
                       const unsigned int,
+                      const bool,
                       const bool,
                       Vector<double> *,
                       FullMatrix<double> *);

@@ -116,33 +116,31 @@ namespace plyfrac
       // another, and back).
       constexpr unsigned char max_changes = 2, frozen = 255;
       unsigned int            changed = 0;
-      if (held)
-        for (auto &[key, record] : records)
-          for (unsigned int q = 0; q < record.committed.size(); ++q)
-            {
-              if (record.changes[q] == frozen)
-                continue;
-              SofteningBranch law_choice =
-                law(record).branch_of(record.trial[q].jump,
-                                      record.committed[q],
-                                      record.held[q],
-                                      tolerance);
-              if (law_choice == record.held[q])
-                continue;
-              if (++record.changes[q] > max_changes)
-                {
-                  record.changes[q] = frozen;
-                  law_choice        = SofteningBranch::unloading;
-                  if (log)
-                    std::cerr << "  interface point at " << record.location[q]
-                              << " held on unloading for this step"
-                              << std::endl;
-                  if (law_choice == record.held[q])
-                    continue;
-                }
-              record.held[q] = law_choice;
-              ++changed;
-            }
+      for (auto &[key, record] : records)
+        for (unsigned int q = 0; q < record.committed.size(); ++q)
+          {
+            if (record.changes[q] == frozen)
+              continue;
+            SofteningBranch law_choice =
+              law(record).branch_of(record.trial[q].jump,
+                                    record.committed[q],
+                                    record.held[q],
+                                    tolerance);
+            if (law_choice == record.held[q])
+              continue;
+            if (++record.changes[q] > max_changes)
+              {
+                record.changes[q] = frozen;
+                law_choice        = SofteningBranch::unloading;
+                if (log)
+                  std::cerr << "  interface point at " << record.location[q]
+                            << " held on unloading for this step" << std::endl;
+                if (law_choice == record.held[q])
+                  continue;
+              }
+            record.held[q] = law_choice;
+            ++changed;
+          }
       return Utilities::MPI::sum(changed, comm);
     }
 

@@ -520,7 +520,9 @@ namespace plyfrac
       switch (evaluation.mode)
         {
           case Mode::residual:
-            add_residual(*evaluation.u, *evaluation.f);
+            add_residual(*evaluation.u,
+                         *evaluation.f,
+                         evaluation.formulation.secant_face_symmetry);
             break;
           case Mode::elastic_operator:
             add_point_stress_forces(
@@ -537,6 +539,10 @@ namespace plyfrac
           case Mode::tangent:
             add_tangent(*evaluation.u, *evaluation.constraints, *evaluation.K);
             break;
+          case Mode::external_force:
+          case Mode::damping:
+            // Loads and damping are terms of their own.
+            break;
         }
     }
 
@@ -544,7 +550,9 @@ namespace plyfrac
 
     template <int dim>
     void
-    BulkPlies<dim>::add_residual(const VectorType &u, VectorType &f)
+    BulkPlies<dim>::add_residual(const VectorType &u,
+                                 VectorType       &f,
+                                 const bool        secant_face_symmetry)
     {
       MaterialUpdateStatistics statistics;
       Vector<double>           local_f;
@@ -557,7 +565,7 @@ namespace plyfrac
           coupling.stress_correction.assign(triangulation.n_active_cells(),
                                             SymmetricTensor<2, dim>());
         }
-      if (track_correction && coupling.secant_face_symmetry)
+      if (track_correction && secant_face_symmetry)
         coupling.trial_symmetry_weight.assign(triangulation.n_active_cells(),
                                               1.);
       SymmetricTensor<2, dim> correction, elastic_stress;
@@ -620,7 +628,7 @@ namespace plyfrac
             coupling.stress_correction[current_cell] = correction / cell_volume;
             // Secant ratio of the cell means, 1 while elastic.
             const double trial = elastic_stress.norm();
-            if (coupling.secant_face_symmetry && trial > 0.)
+            if (secant_face_symmetry && trial > 0.)
               coupling.trial_symmetry_weight[current_cell] =
                 1. - std::min(1., correction.norm() / trial);
           }

@@ -1,5 +1,6 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/contact/surface_contact.h>
+#include <plyfrac/solver/damping.h>
 #include <plyfrac/solver/explicit_solver.h>
 #include <plyfrac/solver/load_point_control.h>
 #include <plyfrac/solver/stable_time_step.h>
@@ -22,7 +23,11 @@ namespace plyfrac
     {
       const SolverParameters &prm = model.parameters.solver;
       ExplicitSummary         summary;
-      model.use_secant_face_symmetry(true);
+      {
+        discretization::Formulation formulation;
+        formulation.secant_face_symmetry = true;
+        model.set_formulation(formulation);
+      }
       VectorType M = model.lumped_mass();
       M *= prm.mass_scaling;
       contact::SurfaceContact<dim> contact(model.contact_context());
@@ -51,7 +56,7 @@ namespace plyfrac
       summary.time_step = dt;
 
       VectorType u, u_old, f_contact, f_contact_old, v, a, f_int, f_int_old,
-        f_ext, f_ext_old, f_damp, residual, du, v_full, kv;
+        f_ext, f_ext_old, f_damp, residual, du, v_full;
       // Work vectors, re-created on every mesh change; u and v carry the
       // state and are transferred instead.
       const std::vector<VectorType *> work = {&u_old,
@@ -64,7 +69,6 @@ namespace plyfrac
                                               &residual,
                                               &du,
                                               &v_full,
-                                              &kv,
                                               &f_contact,
                                               &f_contact_old};
       model.initialize_vector(u);
@@ -72,6 +76,7 @@ namespace plyfrac
       for (VectorType *x : work)
         model.initialize_vector(*x);
 
+      ExplicitDamping<dim>  damping(model, prm, M);
       LoadPointControl<dim> control(model, prm);
       summary.load_point_control = control.active();
 
@@ -104,7 +109,11 @@ namespace plyfrac
         plastic_points = statistics.n_plastic;
         model.external_force(control.active() ? 0. : time, f_ext);
         if (contact.active())
-          contact.forces(u, dt, f_contact);
+          {
+            f_contact = 0.;
+            contact.add(
+              discretization::Evaluation::explicit_residual(u, dt, f_contact));
+          }
       };
       unsigned int n_local = u.locally_owned_size();
       const auto  &weight  = model.energy_weights();
@@ -320,30 +329,7 @@ namespace plyfrac
 
           compute_forces(t, step);
           // Damping force from the half-step velocity.
-          f_damp = 0.;
-          if (prm.bulk_viscosity_linear > 0. ||
-              prm.bulk_viscosity_quadratic > 0.)
-            {
-              v.update_ghost_values();
-              model.bulk_viscosity_force(v,
-                                         f_damp,
-                                         prm.bulk_viscosity_linear,
-                                         prm.bulk_viscosity_quadratic);
-              v.zero_out_ghost_values();
-            }
-          if (prm.rayleigh_alpha > 0. || prm.rayleigh_beta > 0.)
-            {
-              for (unsigned int k = 0; k < n_local; ++k)
-                f_damp.local_element(k) +=
-                  prm.rayleigh_alpha * M.local_element(k) * v.local_element(k);
-              if (prm.rayleigh_beta > 0.)
-                {
-                  v.update_ghost_values();
-                  model.elastic_force(v, kv);
-                  v.zero_out_ghost_values();
-                  f_damp.add(prm.rayleigh_beta, kv);
-                }
-            }
+          damping.force(v, f_damp);
           compute_acceleration();
           update_energies();
 

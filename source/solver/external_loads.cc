@@ -41,8 +41,28 @@ namespace plyfrac
     ExternalLoads<dim>::force(const double t, VectorType &f) const
     {
       f = 0.;
+      add_loads(t, f);
+    }
+
+
+
+    template <int dim>
+    void
+    ExternalLoads<dim>::add_loads(const double t, VectorType &f) const
+    {
       for (const Load &load : loads)
         f.add(load.history.value(t), load.vector);
+    }
+
+
+
+    template <int dim>
+    void
+    ExternalLoads<dim>::add(const discretization::Evaluation &evaluation)
+    {
+      if (evaluation.mode != discretization::Evaluation::Mode::external_force)
+        return;
+      add_loads(evaluation.time, *evaluation.f);
     }
 
 

@@ -470,20 +470,6 @@ namespace plyfrac
 
     template <int dim>
     void
-    SolidModel<dim>::bulk_viscosity_force(const VectorType &v,
-                                          VectorType       &f,
-                                          const double      linear,
-                                          const double      quadratic) const
-    {
-      f = 0.;
-      bulk->add_bulk_viscosity(v, f, linear, quadratic);
-      f.compress(VectorOperation::add);
-    }
-
-
-
-    template <int dim>
-    void
     SolidModel<dim>::tangent_action(const VectorType &u,
                                     const VectorType &du,
                                     VectorType       &f) const
@@ -643,7 +629,7 @@ namespace plyfrac
         commit_states();
       }
       // Symmetry weights of the converged state for the next step.
-      if (coupling.secant_face_symmetry &&
+      if (run_formulation.secant_face_symmetry &&
           coupling.trial_symmetry_weight.size() ==
             triangulation.n_active_cells())
         {
@@ -672,15 +658,6 @@ namespace plyfrac
     {
       registry.commit();
       bulk->commit();
-    }
-
-
-
-    template <int dim>
-    void
-    SolidModel<dim>::hold_softening_branches(const bool hold)
-    {
-      registry.hold_branches(hold);
     }
 
 
@@ -1081,14 +1058,16 @@ namespace plyfrac
       const discretization::Evaluation &evaluation,
       const bool                        timed) const
     {
+      discretization::Evaluation stamped = evaluation;
+      stamped.formulation                = run_formulation;
       for (discretization::ForceTerm *term : force_terms)
         if (timed)
           {
             const auto timing = profiler.scope(term->phase());
-            term->add(evaluation);
+            term->add(stamped);
           }
         else
-          term->add(evaluation);
+          term->add(stamped);
     }
 
 

@@ -110,7 +110,7 @@ namespace plyfrac
       // penalty alone: the larger of the two operators' eigenvalues.
       const double lambda = power_iteration(model, n, false);
       bool         inelastic_faces =
-        model.uses_secant_face_symmetry() && model.has_discrete_region();
+        model.formulation().secant_face_symmetry && model.has_discrete_region();
       if (inelastic_faces)
         inelastic_faces = model.has_inelastic_material();
       if (!inelastic_faces)

@@ -59,7 +59,11 @@ namespace plyfrac
       // within a step unless the converged state contradicts it
       // (relative hysteresis on the largest opening); a step whose
       // branches flip more often than this is cut back.
-      model.hold_softening_branches(true);
+      {
+        discretization::Formulation formulation;
+        formulation.hold_softening_branches = true;
+        model.set_formulation(formulation);
+      }
       const double             branch_tolerance  = 1e-8;
       const unsigned int       max_branch_rounds = 10;
       unsigned int             branch_rounds     = 0;
@@ -825,7 +829,7 @@ namespace plyfrac
         }
       summary.wall_seconds_assembly = assembly_timer.wall_time();
       summary.wall_seconds_linear   = linear_timer.wall_time();
-      model.hold_softening_branches(false);
+      model.set_formulation(discretization::Formulation());
       return summary;
     }
 

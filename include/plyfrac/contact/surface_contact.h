@@ -3,6 +3,7 @@
 
 #include <plyfrac/contact/contact_context.h>
 #include <plyfrac/contact/contact_search.h>
+#include <plyfrac/discretization/force_term.h>
 
 #include <map>
 #include <memory>
@@ -62,10 +63,22 @@ namespace plyfrac
      * moves by central differences under the opposite force.
      */
     template <int dim>
-    class SurfaceContact
+    class SurfaceContact : public discretization::ForceTerm
     {
     public:
       explicit SurfaceContact(const ContactContext<dim> &context);
+
+      /// The contact forces of an explicit residual
+      /// (Evaluation::explicit_residual(), see add_forces()); nothing
+      /// otherwise.
+      void
+      add(const discretization::Evaluation &evaluation) override;
+
+      Profiler::Phase
+      phase() const override
+      {
+        return Profiler::Phase::contact_forces;
+      }
 
       bool
       active() const
@@ -85,15 +98,6 @@ namespace plyfrac
         return parameters.damping_ratio;
       }
 
-      /**
-       * Contact forces (N) at the displacement @p u (with ghost values)
-       * into @p f (zeroed first; condensed, compressed), and the force on
-       * the impactor; updates the friction anchors. The normal damping
-       * takes the rate of each point's gap from its gap at the previous
-       * call, @p dt (s) earlier (dt = 0: no damping). Collective.
-       */
-      void
-      forces(const VectorType &u, const double dt, VectorType &f);
 
       /// Bound of the largest eigenvalue of M^-1 K_contact (1/s^2) for the
       /// lumped mass @p mass (Gershgorin); add it to that of M^-1 K.
@@ -101,7 +105,7 @@ namespace plyfrac
       max_eigenvalue(const VectorType &mass) const;
 
       /// Move the impactor by one step (central differences:
-      /// v += dt a, c += dt v); call before forces() of the new step.
+      /// v += dt a, c += dt v); call before the contact forces of the new step.
       void
       advance_impactor(const double dt);
 
@@ -145,6 +149,16 @@ namespace plyfrac
       }
 
     private:
+      /**
+       * Contact forces (N) at the displacement @p u (with ghost values)
+       * added to @p f (condensed, compressed), and the force on the
+       * impactor; updates the friction anchors. The normal damping takes
+       * the rate of each point's gap from its gap at the previous call,
+       * @p dt (s) earlier (dt = 0: no damping). Collective.
+       */
+      void
+      add_forces(const VectorType &u, const double dt, VectorType &f);
+
       /// Deformed faces at @p u, and the global search renewed when they
       /// moved by more than its buffer (else only the partner vertices).
       void

@@ -26,15 +26,12 @@ namespace plyfrac
        */
       std::vector<dealii::SymmetricTensor<2, dim>> stress_correction;
       /**
-       * Explicit dynamics (secant_face_symmetry): the weight of the DE
-       * faces' symmetry term, the secant ratio 1 - |mean (C eps - sigma)| /
-       * |mean C eps| of the last converged step (1 while elastic), and the
-       * same of the trial state.
+       * Explicit dynamics (Formulation::secant_face_symmetry): the weight of
+       * the DE faces' symmetry term, the secant ratio 1 - |mean (C eps -
+       * sigma)| / |mean C eps| of the last converged step (1 while elastic),
+       * and the same of the trial state.
        */
       std::vector<double> symmetry_weight, trial_symmetry_weight;
-      /// Whether the faces next to inelastic plies use the secant weights
-      /// (explicit dynamics) instead of dropping the symmetry term.
-      bool secant_face_symmetry = false;
       /**
        * The derivative of stress_correction per shape function of the cell
        * (MPa per mm of the DoF): the cell mean of (C - D) eps(phi_j) over

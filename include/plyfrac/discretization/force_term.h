@@ -15,6 +15,40 @@ namespace plyfrac
     using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
 
     /**
+     * How a run evaluates its model, chosen by the driver once for the whole
+     * run (SolidModel::set_formulation()) and carried by every Evaluation,
+     * so that no term reads a mode from elsewhere.
+     */
+    struct Formulation
+    {
+      /**
+       * How the DE faces next to plies with an inelastic material treat the
+       * symmetry term {C eps(phi)} n . [[u]] of the interior penalty. Its
+       * elastic C is not controlled by a softened cell's energy: kept in
+       * full, it made the coupling indefinite (an explicit run gained
+       * energy) and lowered the bend's peak 7 % below the continuous FE
+       * one. False (implicit): such faces drop it (incomplete interior
+       * penalty; consistent, and the tangent stays exact). True (explicit
+       * dynamics, which needs a symmetric operator: central differences
+       * grow on the complex eigenvalues of an unsymmetric one): the
+       * symmetry term is scaled by the smaller secant ratio w of the two
+       * cells in the last step (CellCouplingData::symmetry_weight, 1 while
+       * elastic) and the consistency flux by min(1, 2 w), so a fully
+       * softened cell's faces couple by the penalty alone. With the
+       * consistency flux kept in full, the internal work of an explicitly
+       * cracking ply fell below the energy it dissipated
+       * (doc/user_guide.md, "Discrete elements").
+       */
+      bool secant_face_symmetry = false;
+      /**
+       * Static solver: a softening interface point keeps the branch of its
+       * last converged update (interface::SofteningBranch) until the
+       * active-set check changes it (SolidModel::update_held_branches()).
+       */
+      bool hold_softening_branches = false;
+    };
+
+    /**
      * What a force term evaluates, stated once by the caller (no mode flags
      * on the model, no null pointers that select the evaluation). Forces in
      * N, stiffnesses in N/mm.
@@ -32,10 +66,18 @@ namespace plyfrac
         /// prescribed increment).
         tangent_action,
         /// K_t(u) with the constraints eliminated into K.
-        tangent
+        tangent,
+        /// f_ext(t): the applied loads at the load factor or time
+        /// Evaluation::time (N); terms that are not loads add nothing.
+        external_force,
+        /// f = C v: the damping forces (N) at the velocity Evaluation::v
+        /// (mm/s; bulk viscosity, Rayleigh damping); explicit runs.
+        damping
       };
 
       Mode mode = Mode::residual;
+      /// The run's formulation (stamped by SolidModel).
+      Formulation formulation;
       /// Displacement (mm, ghosted).
       const VectorType *u = nullptr;
       /// Increment (mm, ghosted) of Mode::tangent_action.
@@ -46,6 +88,13 @@ namespace plyfrac
       /// Constraints and matrix of Mode::tangent.
       const dealii::AffineConstraints<double> *constraints = nullptr;
       dealii::TrilinosWrappers::SparseMatrix  *K           = nullptr;
+      /// Velocity (mm/s, ghosted) of Mode::damping.
+      const VectorType *v = nullptr;
+      /// Load factor or time (s) of Mode::external_force.
+      double time = 0.;
+      /// Time step (s) of an explicit residual: the rate of a contact
+      /// gap is taken over it (0: no rate).
+      double dt = 0.;
       /// The stable-step operator of explicit runs: every face next to an
       /// inelastic ply couples by the penalty alone.
       bool penalty_only_inelastic_faces = false;
@@ -55,6 +104,16 @@ namespace plyfrac
       updates_states() const
       {
         return mode == Mode::residual;
+      }
+
+      /// True for the evaluations of the internal forces (residual,
+      /// elastic operator, tangent and its action); false for the loads and
+      /// the damping, which the terms of the internal forces ignore.
+      bool
+      of_internal_forces() const
+      {
+        return mode == Mode::residual || mode == Mode::elastic_operator ||
+               mode == Mode::tangent_action || mode == Mode::tangent;
       }
 
       /// True if a local matrix is needed (the tangent, or its action).
@@ -70,6 +129,35 @@ namespace plyfrac
         Evaluation e;
         e.mode = Mode::residual;
         e.u    = &u;
+        e.f    = &f;
+        return e;
+      }
+
+      /// The residual of an explicit step of size @p dt (s).
+      static Evaluation
+      explicit_residual(const VectorType &u, const double dt, VectorType &f)
+      {
+        Evaluation e = residual(u, f);
+        e.dt         = dt;
+        return e;
+      }
+
+      static Evaluation
+      external_force(const double time, VectorType &f)
+      {
+        Evaluation e;
+        e.mode = Mode::external_force;
+        e.time = time;
+        e.f    = &f;
+        return e;
+      }
+
+      static Evaluation
+      damping(const VectorType &v, VectorType &f)
+      {
+        Evaluation e;
+        e.mode = Mode::damping;
+        e.v    = &v;
         e.f    = &f;
         return e;
       }
@@ -150,6 +238,19 @@ namespace plyfrac
       /// The step was rejected: back to the committed states.
       virtual void
       reset()
+      {}
+
+      /// The mesh is about to be refined (after
+      /// Triangulation::prepare_coarsening_and_refinement()): attach the
+      /// term's per-cell data to the cells. Collective.
+      virtual void
+      prepare_refinement()
+      {}
+
+      /// The mesh was refined and the DoFs distributed again: take the
+      /// data back and rebuild what depends on the mesh. Collective.
+      virtual void
+      finish_refinement()
       {}
     };
   } // namespace discretization

@@ -49,7 +49,7 @@ namespace plyfrac
 
 
     /// Weights of the symmetry term and of the consistency flux of a
-    /// coupled face (SolidModel::use_secant_face_symmetry()).
+    /// coupled face (discretization::Formulation::secant_face_symmetry).
     struct FaceTermWeights
     {
       double symmetry    = 1.;
@@ -158,6 +158,7 @@ namespace plyfrac
                    FaceRecord<dim>              *record,
                    const unsigned int            q,
                    const bool                    update_states,
+                   const bool                    hold_branches,
                    dealii::Vector<double>       *local_f,
                    dealii::FullMatrix<double>   *local_K);
   } // namespace interface

@@ -210,20 +210,6 @@ namespace plyfrac
       void
       reset();
 
-      /// Hold the softening points on their branch within a load step (see
-      /// solver::SolidModel::hold_softening_branches()).
-      void
-      hold_branches(const bool hold)
-      {
-        held = hold;
-      }
-
-      bool
-      branches_held() const
-      {
-        return held;
-      }
-
       /**
        * Active-set check after a converged Newton iteration (see
        * solver::SolidModel::update_held_branches()); returns the number of
@@ -261,7 +247,6 @@ namespace plyfrac
       MPI_Comm                            comm = MPI_COMM_SELF;
       std::unique_ptr<const InterfaceLaw> interlaminar, crack;
       Records                             records;
-      bool                                held = false;
     };
   } // namespace interface
 } // namespace plyfrac

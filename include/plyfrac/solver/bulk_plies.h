@@ -156,7 +156,7 @@ namespace plyfrac
       }
 
       /// Bulk viscosity force (N) at the velocity @p v into @p f (added);
-      /// see SolidModel::bulk_viscosity_force().
+      /// see solver::BulkViscosity.
       void
       add_bulk_viscosity(const VectorType &v,
                          VectorType       &f,
@@ -368,9 +368,12 @@ namespace plyfrac
                               const StressAt   &stress_at) const;
 
       /// The residual: stresses of the trial states, the cells' stress
-      /// corrections and secant weights for the DE faces.
+      /// corrections and (with @p secant_face_symmetry, explicit runs) the
+      /// cells' secant weights for the DE faces.
       void
-      add_residual(const VectorType &u, VectorType &f);
+      add_residual(const VectorType &u,
+                   VectorType       &f,
+                   const bool        secant_face_symmetry);
 
       /// f += K_t(u) du, and the cells' tangent corrections.
       void

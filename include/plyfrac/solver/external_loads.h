@@ -2,6 +2,7 @@
 #define plyfrac_solver_external_loads_h
 
 #include <plyfrac/discretization/fe_space.h>
+#include <plyfrac/discretization/force_term.h>
 #include <plyfrac/solver/loading.h>
 
 #include <deal.II/base/mpi.h>
@@ -19,10 +20,12 @@ namespace plyfrac
      * The external loads of a model: every point load, patch load, boundary
      * traction and body force of LoadingParameters as a nodal force vector
      * at load factor 1 (N) with its total (N) and its own history, so that
-     * f_ext(t) = sum_k h_k(t) f_k.
+     * f_ext(t) = sum_k h_k(t) f_k. A force term of its own: it adds
+     * f_ext(Evaluation::time) in Mode::external_force and nothing otherwise
+     * (the drivers keep f_ext apart from f_int for the work of the loads).
      */
     template <int dim>
-    class ExternalLoads
+    class ExternalLoads : public discretization::ForceTerm
     {
     public:
       using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
@@ -45,6 +48,16 @@ namespace plyfrac
       void
       force(const double t, VectorType &f) const;
 
+      /// f += f_ext(time) (N) for Mode::external_force.
+      void
+      add(const discretization::Evaluation &evaluation) override;
+
+      Profiler::Phase
+      phase() const override
+      {
+        return Profiler::Phase::bulk;
+      }
+
       /// The total applied force at @p t (N).
       dealii::Tensor<1, dim>
       total(const double t) const;
@@ -66,6 +79,10 @@ namespace plyfrac
 
       Load &
       new_load(const TimeFunction &history);
+
+      /// f += f_ext(t).
+      void
+      add_loads(const double t, VectorType &f) const;
 
       void
       add_point_load(const PointLoad<dim> &load);

@@ -71,7 +71,7 @@ namespace plyfrac
       double rayleigh_alpha = 0.;
       double rayleigh_beta  = 0.;
       /// Bulk viscosity coefficients c_1 (linear) and c_2 (quadratic),
-      /// dimensionless; 0 = none (SolidModel::bulk_viscosity_force()).
+      /// dimensionless; 0 = none (solver::BulkViscosity).
       double bulk_viscosity_linear = 0., bulk_viscosity_quadratic = 0.;
       /// Warn when a cell rotates by more than this (degrees).
       double rotation_warning = 5.;

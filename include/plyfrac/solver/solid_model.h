@@ -92,23 +92,6 @@ namespace plyfrac
       void
       elastic_force(const VectorType &x, VectorType &f) const;
 
-      /**
-       * Bulk viscosity force (N) at the velocity @p v (mm/s, with ghost
-       * values) into @p f (zeroed first): at each point whose volumetric
-       * strain rate r = tr(eps(v)) (1/s) is negative, the pressure q =
-       * rho l (c_2 l r^2 - c_1 c r) (MPa) with l the cell's characteristic
-       * length (mm), c = sqrt(C_max / rho) its material's fastest wave
-       * speed (mm/s; C_max the largest diagonal entry of the rotated
-       * stiffness) and @p linear c_1, @p quadratic c_2 (dimensionless);
-       * stress -q I. It damps the ringing behind compressive fronts and
-       * does no work in expansion.
-       */
-      void
-      bulk_viscosity_force(const VectorType &v,
-                           VectorType       &f,
-                           const double      linear,
-                           const double      quadratic) const;
-
       /// Accept the trial material states of the last internal_force()
       /// (ply points and interface points).
       void
@@ -129,15 +112,27 @@ namespace plyfrac
       reset_material_state();
 
       /**
-       * Hold the softening interface points on a branch within a load step
-       * (interface::SofteningBranch; static solver): from the next
-       * internal_force() on, a point that is softening in its committed
-       * state keeps the branch of its last converged update until
-       * update_held_branches() changes it. Off (the law's own choice at
-       * every update) by default and in explicit runs.
+       * The run's formulation (discretization::Formulation), set by the
+       * driver at its start: the explicit driver uses the secant face
+       * symmetry, the static one holds the softening interface points on
+       * their branch within a load step (from the next internal_force()
+       * on, a point softening in its committed state keeps the branch of
+       * its last converged update until update_held_branches() changes
+       * it). The default (neither) is the law's own choice at every update
+       * and the intact symmetry term. Every Evaluation of the force terms
+       * carries it.
        */
       void
-      hold_softening_branches(const bool hold);
+      set_formulation(const discretization::Formulation &formulation)
+      {
+        run_formulation = formulation;
+      }
+
+      const discretization::Formulation &
+      formulation() const
+      {
+        return run_formulation;
+      }
 
       /**
        * Active-set check after a converged Newton iteration: compare each
@@ -280,30 +275,6 @@ namespace plyfrac
                      const VectorType &du,
                      VectorType       &f) const;
 
-      /**
-       * How the DE faces next to plies with an inelastic material treat
-       * the symmetry term {C eps(phi)} n . [[u]] of the interior penalty.
-       * Its elastic C is not controlled by a softened cell's energy: kept
-       * in full, it made the coupling indefinite (an explicit run gained
-       * energy) and lowered the bend's peak 7 % below the continuous FE
-       * one. By default (implicit) such faces drop it (incomplete interior
-       * penalty, consistent, and the tangent stays exact). With @p secant
-       * (explicit dynamics, which needs a symmetric operator: central
-       * differences grow on the complex eigenvalues of an unsymmetric
-       * one) the symmetry term is scaled by the smaller secant ratio w of
-       * the two cells in the last step (1 while elastic) and the
-       * consistency flux by min(1, 2 w): past half its strength a cell's
-       * faces hand its load over to the penalty, and a fully softened
-       * cell's faces couple by the penalty alone. With the consistency
-       * flux kept in full, the internal work of an explicitly cracking ply
-       * fell below the energy it dissipated (energy came from nowhere;
-       * doc/user_guide.md, "Discrete elements").
-       */
-      void
-      use_secant_face_symmetry(const bool secant)
-      {
-        coupling.secant_face_symmetry = secant;
-      }
 
       /// True if the tangent may be unsymmetric (some material softens).
       bool
@@ -391,12 +362,6 @@ namespace plyfrac
         return bulk->has_history();
       }
 
-      /// True in explicit runs (use_secant_face_symmetry()).
-      bool
-      uses_secant_face_symmetry() const
-      {
-        return coupling.secant_face_symmetry;
-      }
 
       /// Largest eigenvalue of M^{-1} K by @p n power iterations (1/s^2,
       /// solver::max_eigenvalue_estimate());
@@ -646,6 +611,9 @@ namespace plyfrac
         reaction_dofs;
 
       ExternalLoads<dim> external_loads;
+
+      /// Set by the driver (set_formulation()).
+      discretization::Formulation run_formulation;
 
       struct ProbeLocation
       {
