@@ -151,6 +151,46 @@ namespace plyfrac
 
     template <int dim>
     void
+    DEFaceCoupling<dim>::prepare_refinement(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      transfer.reset();
+      if (!Utilities::MPI::logical_or(!registry.empty(),
+                                      triangulation.get_communicator()))
+        return;
+      // Interface points go with the canonical cell of their face.
+      std::vector<std::vector<typename FaceHistoryTransfer<dim>::FacePoint>>
+        points(triangulation.n_active_cells());
+      for (const auto &face : registry)
+        for (unsigned int q = 0; q < face.second.committed.size(); ++q)
+          points[face.first.first].push_back({face.second.location[q],
+                                              face.second.normal[q],
+                                              face.second.crack,
+                                              face.second.committed[q]});
+      transfer = std::make_unique<FaceHistoryTransfer<dim>>();
+      transfer->prepare(triangulation, points);
+    }
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::finish_refinement(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      if (transfer)
+        {
+          transfer->unpack(triangulation);
+          rebuild_records(*transfer);
+          transfer.reset();
+        }
+      setup_faces();
+    }
+
+
+
+    template <int dim>
+    void
     DEFaceCoupling<dim>::setup_faces()
     {
       create_interlaminar_records();

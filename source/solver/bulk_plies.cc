@@ -711,6 +711,29 @@ namespace plyfrac
 
     template <int dim>
     void
+    BulkPlies<dim>::prepare_refinement(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      if (has_history())
+        material_history().prepare_for_refinement(triangulation);
+    }
+
+
+
+    template <int dim>
+    void
+    BulkPlies<dim>::finish_refinement(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      if (has_history())
+        material_history().unpack_after_refinement(triangulation);
+      setup_mesh_data();
+    }
+
+
+
+    template <int dim>
+    void
     BulkPlies<dim>::add_bulk_viscosity(const VectorType &v,
                                        VectorType       &f,
                                        const double      linear,

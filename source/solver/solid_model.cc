@@ -701,25 +701,11 @@ namespace plyfrac
         space->dof_handler);
       triangulation.prepare_coarsening_and_refinement();
       transfer.prepare_for_coarsening_and_refinement(in);
-      if (has_material_history())
-        bulk->material_history().prepare_for_refinement(triangulation);
-      // Interface points go with the canonical cell of their face.
-      interface::FaceHistoryTransfer<dim> face_transfer;
-      const bool                          move_faces =
-        Utilities::MPI::logical_or(!registry.empty(), comm);
-      if (move_faces)
-        {
-          std::vector<std::vector<
-            typename interface::FaceHistoryTransfer<dim>::FacePoint>>
-            points(triangulation.n_active_cells());
-          for (const auto &face : registry)
-            for (unsigned int q = 0; q < face.second.committed.size(); ++q)
-              points[face.first.first].push_back({face.second.location[q],
-                                                  face.second.normal[q],
-                                                  face.second.crack,
-                                                  face.second.committed[q]});
-          face_transfer.prepare(triangulation, points);
-        }
+      for (discretization::ForceTerm<dim> *term : force_terms)
+        term->prepare_refinement(triangulation);
+      // Records without a DE face coupling to move them are dropped.
+      const bool drop_records =
+        !de_faces && Utilities::MPI::logical_or(!registry.empty(), comm);
       triangulation.execute_coarsening_and_refinement();
 
       setup_dofs();
@@ -731,26 +717,18 @@ namespace plyfrac
           hanging_constraints.distribute(*v);
           v->update_ghost_values();
         }
-      if (has_material_history())
-        bulk->material_history().unpack_after_refinement(triangulation);
       if (crack_inserter)
         crack_inserter->clear();
-      if (move_faces)
-        {
-          face_transfer.unpack(triangulation);
-          registry.clear();
-        }
-      bulk->setup_mesh_data();
+      if (drop_records)
+        registry.clear();
+      // Bulk plies first: the face records need the new cells' geometry
+      // and stiffness.
+      for (discretization::ForceTerm<dim> *term : force_terms)
+        term->finish_refinement(triangulation);
       setup_mass();
       setup_dirichlet_dofs();
       setup_dof_lists();
       setup_loads();
-      // After BulkPlies::setup_mesh_data(): the face records need the new
-      // cells' geometry only, but keep the order of setup().
-      if (move_faces && de_faces)
-        de_faces->rebuild_records(face_transfer);
-      if (de_faces)
-        de_faces->setup_faces();
     }
 
 
@@ -1060,7 +1038,7 @@ namespace plyfrac
     {
       discretization::Evaluation stamped = evaluation;
       stamped.formulation                = run_formulation;
-      for (discretization::ForceTerm *term : force_terms)
+      for (discretization::ForceTerm<dim> *term : force_terms)
         if (timed)
           {
             const auto timing = profiler.scope(term->phase());

@@ -63,7 +63,7 @@ namespace plyfrac
      * moves by central differences under the opposite force.
      */
     template <int dim>
-    class SurfaceContact : public discretization::ForceTerm
+    class SurfaceContact : public discretization::ForceTerm<dim>
     {
     public:
       explicit SurfaceContact(const ContactContext<dim> &context);

@@ -37,7 +37,7 @@ namespace plyfrac
      * record in the InterfaceRegistry). A tie never opens by contact.
      */
     template <int dim>
-    class TiedSurfaces : public discretization::ForceTerm
+    class TiedSurfaces : public discretization::ForceTerm<dim>
     {
     public:
       /**

@@ -3,6 +3,7 @@
 
 #include <plyfrac/base/profiler.h>
 
+#include <deal.II/distributed/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/la_parallel_vector.h>
@@ -204,9 +205,11 @@ namespace plyfrac
      * One physics that adds to the residual and the tangent of the model
      * (bulk plies, DE faces, tied surfaces, ...): it declares its couplings in
      * the sparsity pattern, adds to f and K for an Evaluation, and accepts or
-     * rejects the states of a step. The model keeps a list of them and
-     * evaluates them in order.
+     * rejects the states of a step, and moves its per-cell data through a
+     * refinement of the mesh. The model keeps a list of them and evaluates
+     * them in order.
      */
+    template <int dim>
     class ForceTerm
     {
     public:
@@ -240,18 +243,24 @@ namespace plyfrac
       reset()
       {}
 
-      /// The mesh is about to be refined (after
-      /// Triangulation::prepare_coarsening_and_refinement()): attach the
-      /// term's per-cell data to the cells. Collective.
+      /// @p triangulation is about to be refined (after
+      /// prepare_coarsening_and_refinement()): attach the term's per-cell
+      /// data to its cells. Collective.
       virtual void
-      prepare_refinement()
-      {}
+      prepare_refinement(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation)
+      {
+        (void)triangulation;
+      }
 
-      /// The mesh was refined and the DoFs distributed again: take the
-      /// data back and rebuild what depends on the mesh. Collective.
+      /// @p triangulation was refined and the DoFs distributed again: take
+      /// the data back and rebuild what depends on the mesh. Collective.
       virtual void
-      finish_refinement()
-      {}
+      finish_refinement(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation)
+      {
+        (void)triangulation;
+      }
     };
   } // namespace discretization
 } // namespace plyfrac

@@ -11,6 +11,8 @@
 
 #include <deal.II/lac/affine_constraints.h>
 
+#include <memory>
+
 namespace plyfrac
 {
   namespace interface
@@ -30,7 +32,7 @@ namespace plyfrac
      * (discretization::is_canonical_face()).
      */
     template <int dim>
-    class DEFaceCoupling : public discretization::ForceTerm
+    class DEFaceCoupling : public discretization::ForceTerm<dim>
     {
     public:
       /**
@@ -48,6 +50,19 @@ namespace plyfrac
                      const double                  thickness_scale,
                      const discretization::CellCouplingData<dim> &coupling,
                      InterfaceRegistry<dim>                      &registry);
+
+      /// Attach the interface points of the records to the canonical
+      /// cells of their faces (FaceHistoryTransfer). Collective.
+      void
+      prepare_refinement(dealii::parallel::distributed::Triangulation<dim>
+                           &triangulation) override;
+
+      /// The records of the new faces from the transferred points
+      /// (rebuild_records()), then the face kernel data (setup_faces()).
+      /// Collective.
+      void
+      finish_refinement(dealii::parallel::distributed::Triangulation<dim>
+                          &triangulation) override;
 
       /// The faces' force (N) and/or tangent (N/mm) of @p evaluation; a
       /// residual creates the records of interlaminar faces met for the
@@ -113,6 +128,10 @@ namespace plyfrac
                                double     &range) const;
 
     private:
+      /// The interface points in transit through a refinement (between
+      /// prepare_refinement() and finish_refinement()).
+      std::unique_ptr<FaceHistoryTransfer<dim>> transfer;
+
       /// Calls visit(cell, face_no, neighbor) for each face between two DE
       /// cells, from its canonical side (a locally owned cell).
       template <typename Visit>

@@ -105,7 +105,7 @@ namespace plyfrac
      * ply_point_update.cc (the point update and crack tracking).
      */
     template <int dim>
-    class BulkPlies : public discretization::ForceTerm
+    class BulkPlies : public discretization::ForceTerm<dim>
     {
     public:
       /// The referenced objects belong to the model and outlive this one.
@@ -147,6 +147,17 @@ namespace plyfrac
       /// Back to the committed states.
       void
       reset() override;
+
+      /// Attach the material history to the cells.
+      void
+      prepare_refinement(dealii::parallel::distributed::Triangulation<dim>
+                           &triangulation) override;
+
+      /// The material history back on the new cells, and the point data of
+      /// the new mesh (setup_mesh_data()).
+      void
+      finish_refinement(dealii::parallel::distributed::Triangulation<dim>
+                          &triangulation) override;
 
       /// The material updates of the last residual, summed over all ranks.
       const MaterialUpdateStatistics &

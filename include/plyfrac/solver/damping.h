@@ -28,7 +28,7 @@ namespace plyfrac
      * expansion (doc/theory/explicit_dynamics.md).
      */
     template <int dim>
-    class BulkViscosity : public discretization::ForceTerm
+    class BulkViscosity : public discretization::ForceTerm<dim>
     {
     public:
       BulkViscosity(const BulkPlies<dim> &bulk,
@@ -56,7 +56,7 @@ namespace plyfrac
      * (t) and the elastic operator of the model.
      */
     template <int dim>
-    class RayleighDamping : public discretization::ForceTerm
+    class RayleighDamping : public discretization::ForceTerm<dim>
     {
     public:
       /// @p mass is the driver's lumped mass vector, read at each add().
@@ -100,7 +100,7 @@ namespace plyfrac
       force(discretization::VectorType &v, discretization::VectorType &f);
 
     private:
-      std::vector<std::unique_ptr<discretization::ForceTerm>> terms;
+      std::vector<std::unique_ptr<discretization::ForceTerm<dim>>> terms;
     };
   } // namespace solver
 } // namespace plyfrac

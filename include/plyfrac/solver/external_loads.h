@@ -25,7 +25,7 @@ namespace plyfrac
      * (the drivers keep f_ext apart from f_int for the work of the loads).
      */
     template <int dim>
-    class ExternalLoads : public discretization::ForceTerm
+    class ExternalLoads : public discretization::ForceTerm<dim>
     {
     public:
       using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;

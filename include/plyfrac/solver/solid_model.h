@@ -541,7 +541,7 @@ namespace plyfrac
       std::unique_ptr<contact::TiedSurfaces<dim>> ties;
       /// The force terms (bulk plies, DE faces, ties) in their order of
       /// evaluation; owned by the members above.
-      std::vector<discretization::ForceTerm *> force_terms;
+      std::vector<discretization::ForceTerm<dim> *> force_terms;
       /// Add every force term's part of @p evaluation; with @p timed each
       /// in its Profiler phase.
       void
