@@ -25,7 +25,7 @@ namespace plyfrac
      * entry of the rotated stiffness) and the coefficients c_1 (linear),
      * c_2 (quadratic; dimensionless) of Solver/Explicit; stress -q I. It
      * damps the ringing behind compressive fronts and does no work in
-     * expansion (doc/theory/explicit_dynamics.md).
+     * expansion (doc/theory/foundation.md, "Explicit solver").
      */
     template <int dim>
     class BulkViscosity : public discretization::ForceTerm<dim>

@@ -27,10 +27,10 @@ namespace plyfrac
 
     /**
      * The Newton-Raphson of a static increment, reusable by any driver
-     * (doc/theory/static_solver.md). It owns the state of the solve: the
-     * displacement u (mm) and its last converged value u_old, the internal
-     * and external forces, the residual r = f_int(u) - f_ext(t) + k_s (u -
-     * u_old) with the stabilisation springs k_s (N/mm, Solver/Static/
+     * (doc/theory/foundation.md, "Static solver"). It owns the state of the
+     * solve: the displacement u (mm) and its last converged value u_old, the
+     * internal and external forces, the residual r = f_int(u) - f_ext(t) + k_s
+     * (u - u_old) with the stabilisation springs k_s (N/mm, Solver/Static/
      * Stabilisation), the tangent and its TangentSolver. Two solves:
      *
      * - solve_load_controlled(): Newton on r(u, t) = 0 at a fixed t, the

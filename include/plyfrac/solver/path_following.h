@@ -1,0 +1,141 @@
+#ifndef plyfrac_solver_path_following_h
+#define plyfrac_solver_path_following_h
+
+#include <plyfrac/solver/newton.h>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /**
+     * The path-following policy of a static run (Solver/Static/Path
+     * following; doc/theory/foundation.md, "Static solver"): which increments
+     * are solved by the bordered Newton (NewtonSolver::solve_bordered()) with
+     * which constraint c . u = c . u_old + d, and how d adapts.
+     *
+     * - Crack opening: once a process zone of softening interface points
+     *   exists, c . u is its mean opening; d starts at a twentieth of the
+     *   zone's softening range per nominal step and adapts after each
+     *   increment to about one load increment of t (within 1/200 and 1/5 of
+     *   that range); an increment that overshoots the end of its load step
+     *   by more than a quarter step is redone with a scaled d (three times
+     *   in a row at most).
+     * - Load point: c = (f_ext(T) - f_ext(0)) / |F(T) - F(0)| (the mean
+     *   displacement of the load's points along the load) advances by
+     *   Solver/Static/Load point displacement / Load steps per step; once a
+     *   process zone exists (softening interface points or crack bands), c
+     *   hands over to its opening, aimed at about one nominal step of the
+     *   load point, so Newton follows the snap-back of brittle fracture.
+     *   When the load factor falls below zero the structure has collapsed
+     *   and the run ends at the last converged state.
+     *
+     * Without either, every increment is load controlled.
+     */
+    template <int dim>
+    class PathFollowing
+    {
+    public:
+      PathFollowing(SolidModel<dim> &model, const SolverParameters &parameters);
+
+      /// The vectors on the model's current mesh (again after every
+      /// refinement). Throws InputError if load-point control has no load
+      /// that changes with t.
+      void
+      setup();
+
+      /// True with Path following = load point.
+      bool
+      load_point_control() const
+      {
+        return load_point;
+      }
+
+      /// True once the load fell to zero (Outcome::collapsed).
+      bool
+      has_collapsed() const
+      {
+        return collapsed;
+      }
+
+      /// The load point's displacement c . @p u (mm).
+      double
+      load_point_displacement(const VectorType &u) const
+      {
+        return load_point_vector * u;
+      }
+
+      /// True while load step @p step is not done: t_done short of its end
+      /// t_step, or with load-point control the load point short of its
+      /// nominal displacement.
+      bool
+      step_unfinished(const unsigned int step,
+                      const double       t_done,
+                      const double       t_step) const;
+
+      /// Choose the control of the next increment from the converged state
+      /// @p u; returns true if it is solved by the bordered Newton.
+      bool
+      plan_increment(const VectorType &u);
+
+      /// What a bordered increment came to.
+      enum class Outcome
+      {
+        /// Converged at the load factor returned.
+        converged,
+        /// Overshot its load step: redo it (the model is reset).
+        redo,
+        /// The load fell to zero: the run ends at the converged state.
+        collapsed
+      };
+
+      /**
+       * Solve the increment planned by plan_increment() from the converged
+       * (u_old, @p t_done) of load step @p step (ending at @p t_step) with
+       * the increment size @p increment_size (s): returns the outcome and
+       * sets @p t. Throws RunError like the Newton solves (the caller cuts
+       * back).
+       */
+      Outcome
+      solve_increment(NewtonSolver<dim> &newton,
+                      const unsigned int step,
+                      const double       t_done,
+                      const double       t_step,
+                      const double       increment_size,
+                      double            &t,
+                      NewtonCounters    &counters);
+
+      /// The increment with its final state @p u was accepted.
+      void
+      accept(const VectorType &u);
+
+    private:
+      double
+      bordered_increment(NewtonSolver<dim> &newton,
+                         const unsigned int step,
+                         const double       t_done,
+                         const double       d_opening,
+                         NewtonCounters    &counters);
+
+      SolidModel<dim>        &model;
+      const SolverParameters &prm;
+      const bool              load_point;
+      /// Solver/Static/Load point displacement (mm).
+      const double control_total;
+      const double nominal;
+      /// c of the current increment (mm/mm) and the load point's c.
+      VectorType opening, load_point_vector;
+      /// d per nominal load step (mm).
+      double opening_per_step;
+      /// The load point's displacement at the last accepted increment.
+      double control_done = 0.;
+      /// Increments in a row redone after an overshoot.
+      unsigned int overshoots = 0;
+      /// The plan of the current increment (load point: a process zone
+      /// exists).
+      bool zone      = false;
+      bool collapsed = false;
+    };
+  } // namespace solver
+} // namespace plyfrac
+
+#endif
