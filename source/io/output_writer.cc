@@ -137,6 +137,12 @@ namespace plyfrac
         for (const std::string &name : component_names(*field))
           data_out.add_data_vector(cell_data[next++], name);
       data_out.build_patches(space.mapping[0], space.degree);
+      // zlib's fastest level: deal.II's default (best compression) took a
+      // third of an explicit run's wall time (prm/plate_impact.prm) for
+      // files about 1.3 times smaller.
+      DataOutBase::VtkFlags vtk_flags;
+      vtk_flags.compression_level = DataOutBase::VtkFlags::best_speed;
+      data_out.set_flags(vtk_flags);
 
       const unsigned int counter = pvd_records.size();
       const std::string  pvtu    = data_out.write_vtu_with_pvtu_record(

@@ -193,7 +193,18 @@ namespace plyfrac
       const Vector6      eps        = voigt_strain<dim>(strain);
       Vector6            ply_strain = frame.T.transpose() * eps;
       Vector6            sigma;
-      Matrix6            D_global;
+      // The tangent in the model frame, formed only where it is used (a
+      // residual of an explicit step needs the stress alone).
+      Matrix6    D_global;
+      bool       have_D_global  = false;
+      const auto global_tangent = [&]() -> const Matrix6 & {
+        if (!have_D_global)
+          {
+            D_global = frame.T * result.material.tangent * frame.T.transpose();
+            have_D_global = true;
+          }
+        return D_global;
+      };
       if (dim == 2 && assumption == material::PlaneAssumption::plane_stress)
         {
           const std::array<bool, 6> prescribed = {
@@ -217,9 +228,10 @@ namespace plyfrac
               result.material.failure_reason =
                 "the out-of-plane stresses of plane stress did not vanish";
             }
-          sigma      = mixed.stress;
-          D_global   = mixed.tangent;
-          ply_strain = frame.T.transpose() * mixed.strain;
+          sigma         = mixed.stress;
+          D_global      = mixed.tangent;
+          have_D_global = true;
+          ply_strain    = frame.T.transpose() * mixed.strain;
         }
       else
         {
@@ -227,8 +239,7 @@ namespace plyfrac
             onset_normal ? model.update_with_onset_normal(
                              ply_strain, old_state, new_state, h, *onset_normal)
                          : model.update(ply_strain, old_state, new_state, h);
-          sigma    = frame.T * result.material.stress;
-          D_global = frame.T * result.material.tangent * frame.T.transpose();
+          sigma = frame.T * result.material.stress;
         }
 
       const bool onset =
@@ -267,7 +278,7 @@ namespace plyfrac
                                                     frame,
                                                     new_state,
                                                     result.material.tangent,
-                                                    D_global,
+                                                    global_tangent(),
                                                     dim);
 
       const unsigned int index[3] = {0, 1, 3};
@@ -276,7 +287,8 @@ namespace plyfrac
           result.stress[i][j] =
             sigma[dim == 2 ? index[voigt<2>(i, j)] : voigt<3>(i, j)];
       if (want_tangent)
-        result.tangent = tensor_from_voigt<dim>(in_plane_block<dim>(D_global));
+        result.tangent =
+          tensor_from_voigt<dim>(in_plane_block<dim>(global_tangent()));
       return result;
     }
 

@@ -64,7 +64,9 @@ namespace plyfrac
       // crack runs on when the traction on its plane reaches the crack's
       // strength (or the criterion fails); the material reads the plane's
       // normal from the state (SmearedCrackMaterial::onset_index()).
-      material::MaterialState running_base = old_state;
+      // (A copy of old_state only where a crack runs: most points are
+      // intact and far from one.)
+      material::MaterialState running_base;
       Eigen::Vector3d         running_normal;
       bool                    running = false;
       if (!frozen_normal && old_state.failure_mode == 0 &&
@@ -78,6 +80,7 @@ namespace plyfrac
               for (unsigned int d = 0; d < dim; ++d)
                 m[d] = plane.normal[d];
               running_normal            = point_rotation[k].R.transpose() * m;
+              running_base              = old_state;
               running_base.crack_normal = running_normal;
               running                   = true;
             }
@@ -132,7 +135,7 @@ namespace plyfrac
           }
         // The crack is the plane's: a crack that runs on keeps its normal.
         plane_normal  = point_rotation[k].R.transpose() * m;
-        embedded_base = running_base;
+        embedded_base = running ? running_base : old_state;
         embedded_base.crack_strain_direction =
           point_rotation[k].R.transpose() * b;
         embedded_base.crack_point = x;
@@ -148,12 +151,13 @@ namespace plyfrac
           embedded_base.crack_strain_direction = trial.crack_strain_direction;
           embedded_base.crack_point            = trial.crack_point;
         }
-      material::PointResponse<dim> r =
-        evaluate(frozen_embedding ? embedded_base : running_base,
-                 h,
-                 frozen_normal ? &frozen_n
-                 : running     ? &running_normal
-                               : nullptr);
+      material::PointResponse<dim> r = evaluate(frozen_embedding ? embedded_base
+                                                : running        ? running_base
+                                                                 : old_state,
+                                                h,
+                                                frozen_normal ? &frozen_n
+                                                : running     ? &running_normal
+                                                              : nullptr);
       if (old_state.failure_mode == 0 && new_state.failure_mode != 0 &&
           frozen > 0.)
         new_state.band_width = frozen;
