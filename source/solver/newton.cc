@@ -189,6 +189,35 @@ namespace plyfrac
 
 
     template <int dim>
+    typename NewtonSolver<dim>::Progress
+    NewtonSolver<dim>::check_convergence(const unsigned int step,
+                                         const double       t,
+                                         const unsigned int iteration,
+                                         const double       norm,
+                                         const bool         may_converge,
+                                         const bool         bordered)
+    {
+      const double tolerance = prm.newton_tolerance * reference;
+      if (may_converge && norm <= tolerance)
+        return branches_settled(step, t, iteration)
+                 ? Progress::converged
+                 : Progress::branches_changed;
+      if (iteration >= prm.max_newton_iterations)
+        {
+          std::ostringstream s;
+          s << "Newton-Raphson did not converge at load step " << step << " ("
+            << (bordered ? "path following, " : "") << "t = " << t
+            << " s): residual " << norm << " N after " << iteration
+            << " iterations, tolerance " << tolerance
+            << " N; use more Solver/Static/Load steps";
+          throw RunError(s.str());
+        }
+      return Progress::iterate;
+    }
+
+
+
+    template <int dim>
     void
     NewtonSolver<dim>::solve_load_controlled(const unsigned int step,
                                              const double       t,
@@ -230,22 +259,12 @@ namespace plyfrac
             throw RunError("the static solver's residual is not a number "
                            "at load step " +
                            std::to_string(step));
-          if (!predictor && norm <= prm.newton_tolerance * reference)
-            {
-              if (branches_settled(step, t, iteration))
-                break;
-              continue;
-            }
-          if (iteration >= prm.max_newton_iterations)
-            {
-              std::ostringstream s;
-              s << "Newton-Raphson did not converge at load step " << step
-                << " (t = " << t << " s): residual " << norm << " N after "
-                << iteration << " iterations, tolerance "
-                << prm.newton_tolerance * reference
-                << " N; use more Solver/Static/Load steps";
-              throw RunError(s.str());
-            }
+          const Progress progress =
+            check_convergence(step, t, iteration, norm, !predictor, false);
+          if (progress == Progress::converged)
+            break;
+          if (progress == Progress::branches_changed)
+            continue;
 
           assembly_timer.start();
           assemble_tangent();
@@ -317,20 +336,12 @@ namespace plyfrac
             throw RunError("the static solver's residual or load factor is "
                            "not a number at load step " +
                            std::to_string(step) + " (path following)");
-          if (iteration > 0 && norm <= prm.newton_tolerance * reference)
-            {
-              if (branches_settled(step, t_path, iteration))
-                break;
-              continue;
-            }
-          if (iteration >= prm.max_newton_iterations)
-            {
-              std::ostringstream m;
-              m << "Newton-Raphson did not converge at load step " << step
-                << " (path following, t = " << t_path << " s): residual "
-                << norm << " N after " << iteration << " iterations";
-              throw RunError(m.str());
-            }
+          const Progress progress = check_convergence(
+            step, t_path, iteration, norm, iteration > 0, true);
+          if (progress == Progress::converged)
+            break;
+          if (progress == Progress::branches_changed)
+            continue;
 
           assembly_timer.start();
           assemble_tangent();

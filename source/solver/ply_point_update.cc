@@ -3,6 +3,7 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <cmath>
+#include <utility>
 
 namespace plyfrac
 {
@@ -209,7 +210,7 @@ namespace plyfrac
       stress = r.stress;
       if (tangent)
         *tangent = r.tangent;
-      return r.material;
+      return std::move(r.material);
     }
 
 

@@ -158,6 +158,29 @@ namespace plyfrac
                             const double       t,
                             const unsigned int iteration) const;
 
+      /// What the residual norm of an iteration says.
+      enum class Progress
+      {
+        /// Below the tolerance, and every held branch settled.
+        converged,
+        /// Below the tolerance, but some branch changed: iterate again
+        /// without a solve.
+        branches_changed,
+        /// Not yet: solve and update.
+        iterate
+      };
+
+      /// The convergence test of both solves (@p may_converge: false for
+      /// an iterate that is not yet admissible, the lift or the first
+      /// bordered iteration); throws RunError after Max Newton iterations.
+      Progress
+      check_convergence(const unsigned int step,
+                        const double       t,
+                        const unsigned int iteration,
+                        const double       norm,
+                        const bool         may_converge,
+                        const bool         bordered);
+
       /// The branch loop: true if no held branch changed.
       bool
       branches_settled(const unsigned int step,
