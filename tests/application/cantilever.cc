@@ -1,4 +1,4 @@
-// [0/90/0] cantilever of benchmarks.md: plies 1 mm (h = 3 mm), width
+// [0/90/0] laminated cantilever: plies 1 mm (h = 3 mm), width
 // b = 10 mm, length L = 100 mm, tip load P = 10 N spread over the end face,
 // clamped at x = 0, Q2 elements.
 //

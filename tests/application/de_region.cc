@@ -1,6 +1,6 @@
 // Intact coupling of the discrete-element region reproduces the continuum
 // (issue 4, item 2): FE_DGQ cells coupled by symmetric interior penalty
-// with the elastic stiffness (design.md section 4).
+// with the elastic stiffness (doc/theory/de_faces.md).
 //
 //  1. Patch test, distorted [0/90/0] mesh (that of tests/unit/patch_test,
 //     whose FE solution is exact): with the DE region a box over the middle

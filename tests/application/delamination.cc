@@ -16,7 +16,7 @@
 // for the onset traction t0 (linear softening, extrapolated from the last
 // two softening steps, 1 %); the interface separates completely and does
 // not re-bond on reloading; the energy dissipated by the interface equals
-// the work of the support, and both equal G_c * area (benchmarks.md,
+// the work of the support, and both equal G_c * area (to
 // 0.5 %); once failed and closed, the sliding face carries mu |sigma_n|
 // (1e-6).
 #include <array>

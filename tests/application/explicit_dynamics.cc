@@ -1,5 +1,5 @@
 // Explicit central differences (issue 2):
-//  1. Wave speeds along the fibres of T300/1034-C (benchmarks.md, closed
+//  1. Wave speeds along the fibres of T300/1034-C (closed
 //     form, rho = 1.55e-9 t/mm^3): bar speed sqrt(E11/rho) = 9.7319e6 mm/s
 //     (2-D plane stress strip), sqrt(Q11/rho) = 9.7661e6 mm/s with
 //     Q11 = E11 / (1 - nu12 nu21) (2-D plane strain), sqrt(C11/rho) =

@@ -1,6 +1,6 @@
 // Load-point control (Solver/Static/Path following = load point; issue 6,
-// item 1): the [0/90/0] cantilever of benchmarks.md (plies 1 mm, width 10
-// mm, length 100 mm, plane stress, Q2), its end-face patch load driven by
+// item 1): the [0/90/0] cantilever of application/cantilever (plies 1 mm, width
+// 10 mm, length 100 mm, plane stress, Q2), its end-face patch load driven by
 // the load point's displacement instead of the load.
 //
 // The load point's displacement is the mean deflection of the end face

@@ -1,5 +1,5 @@
-// Two elastic bars colliding (issue 5, benchmarks.md "Contact and
-// dynamics"): two independently meshed T300/1034-C bars along the fibres
+// Two elastic bars colliding (issue 5, contact and
+// dynamics): two independently meshed T300/1034-C bars along the fibres
 // (E1 = 146.8 GPa, rho = 1.55e-9 t/mm^3, plane stress, 100 x 1 mm each,
 // 400 x 1 Q1 cells, width 1 mm), 1 um apart, approach each other at
 // v = 1 m/s each (2 m/s closing speed) and touch at t0 = 1 um / (2 v). The

@@ -1,5 +1,5 @@
 // Coulomb friction between independently meshed bodies (issue 5,
-// benchmarks.md "stick-slip"): a steel block (2 x 1 mm, 10 x 5 Q1 cells)
+// stick-slip): a steel block (2 x 1 mm, 10 x 5 Q1 cells)
 // rests on a clamped steel base (4 x 1 mm, 16 x 4 cells: the meshes do not
 // match along the contact). A normal force N = 100 N on the block's top
 // rises smoothly over 10 us and stays; a tangential force T = 1.5 mu N

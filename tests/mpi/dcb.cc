@@ -1,6 +1,6 @@
 // Double cantilever beam under displacement control with crack-opening path
 // following (issue 4, items 7 and 10; issue 6, items 1 and 5): a small
-// IM7/8552 DCB against modified beam theory (benchmarks.md, DCB), on 1 and
+// IM7/8552 DCB against modified beam theory, on 1 and
 // 2 ranks (the same output).
 //
 // Two 1 mm arms (0/0, plane strain, width 1 mm), 30 mm long, starter

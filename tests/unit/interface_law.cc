@@ -1,5 +1,5 @@
-// Interface constitutive laws at one point (design.md section 4,
-// benchmarks.md "Cohesive law, single interface"), IM7/8552 interface:
+// Interface constitutive laws at one point (doc/theory/interface_laws.md;
+// the single-interface cohesive-law reference), IM7/8552 interface:
 // N = YT = 62.3, S = SL = 92.3 MPa, G_Ic = 0.277, G_IIc = 0.788 N/mm,
 // B-K eta = 1.634, Kn = 2e5, Ks = 1.54e5 N/mm^3.
 //

@@ -1,5 +1,5 @@
-// Fracture at material-point level (design.md section 3, benchmarks.md
-// "Fracture regularisation"): crack band in a bar with one weak cell for the
+// Fracture at material-point level (doc/theory/material.md,
+// fracture regularisation): crack band in a bar with one weak cell for the
 // Hoffman modes and Rankine, acoustic-tensor crack normals against a
 // brute-force sweep, fibre crack normals, state packing, the cell-size
 // query and the linear elastic model.

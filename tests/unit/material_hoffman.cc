@@ -1,5 +1,5 @@
-// Hoffman ply material at material-point level (design.md section 3,
-// benchmarks.md "Ply material"): criterion numbers, associated flow,
+// Hoffman ply material at material-point level (doc/theory/material.md;
+// the ply-material reference numbers): criterion numbers, associated flow,
 // hydrostatic axis, perfect plasticity under mixed control, algorithmic
 // tangent against central finite differences, quadratic convergence of the
 // local Newton and a fuzz of random strain increments.

@@ -121,7 +121,7 @@ namespace plyfrac
 
     /**
      * Parameters of every interface law. Defaults: the IM7/8552 interface of
-     * NASA's CompDam_DGD DCB example (benchmarks.md, "DCB, IM7/8552").
+     * NASA's CompDam_DGD DCB example (prm/dcb_im7_8552.prm).
      */
     struct InterfaceParameters
     {
