@@ -115,6 +115,8 @@ namespace
     // Load the plies step by step into every state.
     for (unsigned int step = 1; step <= 10; ++step)
       {
+        // interpolate() writes the owned values only: no ghosts then.
+        u.zero_out_ghost_values();
         dealii::VectorTools::interpolate(model.space->dof_handler,
                                          Bending<dim>(a_max * step / 10.),
                                          u);
