@@ -38,16 +38,6 @@ namespace plyfrac
 
     template <int dim>
     void
-    ExternalLoads<dim>::force(const double t, VectorType &f) const
-    {
-      f = 0.;
-      add_loads(t, f);
-    }
-
-
-
-    template <int dim>
-    void
     ExternalLoads<dim>::add_loads(const double t, VectorType &f) const
     {
       for (const Load &load : loads)

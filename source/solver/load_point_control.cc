@@ -6,7 +6,7 @@ namespace plyfrac
   namespace solver
   {
     template <int dim>
-    LoadPointControl<dim>::LoadPointControl(const SolidModel<dim>  &model,
+    LoadPointControl<dim>::LoadPointControl(SolidModel<dim>        &model,
                                             const SolverParameters &parameters)
         : model(model)
         , target(parameters.explicit_load_point_displacement)

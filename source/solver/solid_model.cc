@@ -848,9 +848,10 @@ namespace plyfrac
 
     template <int dim>
     void
-    SolidModel<dim>::external_force(const double t, VectorType &f) const
+    SolidModel<dim>::external_force(const double t, VectorType &f)
     {
-      external_loads.force(t, f);
+      f = 0.;
+      external_loads.add(discretization::Evaluation::external_force(t, f));
     }
 
 

@@ -44,11 +44,8 @@ namespace plyfrac
             const double                             thickness_scale,
             const MPI_Comm                           comm);
 
-      /// f = f_ext(t) (N), the sum of the loads times their histories.
-      void
-      force(const double t, VectorType &f) const;
-
-      /// f += f_ext(time) (N) for Mode::external_force.
+      /// f += f_ext(time) (N), the sum of the loads times their histories,
+      /// for Mode::external_force.
       void
       add(const discretization::Evaluation &evaluation) override;
 

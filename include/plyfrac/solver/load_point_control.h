@@ -25,7 +25,7 @@ namespace plyfrac
     class LoadPointControl
     {
     public:
-      LoadPointControl(const SolidModel<dim>  &model,
+      LoadPointControl(SolidModel<dim>        &model,
                        const SolverParameters &parameters);
 
       bool
@@ -70,10 +70,10 @@ namespace plyfrac
       displacement(const VectorType &u) const;
 
     private:
-      const SolidModel<dim> &model;
-      const double           target;
-      const double           ramp_time;
-      const double           end_time;
+      SolidModel<dim> &model;
+      const double     target;
+      const double     ramp_time;
+      const double     end_time;
       /// Unit load point vector c, loads per unit load factor g and the
       /// acceleration response M^{-1} g on free DoFs.
       VectorType c, g, response;

@@ -249,9 +249,10 @@ namespace plyfrac
         return bulk->setup_warnings();
       }
 
-      /// External force vector at time t (N), condensed like internal_force.
+      /// External force vector at time t (N), condensed like internal_force:
+      /// the ExternalLoads term in Mode::external_force.
       void
-      external_force(const double t, VectorType &f) const;
+      external_force(const double t, VectorType &f);
 
       /**
        * Assemble the tangent stiffness K (N/mm) at @p u (ghosted) with the
