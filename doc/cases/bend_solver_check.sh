@@ -1,0 +1,52 @@
+#!/bin/bash
+# The 48-cell bend of doc/cases/bend_120.md with the smeared crack, by the
+# static and by the explicit solver, each with the whole bend discrete
+# elements (Discrete elements/Region = all, the shipped prm files: Q2 DG
+# cells coupled by interior penalty) and as continuous finite elements
+# (Region = none, no DE faces; the interlaminar law then has no faces to
+# act on). It prints the ply dissipation and the load at load point
+# displacements of 0.50, 0.55 and 0.60 mm (linear interpolation between
+# the rows of statistics.csv), and how each run ended: the figures of
+# doc/cases/bend_120.md, "Explicit against implicit".
+#
+# Usage, from the repository root after the build:
+#   doc/cases/bend_solver_check.sh [plyfrac binary] [output folder]
+# Defaults: build/plyfrac, output/bend_solver_check. About 4 min on one
+# core.
+set -euo pipefail
+plyfrac=$(realpath "${1:-build/plyfrac}")
+out=$(realpath -m "${2:-output/bend_solver_check}")
+mkdir -p "$out"
+
+# A variant of prm/$1.prm with the smeared crack, 48 cells along the arc,
+# its own output folder ($2), and the sed expressions $3 ...
+variant() {
+  local source=$1 name=$2
+  shift 2
+  sed -e "s/^ *set Softening model = seed/    set Softening model = smeared crack/" \
+      -e "s/set Cells along arc = 96/set Cells along arc = 48/" \
+      -e "s#^\( *set Directory *=\).*#\1 $out/$name#" "$@" \
+      "prm/$source.prm" > "$out/$name.prm"
+}
+
+static_to_08=(-e 's/set Load steps              = 60/set Load steps              = 40/'
+              -e 's/set Load point displacement = 1.2 /set Load point displacement = 0.8 /')
+variant bend_120 static_de "${static_to_08[@]}"
+variant bend_120 static_fe "${static_to_08[@]}" -e 's/set Region = all/set Region = none/'
+variant bend_120_explicit explicit_de
+variant bend_120_explicit explicit_fe -e 's/set Region = all/set Region = none/'
+
+for name in static_de static_fe explicit_de explicit_fe; do
+  echo "== $name"
+  (cd "$out" && "$plyfrac" "$name.prm" > "$name.log" 2>&1) || true
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; n = split("0.50 0.55 0.60", at, " "); next }
+           $c["increment"] == 0 || $c["increment"] == "" {
+             d = $c["load_point_displacement_mm"]; D = $c["dissipated_energy_mJ"]; P = -$c["load_y_N"];
+             for (k = 1; k <= n; ++k)
+               if (!done[k] && d >= at[k] && seen) {
+                 s = (at[k] - d0) / (d - d0);
+                 printf "  at %s mm: load %.1f N, ply dissipation %.3f mJ\n", at[k], P0 + s * (P - P0), D0 + s * (D - D0);
+                 done[k] = 1 }
+             d0 = d; D0 = D; P0 = P; seen = 1 }' "$out/$name/statistics.csv"
+  grep -E "the run failed|Quasi-static:|Energy dissipated" "$out/$name.log" | sed 's/^/  /' || true
+done
