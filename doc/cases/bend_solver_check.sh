@@ -6,12 +6,13 @@
 # (Region = none, no DE faces; the interlaminar law then has no faces to
 # act on). It prints the ply dissipation and the load at load point
 # displacements of 0.50, 0.55 and 0.60 mm (linear interpolation between
-# the rows of statistics.csv), and how each run ended: the figures of
-# doc/cases/bend_120.md, "Explicit against implicit".
+# the rows of statistics.csv), and how each run ended; last, the explicit
+# DE run with a 4 times larger interior penalty. The figures of
+# doc/cases/bend_120.md, section "Smeared crack".
 #
 # Usage, from the repository root after the build:
 #   doc/cases/bend_solver_check.sh [plyfrac binary] [output folder]
-# Defaults: build/plyfrac, output/bend_solver_check. About 4 min on one
+# Defaults: build/plyfrac, output/bend_solver_check. About 7 min on one
 # core.
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
@@ -35,8 +36,12 @@ variant bend_120 static_de "${static_to_08[@]}"
 variant bend_120 static_fe "${static_to_08[@]}" -e 's/set Region = all/set Region = none/'
 variant bend_120_explicit explicit_de
 variant bend_120_explicit explicit_fe -e 's/set Region = all/set Region = none/'
+# The explicit DE run with 4 times the default interior penalty (Q2:
+# 2 p (p + 1) = 12); the stable time step halves.
+variant bend_120_explicit explicit_de_penalty48 \
+  -e 's/^\( *\)set Region = all/\1set Region = all\n\1set Penalty factor = 48/'
 
-for name in static_de static_fe explicit_de explicit_fe; do
+for name in static_de static_fe explicit_de explicit_fe explicit_de_penalty48; do
   echo "== $name"
   (cd "$out" && "$plyfrac" "$name.prm" > "$name.log" 2>&1) || true
   awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; n = split("0.50 0.55 0.60", at, " "); next }
