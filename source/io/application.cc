@@ -229,6 +229,29 @@ namespace plyfrac
 
 
 
+      /**
+       * True for an explicit run with inelastic plies in its DE region at
+       * less than 4 times the default interior penalty 2 p (p + 1): the
+       * secant-scaled DE faces next to softening cells
+       * (discretization::Formulation::secant_face_symmetry) are then far
+       * from the model without DE faces (doc/cases/bend_120.md, "Smeared
+       * crack"; doc/cases/plate_impact.md).
+       */
+      template <int dim>
+      bool
+      explicit_de_faces_suspect(const solver::ModelParameters<dim> &parameters,
+                                const solver::SolidModel<dim>      &model)
+      {
+        const double p = parameters.degree;
+        return parameters.solver.type ==
+                 solver::SolverType::explicit_dynamics &&
+               model.has_discrete_region() && model.has_material_history() &&
+               parameters.discrete.penalty_factor(parameters.degree) <
+                 8. * p * (p + 1.) * (1. - 1e-12);
+      }
+
+
+
       template <int dim>
       int
       run_model(const RunParameters                &run,
@@ -268,6 +291,17 @@ namespace plyfrac
             << " MPI rank(s)" << std::endl;
         for (const std::string &warning : model.setup_warnings())
           out << warning << std::endl;
+        if (explicit_de_faces_suspect(parameters, model))
+          out << "Warning: an explicit run with inelastic plies in the DE "
+                 "region at Discrete elements/Penalty factor = "
+              << parameters.discrete.penalty_factor(parameters.degree)
+              << ": the DE faces next to softening cells are not consistent, "
+                 "and at this penalty the seed cases dissipate far more or "
+                 "far less than the same model without DE faces "
+                 "(doc/cases/de_face_check.sh); 4 times the default ("
+              << 8. * parameters.degree * (parameters.degree + 1.)
+              << ") brought them close to it, at half the time step"
+              << std::endl;
 
         OutputWriter<dim> writer(run.output, comm, terminal);
         try

@@ -48,6 +48,26 @@ namespace
             !std::filesystem::exists("bad_input_output"));
   }
 
+  // A legal but suspicious input: the run goes ahead (exit 0) and its
+  // output holds the warning @p warning exactly when @p warned.
+  void
+  expect_warning(const std::string &description,
+                 const std::string &text,
+                 const std::string &warning,
+                 const bool         warned)
+  {
+    std::filesystem::remove_all("bad_input_output");
+    std::ostringstream out, err;
+    const int          code =
+      io::run_case_text(text, "case.prm", MPI_COMM_WORLD, out, err);
+    const bool found = out.str().find(warning) != std::string::npos;
+    std::cout << description << ": exit code " << code << ", "
+              << (found ? "warned" : "no warning") << std::endl;
+    check(std::string("  runs, ") + (warned ? "with" : "without") +
+            " the warning",
+          code == 0 && found == warned);
+  }
+
   std::string
   replace(std::string text, const std::string &from, const std::string &to)
   {
@@ -205,6 +225,26 @@ main(int argc, char **argv)
                  "  subsection Static\n    set Path following = load point\n"
                  "    set Load point displacement = 0.1\n  end\nend\n",
                "Loads/Patch load 2/History");
+  // Issue 19: explicit DE runs with inelastic plies at less than 4 times
+  // the default interior penalty (Q1: 2 p (p + 1) = 4, so 16) are warned
+  // of (doc/cases/bend_120.md, "Smeared crack").
+  const std::string explicit_de =
+    good +
+    "subsection Materials\n  subsection T300-1034C\n"
+    "    set Model = Hoffman\n  end\nend\n"
+    "subsection Finite elements\n  set Degree = 1\nend\n"
+    "subsection Solver\n  set Type = explicit\n  set End time = 2e-7\nend\n"
+    "subsection Discrete elements\n  set Region = all\n";
+  const std::string de_warning =
+    "Warning: an explicit run with inelastic plies in the DE region";
+  expect_warning("explicit, DE region, Hoffman plies, default penalty",
+                 explicit_de + "end\n",
+                 de_warning,
+                 true);
+  expect_warning("the same with Penalty factor = 16",
+                 explicit_de + "  set Penalty factor = 16\nend\n",
+                 de_warning,
+                 false);
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }

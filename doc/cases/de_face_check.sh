@@ -7,16 +7,20 @@
 # act on). It prints the ply dissipation and the load at load point
 # displacements of 0.50, 0.55 and 0.60 mm (linear interpolation between
 # the rows of statistics.csv), and how each run ended; last, the explicit
-# DE run with a 4 times larger interior penalty. The figures of
-# doc/cases/bend_120.md, section "Smeared crack".
+# DE run with a 4 times larger interior penalty. Then the plate of
+# prm/plate_impact.prm with the seed's softening (as shipped) and with the
+# smeared crack, each with its DE box at the default penalty, at 4 times
+# it, and as FE only: its dissipation, internal and external work. The
+# figures of doc/cases/bend_120.md, section "Smeared crack", and of
+# doc/cases/plate_impact.md, "DE faces next to softening cells".
 #
 # Usage, from the repository root after the build:
-#   doc/cases/bend_solver_check.sh [plyfrac binary] [output folder]
-# Defaults: build/plyfrac, output/bend_solver_check. About 7 min on one
+#   doc/cases/de_face_check.sh [plyfrac binary] [output folder]
+# Defaults: build/plyfrac, output/de_face_check. About 9 min on one
 # core.
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
-out=$(realpath -m "${2:-output/bend_solver_check}")
+out=$(realpath -m "${2:-output/de_face_check}")
 mkdir -p "$out"
 
 # A variant of prm/$1.prm with the smeared crack, 48 cells along the arc,
@@ -54,4 +58,23 @@ for name in static_de static_fe explicit_de explicit_fe explicit_de_penalty48; d
                  done[k] = 1 }
              d0 = d; D0 = D; P0 = P; seen = 1 }' "$out/$name/statistics.csv"
   grep -E "the run failed|Quasi-static:|Energy dissipated" "$out/$name.log" | sed 's/^/  /' || true
+done
+
+# The plate: Q1, default penalty 2 p (p + 1) = 4.
+for softening in seed "smeared crack"; do
+  tag=${softening// /_}
+  sed -e "s/^ *set Softening model = seed/    set Softening model = $softening/" \
+      -e "s#^\( *set Directory *=\).*#\1 $out/plate_${tag}_de#" \
+      prm/plate_impact.prm > "$out/plate_${tag}_de.prm"
+  sed -e "s#plate_${tag}_de\$#plate_${tag}_de_penalty16#" \
+      -e "s/^\( *\)set Region *= *box/\1set Region = box\n\1set Penalty factor = 16/" \
+      "$out/plate_${tag}_de.prm" > "$out/plate_${tag}_de_penalty16.prm"
+  sed -e "s#plate_${tag}_de\$#plate_${tag}_fe#" \
+      -e "s/^\( *\)set Region *= *box/\1set Region = none/" \
+      "$out/plate_${tag}_de.prm" > "$out/plate_${tag}_fe.prm"
+  for name in plate_${tag}_de plate_${tag}_de_penalty16 plate_${tag}_fe; do
+    echo "== $name"
+    (cd "$out" && "$plyfrac" "$name.prm" > "$name.log" 2>&1) || true
+    grep -E "the run failed|Energy dissipated|Energy balance" "$out/$name.log" | sed 's/^/  /' || true
+  done
 done
