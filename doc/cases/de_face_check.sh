@@ -16,7 +16,7 @@
 #
 # Usage, from the repository root after the build:
 #   doc/cases/de_face_check.sh [plyfrac binary] [output folder]
-# Defaults: build/plyfrac, output/de_face_check. About 9 min on one
+# Defaults: build/plyfrac, output/de_face_check. About 10 min on one
 # core.
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
