@@ -230,24 +230,56 @@ namespace plyfrac
 
 
       /**
-       * True for an explicit run with inelastic plies in its DE region at
-       * less than 4 times the default interior penalty 2 p (p + 1): the
-       * secant-scaled DE faces next to softening cells
-       * (discretization::Formulation::secant_face_symmetry) are then far
-       * from the model without DE faces (doc/cases/bend_120.md, "Smeared
-       * crack"; doc/cases/plate_impact.md).
+       * The interior penalty factor from which on the explicit DE faces
+       * next to softening cells (discretization::Formulation::
+       * secant_face_symmetry) came close to the model without DE faces in
+       * the seed cases: 4 times the default 2 p (p + 1) for degree @p p
+       * (doc/cases/de_face_check.sh).
+       */
+      double
+      explicit_face_penalty(const unsigned int p)
+      {
+        return 4. * 2. * p * (p + 1.);
+      }
+
+
+
+      /// True if a ply of the DE region has an inelastic material.
+      template <int dim>
+      bool
+      inelastic_ply_in_de_region(const solver::ModelParameters<dim> &parameters)
+      {
+        const auto &discrete = parameters.discrete;
+        const auto &plies    = parameters.geometry.laminate.plies;
+        for (unsigned int k = 0; k < plies.size(); ++k)
+          if (discrete.region != discretization::RegionType::plies ||
+              std::find(discrete.plies.begin(), discrete.plies.end(), k) !=
+                discrete.plies.end())
+            if (parameters.materials[plies[k].material]
+                  .create_model()
+                  ->inelastic())
+              return true;
+        return false;
+      }
+
+
+
+      /**
+       * True for an explicit run with inelastic plies in its DE region below
+       * explicit_face_penalty(): its DE faces next to softening cells are
+       * then far from the model without DE faces (doc/cases/bend_120.md,
+       * "Smeared crack"; doc/cases/plate_impact.md).
        */
       template <int dim>
       bool
-      explicit_de_faces_suspect(const solver::ModelParameters<dim> &parameters,
-                                const solver::SolidModel<dim>      &model)
+      explicit_de_faces_suspect(const solver::ModelParameters<dim> &parameters)
       {
-        const double p = parameters.degree;
         return parameters.solver.type ==
                  solver::SolverType::explicit_dynamics &&
-               model.has_discrete_region() && model.has_material_history() &&
+               parameters.has_discrete_region() &&
+               inelastic_ply_in_de_region(parameters) &&
                parameters.discrete.penalty_factor(parameters.degree) <
-                 8. * p * (p + 1.) * (1. - 1e-12);
+                 explicit_face_penalty(parameters.degree) * (1. - 1e-12);
       }
 
 
@@ -291,7 +323,7 @@ namespace plyfrac
             << " MPI rank(s)" << std::endl;
         for (const std::string &warning : model.setup_warnings())
           out << warning << std::endl;
-        if (explicit_de_faces_suspect(parameters, model))
+        if (explicit_de_faces_suspect(parameters))
           out << "Warning: an explicit run with inelastic plies in the DE "
                  "region at Discrete elements/Penalty factor = "
               << parameters.discrete.penalty_factor(parameters.degree)
@@ -299,7 +331,7 @@ namespace plyfrac
                  "and at this penalty the seed cases dissipate far more or "
                  "far less than the same model without DE faces "
                  "(doc/cases/de_face_check.sh); 4 times the default ("
-              << 8. * parameters.degree * (parameters.degree + 1.)
+              << explicit_face_penalty(parameters.degree)
               << ") brought them close to it, at half the time step"
               << std::endl;
 
