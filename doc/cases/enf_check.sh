@@ -4,8 +4,8 @@
 # four 0.75 mm IM7/8552 plies (0 degrees), width 1 mm, a starter crack on
 # the mid plane from x = 0 to a0 = 30 mm, 0.5 mm Q2 cells, the two mid plies
 # DE with the bilinear law (IM7/8552 defaults, friction 0.3 on the crack
-# faces), the lower ply's end faces held in y (the right one in x too), a
-# point load at the top of mid-span. It prints each run's peak load, the
+# faces), simply supported at the bottom corners (the right one held in x
+# too), a point load at the top of mid-span. It prints each run's peak load, the
 # load at 34, 40, 45 and 48 mm^2 of failed interface (the first row that
 # reaches it; 30 mm^2 is the starter crack), the rows that repeat the row
 # before, and the largest distance by which a load step ends past its
@@ -66,7 +66,7 @@ subsection Discrete elements
   end
 end
 subsection Boundary conditions
-  set Prescribed displacement = 10:y:0:t; 11:y:0:t; 11:x:0:t
+  set Pinned points = 0, 0 : y; 100, 0 : xy   # simple supports
 end
 subsection Loads
   subsection Point load

@@ -34,6 +34,9 @@ namespace plyfrac
     {
       model.initialize_vector(load_point_vector);
       model.initialize_vector(opening);
+      model.initialize_vector(last_accepted);
+      model.initialize_vector(last_increment);
+      have_last_accepted = false;
       if (!load_point)
         return;
       VectorType f_start;
@@ -72,6 +75,28 @@ namespace plyfrac
 
 
     template <int dim>
+    double
+    PathFollowing<dim>::first_zone_opening(const double scale) const
+    {
+      // The zone's opening grows at least as fast against the load point
+      // once it softens as it did along the last (stiffer) increment, so
+      // this rate times one nominal step does not throw the load point
+      // past its step.
+      const double moved = std::abs(load_point_vector * last_increment);
+      if (have_last_accepted && moved > 0.)
+        {
+          const double rate = std::abs(opening * last_increment) / moved;
+          const double estimate =
+            rate * std::abs(control_total) / prm.load_steps;
+          if (estimate > 0.)
+            return estimate;
+        }
+      return scale / 20.;
+    }
+
+
+
+    template <int dim>
     bool
     PathFollowing<dim>::plan_increment(const VectorType &u)
     {
@@ -88,10 +113,14 @@ namespace plyfrac
               scale = std::abs(opening * u);
             }
           if (zone && !(opening_per_step > 0.))
-            opening_per_step = scale / 20.;
+            opening_per_step = first_zone_opening(scale);
+          // The cap (a twentieth of the zone's scale per increment) keeps
+          // an increment from moving the load point far past its step when
+          // the zone first opens (issue 24: with a cap of one whole scale
+          // an ENF peaked 9 % high and repeated states).
           if (zone && prm.opening_increment == 0.)
             opening_per_step =
-              std::clamp(opening_per_step, scale / 200., scale);
+              std::clamp(opening_per_step, scale / 200., scale / 20.);
           return true;
         }
       double softening_range = 0.;
@@ -224,8 +253,16 @@ namespace plyfrac
     PathFollowing<dim>::accept(const VectorType &u)
     {
       overshoots = 0;
-      if (load_point)
-        control_done = load_point_vector * u;
+      if (!load_point)
+        return;
+      control_done = load_point_vector * u;
+      if (have_last_accepted)
+        {
+          last_increment = u;
+          last_increment -= last_accepted;
+        }
+      last_accepted      = u;
+      have_last_accepted = true;
     }
 
 

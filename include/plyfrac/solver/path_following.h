@@ -109,6 +109,12 @@ namespace plyfrac
       accept(const VectorType &u);
 
     private:
+      /// The first zone increment's opening (mm): the zone's opening per
+      /// load point move along the last increment times one nominal step,
+      /// else a twentieth of the zone's @p scale (mm).
+      double
+      first_zone_opening(const double scale) const;
+
       double
       bordered_increment(NewtonSolver<dim> &newton,
                          const unsigned int step,
@@ -128,6 +134,11 @@ namespace plyfrac
       double opening_per_step;
       /// The load point's displacement at the last accepted increment.
       double control_done = 0.;
+      /// The last accepted state and the increment that led to it (mm):
+      /// when a process zone first appears, its opening per load point
+      /// move along that increment sizes the first zone increment.
+      VectorType last_accepted, last_increment;
+      bool       have_last_accepted = false;
       /// Increments in a row redone after an overshoot.
       unsigned int overshoots = 0;
       /// The plan of the current increment (load point: a process zone
