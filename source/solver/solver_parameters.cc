@@ -105,10 +105,16 @@ namespace plyfrac
                         "0",
                         Patterns::Double(0.),
                         "Path following: growth of the process zone's mean "
-                        "opening per increment (mm); 0 = estimated from the "
-                        "last load-controlled increment, then adapted so "
-                        "that stable increments are about one load step "
-                        "long.");
+                        "opening per nominal load step (mm; a strain for "
+                        "crack bands); 0 = automatic. Crack opening: a "
+                        "twentieth of the zone's softening range at first, "
+                        "then adapted so that stable increments are about "
+                        "one load step long, within 1/200 to 1/5 of the "
+                        "range. Load point: the zone's opening per load "
+                        "point move along the increment before, times one "
+                        "step, then adapted so that the load point moves "
+                        "about one step, within 1/200 to 1/20 of the "
+                        "zone's scale.");
       prm.declare_entry(
         "Stabilisation",
         "0",

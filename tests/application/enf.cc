@@ -16,7 +16,8 @@
 //   G_II = 9 P^2 a_e^2 / (16 E' b^2 h^3), so once the crack grows
 //   P(a) = 4 b / (3 a_e) sqrt(E' h^3 G_IIc),
 // with E' = E11 / (1 - nu12^2 E22 / E11) the plane strain modulus along
-// the fibres and a the failed length (failed area / b). With a0 / L = 0.6
+// the fibres and a the failed length (failed area / b); the beam and its
+// theory are in tests/notched_beam.h. With a0 / L = 0.6
 // < 0.7 the growth is unstable under displacement control: the curve snaps
 // back.
 //
@@ -32,21 +33,13 @@
 //    each step less than one step past its nominal load point
 //    displacement, and its load point displacement is the probe's
 //    deflection at the load (1e-9 mm).
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
-
-#include "../tests.h"
+#include "../notched_beam.h"
 
 using namespace plyfrac_tests;
+using namespace plyfrac_tests::notched_beam;
 
 namespace
 {
-  const double E11 = 171420., E22 = 9080., G13 = 5290., nu12 = 0.32;
-  const double G_IIc = 0.788, h = 1.5, b = 1., L = 50., a0 = 30.;
-  /// Failed area (mm^2) at which each run stops.
-  const double stop_area = 48.5;
-
   std::string
   enf_text(const std::string &solver)
   {
@@ -111,154 +104,37 @@ subsection Solver
            "end\n";
   }
 
-  /// Thrown by the recorder once enough of the interface has failed.
-  struct EnoughCrack : std::exception
-  {
-    const char *
-    what() const noexcept override
-    {
-      return "stopped: enough crack";
-    }
-  };
-
-  /// Records every state; stops the run at stop_area.
-  class CrackRecorder : public Recorder<2>
-  {
-  public:
-    CrackRecorder()
-        : Recorder<2>(true)
-    {}
-    void
-    report(const solver::SolidModel<2> &model,
-           const solver::StepReport<2> &r,
-           const solver::VectorType    &u,
-           const solver::VectorType    &v) override
-    {
-      Recorder<2>::report(model, r, u, v);
-      if (r.delaminated_area >= stop_area)
-        throw EnoughCrack();
-    }
-    void
-    report_increment(const solver::SolidModel<2> &model,
-                     const solver::StepReport<2> &r) override
-    {
-      Recorder<2>::report_increment(model, r);
-      if (r.delaminated_area >= stop_area)
-        throw EnoughCrack();
-    }
-  };
-
-  double
-  load(const solver::StepReport<2> &r)
-  {
-    return -r.applied_load[1];
-  }
-
-  double
-  deflection(const solver::StepReport<2> &r)
-  {
-    return -r.probes.at(0)[1];
-  }
-
-  double
-  plane_strain_modulus()
-  {
-    return E11 / (1. - nu12 * nu12 * E22 / E11);
-  }
-
-  /// Crack length with the crack-tip rotation correction (mm).
-  double
-  effective_crack(const double a)
-  {
-    const double Gamma = 1.18 * std::sqrt(E11 * E22) / G13;
-    const double ratio = Gamma / (1. + Gamma);
-    const double chi = std::sqrt(E11 / (11. * G13) * (3. - 2. * ratio * ratio));
-    return a + 0.42 * chi * h;
-  }
-
-  /// Beam-theory load (N) at which a crack of length @p a grows.
-  double
-  growth_load(const double a)
-  {
-    return 4. * b / (3. * effective_crack(a)) *
-           std::sqrt(plane_strain_modulus() * h * h * h * G_IIc);
-  }
-
-  double
-  beam_compliance()
-  {
-    const double ae = effective_crack(a0);
-    return (3. * ae * ae * ae + 2. * L * L * L) /
-             (8. * plane_strain_modulus() * b * h * h * h) +
-           3. * L / (10. * G13 * b * h);
-  }
-
-  std::vector<solver::StepReport<2>>
-  run(const std::string &solver_text)
-  {
-    solver::SolidModel<2> model(model_from_text<2>(enf_text(solver_text)),
-                                MPI_COMM_WORLD);
-    model.setup();
-    CrackRecorder     recorder;
-    const std::string stop = run_static_until_stop(model, recorder);
-    if (stop != EnoughCrack().what())
-      {
-        std::cout << "the run stopped before " << stop_area << " mm^2: " << stop
-                  << std::endl;
-        ++failures();
-      }
-    return recorder.reports;
-  }
-
-  double
-  peak_load(const std::vector<solver::StepReport<2>> &reports)
-  {
-    double peak = 0.;
-    for (const auto &r : reports)
-      peak = std::max(peak, load(r));
-    return peak;
-  }
-
-  /// Mean load (N) of the rows whose failed area lies within 1.5 mm^2 of
-  /// @p area (the load saw-tooths as the face points fail one by one).
-  double
-  mean_load_near(const std::vector<solver::StepReport<2>> &reports,
-                 const double                              area)
-  {
-    double       sum = 0.;
-    unsigned int n   = 0;
-    for (const auto &r : reports)
-      if (std::abs(r.delaminated_area - area) <= 1.5)
-        {
-          sum += load(r);
-          ++n;
-        }
-    return n > 0 ? sum / n : 0.;
-  }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const auto                               by_load_point =
-    run("  subsection Static\n    set Load steps = 40\n"
-        "    set Max Newton iterations = 30\n    set Linear solver = direct\n"
-        "    set Path following = load point\n"
-        "    set Load point displacement = 4\n  end\n");
+  // Each run stops at 48.5 mm^2 failed, 3.5 mm short of the load point.
+  const auto by_load_point =
+    run_until(enf_text("  subsection Static\n    set Load steps = 40\n"
+                       "    set Max Newton iterations = 30\n"
+                       "    set Linear solver = direct\n"
+                       "    set Path following = load point\n"
+                       "    set Load point displacement = 4\n  end\n"),
+              48.5);
   const auto by_opening =
-    run("  set End time = 40\n  subsection Static\n    set Load steps = 80\n"
-        "    set Max Newton iterations = 30\n    set Linear solver = direct\n"
-        "    set Path following = crack opening\n  end\n");
+    run_until(enf_text(
+                "  set End time = 40\n  subsection Static\n"
+                "    set Load steps = 80\n    set Max Newton iterations = 30\n"
+                "    set Linear solver = direct\n"
+                "    set Path following = crack opening\n  end\n"),
+              48.5);
 
   const double peak = peak_load(by_load_point);
   std::cout << std::setprecision(4) << "# ENF: peak " << peak
             << " N under load-point control, " << peak_load(by_opening)
             << " N under crack-opening control" << std::endl;
 
+  const auto &first = by_load_point.at(1);
   check_relative("elastic stiffness of the load point (N/mm)",
-                 load(by_load_point.at(1)) / deflection(by_load_point.at(1)),
-                 1. / beam_compliance(),
+                 load(first) / first.load_point_displacement,
+                 1. / enf_compliance(a0),
                  0.02,
                  3);
   check_relative("peak (N), load point against crack-opening control",
@@ -267,7 +143,7 @@ main(int argc, char **argv)
                  0.01,
                  3);
   check_relative(
-    "peak (N) against beam theory", peak, growth_load(a0), 0.03, 3);
+    "peak (N) against beam theory", peak, growth_load(a0, 0.), 0.03, 3);
   for (const double area : {34., 38., 42., 46.})
     {
       const std::string at = "mean load (N) near " +
@@ -279,44 +155,15 @@ main(int argc, char **argv)
                      0.02,
                      3);
       check_relative(
-        at + " against beam theory", P, growth_load(area / b), 0.03, 3);
+        at + " against beam theory", P, growth_load(area / b, 0.), 0.03, 3);
     }
 
-  // Load-point control: the snap-back, no repeated state, step ends.
-  unsigned int peak_index = 0, repeated = 0;
-  double       worst_end = 0., worst_probe = 0.;
-  bool         ends_ok = true;
-  for (unsigned int k = 0; k < by_load_point.size(); ++k)
-    {
-      const auto &r = by_load_point[k];
-      if (load(r) == peak)
-        peak_index = k;
-      if (k > 0 && load(r) == load(by_load_point[k - 1]) &&
-          r.load_point_displacement ==
-            by_load_point[k - 1].load_point_displacement)
-        ++repeated;
-      worst_probe =
-        std::max(worst_probe,
-                 std::abs(r.load_point_displacement - deflection(r)));
-      if (r.increment == 0 && r.step > 0)
-        {
-          const double past = r.load_point_displacement - 0.1 * r.step;
-          worst_end         = std::max(worst_end, past);
-          ends_ok           = ends_ok && past > -1e-9;
-        }
-    }
-  double least_after_peak = by_load_point[peak_index].load_point_displacement;
-  for (unsigned int k = peak_index; k < by_load_point.size(); ++k)
-    least_after_peak =
-      std::min(least_after_peak, by_load_point[k].load_point_displacement);
-  check("load-point control: after the peak the load point moves back "
-        "(snap-back)",
-        least_after_peak <
-          by_load_point[peak_index].load_point_displacement - 0.01);
-  check("load-point control: no state reported twice in a row", repeated == 0);
-  check("load-point control: every step ends at or past its nominal load "
-        "point displacement and less than one step (0.1 mm) past it",
-        ends_ok && worst_end < 0.1);
+  check_load_point_path(by_load_point, 0.1, true);
+  double worst_probe = 0.;
+  for (const auto &r : by_load_point)
+    worst_probe =
+      std::max(worst_probe,
+               std::abs(r.load_point_displacement + r.probes.at(0)[1]));
   check("load-point control: the load point displacement is the deflection "
         "under the load (1e-9 mm)",
         worst_probe < 1e-9);
