@@ -22,7 +22,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 deal_ii_initialize_cached_variables()
-project(plyfrac CXX)
+project(plyfrac VERSION 0.1.0 LANGUAGES CXX)
 
 option(PLYFRAC_NATIVE "Compile plyfrac's own code with -march=native" OFF)
 
@@ -52,6 +52,15 @@ target_precompile_headers(plyfrac_lib PRIVATE
 add_executable(plyfrac ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(plyfrac plyfrac_lib)
 deal_ii_setup_target(plyfrac)
+# plyfrac --version: the project's version and the build type.
+if(CMAKE_BUILD_TYPE)
+  set(_plyfrac_build_type "${CMAKE_BUILD_TYPE}")
+else()
+  set(_plyfrac_build_type "unspecified")
+endif()
+target_compile_definitions(plyfrac PRIVATE
+  PLYFRAC_VERSION="${PROJECT_VERSION}"
+  PLYFRAC_BUILD_TYPE="${_plyfrac_build_type}")
 
 enable_testing()
 add_subdirectory(tests)

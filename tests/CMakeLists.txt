@@ -18,3 +18,15 @@ add_test(NAME unit/layers
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(unit/layers PROPERTIES LABELS unit)
+
+# Every shipped example runs its first two steps (tests/run_prm_example.cmake).
+file(GLOB _plyfrac_examples CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm)
+foreach(_prm ${_plyfrac_examples})
+  get_filename_component(_name ${_prm} NAME_WE)
+  add_test(NAME prm/${_name}
+    COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac> -DPRM=${_prm}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/prm_examples/${_name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_prm_example.cmake)
+  set_tests_properties(prm/${_name} PROPERTIES LABELS application
+    ENVIRONMENT "${_plyfrac_test_env}")
+endforeach()

@@ -17,6 +17,8 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace plyfrac
 {
@@ -31,8 +33,11 @@ namespace plyfrac
         "composites\n\n"
         "usage:\n"
         "  plyfrac case.prm                run the case (also under mpirun)\n"
+        "  plyfrac --steps N case.prm      run only its first N load or time\n"
+        "                                  steps (a check of the case)\n"
         "  plyfrac --print-parameters      print every parameter with its\n"
         "                                  documentation as a valid .prm\n"
+        "  plyfrac --version               version, deal.II version, build\n"
         "  plyfrac --help                  this text\n\n"
         "Units: N, mm, MPa, s, t/mm^3. Results go to Output/Directory:\n"
         "a .pvd for ParaView, statistics.csv, original.prm, parameters.prm.\n";
@@ -340,6 +345,13 @@ namespace plyfrac
           {
             run_solver(run, parameters, model, writer, comm, terminal);
           }
+        catch (const StepLimitReached &)
+          {
+            out << "Stopped after step " << run.output.step_limit
+                << ", as asked (--steps); the state there:" << std::endl;
+            if (root)
+              print_summary(writer.last_report(), terminal);
+          }
         catch (const RunError &)
           {
             // The reason follows (run_parameters); first the state reached.
@@ -427,13 +439,32 @@ namespace plyfrac
       const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
       try
         {
-          if (argc != 2)
+          // plyfrac [--steps N] case.prm
+          std::vector<std::string> arguments(argv + 1, argv + argc);
+          unsigned int             step_limit = 0;
+          if (arguments.size() == 3 && arguments[0] == "--steps")
+            {
+              const std::string &n = arguments[1];
+              if (n.empty() || n.size() > 9 ||
+                  n.find_first_not_of("0123456789") != std::string::npos ||
+                  std::stoul(n) == 0)
+                {
+                  if (root)
+                    std::cerr << "plyfrac: error: --steps needs a whole "
+                                 "number of steps >= 1, not '"
+                              << n << "'" << std::endl;
+                  return 1;
+                }
+              step_limit = std::stoul(n);
+              arguments.erase(arguments.begin(), arguments.begin() + 2);
+            }
+          if (arguments.size() != 1)
             {
               if (root)
                 std::cerr << usage;
               return 1;
             }
-          const std::string argument = argv[1];
+          const std::string argument = arguments[0];
           if (argument == "--help" || argument == "-h")
             {
               if (root)
@@ -446,6 +477,14 @@ namespace plyfrac
                 std::cout << default_parameters();
               return 0;
             }
+          if (argument.rfind("--", 0) == 0)
+            {
+              if (root)
+                std::cerr << "plyfrac: error: unknown option '" << argument
+                          << "'\n\n"
+                          << usage;
+              return 1;
+            }
           RunParameters run;
           try
             {
@@ -457,6 +496,7 @@ namespace plyfrac
                 std::cerr << "plyfrac: error: " << e.what() << std::endl;
               return 1;
             }
+          run.output.step_limit = step_limit;
           return run_parameters(run, comm, std::cout, std::cerr);
         }
       catch (const std::exception &e)

@@ -32,8 +32,11 @@ namespace plyfrac
     bool
     OutputWriter<dim>::wants_report(const unsigned int step,
                                     const double,
-                                    const bool last_step)
+                                    const bool last_step_of_run)
     {
+      // The step limit: a last step of its own.
+      limit_due = parameters.step_limit > 0 && step >= parameters.step_limit;
+      const bool last_step = last_step_of_run || limit_due;
       fields_due =
         parameters.write_fields && (step == 0 || last_step ||
                                     (parameters.field_interval > 0 &&
@@ -59,6 +62,8 @@ namespace plyfrac
         write_fields(model, r, displacement, velocity);
       if (statistics_due)
         write_statistics(r);
+      if (limit_due)
+        throw StepLimitReached();
     }
 
 

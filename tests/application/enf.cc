@@ -1,10 +1,10 @@
 // End-notched flexure (ENF) through crack propagation (issue 24, item 1):
-// the beam of doc/cases/enf_check.sh (2-D plane strain, span 2L = 100 mm,
-// four 0.75 mm IM7/8552 0 degree plies, so arms of h = 1.5 mm, width
-// b = 1 mm, a starter crack on the mid plane up to a0 = 30 mm, 0.5 mm Q2
-// cells, the two mid plies DE with the bilinear law at its IM7/8552
-// defaults, simply supported at the bottom corners, a point load on top at
-// mid-span), once under load-point control (0.1 mm per step) and once under
+// prm/enf.prm as shipped (2-D plane strain, span 2L = 100 mm, four 0.75
+// mm IM7/8552 0 degree plies, so arms of h = 1.5 mm, width b = 1 mm, a
+// starter crack on the mid plane up to a0 = 30 mm, 0.5 mm Q2 cells, the
+// two mid plies DE with the bilinear law at its IM7/8552 defaults, simply
+// supported at the bottom corners, a point load on top at mid-span) under
+// load-point control (0.1 mm per step), and the same beam under
 // crack-opening control, each until 48.5 mm^2 of the interface has failed
 // (the crack 3.5 mm short of the load point).
 //
@@ -40,70 +40,13 @@ using namespace plyfrac_tests::notched_beam;
 
 namespace
 {
+  /// prm/enf.prm with a probe at the load, and @p solver appended.
   std::string
-  enf_text(const std::string &solver)
+  enf_text(const std::string &solver = "")
   {
-    return R"(set Dimension        = 2
-set Plane assumption = plane strain
-subsection Geometry
-  set Type              = laminate
-  set Stacking sequence = 0/0/0/0
-  set Ply thicknesses   = 0.75
-  set Ply materials     = IM7-8552
-  set Cells per ply     = 1
-  set Width             = 1
-  set End faces by ply  = true
-  subsection Laminate
-    set Length             = 100
-    set Cells along length = 200
-  end
-end
-subsection Materials
-  set Names = IM7-8552
-  subsection IM7-8552
-    set E11 = 171420
-    set E22 = 9080
-    set E33 = 9080
-    set G12 = 5290
-    set G13 = 5290
-    set G23 = 2977
-    set nu12 = 0.32
-    set nu13 = 0.32
-    set nu23 = 0.525
-    set Density = 1.57e-9
-  end
-end
-subsection Finite elements
-  set Degree = 2
-end
-subsection Discrete elements
-  set Region = plies
-  set Plies  = 1, 2
-  subsection Interlaminar
-    set Law               = bilinear
-    set Initial crack min = 0, 1.4
-    set Initial crack max = 30, 1.6
-  end
-end
-subsection Boundary conditions
-  set Pinned points = 0, 0 : y; 100, 0 : xy
-end
-subsection Loads
-  subsection Point load
-    set Position = 50, 3
-    set Force    = 0, -1
-    set History  = t
-  end
-end
-subsection Output
-  set Probe points = 50, 3
-end
-subsection Solver
-  set Type = static
-)" + solver +
-           "end\n";
+    return shipped_prm("enf.prm") +
+           "subsection Output\n  set Probe points = 50, 3\nend\n" + solver;
   }
-
 } // namespace
 
 int
@@ -111,19 +54,12 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   // Each run stops at 48.5 mm^2 failed, 3.5 mm short of the load point.
-  const auto by_load_point =
-    run_until(enf_text("  subsection Static\n    set Load steps = 40\n"
-                       "    set Max Newton iterations = 30\n"
-                       "    set Linear solver = direct\n"
-                       "    set Path following = load point\n"
-                       "    set Load point displacement = 4\n  end\n"),
-              48.5);
+  const auto by_load_point = run_until(enf_text(), 48.5);
   const auto by_opening =
-    run_until(enf_text(
-                "  set End time = 40\n  subsection Static\n"
-                "    set Load steps = 80\n    set Max Newton iterations = 30\n"
-                "    set Linear solver = direct\n"
-                "    set Path following = crack opening\n  end\n"),
+    run_until(enf_text("subsection Solver\n  set End time = 40\n"
+                       "  subsection Static\n    set Load steps = 80\n"
+                       "    set Path following = crack opening\n  end\n"
+                       "end\n"),
               48.5);
 
   const double peak = peak_load(by_load_point);

@@ -2,8 +2,10 @@
 // IM7/8552 beam of tests/notched_beam.h under the MMB lever's two loads in
 // their ratio (mid-span F_m = t down, end load F_e = 0.45 F_m up on the
 // upper arm), under load-point control, and the same beam under
-// crack-opening control; each run stops once 46.5 mm^2 of the interface
-// has failed (30 of them the starter crack).
+// crack-opening control in load steps of 0.25 N (with 0.5 N its peak lies
+// 0.9 % above the load-point one: the step in which the zone first opens
+// is longer); each run stops once 46.5 mm^2 of the interface has failed
+// (30 of them the starter crack).
 //
 // Beam theory (Reeder and Crews, with the crack-tip corrections of Wang
 // and Williams; tests/notched_beam.h): an ENF with P_II = F_m and a DCB
@@ -26,9 +28,6 @@
 //  - load-point control never reports the same state twice in a row and
 //    ends each step less than one step (0.1 mm) past its nominal load
 //    point displacement.
-#include <fstream>
-#include <sstream>
-
 #include "../notched_beam.h"
 
 using namespace plyfrac_tests;
@@ -42,13 +41,8 @@ namespace
   std::string
   shipped_text()
   {
-    std::ifstream file(PLYFRAC_SOURCE_DIR "/prm/mmb.prm");
-    if (!file)
-      throw std::runtime_error("cannot read prm/mmb.prm");
-    std::stringstream text;
-    text << file.rdbuf();
-    return text.str() + "subsection Output\n"
-                        "  set Probe points = 0, 3; 50, 3\nend\n";
+    return shipped_prm("mmb.prm") + "subsection Output\n"
+                                    "  set Probe points = 0, 3; 50, 3\nend\n";
   }
 } // namespace
 
@@ -61,7 +55,7 @@ main(int argc, char **argv)
   const auto by_opening =
     run_until(shipped_text() +
                 "subsection Solver\n  set End time = 30\n"
-                "  subsection Static\n    set Load steps = 60\n"
+                "  subsection Static\n    set Load steps = 120\n"
                 "    set Path following = crack opening\n  end\nend\n",
               stop_area);
 

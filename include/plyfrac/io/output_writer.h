@@ -9,6 +9,7 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
+#include <exception>
 #include <fstream>
 #include <memory>
 #include <utility>
@@ -18,6 +19,17 @@ namespace plyfrac
 {
   namespace io
   {
+    /// Thrown by OutputWriter::report() after the report of the step limit
+    /// (OutputParameters::step_limit): the run ends there, on purpose.
+    struct StepLimitReached : std::exception
+    {
+      const char *
+      what() const noexcept override
+      {
+        return "the step limit was reached";
+      }
+    };
+
     /**
      * Writes what a driver reports: .vtu/.pvtu/.pvd fields for ParaView
      * (the tables of output_fields.h: displacement, velocity, global and
@@ -115,6 +127,7 @@ namespace plyfrac
       dealii::ConditionalOStream                  out;
       bool                                        fields_due     = false;
       bool                                        statistics_due = false;
+      bool                                        limit_due      = false;
       std::vector<std::pair<double, std::string>> pvd_records;
       InterfaceOutput<dim>                        interface_output;
       std::unique_ptr<std::ofstream>              statistics;

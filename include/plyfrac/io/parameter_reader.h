@@ -25,6 +25,9 @@ namespace plyfrac
       bool print_timing = true;
       /// Write VTU/PVD files at all.
       bool write_fields = true;
+      /// Stop after this many steps (load steps or time steps), with a full
+      /// report there (0: no limit; the command line's --steps N).
+      unsigned int step_limit = 0;
     };
 
     /// A complete run: dimension, model and output, as read from a file.
