@@ -15,9 +15,11 @@
 # doc/cases/plate_impact.md, "DE faces next to softening cells".
 #
 # Usage, from the repository root after the build:
-#   doc/cases/de_face_check.sh [plyfrac binary] [output folder]
+#   [INTACT=1] doc/cases/de_face_check.sh [plyfrac binary] [output folder]
 # Defaults: build/plyfrac, output/de_face_check. About 10 min on one
-# core.
+# core; INTACT=1 adds the static and the explicit DE bend with the
+# interfaces intact (Interlaminar/Law = intact; 8 min more) and prints
+# their peaks.
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
 out=$(realpath -m "${2:-output/de_face_check}")
@@ -45,7 +47,16 @@ variant bend_120_explicit explicit_fe -e 's/set Region = all/set Region = none/'
 variant bend_120_explicit explicit_de_penalty48 \
   -e 's/^\( *\)set Region = all/\1set Region = all\n\1set Penalty factor = 48/'
 
-for name in static_de static_fe explicit_de explicit_fe explicit_de_penalty48; do
+# INTACT=1: the same static and explicit DE runs with the interfaces held
+# intact (Interlaminar/Law = intact): the interfaces are not the cause.
+runs="static_de static_fe explicit_de explicit_fe explicit_de_penalty48"
+if [ -n "${INTACT:-}" ]; then
+  variant bend_120 static_intact "${static_to_08[@]}" -e 's/set Law = bilinear/set Law = intact/'
+  variant bend_120_explicit explicit_intact -e 's/set Law = bilinear/set Law = intact/'
+  runs="$runs static_intact explicit_intact"
+fi
+
+for name in $runs; do
   echo "== $name"
   (cd "$out" && "$plyfrac" "$name.prm" > "$name.log" 2>&1) || true
   awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; n = split("0.50 0.55 0.60", at, " "); next }
@@ -58,6 +69,9 @@ for name in static_de static_fe explicit_de explicit_fe explicit_de_penalty48; d
                  done[k] = 1 }
              d0 = d; D0 = D; P0 = P; seen = 1 }' "$out/$name/statistics.csv"
   grep -E "the run failed|Quasi-static:|Energy dissipated" "$out/$name.log" | sed 's/^/  /' || true
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+           { P = -$c["load_y_N"]; if (P > peak) { peak = P; at = $c["load_point_displacement_mm"] } }
+           END { printf "  largest load in statistics.csv %.1f N at %.3f mm\n", peak, at }' "$out/$name/statistics.csv"
 done
 
 # The plate: Q1, default penalty 2 p (p + 1) = 4.
