@@ -5,6 +5,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -264,6 +265,25 @@ namespace plyfrac
 
 
 
+      /// Whether @p text has a line that sets an entry or includes a file.
+      bool
+      sets_an_entry(const std::string &text)
+      {
+        std::istringstream lines(text);
+        std::string        line;
+        while (std::getline(lines, line))
+          {
+            const std::size_t first = line.find_first_not_of(" \t");
+            if (first != std::string::npos &&
+                (line.compare(first, 4, "set ") == 0 ||
+                 line.compare(first, 8, "include ") == 0))
+              return true;
+          }
+        return false;
+      }
+
+
+
       RunParameters
       parse_text(const std::string &text,
                  const std::string &name,
@@ -318,8 +338,15 @@ namespace plyfrac
         try
           {
             prm.enter_subsection("Output");
-            run.output.directory      = prm.get("Directory");
-            run.output.base_name      = prm.get("Base name");
+            run.output.directory = prm.get("Directory");
+            run.output.base_name = prm.get("Base name");
+            if (run.output.base_name.empty() ||
+                run.output.base_name.find('/') != std::string::npos)
+              throw InputError("Output",
+                               "Base name",
+                               "needs a file name without '/' (the files "
+                               "are <Base name>.pvd, ...), not '" +
+                                 run.output.base_name + "'");
             run.output.write_fields   = prm.get_bool("Write fields");
             run.output.field_interval = prm.get_integer("Field interval");
             run.output.statistics_interval =
@@ -369,12 +396,19 @@ namespace plyfrac
     RunParameters
     read_parameters(const std::string &filename)
     {
+      if (std::filesystem::is_directory(filename))
+        throw InputFileError("'" + filename +
+                             "' is a directory, not a parameter file");
       std::ifstream in(filename);
       if (!in)
         throw InputFileError("cannot open the parameter file '" + filename +
                              "'");
       std::stringstream buffer;
       buffer << in.rdbuf();
+      if (!sets_an_entry(buffer.str()))
+        throw InputFileError("the parameter file '" + filename +
+                             "' sets no entry (it is empty or only comments); "
+                             "plyfrac --print-parameters writes a template");
       const std::size_t slash = filename.rfind('/');
       const std::string directory =
         slash == std::string::npos ? "." : filename.substr(0, slash);

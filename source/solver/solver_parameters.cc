@@ -154,7 +154,7 @@ namespace plyfrac
                         "0.9",
                         Patterns::Double(0., 2.),
                         "Fraction of the estimated stable time step used "
-                        "(dimensionless).");
+                        "(dimensionless, > 0).");
       prm.declare_entry("Power iterations",
                         "60",
                         Patterns::Integer(5),
@@ -319,8 +319,13 @@ namespace plyfrac
       refinement_levels    = prm.get_integer("Levels");
       prm.leave_subsection();
       prm.enter_subsection("Explicit");
-      time_step                = prm.get_double("Time step");
-      safety_factor            = prm.get_double("Safety factor");
+      time_step     = prm.get_double("Time step");
+      safety_factor = prm.get_double("Safety factor");
+      if (!(safety_factor > 0.))
+        throw InputError("Solver/Explicit",
+                         "Safety factor",
+                         "must be > 0 (the fraction of the estimated stable "
+                         "time step taken; 0.9 is the default)");
       power_iterations         = prm.get_integer("Power iterations");
       rayleigh_alpha           = prm.get_double("Rayleigh alpha");
       rayleigh_beta            = prm.get_double("Rayleigh beta");

@@ -5,7 +5,9 @@
 #include <plyfrac/io/application.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "../tests.h"
 
@@ -245,6 +247,51 @@ main(int argc, char **argv)
                  explicit_de + "  set Penalty factor = 16\nend\n",
                  de_warning,
                  false);
+  // Issue 22: an empty Base name, a zero safety factor.
+  expect_error("an empty Base name",
+               good + "subsection Output\n  set Base name =\nend\n",
+               "Base name");
+  expect_error("Safety factor = 0",
+               good + "subsection Solver\n  set Type = explicit\n"
+                      "  subsection Explicit\n    set Safety factor = 0\n"
+                      "  end\nend\n",
+               "Safety factor");
+  // Issue 22: a directory or a file without entries given as the
+  // parameter file, and a step count of 0, are refused (they used to run
+  // the default case).
+  std::filesystem::remove_all("bad_input_output");
+  std::filesystem::create_directory("bad_input_folder");
+  std::ofstream("bad_input_comments.prm") << "# only a comment\n\n";
+  for (const auto &[file, must_contain] :
+       {std::pair<std::string, std::string>{"bad_input_folder",
+                                            "is a directory"},
+        {"bad_input_comments.prm", "sets no entry"}})
+    {
+      std::string message;
+      try
+        {
+          io::read_parameters(file);
+        }
+      catch (const io::InputFileError &e)
+        {
+          message = e.what();
+        }
+      std::cout << file << ":\n  " << message << std::endl;
+      check("  refused, the message says '" + must_contain + "'",
+            message.find(must_contain) != std::string::npos);
+    }
+  {
+    std::string plyfrac = "plyfrac", steps = "--steps", zero = "0",
+                file  = "bad_input_comments.prm";
+    char *arguments[] = {plyfrac.data(),
+                         steps.data(),
+                         zero.data(),
+                         file.data()};
+    check("--steps 0 is refused (exit code 1)",
+          io::run_application(4, arguments, MPI_COMM_WORLD) == 1);
+  }
+  std::filesystem::remove_all("bad_input_folder");
+  std::filesystem::remove("bad_input_comments.prm");
   std::filesystem::remove_all("bad_input_output");
   return failures();
 }
