@@ -5,6 +5,8 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -284,11 +286,70 @@ namespace plyfrac
 
 
 
+      /**
+       * No entry may give a value that is not a number to compute with:
+       * ParameterHandler's Double pattern takes "nan" and "inf". Scans the
+       * `set` lines (comments stripped) for the words nan, inf and
+       * infinity, and throws InputFileError naming the file, the line and
+       * the entry.
+       */
+      void
+      refuse_non_finite_values(const std::string &text, const std::string &name)
+      {
+        std::istringstream       lines(text);
+        std::string              line;
+        std::vector<std::string> path;
+        unsigned int             number = 0;
+        const std::regex         word("[A-Za-z]+");
+        while (std::getline(lines, line))
+          {
+            ++number;
+            line = Utilities::trim(line.substr(0, line.find('#')));
+            if (line.rfind("subsection ", 0) == 0)
+              path.push_back(Utilities::trim(line.substr(11)));
+            else if (line == "end" && !path.empty())
+              path.pop_back();
+            else if (line.rfind("set ", 0) == 0 &&
+                     line.find('=') != std::string::npos)
+              {
+                const std::string entry =
+                  Utilities::trim(line.substr(4, line.find('=') - 4));
+                const std::string value = line.substr(line.find('=') + 1);
+                for (std::sregex_iterator w(value.begin(), value.end(), word),
+                     end;
+                     w != end;
+                     ++w)
+                  {
+                    std::string lower = w->str();
+                    std::transform(lower.begin(),
+                                   lower.end(),
+                                   lower.begin(),
+                                   [](const unsigned char c) {
+                                     return std::tolower(c);
+                                   });
+                    if (lower == "nan" || lower == "inf" || lower == "infinity")
+                      {
+                        std::string full;
+                        for (const auto &p : path)
+                          full += p + "/";
+                        throw InputFileError(
+                          name + ", line " + std::to_string(number) +
+                          ", entry '" + full + entry + "': '" + w->str() +
+                          "' is not a finite number");
+                      }
+                  }
+              }
+          }
+      }
+
+
+
       RunParameters
       parse_text(const std::string &text,
                  const std::string &name,
                  const std::string &input_directory)
       {
+        refuse_non_finite_values(text, name);
         RunParameters run;
         run.input_file = name;
         run.input_text = text;

@@ -5,6 +5,8 @@
 #include <deal.II/hp/fe_values.h>
 #include <deal.II/lac/vector.h>
 
+#include <algorithm>
+
 namespace plyfrac
 {
   namespace solver
@@ -107,8 +109,20 @@ namespace plyfrac
                   best_vertex = v;
                 }
             }
-      const double       global_best = Utilities::MPI::min(best, comm);
-      const unsigned int my_rank     = Utilities::MPI::this_mpi_process(comm);
+      const double global_best = Utilities::MPI::min(best, comm);
+      // Outside the body: farther from every vertex than a cell is wide.
+      double widest = 0.;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          widest = std::max(widest, cell->diameter());
+      widest = Utilities::MPI::max(widest, comm);
+      if (global_best > widest)
+        throw InputError(point.section,
+                         "Position",
+                         "lies " + std::to_string(global_best) +
+                           " mm from the nearest mesh vertex, outside the "
+                           "body");
+      const unsigned int my_rank   = Utilities::MPI::this_mpi_process(comm);
       const unsigned int candidate = (best <= global_best * (1. + 1e-12) + 1e-14
                                         ? my_rank
                                         : numbers::invalid_unsigned_int);

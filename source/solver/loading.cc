@@ -48,6 +48,27 @@ namespace plyfrac
 
 
 
+      /// A force: as parse_vector(), and in 2-D a third component only as 0
+      /// (the defaults are written for 3-D).
+      template <int dim>
+      Tensor<1, dim>
+      parse_force(ParameterHandler  &prm,
+                  const std::string &section,
+                  const std::string &entry)
+      {
+        const Tensor<1, dim> force = parse_vector<dim>(prm, section, entry);
+        const auto parts = Utilities::split_string_list(prm.get(entry));
+        if (dim == 2 && parts.size() == 3 &&
+            Utilities::string_to_double(parts[2]) != 0.)
+          throw InputError(section,
+                           entry,
+                           "has a z component (" + parts[2] +
+                             ") in a 2-D model: give two components");
+        return force;
+      }
+
+
+
       TimeFunction
       parse_history(ParameterHandler  &prm,
                     const std::string &section,
@@ -295,7 +316,7 @@ namespace plyfrac
           prm.enter_subsection(section_name("Point load", k));
           load.position =
             Point<dim>(parse_vector<dim>(prm, load.section, "Position"));
-          load.force   = parse_vector<dim>(prm, load.section, "Force");
+          load.force   = parse_force<dim>(prm, load.section, "Force");
           load.history = parse_history(prm, load.section, "History");
           prm.leave_subsection();
           if (load.force.norm() > 0.)
@@ -311,7 +332,7 @@ namespace plyfrac
           load.center =
             Point<dim>(parse_vector<dim>(prm, load.section, "Patch center"));
           load.size    = parse_vector<dim>(prm, load.section, "Patch size");
-          load.force   = parse_vector<dim>(prm, load.section, "Total force");
+          load.force   = parse_force<dim>(prm, load.section, "Total force");
           load.history = parse_history(prm, load.section, "History");
           prm.leave_subsection();
           if (load.boundary >= 0 && load.force.norm() > 0.)
@@ -337,7 +358,7 @@ namespace plyfrac
           BodyForce<dim> load;
           load.section = "Loads/" + section_name("Body force", k);
           prm.enter_subsection(section_name("Body force", k));
-          load.density = parse_vector<dim>(prm, load.section, "Force density");
+          load.density = parse_force<dim>(prm, load.section, "Force density");
           load.history = parse_history(prm, load.section, "History");
           prm.leave_subsection();
           if (load.density.norm() > 0.)

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 
 namespace plyfrac
@@ -114,6 +115,7 @@ namespace plyfrac
           [this](const typename Triangulation<dim>::active_cell_iterator &c) {
             return parameters.discrete.contains(c->center(), c->material_id());
           };
+      check_boundary_ids();
       setup_dofs();
 
       bulk->setup_models();
@@ -264,6 +266,38 @@ namespace plyfrac
       for (const auto i : space->locally_owned_dofs)
         if (hanging_constraints.is_constrained(i))
           mass(i) = 1.;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::check_boundary_ids() const
+    {
+      std::set<types::boundary_id> present;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary())
+              present.insert(face->boundary_id());
+      present = Utilities::MPI::compute_set_union(present, comm);
+      std::string ids;
+      for (const auto id : present)
+        ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+      const auto require = [&](const int id, const std::string &entry) {
+        if (present.count(static_cast<types::boundary_id>(id)) == 0)
+          throw InputError("Boundary conditions",
+                           entry,
+                           "no face has boundary id " + std::to_string(id) +
+                             " (the mesh's boundary ids: " + ids + ")");
+      };
+      const auto &loading = parameters.loading;
+      for (const auto id : loading.clamped)
+        require(id, "Clamped");
+      for (const auto &s : loading.symmetry)
+        require(s.first, "Symmetry");
+      for (const auto &p : loading.prescribed)
+        require(p.boundary, "Prescribed displacement");
     }
 
 

@@ -247,6 +247,36 @@ main(int argc, char **argv)
                  explicit_de + "  set Penalty factor = 16\nend\n",
                  de_warning,
                  false);
+  // Issue 22: values that are not finite numbers, a force with a z
+  // component in 2-D, a point load outside the body, boundary ids that no
+  // face has.
+  expect_error("a prescribed displacement of nan",
+               replace(good,
+                       "set Clamped = 0",
+                       "set Clamped = 0\n"
+                       "  set Prescribed displacement = 1:y:nan:t"),
+               "Prescribed displacement");
+  expect_error("a probe at nan, nan",
+               good + "subsection Output\n  set Probe points = nan, nan\nend\n",
+               "Probe points");
+  expect_error("a force with three components in 2-D",
+               good + "subsection Loads\n  subsection Point load\n"
+                      "    set Position = 20, 1.5\n"
+                      "    set Force = 0, -1, 5\n  end\nend\n",
+               "Point load/Force");
+  expect_error("a point load 980 mm outside the body",
+               good + "subsection Loads\n  subsection Point load\n"
+                      "    set Position = 1000, 1.5\n"
+                      "    set Force = 0, -1\n  end\nend\n",
+               "Point load/Position");
+  expect_error("a symmetry plane on a boundary id no face has",
+               replace(good,
+                       "set Clamped = 0",
+                       "set Clamped = 0\n  set Symmetry = 77:x"),
+               "Symmetry");
+  expect_error("no supports: Clamped on a boundary id no face has",
+               replace(good, "set Clamped = 0", "set Clamped = 42"),
+               "Clamped");
   // Issue 22: an empty Base name, a zero safety factor.
   expect_error("an empty Base name",
                good + "subsection Output\n  set Base name =\nend\n",

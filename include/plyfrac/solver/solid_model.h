@@ -572,6 +572,10 @@ namespace plyfrac
       setup_dofs();
       void
       setup_mass();
+      /// Every boundary id of Clamped, Symmetry and Prescribed displacement
+      /// is on some face, else an InputError naming the entry.
+      void
+      check_boundary_ids() const;
       void
       setup_dirichlet_dofs();
       void
