@@ -284,20 +284,34 @@ namespace plyfrac
       std::string ids;
       for (const auto id : present)
         ids += (ids.empty() ? "" : ", ") + std::to_string(id);
-      const auto require = [&](const int id, const std::string &entry) {
+      const auto require = [&](const int          id,
+                               const std::string &section,
+                               const std::string &entry) {
         if (present.count(static_cast<types::boundary_id>(id)) == 0)
-          throw InputError("Boundary conditions",
+          throw InputError(section,
                            entry,
                            "no face has boundary id " + std::to_string(id) +
                              " (the mesh's boundary ids: " + ids + ")");
       };
-      const auto &loading = parameters.loading;
+      const std::string bc      = "Boundary conditions";
+      const auto       &loading = parameters.loading;
       for (const auto id : loading.clamped)
-        require(id, "Clamped");
+        require(id, bc, "Clamped");
       for (const auto &s : loading.symmetry)
-        require(s.first, "Symmetry");
+        require(s.first, bc, "Symmetry");
       for (const auto &p : loading.prescribed)
-        require(p.boundary, "Prescribed displacement");
+        require(p.boundary, bc, "Prescribed displacement");
+      const auto &contact = parameters.contact;
+      for (const auto id : contact.surfaces)
+        require(id, "Contact", "Surfaces");
+      for (const auto &pair : contact.tied)
+        {
+          require(pair.first, "Contact", "Tied surfaces");
+          require(pair.second, "Contact", "Tied surfaces");
+        }
+      if (contact.impactor_radius > 0.)
+        for (const auto id : contact.impactor_surfaces)
+          require(id, "Contact/Impactor", "Surfaces");
     }
 
 

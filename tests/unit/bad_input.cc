@@ -277,6 +277,11 @@ main(int argc, char **argv)
   expect_error("no supports: Clamped on a boundary id no face has",
                replace(good, "set Clamped = 0", "set Clamped = 42"),
                "Clamped");
+  expect_error("contact surfaces on a boundary id no face has",
+               good + "subsection Solver\n  set Type = explicit\n"
+                      "  set End time = 1e-7\nend\n"
+                      "subsection Contact\n  set Surfaces = 2, 55\nend\n",
+               "Contact/Surfaces");
   // Issue 22: an empty Base name, a zero safety factor.
   expect_error("an empty Base name",
                good + "subsection Output\n  set Base name =\nend\n",

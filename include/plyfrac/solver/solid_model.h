@@ -572,8 +572,8 @@ namespace plyfrac
       setup_dofs();
       void
       setup_mass();
-      /// Every boundary id of Clamped, Symmetry and Prescribed displacement
-      /// is on some face, else an InputError naming the entry.
+      /// Every boundary id of the boundary conditions and of the contact,
+      /// tied and impactor surfaces is on a face, else an InputError.
       void
       check_boundary_ids() const;
       void
