@@ -34,11 +34,13 @@ namespace plyfrac
     {
       model.initialize_vector(load_point_vector);
       model.initialize_vector(opening);
-      model.initialize_vector(last_accepted);
-      model.initialize_vector(last_increment);
       have_last_accepted = false;
       if (!load_point)
         return;
+      // The last accepted state, for the first zone increment (load point
+      // control only).
+      model.initialize_vector(last_accepted);
+      model.initialize_vector(last_increment);
       VectorType f_start;
       model.initialize_vector(f_start);
       model.external_force(prm.end_time, load_point_vector);
