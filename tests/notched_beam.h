@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shipped_prm.h"
 #include "tests.h"
 
 namespace plyfrac_tests
@@ -108,19 +109,6 @@ namespace plyfrac_tests
       return (3. * ae * ae * ae + 2. * L * L * L) /
                (8. * plane_strain_modulus() * b * h * h * h) +
              3. * L / (10. * G13 * b * h);
-    }
-
-    /// The text of the shipped prm/@p name (the tests run the examples
-    /// users start from).
-    inline std::string
-    shipped_prm(const std::string &name)
-    {
-      std::ifstream file(std::string(PLYFRAC_SOURCE_DIR) + "/prm/" + name);
-      if (!file)
-        throw std::runtime_error("cannot read prm/" + name);
-      std::stringstream text;
-      text << file.rdbuf();
-      return text.str();
     }
 
     /// Thrown by the recorder once enough of the interface has failed.

@@ -56,17 +56,20 @@ namespace plyfrac
                         "Largest distance (mm) between a tied Gauss point and "
                         "the partner surface at t = 0; a point farther away "
                         "is an input error.");
-      prm.declare_entry("Penalty factor",
-                        "3",
-                        Patterns::Double(0.),
-                        "Normal contact penalty (MPa/mm) = this factor "
-                        "(dimensionless) x the largest Young's modulus of the "
-                        "materials / the narrowest width across a contact face "
-                        "of the cells (the impactor: of the face's cell). The "
-                        "stable "
-                        "time step accounts for it (factor 3: about 0.7 of the "
-                        "step without contact). Much stiffer penalties make "
-                        "contacts chatter.");
+      prm.declare_entry(
+        "Penalty factor",
+        "0.1",
+        Patterns::Double(0.),
+        "Normal contact penalty (MPa/mm) = this factor (dimensionless) x the "
+        "largest Young's modulus of the materials / the narrowest width "
+        "across a contact face of the cells (the impactor: of the face's "
+        "cell). The default 0.1 keeps a contact point's frequency at about "
+        "0.2 of the mesh's highest one, so that it is resolved by the "
+        "stable time step and does not lower it; sliding with friction "
+        "then stays in contact (user guide, \"Contact between bodies\"). "
+        "Stiffer penalties (3 and more) follow wave fronts across a contact "
+        "more closely but chatter under friction and shorten the stable "
+        "step (factor 3: to about 0.7).");
       prm.declare_entry("Tangential penalty ratio",
                         "1",
                         Patterns::Double(0.),
@@ -80,18 +83,18 @@ namespace plyfrac
                         "times its contact pressure.");
       prm.declare_entry(
         "Normal damping ratio",
-        "0",
+        "0.2",
         Patterns::Double(0., 1.),
         "Viscous damping of the contact pressure, as a fraction of the "
         "critical damping c = 2 sqrt(eps_n rho h / 2) of a contact point's "
         "penalty spring eps_n (MPa/mm) against the surface layer of its cell "
         "(width h in mm, the largest density rho of the materials in "
         "t/mm^3): the pressure is eps_n (-g) - c dg/dt, never negative "
-        "(dimensionless; 0 = undamped). Undamped, a body resting on "
-        "another under a steady load bounces on the penalty springs "
-        "(chatter); 0.5 removes most of it (user guide, \"Contact "
-        "between bodies\"). It dissipates energy at every impact and lowers "
-        "the rebound.");
+        "(dimensionless; 0 = undamped). Without it a body resting or "
+        "sliding on another under a steady load bounces on the penalty "
+        "springs (chatter), and an impactor's force drops to zero between "
+        "bounces. It dissipates energy at every impact and lowers the "
+        "rebound (the contact_energy_mJ column includes its work).");
       prm.declare_entry("Search buffer",
                         "0",
                         Patterns::Double(0.),

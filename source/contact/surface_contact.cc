@@ -537,10 +537,12 @@ namespace plyfrac
                     continue;
                   touched = true;
                   ++in_contact;
-                  const double p =
-                    pressure(face,
-                             std::make_tuple(own.id, partner->id, q),
-                             best.gap);
+                  // The gap's key is the point alone (its own face twice):
+                  // a point sliding onto the next partner face keeps its
+                  // gap rate.
+                  const double   p        = pressure(face,
+                                            std::make_tuple(own.id, own.id, q),
+                                            best.gap);
                   Tensor<1, dim> traction = p * best.normal;
                   stored += 0.25 * best.gap * best.gap * eps * w[q];
                   if (mu > 0. && eps_t > 0.)

@@ -21,26 +21,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "../tests.h"
+#include "../statistics_file.h"
 
 using namespace plyfrac_tests;
 
-namespace
-{
-  /// The fields of one CSV line (empty ones included).
-  std::vector<std::string>
-  fields_of(const std::string &line)
-  {
-    std::vector<std::string> fields;
-    std::istringstream       in(line);
-    std::string              field;
-    while (std::getline(in, field, ','))
-      fields.push_back(field);
-    if (!line.empty() && line.back() == ',')
-      fields.emplace_back();
-    return fields;
-  }
-} // namespace
 
 int
 main(int argc, char **argv)
@@ -85,7 +69,7 @@ main(int argc, char **argv)
   std::string              line;
   std::vector<std::string> header;
   if (std::getline(csv, line))
-    header = fields_of(line);
+    header = csv_fields(line);
   const auto column = [&](const std::string &name) {
     unsigned int c = 0;
     while (c < header.size() && header[c] != name)
@@ -105,7 +89,7 @@ main(int argc, char **argv)
   std::vector<Row> steps;
   while (std::getline(csv, line))
     {
-      const auto fields = fields_of(line);
+      const auto fields = csv_fields(line);
       ++rows;
       if (fields.size() != header.size())
         ++other_width;

@@ -53,6 +53,10 @@ namespace
            "; 0\n    set History = if(t < 1e-5, 0, (t - 1e-5) / 3e-5)\n"
            "  end\nend\n"
            "subsection Contact\n  set Surfaces = 31, 41\n"
+           // The stiff undamped penalty: the onset against the rigid
+           // Coulomb law (the default, 30 times softer stick spring lets
+           // the block creep: onset at 1.08 mu N).
+           "  set Penalty factor = 3\n  set Normal damping ratio = 0\n"
            "  set Friction coefficient = " +
            dealii::Utilities::to_string(friction) +
            "\nend\n"

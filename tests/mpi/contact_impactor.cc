@@ -76,7 +76,13 @@ main(int argc, char **argv)
     "    set G23 = 100000\n    set nu12 = 0\n    set nu13 = 0\n"
     "    set nu23 = 0\n    set Density = 7.85e-9\n  end\nend\n"
     "subsection Finite elements\n  set Degree = 1\nend\n"
-    "subsection Contact\n  subsection Impactor\n    set Radius = 2\n"
+    "subsection Contact\n"
+    // The stiff undamped penalty: the whole impact within the run and a
+    // nearly elastic rebound (at the defaults the contact outlasts the
+    // 6 us; the impactor on a plate at the defaults:
+    // application/plate_impactor).
+    "  set Penalty factor = 3\n  set Normal damping ratio = 0\n"
+    "  subsection Impactor\n    set Radius = 2\n"
     "    set Mass = 1e-7\n    set Center = 2, 2, 4.01\n"
     "    set Velocity = 0, 0, -50000\n    set Surfaces = 5\n  end\nend\n"
     "subsection Solver\n  set Type = explicit\n  set End time = 6e-6\nend\n";

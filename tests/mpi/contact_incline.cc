@@ -3,28 +3,31 @@
 // 2-D plane stress, under gravity g = 9810 mm/s^2 inclined by theta = 30
 // degrees (the incline: the body force rho g (sin theta, -cos theta) on
 // horizontal meshes), applied at t = 0 (History constant), explicit, no
-// Rayleigh or bulk damping, Contact/Normal damping ratio = 0.5 and every
-// other Contact entry at its default.
+// Rayleigh or bulk damping, every Contact entry at its default but the
+// friction coefficient, as a user would write it; read back from the
+// statistics.csv the run writes.
 //
-// Frictionless, the block slides with a = g sin theta = 4905 mm/s^2.
-// Checked:
+// Frictionless, the block slides with a = g sin theta = 4905 mm/s^2; with
+// mu = 0.3 with a = g (sin theta - mu cos theta) = 2356.3 mm/s^2.
+// Checked for both:
 //  - the acceleration, from a least-squares fit x(t) = c0 + c1 t + c2 t^2
 //    of the block centre's displacement along the incline over the second
 //    half of the run (a = 2 c2), within 0.5 %;
 //  - it stays in contact once the start-up transient of the suddenly
-//    applied gravity has been damped: every report after the first 10 %
-//    of the run has contact points (undamped, the block bounces on the
-//    penalty springs: 1017 of 9080 reports without contact);
+//    applied gravity has been damped: every row after the first 10 % of
+//    the run has contact points (with the former defaults, Penalty factor
+//    3 and no contact damping, the block hopped: with mu = 0.3, no contact
+//    point in 3673 of 9080 rows, a = 3486 mm/s^2);
 //  - the energy balance (kinetic + internal + contact = work of gravity)
-//    closes within 1 % of the work of gravity.
-// With the argument "friction": mu = 0.3, against a = g (sin theta - mu
-// cos theta) = 2356.3 mm/s^2 (not in the ctest run; it fails: see
-// doc/user_guide.md, "Contact between bodies"); "friction-beta": the same
-// with Rayleigh beta = 3e-8 s.
+//    closes within 1 % of the work of gravity;
+//  - every row of statistics.csv has the header's number of fields.
+// With the argument "stiff": the same with Penalty factor = 3 and Normal
+// damping ratio = 0 (not in the ctest run; the block hops).
 // On 1 and 2 ranks.
 #include <cmath>
 
 #include "../contact_blocks.h"
+#include "../statistics_file.h"
 
 using namespace plyfrac_tests;
 
@@ -33,7 +36,7 @@ namespace
   const double g = 9810., theta = M_PI / 6., rho = 7.85e-9;
 
   std::string
-  incline_text(const double friction, const double rayleigh_beta)
+  incline_text(const double friction, const bool stiff)
   {
     const double fx = rho * g * std::sin(theta),
                  fy = -rho * g * std::cos(theta);
@@ -51,30 +54,29 @@ namespace
            dealii::Utilities::to_string(fx, 12) + ", " +
            dealii::Utilities::to_string(fy, 12) +
            "\n  end\nend\n"
-           "subsection Contact\n  set Surfaces = 31, 41\n"
-           "  set Normal damping ratio = 0.5\n"
+           "subsection Contact\n  set Surfaces = 31, 41\n" +
+           (stiff ? "  set Penalty factor = 3\n  set Normal damping ratio = 0\n"
+                  : "") +
            "  set Friction coefficient = " +
            dealii::Utilities::to_string(friction) +
            "\nend\n"
            "subsection Solver\n  set Type = explicit\n  set End time = 2e-4\n"
-           "  subsection Explicit\n    set Rayleigh beta = " +
-           dealii::Utilities::to_string(rayleigh_beta) +
-           "\n  end\n"
            "end\n"
            "subsection Output\n  set Probe points = 2, 1.5\nend\n";
   }
 
-  /// Least-squares x(t) = c0 + c1 t + c2 t^2 over the reports after @p t0:
+  /// Least-squares x(t) = c0 + c1 t + c2 t^2 over the rows after @p t0:
   /// 2 c2.
   double
-  fitted_acceleration(const std::vector<solver::StepReport<2>> &reports,
-                      const double                              t0)
+  fitted_acceleration(const std::vector<double> &time,
+                      const std::vector<double> &x_of_t,
+                      const double               t0)
   {
     double S[3][3] = {}, b[3] = {};
-    for (const auto &r : reports)
-      if (r.time >= t0)
+    for (unsigned int k = 0; k < time.size(); ++k)
+      if (time[k] >= t0)
         {
-          const double t = r.time, x = r.probes[0][0], phi[3] = {1., t, t * t};
+          const double t = time[k], x = x_of_t[k], phi[3] = {1., t, t * t};
           for (unsigned int i = 0; i < 3; ++i)
             {
               b[i] += phi[i] * x;
@@ -102,38 +104,42 @@ namespace
   }
 
   void
-  slide(const double mu, const double rayleigh_beta)
+  slide(const double mu, const bool stiff)
   {
-    solver::SolidModel<2> model(
-      model_from_text<2>(incline_text(mu, rayleigh_beta)), MPI_COMM_WORLD);
+    solver::SolidModel<2> model(model_from_text<2>(incline_text(mu, stiff)),
+                                MPI_COMM_WORLD);
     model.setup();
-    Recorder<2> recorder(true);
-    solver::run_explicit(model, recorder);
-    const double T         = recorder.reports.back().time;
+    const StatisticsTable table = run_with_statistics(model);
+    if (!root())
+      return;
+    const auto   time      = table.column("time_s");
+    const auto   x         = table.column("probe0_ux_mm");
+    const auto   points    = table.column("contact_points");
+    const double T         = time.back();
     unsigned int separated = 0;
-    for (const auto &r : recorder.reports)
-      if (r.time > 0.1 * T && r.contact_points == 0)
+    for (unsigned int k = 0; k < time.size(); ++k)
+      if (time[k] > 0.1 * T && points[k] == 0.)
         ++separated;
     const double reference = g * (std::sin(theta) - mu * std::cos(theta));
-    if (root())
-      std::cout << "# mu = " << mu << ": " << recorder.reports.size()
-                << " steps to " << T << " s" << std::endl;
+    std::cout << "# mu = " << mu << (stiff ? ", stiff undamped penalty" : "")
+              << ": " << time.size() << " rows to " << T << " s" << std::endl;
     check_relative("  acceleration along the incline (mm/s^2; g (sin theta "
                    "- mu cos theta))",
-                   fitted_acceleration(recorder.reports, 0.5 * T),
+                   fitted_acceleration(time, x, 0.5 * T),
                    reference,
                    0.005,
                    4);
     check("  the block stays in contact after the first 10 % of the run ("
-          "reports without contact points: " +
+          "rows without contact points: " +
             std::to_string(separated) + ")",
           separated == 0);
-    const auto &end = recorder.reports.back();
     check_range("  energy balance error / work of gravity",
-                end.energy_error() / end.external_work,
+                table.column("energy_error_mJ").back() /
+                  table.column("external_work_mJ").back(),
                 0.,
                 0.01,
                 2);
+    check_statistics_rows(table);
   }
 } // namespace
 
@@ -144,12 +150,8 @@ main(int argc, char **argv)
   write_blocks_mesh("incline.msh",
                     {{0., 0., 6., 1., 24, 4, 1, 0, 0, 30, 31},
                      {1., 1., 2., 1., 8, 4, 2, 0, 0, 41, 42}});
-  const std::string argument = argc > 1 ? argv[1] : "";
-  if (argument == "friction")
-    slide(0.3, 0.);
-  else if (argument == "friction-beta")
-    slide(0.3, 3e-8);
-  else
-    slide(0., 0.);
+  const bool stiff = argc > 1 && std::string(argv[1]) == "stiff";
+  slide(0., stiff);
+  slide(0.3, stiff);
   return failures();
 }

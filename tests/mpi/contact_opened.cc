@@ -61,7 +61,11 @@ main(int argc, char **argv)
     "    set Initial crack max = 101, 2\n  end\nend\n"
     "subsection Initial conditions\n"
     "  set Velocity = if(x < 100, 1000, -1000); 0\nend\n"
-    "subsection Contact\n  set Opened DE faces = true\nend\n"
+    "subsection Contact\n  set Opened DE faces = true\n"
+    // The stiff undamped penalty that follows a wave front across the
+    // contact within a step (the default, softer one lengthens the
+    // contact by its compliance: mpi/contact_bars).
+    "  set Penalty factor = 3\n  set Normal damping ratio = 0\nend\n"
     "subsection Solver\n  set Type = explicit\n  set End time = " +
     dealii::Utilities::to_string(1.25 * duration) +
     "\n  subsection Explicit\n    set Rayleigh beta = 1e-9\n  end\nend\n";

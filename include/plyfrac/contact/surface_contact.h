@@ -238,8 +238,8 @@ namespace plyfrac
       };
 
       /// Gap (mm; negative: penetration) of each sample point in contact
-      /// at the previous call, per (face, partner face or the impactor,
-      /// point): the normal damping's rate.
+      /// at the previous call, per (face, the face again or the impactor's
+      /// invalid id, point): the normal damping's rate.
       std::map<std::tuple<contact::FaceId, contact::FaceId, unsigned int>,
                double>
         previous_gaps;
