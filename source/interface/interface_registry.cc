@@ -147,6 +147,27 @@ namespace plyfrac
 
 
     template <int dim>
+    unsigned int
+    InterfaceRegistry<dim>::contact_changes() const
+    {
+      const auto closed = [](const InterfaceState &state) {
+        return state.status == InterfaceStatus::failed &&
+               (state.contact == ContactStatus::stick ||
+                state.contact == ContactStatus::slip);
+      };
+      unsigned int changes = 0;
+      for (const auto &[key, record] : records)
+        for (unsigned int q = 0; q < record.trial.size(); ++q)
+          if (q < record.committed.size() &&
+              record.committed[q].status == InterfaceStatus::failed &&
+              closed(record.trial[q]) != closed(record.committed[q]))
+            ++changes;
+      return Utilities::MPI::sum(changes, comm);
+    }
+
+
+
+    template <int dim>
     InterfaceStatistics
     InterfaceRegistry<dim>::statistics() const
     {

@@ -217,12 +217,16 @@ namespace plyfrac
         model.geometry.parse_parameters(prm, names, dim, input_directory);
         model.loading.parse_parameters(prm, loads);
         model.solver.parse_parameters(prm);
+        // Load-point control needs monotonic histories; crack-opening
+        // control needs each step to be first loading or not.
         if (model.solver.type == solver::SolverType::static_implicit &&
-            (model.solver.path_following || model.solver.load_point_control))
+            model.solver.load_point_control)
           model.loading.check_monotonic_histories(model.solver.end_time,
-                                                  model.solver.path_following
-                                                    ? "crack opening"
-                                                    : "load point");
+                                                  "load point");
+        if (model.solver.type == solver::SolverType::static_implicit &&
+            model.solver.path_following)
+          model.loading.first_loading_steps(model.solver.end_time,
+                                            model.solver.load_steps);
         model.contact.parse_parameters(prm);
         if (model.contact.active() &&
             model.solver.type != solver::SolverType::explicit_dynamics)

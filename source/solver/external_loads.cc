@@ -43,7 +43,7 @@ namespace plyfrac
     ExternalLoads<dim>::add_loads(const double t, VectorType &f) const
     {
       for (const Load &load : loads)
-        f.add(load.history.value(t), load.vector);
+        f.add(load.history.value_continued(t, history_turn), load.vector);
     }
 
 
@@ -65,7 +65,7 @@ namespace plyfrac
     {
       Tensor<1, dim> sum;
       for (const Load &load : loads)
-        sum += load.history.value(t) * load.total;
+        sum += load.history.value_continued(t, history_turn) * load.total;
       return sum;
     }
 

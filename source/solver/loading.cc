@@ -413,6 +413,77 @@ namespace plyfrac
 
 
     template <int dim>
+    double
+    LoadingParameters<dim>::load_level(const double t) const
+    {
+      double level = 0.;
+      for (const auto &load : point_loads)
+        level += std::abs(load.history.value(t));
+      for (const auto &load : patch_loads)
+        level += std::abs(load.history.value(t));
+      for (const auto &load : traction_loads)
+        level += std::abs(load.history.value(t));
+      for (const auto &load : body_forces)
+        level += std::abs(load.history.value(t));
+      for (const PrescribedDisplacement &p : prescribed)
+        level += std::abs(p.history.value(t));
+      return level;
+    }
+
+
+
+    template <int dim>
+    std::vector<bool>
+    LoadingParameters<dim>::first_loading_steps(
+      const double       end_time,
+      const unsigned int load_steps) const
+    {
+      // Sampled within each step: a turn shorter than a 64th of a step
+      // goes unseen.
+      const unsigned int  n = 64;
+      std::vector<double> level(load_steps * n + 1);
+      double              largest = 0.;
+      for (unsigned int i = 0; i < level.size(); ++i)
+        {
+          level[i] = load_level(end_time * i / (load_steps * n));
+          largest  = std::max(largest, level[i]);
+        }
+      const double      tolerance = 1e-9 * largest;
+      std::vector<bool> first(load_steps, true);
+      double            maximum = level[0];
+      for (unsigned int k = 0; k < load_steps; ++k)
+        {
+          bool rises = true, below = true;
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              const double a = level[k * n + j], b = level[k * n + j + 1];
+              rises = rises && b >= a - tolerance && a >= maximum - tolerance;
+              below = below && b <= maximum + tolerance;
+            }
+          if (!rises && !below)
+            {
+              std::ostringstream s;
+              s << "Path following = crack opening follows first loading and "
+                   "load-controls unloading and reloading up to the earlier "
+                   "maximum; load step "
+                << k + 1 << " (t = " << end_time * k / load_steps << " to "
+                << end_time * (k + 1) / load_steps
+                << " s) has both: the loads' histories turn, or pass their "
+                   "earlier maximum, inside it. Choose End time and Load "
+                   "steps so that every turn and every return to the "
+                   "earlier maximum falls on the end of a step";
+              throw InputError("Solver/Static", "Load steps", s.str());
+            }
+          first[k] = rises;
+          for (unsigned int j = 0; j <= n; ++j)
+            maximum = std::max(maximum, level[k * n + j]);
+        }
+      return first;
+    }
+
+
+
+    template <int dim>
     std::string
     LoadingParameters<dim>::section_name(const std::string &kind,
                                          const unsigned int k)

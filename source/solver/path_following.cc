@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 namespace plyfrac
 {
@@ -23,6 +24,17 @@ namespace plyfrac
         , nominal(parameters.end_time / parameters.load_steps)
         , opening_per_step(parameters.opening_increment)
     {
+      if (prm.path_following)
+        {
+          first_loading =
+            model.parameters.loading.first_loading_steps(prm.end_time,
+                                                         prm.load_steps);
+          segment_start.resize(prm.load_steps, 0.);
+          for (unsigned int k = 1; k < prm.load_steps; ++k)
+            segment_start[k] = first_loading[k - 1] && first_loading[k]
+                                 ? segment_start[k - 1]
+                                 : k * nominal;
+        }
       setup();
     }
 
@@ -100,7 +112,8 @@ namespace plyfrac
 
     template <int dim>
     bool
-    PathFollowing<dim>::plan_increment(const VectorType &u)
+    PathFollowing<dim>::plan_increment(const VectorType  &u,
+                                       const unsigned int step)
     {
       zone = false;
       if (load_point)
@@ -126,7 +139,8 @@ namespace plyfrac
           return true;
         }
       double softening_range = 0.;
-      if (prm.path_following &&
+      if (prm.path_following && step >= 1 && step <= first_loading.size() &&
+          first_loading[step - 1] &&
           model.process_zone_opening(opening, &softening_range) > 0.)
         {
           if (!(opening_per_step > 0.))
@@ -158,6 +172,12 @@ namespace plyfrac
       else if (t < 0.)
         throw RunError("path following at load step " + std::to_string(step) +
                        " unloaded past the initial state (t < 0)");
+      else if (!load_point && step >= 1 && step <= segment_start.size() &&
+               t < segment_start[step - 1] - 1e-9 * nominal)
+        throw RunError("path following at load step " + std::to_string(step) +
+                       " unloaded past the start of its first loading (t = " +
+                       std::to_string(t) + " s < " +
+                       std::to_string(segment_start[step - 1]) + " s)");
       return t;
     }
 
@@ -226,7 +246,31 @@ namespace plyfrac
         }
 
       const double d_opening = opening_per_step * increment_size / nominal;
-      t = bordered_increment(newton, step, t_done, d_opening, counters);
+      // At a turn of the history at the step's end the bordered Newton
+      // sees the loads continue straight past it; a state past the turn
+      // is not taken: the turn is reached load controlled instead (the
+      // crack is stable up to it, since it needed more load to open by d).
+      const bool turn_at_end =
+        step < first_loading.size() && !first_loading[step];
+      if (turn_at_end)
+        model.continue_histories_after(t_step);
+      try
+        {
+          t = bordered_increment(newton, step, t_done, d_opening, counters);
+        }
+      catch (...)
+        {
+          model.continue_histories_after(
+            std::numeric_limits<double>::infinity());
+          throw;
+        }
+      model.continue_histories_after(std::numeric_limits<double>::infinity());
+      if (turn_at_end && t > t_step + 1e-9 * nominal)
+        {
+          newton.u = newton.u_old;
+          model.reset_material_state();
+          return Outcome::to_step_end;
+        }
       if (t > t_step + 0.25 * nominal && overshoots < 3)
         {
           // Far past the end of the step: redo the increment with the

@@ -408,7 +408,8 @@ namespace plyfrac
     {
       std::vector<double> values;
       for (const auto &p : parameters.loading.prescribed)
-        values.push_back(p.amplitude * p.history.value(t));
+        values.push_back(p.amplitude *
+                         p.history.value_continued(t, history_turn));
       return values;
     }
 
@@ -1023,6 +1024,25 @@ namespace plyfrac
     interface::InterfaceStatistics
     SolidModel<dim>::interface_statistics() const {
       return registry.statistics();
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::continue_histories_after(const double t_turn)
+    {
+      history_turn = t_turn;
+      external_loads.continue_histories_after(t_turn);
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    SolidModel<dim>::interface_contact_changes() const
+    {
+      return registry.contact_changes();
     }
 
 

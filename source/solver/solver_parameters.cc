@@ -87,14 +87,20 @@ namespace plyfrac
         "and the load factor becomes an unknown of Newton (bordered "
         "system), so the run follows a snap-back (the load factor falls "
         "while the crack opens). Statistics and fields are still written "
-        "at the nominal load steps. 'load point': displacement control of "
+        "at the nominal load steps. It follows first loading only: load "
+        "steps in which the load level (the sum of |history| over the "
+        "loads) stays at or below its earlier maximum (unloading, closing "
+        "into contact, reloading) are load controlled, so a history may "
+        "open, close and reopen a crack if each turn falls on the end of a "
+        "load step. 'load point': displacement control of "
         "the loads: each load step advances the load point's displacement "
         "(the mean displacement of the loaded faces along the load, the "
         "work-conjugate of its total) by Load point displacement / Load "
         "steps, and the load factor t is solved for (bordered Newton), so "
         "a spread load follows the structure through its peak and the "
-        "load drops after it. The loads' histories should be linear in t "
-        "(e.g. 't'); Load steps still counts the reports.");
+        "load drops after it. The loads' histories must be monotonic in t "
+        "(linear, e.g. 't', is best); Load steps still counts the "
+        "reports.");
       prm.declare_entry("Load point displacement",
                         "0",
                         Patterns::Double(),
@@ -142,6 +148,16 @@ namespace plyfrac
                         "solve fails is undone and halved, at most this "
                         "many times in a row; increments grow back to the "
                         "nominal step after quick convergence.");
+      prm.declare_entry(
+        "Contact sub-steps",
+        "1024",
+        Patterns::Integer(1),
+        "An increment in which failed interlaminar points close into "
+        "contact or open again is redone in halves down to the nominal step "
+        "/ this number (dimensionless): the work of the loads and of the "
+        "internal forces over a step is the trapezoidal rule, which is "
+        "exact only where the stiffness does not change within the step. "
+        "1 = off.");
       prm.leave_subsection();
       prm.enter_subsection("Explicit");
       prm.declare_entry("Time step",
@@ -301,6 +317,7 @@ namespace plyfrac
       newton_tolerance        = prm.get_double("Newton tolerance");
       max_newton_iterations   = prm.get_integer("Max Newton iterations");
       max_cutbacks            = prm.get_integer("Max cut-backs");
+      contact_substeps        = prm.get_integer("Contact sub-steps");
       line_search_halvings    = prm.get_integer("Line search");
       path_following          = prm.get("Path following") == "crack opening";
       load_point_control      = prm.get("Path following") == "load point";

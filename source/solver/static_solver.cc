@@ -142,7 +142,7 @@ namespace plyfrac
                   "path following did not reach the end of load step " +
                   std::to_string(step) + " in " +
                   std::to_string(max_increments_per_step) + " increments");
-              const bool following = path.plan_increment(u);
+              const bool following = path.plan_increment(u, step);
               // The step's Dirichlet increment enters through the first
               // Newton iteration (solve_load_controlled()).
               lift = u;
@@ -166,6 +166,16 @@ namespace plyfrac
                         break;
                       if (outcome == PathFollowing<dim>::Outcome::redo)
                         continue;
+                      if (outcome == PathFollowing<dim>::Outcome::to_step_end)
+                        {
+                          t    = t_step;
+                          lift = u;
+                          model.apply_dirichlet_values(t, lift);
+                          lift -= u;
+                          model.hanging_constraints.distribute(lift);
+                          counters = NewtonCounters();
+                          newton.solve_load_controlled(step, t, lift, counters);
+                        }
                     }
                   else
                     newton.solve_load_controlled(step, t, lift, counters);
@@ -176,6 +186,20 @@ namespace plyfrac
                   if (debug_newton)
                     std::cerr << "cut-back: " << e.what() << std::endl;
                   increments.cut_back(e);
+                  continue;
+                }
+              // Failed faces closing into contact or opening within the
+              // increment: redo it in halves, so that the trapezoidal work
+              // of the step spans little of the kink.
+              if (!following && prm.contact_substeps > 1 &&
+                  model.interface_contact_changes() > 0 &&
+                  increments.refine(prm.contact_substeps))
+                {
+                  newton.undo_increment();
+                  if (debug_newton)
+                    std::cerr << "contact state changes: the increment is "
+                                 "redone in halves"
+                              << std::endl;
                   continue;
                 }
               model.commit_material_state();

@@ -125,6 +125,18 @@ namespace plyfrac
 
 
 
+    double
+    TimeFunction::value_continued(const double t, const double t_turn) const
+    {
+      if (!(t > t_turn))
+        return value(t);
+      const double dt    = 1e-7 * std::max(1., std::abs(t_turn));
+      const double slope = (value(t_turn) - value(t_turn - dt)) / dt;
+      return value(t_turn) + slope * (t - t_turn);
+    }
+
+
+
     bool
     TimeFunction::monotonic(const double t_end) const
     {

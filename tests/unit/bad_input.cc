@@ -202,10 +202,11 @@ main(int argc, char **argv)
                good + "subsection Initial conditions\n"
                       "  set Velocity = 1000\nend\n",
                "Velocity");
-  // Issue 24: path following with a history that reverses (open, close,
-  // reopen) is refused at setup, naming the entry.
+  // Issue 24: crack-opening path following with a history that turns
+  // inside a load step is refused at setup, naming Load steps (turns on
+  // step ends are run: application/dcb_reopen).
   expect_error("crack-opening path following, a prescribed displacement "
-               "that reverses",
+               "that turns inside a load step",
                replace(good,
                        "  set Clamped = 0\n",
                        "  set Clamped = 0\n"
@@ -213,7 +214,7 @@ main(int argc, char **argv)
                  "subsection Solver\n  set Type = static\n"
                  "  subsection Static\n"
                  "    set Path following = crack opening\n  end\nend\n",
-               "Prescribed displacement");
+               "Load steps");
   expect_error("load-point path following, a second patch load that "
                "reverses",
                good +

@@ -220,6 +220,16 @@ namespace plyfrac
       update_held_branches(const double tolerance, const bool log);
 
       /**
+       * Number of interface points on all ranks, failed in the committed
+       * state, that are in contact (closed: stick or slip) in the trial
+       * state but not in the committed one, or the other way round: the
+       * contact closures and openings of the increment being solved
+       * (points that fail in it are not counted). Collective.
+       */
+      unsigned int
+      contact_changes() const;
+
+      /**
        * Sums over the interface points of all ranks (see
        * InterfaceStatistics). Collective.
        */

@@ -10,6 +10,7 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
+#include <limits>
 #include <vector>
 
 namespace plyfrac
@@ -59,6 +60,14 @@ namespace plyfrac
       dealii::Tensor<1, dim>
       total(const double t) const;
 
+      /// Beyond @p t_turn (s) every history continues straight
+      /// (TimeFunction::value_continued()); infinity = never.
+      void
+      continue_histories_after(const double t_turn)
+      {
+        history_turn = t_turn;
+      }
+
       /// Number of loads that act.
       unsigned int
       n_loads() const
@@ -94,7 +103,8 @@ namespace plyfrac
       const discretization::FESpace<dim>      *space       = nullptr;
       const dealii::AffineConstraints<double> *constraints = nullptr;
       double                                   thickness   = 1.;
-      MPI_Comm                                 comm        = MPI_COMM_SELF;
+      double   history_turn = std::numeric_limits<double>::infinity();
+      MPI_Comm comm         = MPI_COMM_SELF;
     };
   } // namespace solver
 } // namespace plyfrac

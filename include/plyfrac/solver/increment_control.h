@@ -62,6 +62,25 @@ namespace plyfrac
       }
 
       /// The increment converged in @p newton_iterations.
+      /// Halve the increment to redo it finer (not a failure: no cut-back
+      /// counted) if it is larger than the nominal step / @p divisions;
+      /// returns whether it was halved.
+      bool
+      refine(const unsigned int divisions)
+      {
+        if (current <= nominal / divisions * (1. + 1e-12))
+          return false;
+        current *= 0.5;
+        ++refinements;
+        return true;
+      }
+
+      unsigned int
+      n_refinements() const
+      {
+        return refinements;
+      }
+
       void
       converged(const unsigned int newton_iterations)
       {
@@ -80,8 +99,9 @@ namespace plyfrac
       const double       nominal;
       const unsigned int max_cutbacks;
       double             current;
-      unsigned int       cuts  = 0;
-      unsigned int       total = 0;
+      unsigned int       cuts        = 0;
+      unsigned int       total       = 0;
+      unsigned int       refinements = 0;
     };
   } // namespace solver
 } // namespace plyfrac

@@ -142,6 +142,27 @@ namespace plyfrac
       check_monotonic_histories(const double       end_time,
                                 const std::string &mode) const;
 
+      /**
+       * The load level L(t) = sum of |h(t)| over the histories of every
+       * load and prescribed displacement (dimensionless): what crack-opening
+       * path following watches to tell first loading from unloading.
+       */
+      double
+      load_level(const double t) const;
+
+      /**
+       * For each load step k = 1 ... @p load_steps of [0, @p end_time]
+       * (entry k - 1): true if the step is first loading (the load level
+       * rises over it and stays at or above every level reached before),
+       * false if it stays at or below the earlier maximum (unloading,
+       * closing, reloading). Throws InputError naming Solver/Static/Load
+       * steps if a step is neither: the histories turn, or pass their
+       * earlier maximum, inside it.
+       */
+      std::vector<bool>
+      first_loading_steps(const double       end_time,
+                          const unsigned int load_steps) const;
+
       /// "Point load", "Point load 2", ...: the subsection of load @p k
       /// (from 0) of a kind.
       static std::string

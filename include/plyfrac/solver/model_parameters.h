@@ -46,6 +46,8 @@ namespace plyfrac
       unsigned int max_newton_iterations = 10;
       /// Halvings of a failed load increment before the run stops.
       unsigned int max_cutbacks = 8;
+      /// Solver/Static/Contact sub-steps.
+      unsigned int contact_substeps = 1024;
       /// Largest number of step halvings of the Newton line search.
       unsigned int line_search_halvings = 4;
       /// Crack-opening path following once a process zone exists.

@@ -29,6 +29,11 @@ namespace plyfrac
      *   When the load factor falls below zero the structure has collapsed
      *   and the run ends at the last converged state.
      *
+     * Crack opening follows first loading only: steps that unload, close
+     * or reload up to the earlier maximum of the load level are load
+     * controlled (elastic there, or in contact), so an open, close and
+     * reopen history can be run (each turn on a step end).
+     *
      * Without either, every increment is load controlled.
      */
     template <int dim>
@@ -72,10 +77,11 @@ namespace plyfrac
                       const double       t_done,
                       const double       t_step) const;
 
-      /// Choose the control of the next increment from the converged state
-      /// @p u; returns true if it is solved by the bordered Newton.
+      /// Choose the control of the next increment of load step @p step from
+      /// the converged state @p u; returns true if it is solved by the
+      /// bordered Newton.
       bool
-      plan_increment(const VectorType &u);
+      plan_increment(const VectorType &u, const unsigned int step);
 
       /// What a bordered increment came to.
       enum class Outcome
@@ -85,7 +91,10 @@ namespace plyfrac
         /// Overshot its load step: redo it (the model is reset).
         redo,
         /// The load fell to zero: the run ends at the converged state.
-        collapsed
+        collapsed,
+        /// Passed the end of a step at which the load history turns (the
+        /// model is reset): solve load controlled to the step's end.
+        to_step_end
       };
 
       /**
@@ -139,6 +148,12 @@ namespace plyfrac
       /// move along that increment sizes the first zone increment.
       VectorType last_accepted, last_increment;
       bool       have_last_accepted = false;
+      /// Crack opening: per load step (entry step - 1), whether it is first
+      /// loading (LoadingParameters::first_loading_steps(); the others are
+      /// load controlled), and the start (s) of the run of first-loading
+      /// steps it belongs to, below which a snap-back may not go.
+      std::vector<bool>   first_loading;
+      std::vector<double> segment_start;
       /// Increments in a row redone after an overshoot.
       unsigned int overshoots = 0;
       /// The plan of the current increment (load point: a process zone

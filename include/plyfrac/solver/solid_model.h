@@ -386,6 +386,20 @@ namespace plyfrac
       interface::InterfaceStatistics
       interface_statistics() const;
 
+      /// Beyond @p t_turn (s) the histories of every load and prescribed
+      /// displacement continue straight with their slope before it
+      /// (TimeFunction::value_continued()): path following's bordered
+      /// Newton may try load factors past a turn of the history.
+      /// Infinity (the default) = never.
+      void
+      continue_histories_after(const double t_turn);
+
+      /// Failed interface points, all ranks, that close into contact or
+      /// open again in the increment being solved (trial against committed
+      /// states). Collective.
+      unsigned int
+      interface_contact_changes() const;
+
       /**
        * Number of cells of the FE (continuous) region, over all ranks, in
        * which some point's committed failure index has reached 1: the DE
@@ -616,6 +630,8 @@ namespace plyfrac
         reaction_dofs;
 
       ExternalLoads<dim> external_loads;
+      /// See continue_histories_after().
+      double history_turn = std::numeric_limits<double>::infinity();
 
       /// Set by the driver (set_formulation()).
       discretization::Formulation run_formulation;

@@ -31,6 +31,12 @@ namespace plyfrac
       bool
       depends_on_time() const;
 
+      /// value(t) up to @p t_turn (s); beyond it the straight continuation
+      /// with the slope just before @p t_turn: the history as path
+      /// following sees it past a turn (PathFollowing).
+      double
+      value_continued(const double t, const double t_turn) const;
+
       /// True if the factor never both rises and falls over [0, @p t_end]
       /// (s), sampled at 4001 times.
       bool
