@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "shipped_prm.h"
+#include "statistics_file.h"
 #include "tests.h"
 
 namespace plyfrac_tests
@@ -125,10 +126,20 @@ namespace plyfrac_tests
     class CrackRecorder : public Recorder<2>
     {
     public:
-      explicit CrackRecorder(const double stop_area)
+      /// Every state also goes to @p statistics (statistics.csv).
+      CrackRecorder(const double stop_area, io::OutputWriter<2> &statistics)
           : Recorder<2>(true)
           , stop_area(stop_area)
+          , statistics(statistics)
       {}
+      bool
+      wants_report(const unsigned int step,
+                   const double       t,
+                   const bool         last) override
+      {
+        statistics.wants_report(step, t, last);
+        return true;
+      }
       void
       report(const solver::SolidModel<2> &model,
              const solver::StepReport<2> &r,
@@ -136,6 +147,7 @@ namespace plyfrac_tests
              const solver::VectorType    &v) override
       {
         Recorder<2>::report(model, r, u, v);
+        statistics.report(model, r, u, v);
         if (r.delaminated_area >= stop_area)
           throw EnoughCrack();
       }
@@ -144,30 +156,53 @@ namespace plyfrac_tests
                        const solver::StepReport<2> &r) override
       {
         Recorder<2>::report_increment(model, r);
+        statistics.report_increment(model, r);
         if (r.delaminated_area >= stop_area)
           throw EnoughCrack();
       }
 
     private:
-      double stop_area;
+      double               stop_area;
+      io::OutputWriter<2> &statistics;
     };
 
     /// Every state of the run of @p text until @p stop_area (mm^2) of the
     /// interface has failed; a run that stops before counts as a failure.
+    /// The run's statistics.csv is written too, and checked to have the
+    /// header's number of fields in every row.
     inline std::vector<solver::StepReport<2>>
     run_until(const std::string &text, const double stop_area)
     {
       solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
       model.setup();
-      CrackRecorder     recorder(stop_area);
-      const std::string stop = run_static_until_stop(model, recorder);
+      const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() /
+        ("plyfrac_notched_beam_" + std::to_string(getpid()));
+      std::filesystem::create_directories(folder);
+      io::OutputParameters output;
+      output.directory         = folder.string();
+      output.write_fields      = false;
+      output.progress_interval = 0.;
+      output.print_timing      = false;
+      std::ostringstream                 terminal;
+      std::string                        stop;
+      std::vector<solver::StepReport<2>> reports;
+      {
+        io::OutputWriter<2> writer(output, MPI_COMM_WORLD, terminal);
+        CrackRecorder       recorder(stop_area, writer);
+        stop    = run_static_until_stop(model, recorder);
+        reports = recorder.reports;
+      }
       if (stop != EnoughCrack().what())
         {
           std::cout << "the run stopped before " << stop_area
                     << " mm^2: " << stop << std::endl;
           ++failures();
         }
-      return recorder.reports;
+      check_statistics_rows(
+        read_statistics((folder / "statistics.csv").string()));
+      std::filesystem::remove_all(folder);
+      return reports;
     }
 
     /// The mid-span load F_m = t (N).
