@@ -1,3 +1,4 @@
+#include <plyfrac/base/error_text.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/geometry/mesh_builder.h>
 
@@ -177,21 +178,40 @@ namespace plyfrac
       void
       read_gmsh_mesh(const GeometryParameters &prm, Triangulation<dim> &tria)
       {
+        // Read into a serial mesh first: a distributed one built from
+        // triangles or tetrahedra crashes in p4est, and a failed read must
+        // not leave it half made.
+        {
+          Triangulation<dim> serial;
+          GridIn<dim>        grid_in;
+          grid_in.attach_triangulation(serial);
+          std::ifstream input(prm.mesh_file);
+          try
+            {
+              grid_in.read_msh(input);
+            }
+          catch (const std::exception &e)
+            {
+              throw InputError("Geometry/Gmsh",
+                               "Mesh file",
+                               "cannot read '" + prm.mesh_file +
+                                 "' as a quad (2-D) or hex (3-D) Gmsh mesh: " +
+                                 plain_error_text(e.what()));
+            }
+          if (!serial.all_reference_cells_are_hyper_cube())
+            throw InputError(
+              "Geometry/Gmsh",
+              "Mesh file",
+              "'" + prm.mesh_file +
+                "' has triangles or tetrahedra; plyfrac needs quadrilaterals "
+                "(2-D) or hexahedra (3-D): recombine the mesh in Gmsh "
+                "(Mesh.RecombineAll = 1; in 3-D also "
+                "Mesh.SubdivisionAlgorithm = 2)");
+        }
         GridIn<dim> grid_in;
         grid_in.attach_triangulation(tria);
         std::ifstream input(prm.mesh_file);
-        try
-          {
-            grid_in.read_msh(input);
-          }
-        catch (const std::exception &e)
-          {
-            throw InputError("Geometry/Gmsh",
-                             "Mesh file",
-                             "cannot read '" + prm.mesh_file +
-                               "' as a quad (2-D) or hex (3-D) Gmsh mesh: " +
-                               e.what());
-          }
+        grid_in.read_msh(input);
         for (const auto &cell : tria.active_cell_iterators())
           {
             const auto tag   = cell->material_id();

@@ -150,18 +150,29 @@ namespace plyfrac
     unsigned int
     InterfaceRegistry<dim>::contact_changes() const
     {
-      const auto closed = [](const InterfaceState &state) {
+      // In contact with a pressure above a thousandth of the normal
+      // strength: faces that touch at a gap of round-off (a failed
+      // interface sheared at zero opening) toggle without any kink in the
+      // work.
+      const auto closed = [](const InterfaceState &state,
+                             const double          pressure) {
         return state.status == InterfaceStatus::failed &&
                (state.contact == ContactStatus::stick ||
-                state.contact == ContactStatus::slip);
+                state.contact == ContactStatus::slip) &&
+               -state.traction[0] > pressure;
       };
       unsigned int changes = 0;
       for (const auto &[key, record] : records)
-        for (unsigned int q = 0; q < record.trial.size(); ++q)
-          if (q < record.committed.size() &&
-              record.committed[q].status == InterfaceStatus::failed &&
-              closed(record.trial[q]) != closed(record.committed[q]))
-            ++changes;
+        {
+          const double pressure =
+            1e-3 * law(record).get_parameters().normal_strength;
+          for (unsigned int q = 0; q < record.trial.size(); ++q)
+            if (q < record.committed.size() &&
+                record.committed[q].status == InterfaceStatus::failed &&
+                closed(record.trial[q], pressure) !=
+                  closed(record.committed[q], pressure))
+              ++changes;
+        }
       return Utilities::MPI::sum(changes, comm);
     }
 

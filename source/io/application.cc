@@ -309,16 +309,29 @@ namespace plyfrac
           solver::LoadPointControl<dim>(model, parameters.solver)
             .setup(model.lumped_mass(), 1.);
 
-        // Only now, with valid input and a valid model, touch the disk.
+        // Only now, with valid input and a valid model, touch the disk; a
+        // directory that cannot be made stops every rank with one message.
+        std::string disk_error;
         if (root)
           {
-            std::filesystem::create_directories(run.output.directory);
-            std::ofstream(run.output.directory + "/original.prm")
-              << run.input_text;
-            std::ofstream(run.output.directory + "/parameters.prm")
-              << run.full_parameters;
+            std::error_code error;
+            std::filesystem::create_directories(run.output.directory, error);
+            if (error || !std::filesystem::is_directory(run.output.directory))
+              disk_error = "cannot make the output directory '" +
+                           run.output.directory + "'" +
+                           (error ? ": " + error.message()
+                                  : ": a file of that name exists");
+            else
+              {
+                std::ofstream(run.output.directory + "/original.prm")
+                  << run.input_text;
+                std::ofstream(run.output.directory + "/parameters.prm")
+                  << run.full_parameters;
+              }
           }
-        MPI_Barrier(comm);
+        disk_error = Utilities::MPI::broadcast(comm, disk_error, 0);
+        if (!disk_error.empty())
+          throw InputError("Output", "Directory", disk_error);
 
         const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
         const auto n_cells = model.triangulation.n_global_active_cells();

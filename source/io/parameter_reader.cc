@@ -1,3 +1,4 @@
+#include <plyfrac/base/error_text.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/io/input_location.h>
 #include <plyfrac/io/parameter_reader.h>
@@ -127,31 +128,15 @@ namespace plyfrac
       std::string
       plain_message(const std::string &what)
       {
-        const std::string key   = "Additional information:";
-        std::size_t       start = what.find(key);
-        std::string       text =
-          (start == std::string::npos ? what : what.substr(start + key.size()));
-        const std::size_t stack = text.find("Stacktrace:");
-        if (stack != std::string::npos)
-          text = text.substr(0, stack);
-        std::string out;
-        bool        space = false;
-        for (const char c : text)
-          if (c == '\n' || c == ' ' || c == '\t')
-            space = !out.empty();
-          else
-            {
-              if (space)
-                out += ' ';
-              out += c;
-              space = false;
-            }
+        const std::string out = plain_error_text(what);
         // deal.II says "Line <12> of file <case.prm>: ..."; say it plainly.
-        const std::regex located("^Line <([0-9]+)> of file <([^>]*)>: (.*)$");
-        std::smatch      match;
-        if (std::regex_match(out, match, located))
-          return match[2].str() + ", line " + match[1].str() + ": " +
-                 match[3].str();
+        const std::string line = "Line <", file = "> of file <", colon = ">: ";
+        const std::size_t a = out.find(file), b = out.find(colon);
+        if (out.compare(0, line.size(), line) == 0 && a != std::string::npos &&
+            b != std::string::npos && a < b)
+          return out.substr(a + file.size(), b - a - file.size()) + ", line " +
+                 out.substr(line.size(), a - line.size()) + ": " +
+                 out.substr(b + colon.size());
         return out;
       }
 
@@ -348,11 +333,88 @@ namespace plyfrac
 
 
 
+      /**
+       * No line may be longer than a person writes (deal.II's parser and
+       * the checks here handle lines of any length, but a megabyte of one
+       * entry name is a broken file): throws InputFileError naming the file
+       * and line.
+       */
+      void
+      refuse_long_lines(const std::string &text, const std::string &name)
+      {
+        const std::size_t  limit = 10000;
+        std::istringstream lines(text);
+        std::string        line;
+        for (unsigned int number = 1; std::getline(lines, line); ++number)
+          if (line.size() > limit)
+            throw InputFileError(name + ", line " + std::to_string(number) +
+                                 ": a line of " + std::to_string(line.size()) +
+                                 " characters (at most " +
+                                 std::to_string(limit) + ")");
+      }
+
+
+
+      /**
+       * ParameterHandler follows `include <file>` lines (file names as
+       * given, from the working directory) without end when a file includes
+       * itself, directly or through others: throws InputFileError naming
+       * the file and line of the include that closes the cycle. @p chain
+       * holds the files being read, outermost first.
+       */
+      void
+      refuse_include_cycles(const std::string        &text,
+                            const std::string        &name,
+                            std::vector<std::string> &chain)
+      {
+        const auto canonical = [](const std::string &file) {
+          std::error_code error;
+          const auto      path = std::filesystem::weakly_canonical(file, error);
+          return error ? file : path.string();
+        };
+        chain.push_back(canonical(name));
+        std::istringstream lines(text);
+        std::string        line;
+        for (unsigned int number = 1; std::getline(lines, line); ++number)
+          {
+            const std::size_t first = line.find_first_not_of(" \t");
+            if (first == std::string::npos ||
+                line.compare(first, 8, "include ") != 0)
+              continue;
+            std::string file = line.substr(first + 8);
+            file.erase(0, file.find_first_not_of(" \t"));
+            const std::size_t hash = file.find('#');
+            if (hash != std::string::npos)
+              file.erase(hash);
+            file.erase(file.find_last_not_of(" \t\r") + 1);
+            const std::string path = canonical(file);
+            if (std::find(chain.begin(), chain.end(), path) != chain.end())
+              throw InputFileError(name + ", line " + std::to_string(number) +
+                                   ": 'include " + file +
+                                   "' includes a file that is already being "
+                                   "read (an include cycle)");
+            std::ifstream in(file);
+            if (!in)
+              continue; // deal.II names the missing file
+            std::stringstream included;
+            included << in.rdbuf();
+            refuse_include_cycles(included.str(), file, chain);
+          }
+        chain.pop_back();
+      }
+
+
+
       RunParameters
       parse_text(const std::string &text,
                  const std::string &name,
                  const std::string &input_directory)
       {
+        refuse_long_lines(text, name);
+        {
+          std::vector<std::string> chain;
+          refuse_include_cycles(text, name, chain);
+        }
         refuse_non_finite_values(text, name);
         RunParameters run;
         run.input_file = name;

@@ -119,6 +119,42 @@ main(int argc, char **argv)
                good + "subsection Materials\n  subsection T300-1034C\n"
                       "    set nu23 = 1.2\n  end\nend\n",
                "nu23");
+  // Issue 22: inputs that crashed or hung. A Gmsh mesh of triangles (a
+  // segfault in p4est), a file that includes itself (endless recursion),
+  // a megabyte of entry name (a stack overflow), an output directory that
+  // cannot be made (rank 0 failed, the others hung).
+  {
+    std::ofstream("triangles.msh")
+      << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n"
+         "2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n$Elements\n2\n"
+         "1 2 2 1 1 1 2 3\n2 2 2 1 1 1 3 4\n$EndElements\n";
+    expect_error("a Gmsh mesh of triangles",
+                 replace(good,
+                         "set Stacking sequence = 0/90/0",
+                         "set Type = gmsh\n  set Stacking sequence = 0\n"
+                         "  subsection Gmsh\n    set Mesh file = "
+                         "triangles.msh\n    set Ply physical groups = 1\n"
+                         "  end"),
+                 "triangles");
+    std::ofstream("self_include.prm") << "include self_include.prm\n";
+    expect_error("a parameter file that includes itself",
+                 good + "include self_include.prm\n",
+                 "include cycle");
+    expect_error("an entry name of a megabyte",
+                 good + "set " + std::string(1000000, 'a') + " = 1\n",
+                 "characters");
+    expect_error("an output directory that cannot be made",
+                 replace(good,
+                         "set Directory = bad_input_output",
+                         "set Directory = /proc/plyfrac_bad_input"),
+                 "Directory");
+    std::ofstream("a_file") << "not a directory\n";
+    expect_error("an output directory that is a file",
+                 replace(good,
+                         "set Directory = bad_input_output",
+                         "set Directory = a_file"),
+                 "Directory");
+  }
   expect_error("a 45 degree ply in a 2-D model",
                replace(good, "0/90/0", "0/45/0"),
                "Stacking sequence");

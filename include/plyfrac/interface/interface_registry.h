@@ -221,10 +221,11 @@ namespace plyfrac
 
       /**
        * Number of interface points on all ranks, failed in the committed
-       * state, that are in contact (closed: stick or slip) in the trial
-       * state but not in the committed one, or the other way round: the
-       * contact closures and openings of the increment being solved
-       * (points that fail in it are not counted). Collective.
+       * state, that are in contact (closed: stick or slip, with a pressure
+       * above 1e-3 of the law's normal strength) in the trial state but
+       * not in the committed one, or the other way round: the contact
+       * closures and openings of the increment being solved (points that
+       * fail in it are not counted). Collective.
        */
       unsigned int
       contact_changes() const;
