@@ -178,14 +178,9 @@ namespace plyfrac_tests
       const std::filesystem::path folder =
         std::filesystem::temp_directory_path() /
         ("plyfrac_notched_beam_" + std::to_string(getpid()));
-      std::filesystem::create_directories(folder);
-      io::OutputParameters output;
-      output.directory         = folder.string();
-      output.write_fields      = false;
-      output.progress_interval = 0.;
-      output.print_timing      = false;
-      std::ostringstream                 terminal;
-      std::string                        stop;
+      const io::OutputParameters output = statistics_only_output(folder);
+      std::ostringstream         terminal;
+      std::string                stop;
       std::vector<solver::StepReport<2>> reports;
       {
         io::OutputWriter<2> writer(output, MPI_COMM_WORLD, terminal);

@@ -77,6 +77,20 @@ namespace plyfrac_tests
     return table;
   }
 
+  /// Output settings that write statistics.csv only, into @p folder (made
+  /// here), and print nothing.
+  inline io::OutputParameters
+  statistics_only_output(const std::filesystem::path &folder)
+  {
+    std::filesystem::create_directories(folder);
+    io::OutputParameters output;
+    output.directory         = folder.string();
+    output.write_fields      = false;
+    output.progress_interval = 0.;
+    output.print_timing      = false;
+    return output;
+  }
+
   /// Runs @p model (set up) with statistics.csv written by io::OutputWriter
   /// into a temporary folder, returns the file's table and removes the
   /// folder.
@@ -89,13 +103,8 @@ namespace plyfrac_tests
       ("plyfrac_statistics_" + std::to_string(getpid()) + "_" +
        std::to_string(
          dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD)));
-    std::filesystem::create_directories(folder);
-    io::OutputParameters output;
-    output.directory         = folder.string();
-    output.write_fields      = false;
-    output.progress_interval = 0.;
-    output.print_timing      = false;
-    std::ostringstream terminal;
+    const io::OutputParameters output = statistics_only_output(folder);
+    std::ostringstream         terminal;
     {
       io::OutputWriter<dim> writer(output, MPI_COMM_WORLD, terminal);
       solver::run(model, writer);

@@ -54,12 +54,8 @@ main(int argc, char **argv)
   solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
   model.setup();
 
-  io::OutputParameters output;
-  output.directory         = folder.string();
-  output.write_fields      = false;
-  output.progress_interval = 0.;
-  output.print_timing      = false;
-  std::ostringstream terminal;
+  const io::OutputParameters output = statistics_only_output(folder);
+  std::ostringstream         terminal;
   {
     io::OutputWriter<2> writer(output, MPI_COMM_WORLD, terminal);
     solver::run_static(model, writer);
