@@ -5,6 +5,7 @@
 #include <plyfrac/io/parameter_reader.h>
 #include <plyfrac/solver/load_point_control.h>
 #include <plyfrac/solver/run.h>
+#include <plyfrac/solver/stable_time_step.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
@@ -308,6 +309,29 @@ namespace plyfrac
         if (parameters.solver.type == solver::SolverType::explicit_dynamics)
           solver::LoadPointControl<dim>(model, parameters.solver)
             .setup(model.lumped_mass(), 1.);
+
+        // A fixed explicit time step above the model's stable one (without
+        // contact, which only lowers it): refused before anything is
+        // written (the explicit solver checks again with contact).
+        if (parameters.solver.type == solver::SolverType::explicit_dynamics &&
+            parameters.solver.time_step > 0. &&
+            !parameters.solver.allow_unstable_time_step)
+          {
+            const double stable = solver::estimate_critical_time_step(
+              model, parameters.solver.power_iterations);
+            if (parameters.solver.time_step > stable)
+              {
+                std::ostringstream s;
+                s << std::setprecision(3) << "the time step "
+                  << parameters.solver.time_step
+                  << " s exceeds the stable step estimated for this model, "
+                  << stable
+                  << " s (power iteration on M^-1 K): lower it, set it to 0 "
+                     "(Safety factor times the estimate), or set "
+                     "Solver/Explicit/Allow unstable time step = true";
+                throw InputError("Solver/Explicit", "Time step", s.str());
+              }
+          }
 
         // Only now, with valid input and a valid model, touch the disk; a
         // directory that cannot be made stops every rank with one message.

@@ -41,6 +41,18 @@ namespace plyfrac
       double dt                   = prm.time_step > 0.
                                       ? prm.time_step
                                       : prm.safety_factor * summary.estimated_critical_time_step;
+      if (prm.time_step > summary.estimated_critical_time_step &&
+          !prm.allow_unstable_time_step)
+        {
+          std::ostringstream s;
+          s << "the time step " << prm.time_step
+            << " s exceeds the stable step estimated for this model, "
+            << summary.estimated_critical_time_step
+            << " s (power iteration on M^-1 K, contact included): lower it, "
+               "set it to 0 (Safety factor times the estimate), or set "
+               "Solver/Explicit/Allow unstable time step = true";
+          throw InputError("Solver/Explicit", "Time step", s.str());
+        }
       if (prm.time_step > summary.estimated_critical_time_step)
         {
           std::ostringstream s;

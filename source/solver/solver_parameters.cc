@@ -165,7 +165,8 @@ namespace plyfrac
                         Patterns::Double(0.),
                         "Fixed time step (s); 0 = Safety factor times the "
                         "stable step estimated by power iteration on "
-                        "M^-1 K.");
+                        "M^-1 K. A fixed step above that estimate is an "
+                        "input error (see Allow unstable time step).");
       prm.declare_entry("Safety factor",
                         "0.9",
                         Patterns::Double(0., 2.),
@@ -207,6 +208,14 @@ namespace plyfrac
                         Patterns::Double(0.),
                         "Warn when a cell rotates by more than this (degrees): "
                         "the kinematics are small-strain.");
+      prm.declare_entry(
+        "Allow unstable time step",
+        "false",
+        Patterns::Bool(),
+        "A Time step above the stable step estimated at the start (power "
+        "iteration on M^-1 K, contact included) is an input error unless "
+        "this is true; the run then only warns, and stops once the energy "
+        "grows past Energy growth limit.");
       prm.declare_entry("Energy growth limit",
                         "10",
                         Patterns::Double(1.),
@@ -350,6 +359,7 @@ namespace plyfrac
       bulk_viscosity_quadratic = prm.get_double("Bulk viscosity quadratic");
       rotation_warning         = prm.get_double("Rotation warning");
       energy_growth_limit      = prm.get_double("Energy growth limit");
+      allow_unstable_time_step = prm.get_bool("Allow unstable time step");
       prm.enter_subsection("Quasi-static");
       mass_scaling = prm.get_double("Mass scaling");
       explicit_load_point_displacement =

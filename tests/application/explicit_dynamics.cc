@@ -141,7 +141,8 @@ main(int argc, char **argv)
         const std::string lines =
           "  set End time = " + text(1500 * factor * critical) +
           "\n  subsection Explicit\n    set Time step = " +
-          text(factor * critical) + "\n  end\n";
+          text(factor * critical) +
+          "\n    set Allow unstable time step = true\n  end\n";
         solver::SolidModel<2> m(model_from_text<2>(cantilever_text(lines)),
                                 MPI_COMM_WORLD);
         m.setup();

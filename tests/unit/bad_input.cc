@@ -155,6 +155,13 @@ main(int argc, char **argv)
                          "set Directory = a_file"),
                  "Directory");
   }
+  // Issue 22: an explicit time step above the stable one ran to the end
+  // (kinetic energy 1e22 mJ); now an input error unless allowed.
+  expect_error("an explicit time step of 5e-7 s, far above the stable one",
+               good + "subsection Solver\n  set Type = explicit\n"
+                      "  set End time = 1e-6\n  subsection Explicit\n"
+                      "    set Time step = 5e-7\n  end\nend\n",
+               "Time step");
   expect_error("a 45 degree ply in a 2-D model",
                replace(good, "0/90/0", "0/45/0"),
                "Stacking sequence");

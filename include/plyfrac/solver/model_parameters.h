@@ -80,6 +80,8 @@ namespace plyfrac
       /// Stop as unstable when the mechanical energy exceeds this factor
       /// times the energy put in (plus the initial energy).
       double energy_growth_limit = 10.;
+      /// Solver/Explicit/Allow unstable time step.
+      bool allow_unstable_time_step = false;
       /// Factor on the lumped masses (dimensionless, >= 1): explicit
       /// quasi-static runs; the stable step grows with its square root.
       double mass_scaling = 1.;
