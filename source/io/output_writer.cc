@@ -315,16 +315,29 @@ namespace plyfrac
       if (parameters.progress_interval <= 0.)
         return;
       const double now = wall.wall_time();
+      if (first_step_wall < 0.)
+        {
+          first_step_wall     = now;
+          first_step_progress = r.progress;
+          last_progress       = now;
+          return;
+        }
       if (now - last_progress < parameters.progress_interval)
         return;
-      last_progress = now;
+      last_progress     = now;
+      const double done = r.progress - first_step_progress;
       const double left =
-        r.progress > 0. ? now * (1. - r.progress) / r.progress : 0.;
-      out << "  step " << r.step << "  t = " << r.time
-          << " s  dt = " << r.time_step << " s  " << std::fixed
-          << std::setprecision(1) << 100. * r.progress << " %  about " << left
-          << " s left" << std::defaultfloat << std::setprecision(6)
-          << std::endl;
+        done > 0. ? (now - first_step_wall) * (1. - r.progress) / done : 0.;
+      // Explicit runs: the time step; static runs: the load factor and the
+      // step's Newton iterations.
+      out << "  step " << r.step << "  t = " << r.time << " s  ";
+      if (r.time_step > 0.)
+        out << "dt = " << r.time_step << " s  ";
+      else
+        out << "Newton iterations " << r.newton_iterations << "  ";
+      out << std::fixed << std::setprecision(1) << 100. * r.progress
+          << " %  about " << left << " s left" << std::defaultfloat
+          << std::setprecision(6) << std::endl;
     }
 
 

@@ -92,7 +92,10 @@ namespace plyfrac
                           "10",
                           Patterns::Double(0.),
                           "Wall-clock seconds between progress lines (0: "
-                          "none).");
+                          "none): step, time, the time step (explicit) or "
+                          "the step's Newton iterations (static), the share "
+                          "done and the time left, estimated from the steps "
+                          "since the first.");
         prm.declare_entry("Print timing",
                           "true",
                           Patterns::Bool(),

@@ -245,6 +245,7 @@ namespace plyfrac
           }
 
           const bool last = (step == prm.load_steps);
+          observer.after_step(step_report(step, t, counters));
           if (observer.wants_report(step, t, last))
             full_report(step, t, last, counters);
 

@@ -12,7 +12,9 @@
 // back. Checks: every row has as many fields as the header; there are
 // increment rows (a step number repeated, increment > 0); the last row of
 // each step is its report (increment 0), 101 of them (steps 0 to 100);
-// every row has its probe fields.
+// every row has its probe fields; and (issue 22) the static run prints a
+// progress line with the step's Newton iterations and the time left at
+// every step after the first (Progress interval 1e-12 s).
 #include <plyfrac/io/output_writer.h>
 
 #include <unistd.h>
@@ -54,8 +56,10 @@ main(int argc, char **argv)
   solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
   model.setup();
 
-  const io::OutputParameters output = statistics_only_output(folder);
-  std::ostringstream         terminal;
+  io::OutputParameters output = statistics_only_output(folder);
+  // Progress lines at every step (issue 22: static runs print them too).
+  output.progress_interval = 1e-12;
+  std::ostringstream terminal;
   {
     io::OutputWriter<2> writer(output, MPI_COMM_WORLD, terminal);
     solver::run_static(model, writer);
@@ -126,6 +130,19 @@ main(int argc, char **argv)
   check("probe fields set in every row", unprobed == 0);
   check("101 full reports (steps 0 to 100)", full == 101);
 
+  // Every step after the first prints one line with its Newton iterations
+  // and the time left.
+  unsigned int       progress_lines = 0;
+  std::istringstream printed(terminal.str());
+  for (std::string text; std::getline(printed, text);)
+    if (text.find("  step ") == 0 &&
+        text.find("Newton iterations") != std::string::npos &&
+        text.find("s left") != std::string::npos)
+      ++progress_lines;
+  std::cout << "progress lines: " << progress_lines << std::endl;
+  check("a progress line with the Newton iterations for each of steps 2 to "
+        "100",
+        progress_lines == 99);
   std::filesystem::remove_all(folder);
   return failures();
 }

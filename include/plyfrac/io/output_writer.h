@@ -135,8 +135,11 @@ namespace plyfrac
       std::vector<StatisticsColumn<dim>> statistics_table;
       dealii::Timer                      wall;
       double                             last_progress = 0.;
-      solver::StepReport<dim>            last;
-      unsigned int                       n_reports = 0;
+      /// Wall time (s) and progress at the first step: the time left is
+      /// estimated from the steps' own pace, not the setup's.
+      double                  first_step_wall = -1., first_step_progress = 0.;
+      solver::StepReport<dim> last;
+      unsigned int            n_reports = 0;
     };
   } // namespace io
 } // namespace plyfrac
