@@ -377,6 +377,33 @@ namespace plyfrac
 
 
 
+    namespace
+    {
+      /// Calls @p f(history, subsection, entry, prefix) for the history of
+      /// every load and prescribed displacement, with the entry that sets it
+      /// and a prefix naming the boundary for a prescribed displacement.
+      template <int dim, typename Function>
+      void
+      for_each_history(const LoadingParameters<dim> &loading, Function f)
+      {
+        for (const auto &load : loading.point_loads)
+          f(load.history, load.section, "History", "");
+        for (const auto &load : loading.patch_loads)
+          f(load.history, load.section, "History", "");
+        for (const auto &load : loading.traction_loads)
+          f(load.history, load.section, "History", "");
+        for (const auto &load : loading.body_forces)
+          f(load.history, load.section, "History", "");
+        for (const PrescribedDisplacement &p : loading.prescribed)
+          f(p.history,
+            "Boundary conditions",
+            "Prescribed displacement",
+            "the history of boundary " + std::to_string(p.boundary) + ": ");
+      }
+    } // namespace
+
+
+
     template <int dim>
     void
     LoadingParameters<dim>::check_monotonic_histories(
@@ -389,25 +416,14 @@ namespace plyfrac
         "history must be monotonic over [0, End time] (this one rises and "
         "falls); run a reversing history without path following, or split "
         "the run";
-      const auto check = [&](const TimeFunction &h,
-                             const std::string  &section) {
-        if (!h.monotonic(end_time))
-          throw InputError(section, "History", why);
-      };
-      for (const auto &load : point_loads)
-        check(load.history, load.section);
-      for (const auto &load : patch_loads)
-        check(load.history, load.section);
-      for (const auto &load : traction_loads)
-        check(load.history, load.section);
-      for (const auto &load : body_forces)
-        check(load.history, load.section);
-      for (const PrescribedDisplacement &p : prescribed)
-        if (!p.history.monotonic(end_time))
-          throw InputError("Boundary conditions",
-                           "Prescribed displacement",
-                           "the history of boundary " +
-                             std::to_string(p.boundary) + ": " + why);
+      for_each_history(*this,
+                       [&](const TimeFunction &h,
+                           const std::string  &section,
+                           const std::string  &entry,
+                           const std::string  &prefix) {
+                         if (!h.monotonic(end_time))
+                           throw InputError(section, entry, prefix + why);
+                       });
     }
 
 
@@ -417,16 +433,13 @@ namespace plyfrac
     LoadingParameters<dim>::load_level(const double t) const
     {
       double level = 0.;
-      for (const auto &load : point_loads)
-        level += std::abs(load.history.value(t));
-      for (const auto &load : patch_loads)
-        level += std::abs(load.history.value(t));
-      for (const auto &load : traction_loads)
-        level += std::abs(load.history.value(t));
-      for (const auto &load : body_forces)
-        level += std::abs(load.history.value(t));
-      for (const PrescribedDisplacement &p : prescribed)
-        level += std::abs(p.history.value(t));
+      for_each_history(*this,
+                       [&](const TimeFunction &h,
+                           const std::string &,
+                           const std::string &,
+                           const std::string &) {
+                         level += std::abs(h.value(t));
+                       });
       return level;
     }
 
