@@ -216,6 +216,7 @@ namespace plyfrac
       setup_point_data();
       setup_cell_sizes();
       setup_kernel_data();
+      setup_crack_index();
     }
 
 
@@ -588,6 +589,9 @@ namespace plyfrac
           p.cell, p.material, p.q, p.strain, state, stress, nullptr);
         if (inelastic_material[p.material])
           {
+            if (state.failure_mode != 0 &&
+                state.crack_strain_direction.squaredNorm() > 0.)
+              mark_crack_cell(p.cell);
             if (!r.converged)
               {
                 if (statistics.n_failed == 0)

@@ -71,7 +71,7 @@ namespace plyfrac
       Eigen::Vector3d         running_normal;
       bool                    running = false;
       if (!frozen_normal && old_state.failure_mode == 0 &&
-          embeds_cracks(material_index))
+          embeds_cracks(material_index) && crack_near_cell[cell_index])
         {
           const discretization::CrackPlane<dim> plane =
             embedded_crack_plane(cell, q, nullptr, false);
@@ -274,7 +274,9 @@ namespace plyfrac
             !inelastic_material[parameters.ply_of(other).material] ||
             parameters.ply_of(other).angle != angle)
           return false;
-        const unsigned int              n = other->active_cell_index();
+        const unsigned int n = other->active_cell_index();
+        if (!crack_in_cell[n])
+          return false;
         discretization::CrackPlane<dim> p;
         for (unsigned int k = 0; k < n_q_points; ++k)
           for (const material::MaterialState *state :
@@ -285,7 +287,7 @@ namespace plyfrac
       };
       discretization::CrackPlane<dim> plane;
       const unsigned int              c = cell->active_cell_index();
-      for (unsigned int p = 0; p < n_q_points; ++p)
+      for (unsigned int p = 0; p < n_q_points && crack_in_cell[c]; ++p)
         if (state_crack_plane(history.committed_state(c, p),
                               c * n_q_points + p,
                               plane) ||
@@ -300,21 +302,23 @@ namespace plyfrac
           }
       bool next_to_crack = false;
       for (const unsigned int f : cell->face_indices())
-        if (!cell->at_boundary(f) && !cell->neighbor(f)->has_children() &&
-            for_each_crack_plane(cell->neighbor(f), [&](const auto &p) {
-              next_to_crack = true;
-              plane         = p;
-              return parallel(p) &&
-                     discretization::plane_crosses_cell<dim>(cell, p);
-            }))
-          return plane;
+        if (crack_near_cell[c])
+          if (!cell->at_boundary(f) && !cell->neighbor(f)->has_children() &&
+              for_each_crack_plane(cell->neighbor(f), [&](const auto &p) {
+                next_to_crack = true;
+                plane         = p;
+                return parallel(p) &&
+                       discretization::plane_crosses_cell<dim>(cell, p);
+              }))
+            return plane;
       if (next_to_crack || !new_cracks)
         return discretization::CrackPlane<dim>();
       // A new crack: onto the plane of a parallel crack that
       // crosses the cell, and none within two cell extents of one (cracks
       // that would grow side by side and bridge).
       const double extent = discretization::cell_extent<dim>(cell, *normal);
-      for (const auto &other : space.dof_handler.active_cell_iterators())
+      // The cells with a crack, in the order of the active cells.
+      for (const auto &[index, other] : crack_cells)
         if (other->is_locally_owned() && other != cell &&
             for_each_crack_plane(other, [&](const auto &p) {
               if (!parallel(p))
@@ -328,6 +332,62 @@ namespace plyfrac
                    ? plane
                    : discretization::CrackPlane<dim>();
       return discretization::own_crack_plane<dim>(cell, *normal);
+    }
+
+
+
+    template <int dim>
+    void
+    BulkPlies<dim>::mark_crack_cell(
+      const typename DoFHandler<dim>::active_cell_iterator &cell) const
+    {
+      const unsigned int c = cell->active_cell_index();
+      if (crack_in_cell[c])
+        return;
+      crack_in_cell[c]   = 1;
+      crack_near_cell[c] = 1;
+      crack_cells.emplace(c, cell);
+      for (const unsigned int f : cell->face_indices())
+        if (!cell->at_boundary(f))
+          {
+            const auto neighbor = cell->neighbor(f);
+            if (!neighbor->has_children())
+              crack_near_cell[neighbor->active_cell_index()] = 1;
+            else
+              for (unsigned int s = 0; s < cell->face(f)->n_children(); ++s)
+                crack_near_cell[cell->neighbor_child_on_subface(f, s)
+                                  ->active_cell_index()] = 1;
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    BulkPlies<dim>::setup_crack_index()
+    {
+      crack_in_cell.assign(triangulation.n_active_cells(), 0);
+      crack_near_cell.assign(triangulation.n_active_cells(), 0);
+      crack_cells.clear();
+      if (!has_history())
+        return;
+      discretization::CrackPlane<dim> plane;
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int c = cell->active_cell_index();
+            for (unsigned int q = 0; q < n_q_points; ++q)
+              if (state_crack_plane(history.committed_state(c, q),
+                                    c * n_q_points + q,
+                                    plane) ||
+                  state_crack_plane(history.trial_state(c, q),
+                                    c * n_q_points + q,
+                                    plane))
+                {
+                  mark_crack_cell(cell);
+                  break;
+                }
+          }
     }
 
 

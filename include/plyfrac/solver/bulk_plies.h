@@ -18,6 +18,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -440,6 +441,22 @@ namespace plyfrac
         const dealii::Tensor<1, dim>                                 *normal,
         const bool new_cracks) const;
 
+      /**
+       * Crack index of the tracking (issue 18, item 3: cost in proportion
+       * to the cracks): mark @p cell as holding a converged or trial state
+       * with an embedded crack plane, and the cell and its face neighbours
+       * as near one. Marks are kept until the mesh changes, so they are a
+       * superset of the cells that have such a state.
+       */
+      void
+      mark_crack_cell(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell)
+        const;
+
+      /// Rebuild the crack index from the states (after a mesh change).
+      void
+      setup_crack_index();
+
       /// The embedded crack of a converged or trial @p state at point @p k
       /// (cell * n_q_points + q): its plane, if it has one.
       bool
@@ -496,6 +513,13 @@ namespace plyfrac
       std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;
       std::vector<dealii::Tensor<2, 3>>            point_frame;
       unsigned int                                 n_q_points = 0;
+      /// Crack index (mark_crack_cell()): per active cell whether it has,
+      /// or is a face neighbour of a cell that has, an embedded crack; and
+      /// the cells that have one, by active cell index.
+      mutable std::vector<char> crack_in_cell, crack_near_cell;
+      mutable std::map<unsigned int,
+                       typename dealii::DoFHandler<dim>::active_cell_iterator>
+        crack_cells;
       /// The last residual's material updates, summed over all ranks.
       MaterialUpdateStatistics last_update;
     };
