@@ -192,6 +192,23 @@ namespace plyfrac
       w_star[0] =
         w_star[static_cast<unsigned int>(FailureMode::matrix_tension)];
       w_star[6] = w_star[0];
+
+      // update_elastic() takes s_n = 1 + H kappa_n at kappa_n = 0: the
+      // hardening branch, or (peak at kappa = 0) s_peak (1 - 0 / kappa_u),
+      // the same number while every mode's kappa_u is positive and finite.
+      pristine_softening_is_hardening =
+        !parameters.softening || parameters.kappa_peak > 0.;
+      if (parameters.softening && parameters.kappa_peak == 0.)
+        {
+          pristine_softening_is_hardening = true;
+          for (const FailureMode mode : modes)
+            {
+              const double G = parameters.fracture_energies.of(mode);
+              const double w = work_per_kappa(mode);
+              if (!(G > 0. && std::isfinite(G) && w > 0. && std::isfinite(w)))
+                pristine_softening_is_hardening = false;
+            }
+        }
     }
 
 
@@ -688,6 +705,33 @@ namespace plyfrac
                                     0.5 * (old_state.stress + x.sigma).dot(dep);
       finish_state(new_state, x.s, h);
       return response;
+    }
+
+
+
+    bool
+    HoffmanMaterial::update_elastic(const Vector6       &total_strain_ply,
+                                    const MaterialState &old_state,
+                                    MaterialState       &new_state,
+                                    const double         h,
+                                    Vector6             &stress) const
+    {
+      // The arithmetic of return_map()'s elastic branch, in its order.
+      if (old_state.kappa != 0. || old_state.failure_mode != 0 ||
+          !pristine_softening_is_hardening)
+        return false;
+      const Vector6 e        = total_strain_ply - old_state.plastic_strain;
+      const Vector6 sigma_tr = C * e;
+      const double  s_n      = 1. + parameters.hardening_modulus * 0.;
+      const double  seq_tr   = equivalent_stress(sigma_tr);
+      if (!std::isfinite(seq_tr) ||
+          !(seq_tr <= s_n * (1. + parameters.tolerance)))
+        return false;
+      new_state        = old_state;
+      new_state.stress = sigma_tr;
+      finish_state(new_state, s_n, h);
+      stress = sigma_tr;
+      return true;
     }
 
 

@@ -143,6 +143,18 @@ namespace plyfrac
 
 
     bool
+    MaterialModel::update_elastic(const Vector6 &,
+                                  const MaterialState &,
+                                  MaterialState &,
+                                  const double,
+                                  Vector6 &) const
+    {
+      return false;
+    }
+
+
+
+    bool
     MaterialModel::places_cracks() const
     {
       return false;

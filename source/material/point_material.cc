@@ -294,6 +294,55 @@ namespace plyfrac
 
 
 
+    template <int dim>
+    bool
+    elastic_point_stress(const material::MaterialModel  &model,
+                         const PointFrame               &frame,
+                         const material::PlaneAssumption assumption,
+                         const SymmetricTensor<2, dim>  &strain,
+                         const material::MaterialState  &old_state,
+                         material::MaterialState        &new_state,
+                         const double                    h,
+                         SymmetricTensor<2, dim>        &stress)
+    {
+      if (dim == 2 && assumption == material::PlaneAssumption::plane_stress)
+        return false;
+      // The operations of evaluate_material_point(), in its order.
+      const Vector6 eps        = voigt_strain<dim>(strain);
+      const Vector6 ply_strain = frame.T.transpose() * eps;
+      Vector6       ply_stress;
+      if (!model.update_elastic(
+            ply_strain, old_state, new_state, h, ply_stress))
+        return false;
+      const Vector6      sigma    = frame.T * ply_stress;
+      const unsigned int index[3] = {0, 1, 3};
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = i; j < dim; ++j)
+          stress[i][j] =
+            sigma[dim == 2 ? index[voigt<2>(i, j)] : voigt<3>(i, j)];
+      return true;
+    }
+
+
+
+    template bool
+    elastic_point_stress<2>(const material::MaterialModel &,
+                            const PointFrame &,
+                            const material::PlaneAssumption,
+                            const SymmetricTensor<2, 2> &,
+                            const material::MaterialState &,
+                            material::MaterialState &,
+                            const double,
+                            SymmetricTensor<2, 2> &);
+    template bool
+    elastic_point_stress<3>(const material::MaterialModel &,
+                            const PointFrame &,
+                            const material::PlaneAssumption,
+                            const SymmetricTensor<2, 3> &,
+                            const material::MaterialState &,
+                            material::MaterialState &,
+                            const double,
+                            SymmetricTensor<2, 3> &);
     template SymmetricTensor<4, 2>
     tensor_from_voigt<2>(const Eigen::MatrixXd &);
     template SymmetricTensor<4, 3>

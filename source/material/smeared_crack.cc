@@ -318,6 +318,29 @@ namespace plyfrac
 
 
 
+    bool
+    SmearedCrackMaterial::update_elastic(const Vector6       &strain,
+                                         const MaterialState &old_state,
+                                         MaterialState       &new_state,
+                                         const double,
+                                         Vector6 &stress) const
+    {
+      // The arithmetic of update_impl()'s intact branch.
+      if (old_state.failure_mode != 0)
+        return false;
+      const Vector6 sigma_trial = C * strain;
+      const double  index       = onset_index(sigma_trial, old_state);
+      if (!(index < 1.))
+        return false;
+      new_state               = old_state;
+      new_state.failure_index = index;
+      new_state.stress        = sigma_trial;
+      stress                  = sigma_trial;
+      return true;
+    }
+
+
+
     MaterialResponse
     SmearedCrackMaterial::update_with_onset_normal(
       const Vector6         &strain,

@@ -61,6 +61,20 @@ namespace plyfrac
       const double          h = old_state.band_width > 0. ? old_state.band_width
                                 : frozen > 0.             ? frozen
                                               : cell_size[cell_index];
+      // A residual at a point that stays elastic: the model's stress-only
+      // path (bit for bit the update below), unless a crack may run into
+      // the cell.
+      if (!tangent && !frozen_normal &&
+          !(embeds_cracks(material_index) && crack_near_cell[cell_index]) &&
+          material::elastic_point_stress<dim>(*models[material_index],
+                                              point_rotation[k],
+                                              parameters.assumption,
+                                              strain,
+                                              old_state,
+                                              new_state,
+                                              h,
+                                              stress))
+        return material::MaterialResponse();
       // An intact point of a cell that a neighbour's crack crosses: the
       // crack runs on when the traction on its plane reaches the crack's
       // strength (or the criterion fails); the material reads the plane's

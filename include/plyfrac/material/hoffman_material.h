@@ -125,6 +125,15 @@ namespace plyfrac
              MaterialState       &new_state,
              const double         characteristic_length_mm) const override;
 
+      /// The elastic branch of return_map() for a point that has not
+      /// yielded (kappa = 0, so s_n = 1 + H kappa_n in every mode).
+      bool
+      update_elastic(const Vector6       &total_strain_ply,
+                     const MaterialState &old_state,
+                     MaterialState       &new_state,
+                     const double         characteristic_length_mm,
+                     Vector6             &stress) const override;
+
       /**
        * One backward-Euler return map without sub-stepping. If
        * @p residual_history is given, it receives max(|r1|, |r2|/kappa_ref)
@@ -275,6 +284,9 @@ namespace plyfrac
       Matrix6           P;
       Vector6           p;
       double            w_star[7];
+      /// Whether softening_factor(0, mode, h) is 1 + H 0 in every mode for
+      /// every band width h > 0 (update_elastic()).
+      bool pristine_softening_is_hardening = false;
 
       /// Fill the bookkeeping of a state from its stress and kappa.
       void

@@ -193,6 +193,21 @@ namespace plyfrac
              const double         characteristic_length_mm) const = 0;
 
       /**
+       * The stress-only fast path of update() (issue 18): if the point
+       * stays elastic from @p old_state under @p total_strain_ply, writes
+       * @p new_state and the ply stress @p stress (MPa) exactly as update()
+       * would, bit for bit, and returns true; otherwise returns false and
+       * writes nothing (the caller then calls update()). The default has
+       * no fast path.
+       */
+      virtual bool
+      update_elastic(const Vector6       &total_strain_ply,
+                     const MaterialState &old_state,
+                     MaterialState       &new_state,
+                     const double         characteristic_length_mm,
+                     Vector6             &stress) const;
+
+      /**
        * update() with the crack normal of a softening onset imposed
        * (@p onset_normal, ply frame, unit): models that open a crack in the
        * step use it instead of their own rule (the mesh layer's acoustic

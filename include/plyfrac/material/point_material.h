@@ -55,6 +55,25 @@ namespace plyfrac
     voigt_strain(const dealii::SymmetricTensor<2, dim> &strain);
 
     /**
+     * The stress-only fast path of evaluate_material_point() for a point
+     * that stays elastic in this update (MaterialModel::update_elastic()):
+     * the same @p new_state and @p stress (MPa), bit for bit, without
+     * tangent; false (the caller then calls evaluate_material_point()) if
+     * the point leaves the elastic range, the model has no fast path, or
+     * the model is in plane stress.
+     */
+    template <int dim>
+    bool
+    elastic_point_stress(const material::MaterialModel         &model,
+                         const PointFrame                      &frame,
+                         const material::PlaneAssumption        assumption,
+                         const dealii::SymmetricTensor<2, dim> &strain,
+                         const material::MaterialState         &old_state,
+                         material::MaterialState               &new_state,
+                         const double                           h,
+                         dealii::SymmetricTensor<2, dim>       &stress);
+
+    /**
      * One material point update in global coordinates: rotates the strain
      * into the ply frame, calls the model from the converged @p old_state
      * (writing @p new_state), rotates stress and tangent back, and reduces

@@ -138,6 +138,14 @@ namespace plyfrac
              MaterialState       &new_state,
              const double         characteristic_length_mm) const override;
 
+      /// The intact branch of update(): no crack, onset index below 1.
+      bool
+      update_elastic(const Vector6       &total_strain_ply,
+                     const MaterialState &old_state,
+                     MaterialState       &new_state,
+                     const double         characteristic_length_mm,
+                     Vector6             &stress) const override;
+
       MaterialResponse
       update_with_onset_normal(
         const Vector6         &total_strain_ply,
