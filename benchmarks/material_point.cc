@@ -1,4 +1,5 @@
-// Cost of one Hoffman material-point update (ply frame): elastic updates,
+// Cost of one Hoffman material-point update (ply frame): elastic updates
+// through update() and through the stress-only fast path update_elastic(),
 // plastic (softening) updates from a virgin state at 1.5 x the yield strain
 // in random directions, and the mean number of local Newton iterations.
 // Usage: benchmark_material_point [n_updates]   (default 200000)
@@ -70,6 +71,29 @@ main(int argc, char **argv)
               t_el,
               np,
               n);
+  {
+    const MaterialState s0;
+    MaterialState       s1;
+    Vector6             stress;
+    double              sink  = 0.;
+    unsigned int        fast  = 0;
+    const auto          start = std::chrono::steady_clock::now();
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        fast +=
+          hoffman.update_elastic(elastic[k % n_dirs], s0, s1, 0.1, stress);
+        sink += stress[0];
+      }
+    const auto stop = std::chrono::steady_clock::now();
+    if (sink == 1.2345)
+      std::printf(" ");
+    std::printf("Hoffman elastic, stress-only fast path: %8.1f ns  (%u of %u "
+                "taken)\n",
+                std::chrono::duration<double, std::nano>(stop - start).count() /
+                  n,
+                fast,
+                n);
+  }
   const double t_pl = time_it(hoffman, plastic, it, np);
   std::printf("Hoffman plastic update:  %8.1f ns  (%lu of %u plastic), mean "
               "local iterations %.2f\n",
