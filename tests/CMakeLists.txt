@@ -30,3 +30,13 @@ foreach(_prm ${_plyfrac_examples})
   set_tests_properties(prm/${_name} PROPERTIES LABELS application
     ENVIRONMENT "${_plyfrac_test_env}")
 endforeach()
+
+# Output directories: rerun cleanup and the lock (tests/output_directory.cmake).
+add_test(NAME application/output_directory
+  COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac>
+          -DPRM=${CMAKE_SOURCE_DIR}/prm/default.prm
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_directory
+          -DMPIEXEC=${DEAL_II_MPIEXEC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/output_directory.cmake)
+set_tests_properties(application/output_directory PROPERTIES LABELS application
+  ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300)

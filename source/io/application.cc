@@ -1,6 +1,8 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/io/application.h>
 #include <plyfrac/io/input_location.h>
+#include <plyfrac/io/model_size.h>
+#include <plyfrac/io/output_directory.h>
 #include <plyfrac/io/output_writer.h>
 #include <plyfrac/io/parameter_reader.h>
 #include <plyfrac/solver/load_point_control.h>
@@ -302,6 +304,15 @@ namespace plyfrac
         Timer              total;
         total.start();
 
+        // A model that cannot fit is refused before its mesh is built; a
+        // large one says what it builds.
+        const ModelSizeEstimate size = estimate_model_size(parameters);
+        check_model_fits(size, comm);
+        if (size.known && size.cells > 2e6)
+          out << "Building a mesh of about " << std::setprecision(3)
+              << size.cells << " cells (" << size.dofs << " DoFs, at least "
+              << size.bytes / 1e9 << " GB) ..." << std::endl;
+
         solver::SolidModel<dim> model(parameters, comm);
         model.setup();
         // Explicit load-point control needs loads that change with t:
@@ -335,17 +346,15 @@ namespace plyfrac
 
         // Only now, with valid input and a valid model, touch the disk; a
         // directory that cannot be made stops every rank with one message.
-        std::string disk_error;
+        // The directory is locked for this run and cleared of an earlier
+        // run's files (OutputDirectory).
+        std::string     disk_error;
+        OutputDirectory directory;
         if (root)
           {
-            std::error_code error;
-            std::filesystem::create_directories(run.output.directory, error);
-            if (error || !std::filesystem::is_directory(run.output.directory))
-              disk_error = "cannot make the output directory '" +
-                           run.output.directory + "'" +
-                           (error ? ": " + error.message()
-                                  : ": a file of that name exists");
-            else
+            disk_error =
+              directory.acquire(run.output.directory, run.output.base_name);
+            if (disk_error.empty())
               {
                 std::ofstream(run.output.directory + "/original.prm")
                   << run.input_text;

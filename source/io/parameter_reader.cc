@@ -63,7 +63,13 @@ namespace plyfrac
                           Patterns::Anything(),
                           "Folder for results; the run copies its input "
                           "(original.prm) and the full parameter set "
-                          "(parameters.prm) there.");
+                          "(parameters.prm) there. A run locks it "
+                          "(.plyfrac.lock): a second run into it refuses to "
+                          "start while the first goes on. A rerun first "
+                          "removes the files of the earlier run of the same "
+                          "Base name (<Base name>.pvd, <Base name>_*.vtu, "
+                          ".pvtu, .pvd, .csv, statistics.csv, original.prm, "
+                          "parameters.prm); other files stay.");
         prm.declare_entry("Base name",
                           "solution",
                           Patterns::Anything(),

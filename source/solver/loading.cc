@@ -1,5 +1,7 @@
 #include <plyfrac/base/entry_parsing.h>
+#include <plyfrac/base/error_text.h>
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/base/stream_capture.h>
 #include <plyfrac/solver/loading.h>
 
 #include <deal.II/base/utilities.h>
@@ -620,8 +622,7 @@ namespace plyfrac
       auto function = std::make_shared<FunctionParser<dim>>(dim);
       // muParser's own report of a parse error goes to std::cerr: keep it
       // there only as part of our message.
-      std::ostringstream muted;
-      std::streambuf    *cerr_buffer = std::cerr.rdbuf(muted.rdbuf());
+      StreamCapture muted;
       try
         {
           function->initialize(dim == 2 ? "x,y" : "x,y,z",
@@ -629,21 +630,11 @@ namespace plyfrac
                                std::map<std::string, double>());
           Vector<double> value(dim);
           function->vector_value(Point<dim>(), value);
-          std::cerr.rdbuf(cerr_buffer);
         }
       catch (const std::exception &e)
         {
-          std::cerr.rdbuf(cerr_buffer);
           // deal.II's message: keep its "Additional information" only.
-          std::string       why = e.what();
-          const std::string key = "Additional information:";
-          if (why.find(key) != std::string::npos)
-            why = why.substr(why.find(key) + key.size());
-          why = why.substr(0, why.find("Stacktrace"));
-          std::replace(why.begin(), why.end(), '\n', ' ');
-          while (why.find("  ") != std::string::npos)
-            why.erase(why.find("  "), 1);
-          why = Utilities::trim(why);
+          const std::string why = plain_error_text(e.what(), 300);
           throw InputError(section,
                            entry,
                            "cannot evaluate '" + text +

@@ -322,30 +322,44 @@ namespace plyfrac
     {
       dirichlet_dofs.clear();
       reaction_dofs.clear();
+      dirichlet_conflicts = DirichletConflicts();
       const auto &loading = parameters.loading;
       auto        mark    = [&](const types::boundary_id id,
                       const ComponentMask     &mask,
-                      const int                prescribed_index) {
+                      const int                prescribed_index,
+                      const std::string       &entry,
+                      const std::string       &where) {
         for (const auto &dof : boundary_dofs(id))
           if (mask[dof.second])
-            dirichlet_dofs[dof.first] = prescribed_index;
+            fix_dof(dof.first, prescribed_index, entry, where);
         reaction_dofs[id]; // a reaction entry for every Dirichlet boundary
       };
+      const char *axis[3] = {"x", "y", "z"};
       for (unsigned int p = 0; p < loading.prescribed.size(); ++p)
         {
           ComponentMask mask(dim, false);
           mask.set(loading.prescribed[p].component, true);
-          mark(loading.prescribed[p].boundary, mask, p);
+          mark(loading.prescribed[p].boundary,
+               mask,
+               p,
+               "Prescribed displacement",
+               std::to_string(loading.prescribed[p].boundary) + ":" +
+                 axis[loading.prescribed[p].component]);
         }
       for (const auto &s : loading.symmetry)
         {
           ComponentMask mask(dim, false);
           mask.set(s.second, true);
-          mark(s.first, mask, -1);
+          mark(s.first,
+               mask,
+               -1,
+               "Symmetry",
+               std::to_string(s.first) + ":" + axis[s.second]);
         }
       for (const auto id : loading.clamped)
-        mark(id, ComponentMask(dim, true), -1);
+        mark(id, ComponentMask(dim, true), -1, "Clamped", std::to_string(id));
       mark_pinned_points();
+      report_dirichlet_conflicts();
 
       // DoFs (owned, with component) on each boundary id with a Dirichlet
       // condition, for the reactions.
@@ -354,6 +368,72 @@ namespace plyfrac
           if (space->locally_owned_dofs.is_element(dof.first) &&
               dirichlet_dofs.count(dof.first))
             entry.second.push_back(dof);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::fix_dof(const types::global_dof_index dof,
+                             const int                     prescribed_index,
+                             const std::string            &entry,
+                             const std::string            &where)
+    {
+      const std::string condition = entry + (where.empty() ? "" : " " + where);
+      // A prescribed displacement of amplitude 0 is a zero condition.
+      const auto value = [&](const int index) {
+        return index >= 0 &&
+                   parameters.loading.prescribed[index].amplitude != 0.
+                 ? index
+                 : -1;
+      };
+      const auto known = dirichlet_dofs.find(dof);
+      if (known != dirichlet_dofs.end() &&
+          value(known->second) != value(prescribed_index))
+        {
+          if (dirichlet_conflicts.count == 0)
+            {
+              dirichlet_conflicts.first        = dirichlet_conflicts.label[dof];
+              dirichlet_conflicts.second       = condition;
+              dirichlet_conflicts.second_entry = entry;
+            }
+          ++dirichlet_conflicts.count;
+          return;
+        }
+      dirichlet_dofs[dof]            = prescribed_index;
+      dirichlet_conflicts.label[dof] = condition;
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::report_dirichlet_conflicts()
+    {
+      const unsigned int n =
+        Utilities::MPI::sum(dirichlet_conflicts.count, comm);
+      const std::string first  = dirichlet_conflicts.first;
+      const std::string second = dirichlet_conflicts.second;
+      const std::string entry  = dirichlet_conflicts.second_entry;
+      dirichlet_conflicts      = DirichletConflicts();
+      if (n == 0)
+        return;
+      // The description of the lowest rank that found one.
+      const unsigned int rank =
+        Utilities::MPI::min(first.empty()
+                              ? numbers::invalid_unsigned_int
+                              : Utilities::MPI::this_mpi_process(comm),
+                            comm);
+      const std::string a = Utilities::MPI::broadcast(comm, first, rank);
+      const std::string b = Utilities::MPI::broadcast(comm, second, rank);
+      throw InputError("Boundary conditions",
+                       Utilities::MPI::broadcast(comm, entry, rank),
+                       "'" + b + "' and '" + a +
+                         "' hold the same displacement component at " +
+                         std::to_string(n) +
+                         " node(s) with different values (mm): a node "
+                         "takes one condition; keep the boundaries apart "
+                         "or drop one of the two");
     }
 
 
@@ -385,7 +465,7 @@ namespace plyfrac
                             cell, fe.get_unit_support_points()[i])
                           .distance(pin.first) < tolerance)
                     {
-                      dirichlet_dofs[dofs[i]] = -1;
+                      fix_dof(dofs[i], -1, "Pinned points", "");
                       ++found;
                     }
               }

@@ -1,3 +1,5 @@
+#include <plyfrac/base/error_text.h>
+#include <plyfrac/base/stream_capture.h>
 #include <plyfrac/solver/time_function.h>
 
 #include <deal.II/base/point.h>
@@ -75,17 +77,21 @@ namespace plyfrac
         {
           kind       = Kind::expression;
           expression = std::make_shared<dealii::FunctionParser<1>>(1);
+          // muParser's own dump of a parse error goes to std::cerr: only
+          // its reason, in our message.
+          StreamCapture muted;
           try
             {
               expression->initialize("t", t, {});
               expression->value(dealii::Point<1>(0.));
             }
-          catch (...)
+          catch (const std::exception &e)
             {
               throw std::invalid_argument(
                 "'" + t +
                 "' is neither constant, ramp(T), triangle(t_peak, t_end), "
-                "smoothstep(T) nor a valid expression in t");
+                "smoothstep(T) nor a valid expression in t (" +
+                parser_error_reason(e.what()) + ")");
             }
         }
     }

@@ -2,6 +2,7 @@
 // entry (and the file and line where known), a non-zero exit code, and no
 // output folder. The message is printed so that a change of wording is
 // noticed; the check is that it names the entry.
+#include <plyfrac/base/stream_capture.h>
 #include <plyfrac/io/application.h>
 
 #include <filesystem>
@@ -31,10 +32,13 @@ namespace
                            "  set Print timing = false\n"
                            "end\n";
 
+  // @p machine_dependent: print the message only up to its first number
+  // that depends on the machine (the memory of the size check).
   void
   expect_error(const std::string &description,
                const std::string &text,
-               const std::string &must_contain)
+               const std::string &must_contain,
+               const std::string &machine_dependent = "")
   {
     std::filesystem::remove_all("bad_input_output");
     std::ostringstream out, err;
@@ -43,7 +47,12 @@ namespace
     std::string message = err.str();
     if (!message.empty() && message.back() == '\n')
       message.pop_back();
-    std::cout << description << ":\n  " << message << std::endl;
+    std::cout << description << ":\n  "
+              << (machine_dependent.empty()
+                    ? message
+                    : message.substr(0, message.find(machine_dependent)) +
+                        machine_dependent + " ...")
+              << std::endl;
     check("  exit code non-zero, message names '" + must_contain +
             "', no output written",
           code != 0 && message.find(must_contain) != std::string::npos &&
@@ -245,6 +254,60 @@ main(int argc, char **argv)
                good + "subsection Initial conditions\n"
                       "  set Velocity = 1000\nend\n",
                "Velocity");
+  // Issue 22: a history expression that does not parse gives one line
+  // with muParser's reason, and nothing on std::cerr (no muParser dump).
+  {
+    std::string cerr_text;
+    {
+      plyfrac::StreamCapture cerr_capture;
+      expect_error("a history expression that does not parse",
+                   replace(good,
+                           "set Clamped = 0",
+                           "set Clamped = 0\n"
+                           "  set Prescribed displacement = 1:y:0.1:sin(t*"),
+                   "Unexpected end of expression");
+      cerr_text = cerr_capture.text();
+    }
+    check("  nothing else printed (no muParser dump)", cerr_text.empty());
+  }
+  // Issue 22: a model far beyond any machine's memory is refused before
+  // its mesh is built (10 x 4 x 3 cells, 8 refinements in 3-D: 2e9 cells).
+  expect_error("a 3-D model of 2e9 cells",
+               replace(good, "set Dimension = 2", "set Dimension = 3") +
+                 "subsection Finite elements\n"
+                 "  set Global refinements = 8\nend\n",
+               "Global refinements",
+               "needs at least");
+  // Issue 22: conflicting conditions on one DoF name both entries.
+  expect_error("a symmetry and a prescribed displacement on one component",
+               replace(good,
+                       "set Clamped = 0",
+                       "set Clamped = 0\n"
+                       "  set Symmetry = 1:y\n"
+                       "  set Prescribed displacement = 1:y:0.1:ramp(1)"),
+               "'Symmetry 1:y' and 'Prescribed displacement 1:y'");
+  expect_error("a prescribed displacement on a clamped end",
+               replace(good,
+                       "set Clamped = 0",
+                       "set Clamped = 0\n"
+                       "  set Prescribed displacement = 0:x:0.1:ramp(1)"),
+               "'Clamped 0' and 'Prescribed displacement 0:x'");
+  expect_warning("a symmetry and a prescribed displacement on different "
+                 "components of one face",
+                 replace(good,
+                         "set Clamped = 0",
+                         "set Clamped = 0\n"
+                         "  set Symmetry = 1:x\n"
+                         "  set Prescribed displacement = 1:y:0.1:ramp(1)"),
+                 "hold the same displacement component",
+                 false);
+  expect_warning("a prescribed displacement of amplitude 0 on a clamped end",
+                 replace(good,
+                         "set Clamped = 0",
+                         "set Clamped = 0\n"
+                         "  set Prescribed displacement = 0:x:0:ramp(1)"),
+                 "hold the same displacement component",
+                 false);
   // Issue 24: crack-opening path following with a history that turns
   // inside a load step is refused at setup, naming Load steps (turns on
   // step ends are run: application/dcb_reopen).

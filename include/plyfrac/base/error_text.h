@@ -37,6 +37,20 @@ namespace plyfrac
         }
     return out;
   }
+
+  /**
+   * The reason muParser gives for a parse error in the what() of deal.II's
+   * FunctionParser exception (the words after "The parser said:"), or
+   * plain_error_text() of it.
+   */
+  inline std::string
+  parser_error_reason(const std::string &what)
+  {
+    const std::string text = plain_error_text(what, 300);
+    const std::string key  = "The parser said: ";
+    const std::size_t at   = text.find(key);
+    return at == std::string::npos ? text : text.substr(at + key.size());
+  }
 } // namespace plyfrac
 
 #endif

@@ -603,6 +603,22 @@ namespace plyfrac
       /// Zero conditions of the pinned points in setup_dirichlet_dofs().
       void
       mark_pinned_points();
+      /**
+       * Hold @p dof by the condition of @p entry (and @p where, its
+       * boundary and component, for messages): the prescribed
+       * displacement of that index, or zero (-1). A DoF already held at
+       * another value is a conflict, counted for
+       * report_dirichlet_conflicts().
+       */
+      void
+      fix_dof(const dealii::types::global_dof_index dof,
+              const int                             prescribed_index,
+              const std::string                    &entry,
+              const std::string                    &where);
+      /// An InputError on every rank, naming both conditions, if any rank
+      /// found a DoF held at two values.
+      void
+      report_dirichlet_conflicts();
 
       /// Value (mm) of each prescribed displacement at time t.
       std::vector<double>
@@ -620,6 +636,13 @@ namespace plyfrac
       /// Dirichlet DoFs (locally relevant) and the index of the prescribed
       /// condition that sets them (-1: zero).
       std::map<dealii::types::global_dof_index, int> dirichlet_dofs;
+      /// The conditions of setup_dirichlet_dofs() while it runs.
+      struct DirichletConflicts
+      {
+        std::map<dealii::types::global_dof_index, std::string> label;
+        unsigned int                                           count = 0;
+        std::string first, second, second_entry;
+      } dirichlet_conflicts;
       /// The owned ones by local index, with their condition (-1: zero).
       std::vector<std::pair<unsigned int, int>> owned_dirichlet;
       std::vector<bool>                         dirichlet_flag;
