@@ -62,6 +62,21 @@ target_compile_definitions(plyfrac PRIVATE
   PLYFRAC_VERSION="${PROJECT_VERSION}"
   PLYFRAC_BUILD_TYPE="${_plyfrac_build_type}")
 
+# plyfrac-plot: PNG plots of a run's folder (Python 3 with matplotlib,
+# Debian's python3-matplotlib). Debian's interpreter first: a python3 of
+# pyenv or a venv earlier in PATH may lack matplotlib.
+find_program(PLYFRAC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PLYFRAC_PYTHON)
+  find_program(PLYFRAC_PYTHON NAMES python3)
+endif()
+configure_file(${CMAKE_SOURCE_DIR}/source/tools/plyfrac_plot.py
+  ${CMAKE_BINARY_DIR}/plyfrac-plot @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+  GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+install(TARGETS plyfrac plyfrac_lib RUNTIME DESTINATION bin
+  LIBRARY DESTINATION lib)
+install(PROGRAMS ${CMAKE_BINARY_DIR}/plyfrac-plot DESTINATION bin)
+
 enable_testing()
 add_subdirectory(tests)
 

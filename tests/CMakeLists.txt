@@ -40,3 +40,13 @@ add_test(NAME application/output_directory
           -P ${CMAKE_CURRENT_SOURCE_DIR}/output_directory.cmake)
 set_tests_properties(application/output_directory PROPERTIES LABELS application
   ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300)
+
+# plyfrac-plot on two short cases (tests/plot.cmake).
+add_test(NAME application/plot
+  COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac>
+          -DPLOT=${CMAKE_BINARY_DIR}/plyfrac-plot -DPYTHON=${PLYFRAC_PYTHON}
+          -DSOURCE=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/plot.cmake)
+set_tests_properties(application/plot PROPERTIES LABELS application
+  ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300 SKIP_RETURN_CODE 77)

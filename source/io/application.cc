@@ -14,6 +14,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -292,6 +293,47 @@ namespace plyfrac
 
 
 
+      /// A shell word of @p text (single quotes, quotes inside escaped).
+      std::string
+      shell_quoted(const std::string &text)
+      {
+        std::string quoted = "'";
+        for (const char c : text)
+          quoted += (c == '\'' ? std::string("'\\''") : std::string(1, c));
+        return quoted + "'";
+      }
+
+
+
+      /**
+       * Output/Plots: run plyfrac-plot (beside this executable) on the
+       * output folder; a failure is a warning.
+       */
+      void
+      write_plots(const std::string &directory, std::ostream &terminal)
+      {
+        std::error_code             error;
+        const std::filesystem::path self =
+          std::filesystem::read_symlink("/proc/self/exe", error);
+        const std::filesystem::path script =
+          self.parent_path() / "plyfrac-plot";
+        if (error || !std::filesystem::exists(script))
+          {
+            terminal << "Warning: Output/Plots: no plyfrac-plot beside "
+                     << self.string() << "; no plots written" << std::endl;
+            return;
+          }
+        terminal << std::flush;
+        const int code = std::system(
+          (shell_quoted(script.string()) + " " + shell_quoted(directory))
+            .c_str());
+        if (code != 0)
+          terminal << "Warning: Output/Plots: plyfrac-plot failed (status "
+                   << code << "); the run's results are complete" << std::endl;
+      }
+
+
+
       template <int dim>
       int
       run_model(const RunParameters                &run,
@@ -416,6 +458,8 @@ namespace plyfrac
         if (run.output.write_fields)
           out << "Open " << run.output.directory << "/" << run.output.base_name
               << ".pvd in ParaView." << std::endl;
+        if (run.output.plots && root)
+          write_plots(run.output.directory, terminal);
         return 0;
       }
 

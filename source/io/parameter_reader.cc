@@ -102,6 +102,17 @@ namespace plyfrac
                           "the step's Newton iterations (static), the share "
                           "done and the time left, estimated from the steps "
                           "since the first.");
+        prm.declare_entry("Plots",
+                          "false",
+                          Patterns::Bool(),
+                          "At the end of the run, write PNG plots into the "
+                          "output folder with plyfrac-plot (installed beside "
+                          "plyfrac; needs Python 3 with matplotlib, Debian's "
+                          "python3-matplotlib): load against displacement "
+                          "(N, mm), energies (mJ) and damaged areas (mm^2) "
+                          "over time (s), the C-scan and the fracture map of "
+                          "the last field output. A failure to plot is a "
+                          "warning; the results stay.");
         prm.declare_entry("Print timing",
                           "true",
                           Patterns::Bool(),
@@ -489,6 +500,7 @@ namespace plyfrac
               prm.get_integer("Statistics interval");
             run.output.progress_interval = prm.get_double("Progress interval");
             run.output.print_timing      = prm.get_bool("Print timing");
+            run.output.plots             = prm.get_bool("Plots");
             const auto probes =
               parse_points(prm.get("Probe points"), run.dimension);
             prm.leave_subsection();

@@ -23,6 +23,8 @@ namespace plyfrac
       double progress_interval = 10.;
       /// Print wall times and throughput at the end.
       bool print_timing = true;
+      /// Run plyfrac-plot on the output folder at the end.
+      bool plots = false;
       /// Write VTU/PVD files at all.
       bool write_fields = true;
       /// Stop after this many steps (load steps or time steps), with a full
