@@ -50,3 +50,13 @@ add_test(NAME application/plot
           -P ${CMAKE_CURRENT_SOURCE_DIR}/plot.cmake)
 set_tests_properties(application/plot PROPERTIES LABELS application
   ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# summary.json against statistics.csv (tests/summary.cmake).
+add_test(NAME application/summary_json
+  COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac>
+          -DPYTHON=${PLYFRAC_PYTHON} -DSOURCE=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/summary_json
+          -DMPIEXEC=${DEAL_II_MPIEXEC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/summary.cmake)
+set_tests_properties(application/summary_json PROPERTIES LABELS application
+  ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300)

@@ -76,6 +76,25 @@ namespace plyfrac
 
 
 
+  std::vector<std::pair<std::string, double>>
+  Profiler::max_wall_times(const MPI_Comm comm) const
+  {
+    const auto times =
+      timer->get_summary_data(dealii::TimerOutput::total_wall_time);
+    std::vector<std::pair<std::string, double>> result;
+    for (unsigned int p = 0; p <= static_cast<unsigned int>(Phase::output); ++p)
+      {
+        const std::string section = name(static_cast<Phase>(p));
+        const auto        found   = times.find(section);
+        result.emplace_back(section,
+                            dealii::Utilities::MPI::max(
+                              found == times.end() ? 0. : found->second, comm));
+      }
+    return result;
+  }
+
+
+
   void
   Profiler::print(const MPI_Comm comm, std::ostream &out) const
   {

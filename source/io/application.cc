@@ -5,6 +5,7 @@
 #include <plyfrac/io/output_directory.h>
 #include <plyfrac/io/output_writer.h>
 #include <plyfrac/io/parameter_reader.h>
+#include <plyfrac/io/summary_json.h>
 #include <plyfrac/solver/load_point_control.h>
 #include <plyfrac/solver/run.h>
 #include <plyfrac/solver/stable_time_step.h>
@@ -152,8 +153,144 @@ namespace plyfrac
 
 
       /// Run the model's solver and print its figures and the summary.
+      /**
+       * summary.json in the output folder (rank 0; collective for the
+       * phase times): @p status ("completed", "stopped at the step limit",
+       * "failed") and @p failure, the model, the last state reached (time,
+       * energy balance, areas, reactions, probes), the peak load, the
+       * solver's figures (@p summary, null for a failed run), @p warnings
+       * and the wall times.
+       */
       template <int dim>
       void
+      write_summary_json(const RunParameters                &run,
+                         const solver::ModelParameters<dim> &parameters,
+                         const solver::SolidModel<dim>      &model,
+                         const OutputWriter<dim>            &writer,
+                         const solver::RunSummary           *summary,
+                         const std::string                  &status,
+                         const std::string                  &failure,
+                         const std::vector<std::string>     &warnings,
+                         const double                        wall_time,
+                         MPI_Comm                            comm)
+      {
+        const auto   phases  = model.profiler.max_wall_times(comm);
+        const double n_cells = model.triangulation.n_global_active_cells();
+        const double n_dofs  = model.space->dof_handler.n_dofs();
+        if (Utilities::MPI::this_mpi_process(comm) != 0)
+          return;
+        const bool is_explicit =
+          parameters.solver.type == solver::SolverType::explicit_dynamics;
+        JsonObject json;
+        json.add("status", status);
+        if (!failure.empty())
+          json.add("failure", failure);
+        json.add("input", run.input_file);
+        json.add("model",
+                 JsonObject()
+                   .add("dimension", double(dim))
+                   .add("cells", n_cells)
+                   .add("dofs", n_dofs)
+                   .add("degree", double(parameters.degree))
+                   .add("ranks",
+                        double(Utilities::MPI::n_mpi_processes(comm))));
+        json.add("solver", is_explicit ? "explicit" : "static");
+        const auto vector_of = [](const Tensor<1, dim> &t) {
+          std::vector<double> v;
+          for (unsigned int d = 0; d < dim; ++d)
+            v.push_back(t[d]);
+          return v;
+        };
+        if (writer.has_report())
+          {
+            const auto &r = writer.last_report();
+            JsonObject  state;
+            state.add("time_s", r.time)
+              .add("step", double(r.step))
+              .add("increment", double(r.increment));
+            if (r.has_load_point)
+              state.add("load_point_displacement_mm",
+                        r.load_point_displacement);
+            json.add("state", state);
+            const double put_in = r.external_work + r.initial_energy;
+            json.add("energy_mJ",
+                     JsonObject()
+                       .add("kinetic", r.kinetic_energy)
+                       .add("internal_work", r.internal_energy)
+                       .add("external_work", r.external_work)
+                       .add("damping", r.damping_work)
+                       .add("contact", r.contact_energy)
+                       .add("initial_kinetic", r.initial_energy)
+                       .add("dissipated", r.dissipated_energy)
+                       .add("friction", r.friction_dissipation)
+                       .add("balance_error", r.energy_error())
+                       .add("balance_error_percent",
+                            put_in != 0.
+                              ? 100. * r.energy_error() / std::abs(put_in)
+                              : 0.));
+            const auto &peak = writer.peak();
+            JsonObject  peak_json;
+            peak_json.add("load_N", peak.load)
+              .add("what", peak.what)
+              .add("time_s", peak.time)
+              .add("step", double(peak.step))
+              .add("increment", double(peak.increment));
+            if (peak.has_load_point)
+              peak_json.add("load_point_displacement_mm",
+                            peak.load_point_displacement);
+            json.add("peak", peak_json);
+            json.add("areas_mm2",
+                     JsonObject()
+                       .add("delaminated", r.delaminated_area)
+                       .add("damaged", r.damaged_area)
+                       .add("opened_crack", r.opened_crack_area)
+                       .add("cracked_per_ply", r.cracked_area));
+            JsonObject reactions;
+            for (const auto &reaction : r.reactions)
+              reactions.add("boundary " + std::to_string(reaction.first),
+                            vector_of(reaction.second));
+            json.add("reactions_N", reactions);
+            JsonObject probes;
+            for (unsigned int i = 0; i < r.probes.size(); ++i)
+              probes.add("probe" + std::to_string(i), vector_of(r.probes[i]));
+            json.add("probe_displacements_mm", probes);
+          }
+        if (summary && is_explicit)
+          {
+            const auto &s = summary->explicit_run;
+            json.add("explicit",
+                     JsonObject()
+                       .add("steps", double(s.steps))
+                       .add("time_step_s", s.time_step)
+                       .add("estimated_stable_step_s",
+                            s.estimated_critical_time_step));
+          }
+        else if (summary)
+          {
+            const auto &s = summary->static_run;
+            json.add("static",
+                     JsonObject()
+                       .add("load_steps", double(s.steps))
+                       .add("increments", double(s.increments))
+                       .add("cutbacks", double(s.cutbacks))
+                       .add("newton_iterations", double(s.newton_iterations))
+                       .add("linear_iterations", double(s.linear_iterations))
+                       .add("linear_solver", s.linear_solver));
+          }
+        json.add("warnings", warnings);
+        json.add("wall_time_s", wall_time);
+        JsonObject per_phase;
+        for (const auto &phase : phases)
+          per_phase.add(phase.first, phase.second);
+        json.add("wall_time_per_phase_s", per_phase);
+        std::ofstream(run.output.directory + "/summary.json")
+          << json.text() << "\n";
+      }
+
+
+
+      template <int dim>
+      solver::RunSummary
       run_solver(const RunParameters                &run,
                  const solver::ModelParameters<dim> &parameters,
                  solver::SolidModel<dim>            &model,
@@ -234,6 +371,7 @@ namespace plyfrac
                   << "assembly " << s.wall_seconds_assembly << " s"
                   << std::endl;
           }
+        return summary;
       }
 
 
@@ -414,10 +552,11 @@ namespace plyfrac
         out << "plyfrac " << dim << "-D: " << n_cells << " cells, " << n_dofs
             << " DoFs, degree " << parameters.degree << ", " << n_ranks
             << " MPI rank(s)" << std::endl;
-        for (const std::string &warning : model.setup_warnings())
-          out << warning << std::endl;
+        std::vector<std::string> warnings = model.setup_warnings();
         if (explicit_de_faces_suspect(parameters))
-          out << "Warning: an explicit run with inelastic plies in the DE "
+          {
+            std::ostringstream w;
+            w << "Warning: an explicit run with inelastic plies in the DE "
                  "region at Discrete elements/Penalty factor = "
               << parameters.discrete.penalty_factor(parameters.degree)
               << ": the DE faces next to softening cells are not consistent, "
@@ -425,22 +564,29 @@ namespace plyfrac
                  "far less than the same model without DE faces "
                  "(doc/cases/de_face_check.sh); 4 times the default ("
               << explicit_face_penalty(parameters.degree)
-              << ") brought them close to it, at half the time step"
-              << std::endl;
+              << ") brought them close to it, at half the time step";
+            warnings.push_back(w.str());
+          }
+        for (const std::string &warning : warnings)
+          out << warning << std::endl;
 
-        OutputWriter<dim> writer(run.output, comm, terminal);
+        OutputWriter<dim>  writer(run.output, comm, terminal);
+        solver::RunSummary summary;
+        std::string        status = "completed";
         try
           {
-            run_solver(run, parameters, model, writer, comm, terminal);
+            summary =
+              run_solver(run, parameters, model, writer, comm, terminal);
           }
         catch (const StepLimitReached &)
           {
+            status = "stopped at the step limit";
             out << "Stopped after step " << run.output.step_limit
                 << ", as asked (--steps); the state there:" << std::endl;
             if (root)
               print_summary(writer.last_report(), terminal);
           }
-        catch (const RunError &)
+        catch (const RunError &e)
           {
             // The reason follows (run_parameters); first the state reached.
             if (root && writer.has_report())
@@ -448,8 +594,28 @@ namespace plyfrac
                 terminal << "The run failed; the last state it reached:\n";
                 print_summary(writer.last_report(), terminal);
               }
+            write_summary_json(run,
+                               parameters,
+                               model,
+                               writer,
+                               nullptr,
+                               "failed",
+                               e.what(),
+                               warnings,
+                               total.wall_time(),
+                               comm);
             throw;
           }
+        write_summary_json(run,
+                           parameters,
+                           model,
+                           writer,
+                           status == "completed" ? &summary : nullptr,
+                           status,
+                           "",
+                           warnings,
+                           total.wall_time(),
+                           comm);
         if (run.output.print_timing)
           {
             model.profiler.print(comm, terminal);

@@ -33,8 +33,18 @@ namespace plyfrac
       bool
       is_run_file(const std::string &name, const std::string &base_name)
       {
-        if (name == "statistics.csv" || name == "original.prm" ||
-            name == "parameters.prm" || name == base_name + ".pvd")
+        for (const char *file : {"statistics.csv",
+                                 "summary.json",
+                                 "original.prm",
+                                 "parameters.prm",
+                                 "load_displacement.png",
+                                 "energies.png",
+                                 "areas.png",
+                                 "cscan.png",
+                                 "fracture_map.png"})
+          if (name == file)
+            return true;
+        if (name == base_name + ".pvd")
           return true;
         if (!starts_with(name, base_name + "_"))
           return false;

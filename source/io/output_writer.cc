@@ -58,6 +58,7 @@ namespace plyfrac
       const auto timing = model.profiler.scope(Profiler::Phase::output);
       last              = r;
       ++n_reports;
+      track_peak(r);
       if (fields_due)
         write_fields(model, r, displacement, velocity);
       if (statistics_due)
@@ -78,7 +79,32 @@ namespace plyfrac
       // a run that fails in a snap-back).
       last = r;
       ++n_reports;
+      track_peak(r);
       write_statistics(r);
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::track_peak(const solver::StepReport<dim> &r)
+    {
+      const auto consider = [&](const double load, const std::string &what) {
+        if (load > largest.load)
+          {
+            largest.load                    = load;
+            largest.what                    = what;
+            largest.time                    = r.time;
+            largest.step                    = r.step;
+            largest.increment               = r.increment;
+            largest.has_load_point          = r.has_load_point;
+            largest.load_point_displacement = r.load_point_displacement;
+          }
+      };
+      consider(r.applied_load.norm(), "applied load");
+      for (const auto &reaction : r.reactions)
+        consider(reaction.second.norm(),
+                 "reaction on boundary " + std::to_string(reaction.first));
     }
 
 

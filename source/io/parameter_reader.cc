@@ -68,8 +68,9 @@ namespace plyfrac
                           "start while the first goes on. A rerun first "
                           "removes the files of the earlier run of the same "
                           "Base name (<Base name>.pvd, <Base name>_*.vtu, "
-                          ".pvtu, .pvd, .csv, statistics.csv, original.prm, "
-                          "parameters.prm); other files stay.");
+                          ".pvtu, .pvd, .csv, statistics.csv, summary.json, "
+                          "original.prm, parameters.prm, the PNGs of "
+                          "plyfrac-plot); other files stay.");
         prm.declare_entry("Base name",
                           "solution",
                           Patterns::Anything(),

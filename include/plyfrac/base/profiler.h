@@ -7,6 +7,9 @@
 #include <memory>
 #include <ostream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace plyfrac
 {
@@ -73,6 +76,11 @@ namespace plyfrac
      */
     void
     print(const MPI_Comm comm, std::ostream &out) const;
+
+    /// The wall time (s) of every phase, the largest over the ranks of
+    /// @p comm, in the order of Phase. Collective.
+    std::vector<std::pair<std::string, double>>
+    max_wall_times(const MPI_Comm comm) const;
 
   private:
     mutable std::ostringstream           sink;

@@ -18,8 +18,9 @@ namespace plyfrac
      *   one process;
      * - the files an earlier run of the same Base name wrote there are
      *   removed (BASE.pvd, BASE_*.vtu, BASE_*.pvtu, BASE_*.pvd, BASE_*.csv,
-     *   statistics.csv, original.prm, parameters.prm); nothing else is
-     *   touched, and sub-directories are left alone.
+     *   statistics.csv, summary.json, original.prm, parameters.prm and the
+     *   PNGs of plyfrac-plot); nothing else is touched, and sub-directories
+     *   are left alone.
      * The lock lasts as long as the object.
      */
     class OutputDirectory

@@ -95,7 +95,31 @@ namespace plyfrac
         return n_reports > 0;
       }
 
+      /// The largest load over the reports: the magnitude (N) of the
+      /// applied load or of a reaction, which it was, and the report.
+      struct Peak
+      {
+        double       load = 0.;
+        std::string  what;
+        double       time = 0.;
+        unsigned int step = 0, increment = 0;
+        bool         has_load_point          = false;
+        double       load_point_displacement = 0.;
+      };
+
+      const Peak &
+      peak() const
+      {
+        return largest;
+      }
+
     private:
+      /// Keep @p r in peak() if its load is the largest so far.
+      void
+      track_peak(const solver::StepReport<dim> &r);
+
+      Peak largest;
+
       void
       write_fields(const solver::SolidModel<dim> &model,
                    const solver::StepReport<dim> &report,
