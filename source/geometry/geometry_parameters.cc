@@ -6,11 +6,33 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 namespace plyfrac
 {
   namespace geometry
   {
+    namespace
+    {
+      /// @p value if it is > 0, else an InputError naming the entry (a
+      /// zero extent gave a misleading message much later).
+      double
+      positive(const double       value,
+               const std::string &section,
+               const std::string &entry,
+               const std::string &unit)
+      {
+        if (!(value > 0.))
+          {
+            std::ostringstream s;
+            s << "must be > 0 " << unit << ", not " << value;
+            throw InputError(section, entry, s.str());
+          }
+        return value;
+      }
+    } // namespace
+
+
     using dealii::Patterns::Anything;
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
@@ -201,7 +223,7 @@ namespace plyfrac
                           split_string_list(prm.get("Cells per ply"))),
                         n_plies,
                         "Cells per ply");
-      width             = prm.get_double("Width");
+      width = positive(prm.get_double("Width"), "Geometry", "Width", "(mm)");
       cells_along_width = prm.get_integer("Cells along width");
       end_faces_by_ply  = prm.get_bool("End faces by ply");
 
@@ -246,14 +268,23 @@ namespace plyfrac
         }
 
       prm.enter_subsection("Laminate");
-      length             = prm.get_double("Length");
+      length             = positive(prm.get_double("Length"),
+                        "Geometry/Laminate",
+                        "Length",
+                        "(mm)");
       cells_along_length = prm.get_integer("Cells along length");
       distortion         = prm.get_double("Distortion");
       prm.leave_subsection();
 
       prm.enter_subsection("Bend");
-      inner_radius    = prm.get_double("Inner radius");
-      arc_angle       = prm.get_double("Arc angle");
+      inner_radius    = positive(prm.get_double("Inner radius"),
+                              "Geometry/Bend",
+                              "Inner radius",
+                              "(mm)");
+      arc_angle       = positive(prm.get_double("Arc angle"),
+                           "Geometry/Bend",
+                           "Arc angle",
+                           "(degrees)");
       cells_along_arc = prm.get_integer("Cells along arc");
       prm.leave_subsection();
 

@@ -152,12 +152,20 @@ namespace plyfrac
         const std::string out = plain_error_text(what);
         // deal.II says "Line <12> of file <case.prm>: ..."; say it plainly.
         const std::string line = "Line <", file = "> of file <", colon = ">: ";
-        const std::size_t a = out.find(file), b = out.find(colon);
+        // (Some of its messages lack the closing '>' of the file name.)
+        const std::size_t a    = out.find(file);
+        std::size_t       b    = out.find(colon);
+        std::size_t       skip = colon.size();
+        if (b == std::string::npos && a != std::string::npos)
+          {
+            b    = out.find(": ", a + file.size());
+            skip = 2;
+          }
         if (out.compare(0, line.size(), line) == 0 && a != std::string::npos &&
             b != std::string::npos && a < b)
           return out.substr(a + file.size(), b - a - file.size()) + ", line " +
                  out.substr(line.size(), a - line.size()) + ": " +
-                 out.substr(b + colon.size());
+                 out.substr(b + skip);
         return out;
       }
 

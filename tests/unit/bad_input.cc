@@ -270,6 +270,21 @@ main(int argc, char **argv)
     }
     check("  nothing else printed (no muParser dump)", cerr_text.empty());
   }
+  // Issue 22: misleading messages of the issue, now naming the entry.
+  expect_error("a zero width",
+               replace(good,
+                       "set Stacking sequence = 0/90/0",
+                       "set Stacking sequence = 0/90/0\n  set Width = 0"),
+               "entry 'Geometry/Width': must be > 0");
+  expect_error("an arc angle of 0",
+               replace(good,
+                       "  subsection Laminate\n",
+                       "  subsection Bend\n    set Arc angle = 0\n  end\n"
+                       "  subsection Laminate\n"),
+               "entry 'Geometry/Bend/Arc angle': must be > 0");
+  expect_error("an unknown subsection",
+               good + "subsection Nonsense\n  set a = 1\nend\n",
+               "case.prm, line 16: There is no such subsection");
   // Issue 22: a model far beyond any machine's memory is refused before
   // its mesh is built (10 x 4 x 3 cells, 8 refinements in 3-D: 2e9 cells).
   expect_error("a 3-D model of 2e9 cells",

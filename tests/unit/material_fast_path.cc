@@ -69,6 +69,25 @@ namespace
   {
     unsigned int elastic = 0, declined = 0, mismatched = 0, wrong_claim = 0,
                  missed = 0;
+
+    /// One sample: whether the fast path @p took it, whether the full
+    /// update left the point @p elastic, and whether both gave the @p same
+    /// state and stress.
+    void
+    count(const bool took, const bool elastic_point, const bool same)
+    {
+      if (!took)
+        {
+          ++declined;
+          missed += elastic_point ? 1 : 0;
+          return;
+        }
+      ++elastic;
+      if (!elastic_point)
+        ++wrong_claim;
+      else if (!same)
+        ++mismatched;
+    }
   };
 
   /// Ply-frame check of one model from @p old_state on @p n strains.
@@ -92,21 +111,12 @@ namespace
         const MaterialResponse r = model.update(eps, old_state, full, h);
         const bool             elastic =
           full.failure_mode == 0 && full.kappa == 0. && r.converged;
-        if (!took)
-          {
-            ++c.declined;
-            if (elastic)
-              ++c.missed;
-            continue;
-          }
-        ++c.elastic;
-        if (!elastic)
-          ++c.wrong_claim;
-        else if (!same_state(fast, full) ||
-                 std::memcmp(stress.data(),
-                             r.stress.data(),
-                             6 * sizeof(double)) != 0)
-          ++c.mismatched;
+        c.count(took,
+                elastic,
+                took && same_state(fast, full) &&
+                  std::memcmp(stress.data(),
+                              r.stress.data(),
+                              6 * sizeof(double)) == 0);
       }
     return c;
   }
@@ -164,22 +174,11 @@ namespace
                                        false,
                                        nullptr);
         const bool elastic = full.failure_mode == 0 && full.kappa == 0.;
-        if (!took)
-          {
-            ++c.declined;
-            if (elastic)
-              ++c.missed;
-            continue;
-          }
-        ++c.elastic;
-        bool same = same_state(fast, full);
+        bool       same    = took && same_state(fast, full);
         for (unsigned int a = 0; a < dim; ++a)
           for (unsigned int b = a; b < dim; ++b)
             same = same && stress[a][b] == r.stress[a][b];
-        if (!elastic)
-          ++c.wrong_claim;
-        else if (!same)
-          ++c.mismatched;
+        c.count(took, elastic, same);
       }
     return c;
   }
