@@ -3,6 +3,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -69,7 +71,8 @@ namespace plyfrac
 
     namespace
     {
-      /// MemAvailable of /proc/meminfo (bytes), or 0 if unknown.
+      /// MemAvailable of /proc/meminfo (bytes); without it the physical
+      /// memory (sysconf), or 0 if that is unknown too.
       double
       available_memory()
       {
@@ -79,7 +82,9 @@ namespace plyfrac
         while (meminfo >> key >> value >> unit)
           if (key == "MemAvailable:")
             return value * 1024.;
-        return 0.;
+        const long pages = sysconf(_SC_PHYS_PAGES);
+        const long size  = sysconf(_SC_PAGE_SIZE);
+        return pages > 0 && size > 0 ? double(pages) * double(size) : 0.;
       }
     } // namespace
 
