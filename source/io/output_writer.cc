@@ -89,11 +89,14 @@ namespace plyfrac
     void
     OutputWriter<dim>::track_peak(const solver::StepReport<dim> &r)
     {
-      const auto consider = [&](const double load, const std::string &what) {
+      // what: -1 the applied load, else the boundary id of a reaction.
+      const auto consider = [&](const double load, const int what) {
         if (load > largest.load)
           {
             largest.load                    = load;
-            largest.what                    = what;
+            largest.what                    = what < 0
+                                                ? std::string("applied load")
+                                                : "reaction on boundary " + std::to_string(what);
             largest.time                    = r.time;
             largest.step                    = r.step;
             largest.increment               = r.increment;
@@ -101,10 +104,9 @@ namespace plyfrac
             largest.load_point_displacement = r.load_point_displacement;
           }
       };
-      consider(r.applied_load.norm(), "applied load");
+      consider(r.applied_load.norm(), -1);
       for (const auto &reaction : r.reactions)
-        consider(reaction.second.norm(),
-                 "reaction on boundary " + std::to_string(reaction.first));
+        consider(reaction.second.norm(), int(reaction.first));
     }
 
 

@@ -329,9 +329,10 @@ namespace plyfrac
                       const int                prescribed_index,
                       const std::string       &entry,
                       const std::string       &where) {
+        const unsigned int condition = add_condition(entry, where);
         for (const auto &dof : boundary_dofs(id))
           if (mask[dof.second])
-            fix_dof(dof.first, prescribed_index, entry, where);
+            fix_dof(dof.first, prescribed_index, condition);
         reaction_dofs[id]; // a reaction entry for every Dirichlet boundary
       };
       const char *axis[3] = {"x", "y", "z"};
@@ -373,13 +374,23 @@ namespace plyfrac
 
 
     template <int dim>
+    unsigned int
+    SolidModel<dim>::add_condition(const std::string &entry,
+                                   const std::string &where)
+    {
+      dirichlet_conflicts.conditions.emplace_back(
+        entry, entry + (where.empty() ? "" : " " + where));
+      return dirichlet_conflicts.conditions.size() - 1;
+    }
+
+
+
+    template <int dim>
     void
     SolidModel<dim>::fix_dof(const types::global_dof_index dof,
                              const int                     prescribed_index,
-                             const std::string            &entry,
-                             const std::string            &where)
+                             const unsigned int            condition)
     {
-      const std::string condition = entry + (where.empty() ? "" : " " + where);
       // A prescribed displacement of amplitude 0 is a zero condition.
       const auto value = [&](const int index) {
         return index >= 0 &&
@@ -393,15 +404,17 @@ namespace plyfrac
         {
           if (dirichlet_conflicts.count == 0)
             {
-              dirichlet_conflicts.first        = dirichlet_conflicts.label[dof];
-              dirichlet_conflicts.second       = condition;
-              dirichlet_conflicts.second_entry = entry;
+              const auto &c = dirichlet_conflicts.conditions;
+              dirichlet_conflicts.first =
+                c[dirichlet_conflicts.condition_of[dof]].second;
+              dirichlet_conflicts.second       = c[condition].second;
+              dirichlet_conflicts.second_entry = c[condition].first;
             }
           ++dirichlet_conflicts.count;
           return;
         }
-      dirichlet_dofs[dof]            = prescribed_index;
-      dirichlet_conflicts.label[dof] = condition;
+      dirichlet_dofs[dof]                   = prescribed_index;
+      dirichlet_conflicts.condition_of[dof] = condition;
     }
 
 
@@ -442,6 +455,7 @@ namespace plyfrac
     void
     SolidModel<dim>::mark_pinned_points()
     {
+      const unsigned int pinned = add_condition("Pinned points", "");
       std::vector<types::global_dof_index> dofs;
       const auto near_cell = [](const auto &cell, const Point<dim> &p) {
         auto box = cell->bounding_box();
@@ -465,7 +479,7 @@ namespace plyfrac
                             cell, fe.get_unit_support_points()[i])
                           .distance(pin.first) < tolerance)
                     {
-                      fix_dof(dofs[i], -1, "Pinned points", "");
+                      fix_dof(dofs[i], -1, pinned);
                       ++found;
                     }
               }

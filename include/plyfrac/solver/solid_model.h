@@ -604,8 +604,7 @@ namespace plyfrac
       void
       mark_pinned_points();
       /**
-       * Hold @p dof by the condition of @p entry (and @p where, its
-       * boundary and component, for messages): the prescribed
+       * Hold @p dof by @p condition (of add_condition()): the prescribed
        * displacement of that index, or zero (-1). A DoF already held at
        * another value is a conflict, counted for
        * report_dirichlet_conflicts().
@@ -613,8 +612,11 @@ namespace plyfrac
       void
       fix_dof(const dealii::types::global_dof_index dof,
               const int                             prescribed_index,
-              const std::string                    &entry,
-              const std::string                    &where);
+              const unsigned int                    condition);
+      /// Register a condition for fix_dof(): its entry and the text of
+      /// messages (the entry, then @p where); its index.
+      unsigned int
+      add_condition(const std::string &entry, const std::string &where);
       /// An InputError on every rank, naming both conditions, if any rank
       /// found a DoF held at two values.
       void
@@ -639,8 +641,10 @@ namespace plyfrac
       /// The conditions of setup_dirichlet_dofs() while it runs.
       struct DirichletConflicts
       {
-        std::map<dealii::types::global_dof_index, std::string> label;
-        unsigned int                                           count = 0;
+        /// (entry, message text) of each condition, and each held DoF's.
+        std::vector<std::pair<std::string, std::string>>        conditions;
+        std::map<dealii::types::global_dof_index, unsigned int> condition_of;
+        unsigned int                                            count = 0;
         std::string first, second, second_entry;
       } dirichlet_conflicts;
       /// The owned ones by local index, with their condition (-1: zero).
