@@ -14,6 +14,13 @@ namespace plyfrac
       {
         return model.has_material_history();
       }
+
+      template <int dim>
+      bool
+      with_finite_kinematics(const solver::SolidModel<dim> &model)
+      {
+        return model.parameters.finite_kinematics();
+      }
     } // namespace
 
 
@@ -79,6 +86,14 @@ namespace plyfrac
            [](const Source &s, float *v) {
              for (unsigned int d = 0; d < 3; ++d)
                v[d] = s.fields.fibre[s.index][d];
+           }},
+          // Kinematics = finite: the angle of R of F = R U (degrees).
+          {"rotation_angle",
+           "degrees",
+           1,
+           with_finite_kinematics<dim>,
+           [](const Source &s, float *v) {
+             v[0] = s.fields.rotation[s.index];
            }},
           // The ply number (material id).
           {"ply",

@@ -36,6 +36,24 @@ namespace plyfrac
                           "width: narrow strip) or 'plane strain' (no strain "
                           "across the width: wide plate, cylindrical "
                           "bending).");
+        prm.declare_entry(
+          "Kinematics",
+          "small strain",
+          Patterns::Selection("small strain|finite"),
+          "'small strain' (linear strain sym(grad u) and Cauchy stress; a "
+          "rigid rotation produces stress) or 'finite' (total Lagrangian: "
+          "Green-Lagrange strain, second Piola-Kirchhoff stress in the "
+          "reference fibre frame, the geometric tangent; rigid rotations "
+          "carry no stress; doc/theory/kinematics.md). Finite kinematics "
+          "are for FE cells (Discrete elements/Region = none) without tied "
+          "surfaces in this version.");
+        prm.declare_entry("Minimum Jacobian",
+                          "0.01",
+                          Patterns::Double(0., 1.),
+                          "Kinematics = finite: a quadrature point whose "
+                          "volume ratio det F (dimensionless) falls below "
+                          "this marks an inverted cell; the run stops "
+                          "naming the cell.");
         prm.enter_subsection("Finite elements");
         prm.declare_entry("Degree",
                           "2",
@@ -204,6 +222,31 @@ namespace plyfrac
 
 
 
+      /// Kinematics = finite covers the FE cells only in this version
+      /// (doc/theory/kinematics.md): refuse what is still small-strain.
+      template <int dim>
+      void
+      check_finite_kinematics(const solver::ModelParameters<dim> &model)
+      {
+        if (!model.finite_kinematics())
+          return;
+        const std::string why =
+          " is small-strain only in this version (its face terms use "
+          "sigma = C eps); Kinematics = finite needs ";
+        if (model.has_discrete_region())
+          throw InputError("",
+                           "Kinematics",
+                           "the DE layer (Discrete elements/Region)" + why +
+                             "Discrete elements/Region = none");
+        if (!model.contact.tied.empty())
+          throw InputError("",
+                           "Kinematics",
+                           "a tied surface (Contact/Tied surfaces)" + why +
+                             "one mesh without Tied surfaces");
+      }
+
+
+
       template <int dim>
       void
       parse_model(ParameterHandler               &prm,
@@ -219,6 +262,10 @@ namespace plyfrac
                                : material::PlaneAssumption::plane_stress;
         else
           model.assumption = material::PlaneAssumption::three_dimensional;
+        model.kinematics       = prm.get("Kinematics") == "finite"
+                                   ? solver::Kinematics::finite
+                                   : solver::Kinematics::small_strain;
+        model.minimum_jacobian = prm.get_double("Minimum Jacobian");
         prm.enter_subsection("Finite elements");
         model.degree             = prm.get_integer("Degree");
         model.global_refinements = prm.get_integer("Global refinements");
@@ -264,6 +311,7 @@ namespace plyfrac
                                         dim,
                                         model.geometry.laminate.plies.size());
         model.interlaminar.parse_parameters(prm, dim);
+        check_finite_kinematics(model);
         for (const unsigned int ply : model.refined_plies)
           if (ply >= model.geometry.laminate.plies.size())
             throw InputError("Finite elements",

@@ -52,6 +52,59 @@ namespace plyfrac
             m(i, j) = R[i][j];
         return m;
       }
+
+      /// A Voigt stress (xx, yy, zz, xy, yz, zx) as a 3 x 3 matrix.
+      Eigen::Matrix3d
+      voigt_matrix(const material::Vector6 &v)
+      {
+        Eigen::Matrix3d m;
+        m << v(0), v(3), v(5), v(3), v(1), v(4), v(5), v(4), v(2);
+        return m;
+      }
+
+      material::Vector6
+      matrix_voigt(const Eigen::Matrix3d &m)
+      {
+        material::Vector6 v;
+        v << m(0, 0), m(1, 1), m(2, 2), m(0, 1), m(1, 2), m(2, 0);
+        return v;
+      }
+
+      /// F (dim x dim) in 3-D, with @p F33 out of the plane in 2-D.
+      template <int dim>
+      Eigen::Matrix3d
+      embed_deformation_gradient(const Tensor<2, dim> &F, const double F33)
+      {
+        Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            m(i, j) = F[i][j];
+        if (dim == 2)
+          m(2, 2) = F33;
+        return m;
+      }
+
+      /// Cauchy stress J^-1 F S F^T of the second Piola-Kirchhoff stress
+      /// @p S (Voigt, MPa).
+      material::Vector6
+      cauchy_stress(const Eigen::Matrix3d &F, const material::Vector6 &S)
+      {
+        return matrix_voigt(F * voigt_matrix(S) * F.transpose() /
+                            F.determinant());
+      }
+
+      /// The rotation R of the polar decomposition F = R U.
+      Eigen::Matrix3d
+      polar_rotation(const Eigen::Matrix3d &F)
+      {
+        const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F,
+                                                    Eigen::ComputeFullU |
+                                                      Eigen::ComputeFullV);
+        Eigen::Matrix3d                         U = svd.matrixU();
+        if ((U * svd.matrixV().transpose()).determinant() < 0.)
+          U.col(2) *= -1.;
+        return U * svd.matrixV().transpose();
+      }
     } // namespace
 
     /**
@@ -310,6 +363,43 @@ namespace plyfrac
           return SymmetricTensor<2, 3>({0, g[1], 0, g[0] / 2, 0, g[2] / 2});
         return SymmetricTensor<2, 3>({0, 0, g[2], 0, g[0] / 2, g[1] / 2});
       }
+
+      /**
+       * Total Lagrangian kinematics of a point (doc/theory/kinematics.md):
+       * H = grad u from the DoF values @p u and the scalar gradients, F = I
+       * + H, E = sym H + H^T H / 2, the variations sym(F^T grad phi_i)
+       * into @p variation, and with @p du grad du and dE = sym(F^T grad
+       * du).
+       */
+      template <int dim, typename PointData>
+      void
+      finite_point_kinematics(
+        const Vector<double>                                     &u,
+        const Vector<double>                                     *du,
+        const std::vector<std::pair<unsigned int, unsigned int>> &shape,
+        const Tensor<1, dim>                                     *gradient,
+        std::vector<SymmetricTensor<2, dim>>                     &variation,
+        PointData                                                &data)
+      {
+        Tensor<2, dim> H, dH;
+        for (unsigned int i = 0; i < shape.size(); ++i)
+          {
+            H[shape[i].first] += u(i) * gradient[shape[i].second];
+            if (du)
+              dH[shape[i].first] += (*du)(i)*gradient[shape[i].second];
+          }
+        const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + H;
+        data.F                 = F;
+        data.J                 = determinant(F);
+        data.strain   = symmetrize(H) + 0.5 * symmetrize(transpose(H) * H);
+        data.grad_du  = dH;
+        data.dstrain  = symmetrize(transpose(F) * dH);
+        data.gradient = gradient;
+        data.shape    = &shape;
+        for (unsigned int i = 0; i < shape.size(); ++i)
+          variation[i] = symmetrize(
+            outer_product(F[shape[i].first], gradient[shape[i].second]));
+      }
     } // namespace
 
 
@@ -424,8 +514,10 @@ namespace plyfrac
                                    const VectorType *target,
                                    const StartCell  &start_cell,
                                    const Point      &point,
-                                   const FinishCell &finish_cell) const
+                                   const FinishCell &finish_cell,
+                                   const bool        linear) const
     {
+      const bool finite       = finite_kinematics() && !linear;
       const bool local_gather = !reference_kernel &&
                                 space.has_model_layout(u) &&
                                 (!du || space.has_model_layout(*du));
@@ -443,6 +535,8 @@ namespace plyfrac
       Vector<double>                       local_u, local_du;
       std::vector<types::global_dof_index> dofs;
       std::vector<SymmetricTensor<2, dim>> sym_grad;
+      // The reference path's scalar gradients at a point (finite).
+      std::vector<Tensor<1, dim>> reference_gradient;
       for (std::size_t c = 0; c < kernel_cells.size(); ++c)
         {
           const KernelCell   &k           = kernel_cells[c];
@@ -473,19 +567,31 @@ namespace plyfrac
           start_cell(n);
           for (unsigned int q = 0; q < n_q_points; ++q)
             {
+              const Tensor<1, dim> *gradient = nullptr;
               if (reference_kernel)
                 {
                   const auto &values = hp_values->get_present_fe_values();
-                  for (unsigned int i = 0; i < n; ++i)
-                    sym_grad[i] = values[displacement].symmetric_gradient(i, q);
+                  if (finite)
+                    {
+                      reference_gradient.resize(n_scalar);
+                      for (unsigned int i = 0; i < n; ++i)
+                        reference_gradient[shape[i].second] =
+                          values.shape_grad_component(i, q, shape[i].first);
+                      gradient = reference_gradient.data();
+                    }
+                  else
+                    for (unsigned int i = 0; i < n; ++i)
+                      sym_grad[i] =
+                        values[displacement].symmetric_gradient(i, q);
                 }
               else
                 {
-                  const Tensor<1, dim> *gradient =
+                  gradient =
                     &kernel_gradients[k.gradient_offset + q * n_scalar];
-                  for (unsigned int i = 0; i < n; ++i)
-                    sym_grad[i] =
-                      symmetric_row(shape[i].first, gradient[shape[i].second]);
+                  if (!finite)
+                    for (unsigned int i = 0; i < n; ++i)
+                      sym_grad[i] = symmetric_row(shape[i].first,
+                                                  gradient[shape[i].second]);
                 }
               PointData data{k.cell,
                              k.material,
@@ -496,13 +602,26 @@ namespace plyfrac
                                : kernel_JxW[c * n_q_points + q],
                              sym_grad,
                              {},
-                             {}};
-              for (unsigned int i = 0; i < n; ++i)
-                {
-                  data.strain += local_u(i) * sym_grad[i];
-                  if (du)
-                    data.dstrain += local_du(i) * sym_grad[i];
-                }
+                             {},
+                             nullptr,
+                             nullptr,
+                             {},
+                             {},
+                             1.};
+              if (finite)
+                finite_point_kinematics(local_u,
+                                        du ? &local_du : nullptr,
+                                        shape,
+                                        gradient,
+                                        sym_grad,
+                                        data);
+              else
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    data.strain += local_u(i) * sym_grad[i];
+                    if (du)
+                      data.dstrain += local_du(i) * sym_grad[i];
+                  }
               point(data);
             }
           finish_cell(CellDoFs{dofs,
@@ -581,6 +700,15 @@ namespace plyfrac
       const auto point = [&](const PointData &p) {
         const unsigned int c = p.cell->active_cell_index();
         current_cell         = c;
+        if (p.J < parameters.minimum_jacobian)
+          {
+            // An inverted cell (finite kinematics): nothing of the point
+            // enters the forces, the driver stops on the failure.
+            if (statistics.n_failed == 0)
+              statistics.failure = inverted_cell_message(p);
+            ++statistics.n_failed;
+            return;
+          }
         SymmetricTensor<2, dim>          stress;
         material::MaterialState         &state = inelastic_material[p.material]
                                                    ? history.trial_state(c, p.q)
@@ -672,6 +800,41 @@ namespace plyfrac
 
     template <int dim>
     void
+    BulkPlies<dim>::add_geometric_stiffness(const PointData               &p,
+                                            const SymmetricTensor<2, dim> &S,
+                                            FullMatrix<double> &local_K) const
+    {
+      // Initial-stress term delta_cd grad N_a . S grad N_b (N/mm).
+      const auto        &shape = *p.shape;
+      const unsigned int n     = shape.size();
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const Tensor<1, dim> Sg = S * p.gradient[shape[i].second];
+          for (unsigned int j = 0; j < n; ++j)
+            if (shape[j].first == shape[i].first)
+              local_K(i, j) += (Sg * p.gradient[shape[j].second]) * p.JxW;
+        }
+    }
+
+
+
+    template <int dim>
+    std::string
+    BulkPlies<dim>::inverted_cell_message(const PointData &p) const
+    {
+      std::ostringstream s;
+      s << "the cell centred at (" << p.cell->center()
+        << ") mm is inverted: det F = " << p.J << " at its quadrature point "
+        << p.q << ", below Minimum Jacobian = " << parameters.minimum_jacobian
+        << " (the mesh cannot follow this deformation there: refine it, "
+           "or shorten the load or time step)";
+      return s.str();
+    }
+
+
+
+    template <int dim>
+    void
     BulkPlies<dim>::commit()
     {
       if (has_history())
@@ -708,7 +871,8 @@ namespace plyfrac
           for (unsigned int i = 0; i < local_f.size(); ++i)
             local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
         },
-        [&](const CellDoFs &dofs) { distribute(local_f, dofs, f); });
+        [&](const CellDoFs &dofs) { distribute(local_f, dofs, f); },
+        true);
     }
 
 
@@ -789,6 +953,15 @@ namespace plyfrac
           const SymmetricTensor<2, dim> dstress = D * p.dstrain;
           for (unsigned int i = 0; i < local_f.size(); ++i)
             local_f(i) += (p.sym_grad[i] * dstress) * p.JxW;
+          if (p.shape)
+            {
+              // Geometric term: (grad du S)_c . grad N_a.
+              const Tensor<2, dim> G = p.grad_du * Tensor<2, dim>(stress);
+              for (unsigned int i = 0; i < local_f.size(); ++i)
+                local_f(i) +=
+                  (G[(*p.shape)[i].first] * p.gradient[(*p.shape)[i].second]) *
+                  p.JxW;
+            }
           if (track)
             add_tangent_correction(p, scratch, D, correction);
         },
@@ -834,6 +1007,8 @@ namespace plyfrac
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = 0; j < n; ++j)
               local_K(i, j) += (p.sym_grad[i] * D_grad[j]) * p.JxW;
+          if (p.shape)
+            add_geometric_stiffness(p, stress, local_K);
           if (track)
             add_tangent_correction(p, scratch, D, correction);
         },
@@ -1107,6 +1282,7 @@ namespace plyfrac
       fields.stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.ply_stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.fibre.assign(n_cells, {{0, 0, 0}});
+      fields.rotation.assign(n_cells, 0.);
       fields.kappa.assign(n_cells, 0.);
       fields.plastic_strain.assign(n_cells, 0.);
       fields.failure_index.assign(n_cells, 0.);
@@ -1118,6 +1294,7 @@ namespace plyfrac
                                   update_gradients | update_JxW_values);
       const FEValuesExtractors::Vector displacement(0);
       std::vector<Tensor<2, dim>>      gradients(n_q_points);
+      const bool                       finite       = finite_kinematics();
       double                           max_rotation = 0.;
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -1138,17 +1315,21 @@ namespace plyfrac
             for (unsigned int q = 0; q < n_q_points; ++q)
               {
                 const Eigen::Matrix3d R = to_eigen(point_frame[base + q]);
+                const Tensor<2, dim> &H = gradients[q];
+                // The point's strain: sym grad u, or E with F = I + H.
+                const SymmetricTensor<2, dim> e =
+                  finite ? SymmetricTensor<2, dim>(
+                             symmetrize(H) + 0.5 * symmetrize(transpose(H) * H))
+                         : symmetrize(H);
+                material::Vector6 sigma, sigma_ply;
+                double            F33 = 1.;
                 if (with_history)
                   {
                     // The converged state: stresses of the return map.
                     const material::MaterialState &state =
                       history.committed_state(index, q);
-                    const material::Vector6 sigma =
-                      point_rotation[base + q].T * state.stress;
-                    sigma_avg += values.JxW(q) * sigma;
-                    ply_avg += values.JxW(q) * state.stress;
-                    grad_avg += values.JxW(q) * gradients[q];
-                    volume += values.JxW(q);
+                    sigma     = point_rotation[base + q].T * state.stress;
+                    sigma_ply = state.stress;
                     kappa += values.JxW(q) * state.kappa;
                     plastic +=
                       values.JxW(q) * equivalent_strain(state.plastic_strain);
@@ -1165,44 +1346,71 @@ namespace plyfrac
                         for (unsigned int d = 0; d < 3; ++d)
                           fields.crack_normal[index][d] = n[d];
                       }
-                    continue;
                   }
-                const material::Matrix6 C =
-                  material::rotate_stiffness_to_global(
-                    ply_stiffness[ply.material], R);
-                const SymmetricTensor<2, dim> e = symmetrize(gradients[q]);
-                material::Vector6             eps;
-                if (dim == 2)
-                  eps = material::expand_in_plane_strain(
-                    C,
-                    parameters.assumption,
-                    Eigen::Vector3d(e[0][0], e[1][1], 2. * e[0][1]));
                 else
-                  eps = material::voigt_strain<dim>(e);
-                const material::Vector6 sigma = C * eps;
-                const material::Vector6 sigma_ply =
-                  material::stress_to_global(R.transpose()) * sigma;
+                  {
+                    const material::Matrix6 C =
+                      material::rotate_stiffness_to_global(
+                        ply_stiffness[ply.material], R);
+                    material::Vector6 eps;
+                    if (dim == 2)
+                      eps = material::expand_in_plane_strain(
+                        C,
+                        parameters.assumption,
+                        Eigen::Vector3d(e[0][0], e[1][1], 2. * e[0][1]));
+                    else
+                      eps = material::voigt_strain<dim>(e);
+                    sigma = C * eps;
+                    sigma_ply =
+                      material::stress_to_global(R.transpose()) * sigma;
+                    F33 = std::sqrt(std::max(0., 1. + 2. * eps(2)));
+                  }
+                if (finite)
+                  sigma =
+                    cauchy_stress(embed_deformation_gradient<dim>(
+                                    unit_symmetric_tensor<dim>() + H, F33),
+                                  sigma);
                 sigma_avg += values.JxW(q) * sigma;
                 ply_avg += values.JxW(q) * sigma_ply;
-                grad_avg += values.JxW(q) * gradients[q];
+                grad_avg += values.JxW(q) * H;
                 volume += values.JxW(q);
+              }
+            sigma_avg /= volume;
+            grad_avg /= volume;
+            const Tensor<2, 3> &R0 = point_frame[base];
+            double              rotation;
+            if (finite)
+              {
+                // The current ply frame: R R0 (R of the cell-mean F).
+                const Eigen::Matrix3d R =
+                  polar_rotation(embed_deformation_gradient<dim>(
+                    unit_symmetric_tensor<dim>() + grad_avg, 1.));
+                ply_avg =
+                  material::stress_to_global((R * to_eigen(R0)).transpose()) *
+                  sigma_avg;
+                rotation =
+                  std::acos(std::clamp(0.5 * (R.trace() - 1.), -1., 1.));
+              }
+            else
+              {
+                ply_avg /= volume;
+                double w2 = 0.;
+                for (unsigned int i = 0; i < dim; ++i)
+                  for (unsigned int j = i + 1; j < dim; ++j)
+                    w2 += std::pow(0.5 * (grad_avg[i][j] - grad_avg[j][i]), 2);
+                rotation = std::sqrt(w2);
               }
             for (unsigned int k = 0; k < 6; ++k)
               {
-                fields.stress[index][k]     = sigma_avg(k) / volume;
-                fields.ply_stress[index][k] = ply_avg(k) / volume;
+                fields.stress[index][k]     = sigma_avg(k);
+                fields.ply_stress[index][k] = ply_avg(k);
               }
             fields.kappa[index]          = kappa / volume;
             fields.plastic_strain[index] = plastic / volume;
-            const Tensor<2, 3> &R        = point_frame[base];
             for (unsigned int d = 0; d < 3; ++d)
-              fields.fibre[index][d] = R[d][0];
-            grad_avg /= volume;
-            double w2 = 0.;
-            for (unsigned int i = 0; i < dim; ++i)
-              for (unsigned int j = i + 1; j < dim; ++j)
-                w2 += std::pow(0.5 * (grad_avg[i][j] - grad_avg[j][i]), 2);
-            max_rotation = std::max(max_rotation, std::sqrt(w2) * 180. / M_PI);
+              fields.fibre[index][d] = R0[d][0];
+            fields.rotation[index] = rotation * 180. / M_PI;
+            max_rotation = std::max(max_rotation, fields.rotation[index]);
           }
       fields.max_rotation = Utilities::MPI::max(max_rotation, comm);
       return fields;

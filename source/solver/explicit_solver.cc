@@ -274,7 +274,8 @@ namespace plyfrac
           {
             u.update_ghost_values();
             r.fields = std::make_shared<const CellFields>(model.cell_fields(u));
-            if (r.fields->max_rotation > prm.rotation_warning)
+            if (!model.parameters.finite_kinematics() &&
+                r.fields->max_rotation > prm.rotation_warning)
               observer.message("Warning: a cell rotates by " +
                                std::to_string(r.fields->max_rotation) +
                                " degrees at t = " + std::to_string(t) +

@@ -129,15 +129,21 @@ namespace plyfrac
                                    const double dt)
     {
       u_base = u;
+      // Finite kinematics: the residual norm is no merit function of a
+      // geometrically nonlinear step (the first Newton step of a slender
+      // beam raises it by orders of magnitude and the next ones converge
+      // quadratically), so a step is halved only where it fails (a failed
+      // return map, an inverted cell, NaN).
+      const bool only_failures = model.parameters.finite_kinematics();
       return backtracking_line_search(
         norm, prm.line_search_halvings, [&](const double alpha) {
           u = u_base;
           u.add(alpha, du);
           evaluate_residual(t_base + alpha * dt);
           const double r = free_residual_norm();
-          return (material_statistics.n_failed > 0 || !std::isfinite(r))
-                   ? std::numeric_limits<double>::infinity()
-                   : r;
+          if (material_statistics.n_failed > 0 || !std::isfinite(r))
+            return std::numeric_limits<double>::infinity();
+          return only_failures ? 0. : r;
         });
     }
 

@@ -75,7 +75,9 @@ namespace plyfrac
                         "while the residual norm does not decrease (0 = full "
                         "Newton steps). Damps the cycling of Newton where "
                         "interface points switch between loading, unloading "
-                        "and contact.");
+                        "and contact. With Kinematics = finite a step is "
+                        "halved only where it fails (a failed return map, "
+                        "an inverted cell, NaN).");
       prm.declare_entry(
         "Path following",
         "none",

@@ -413,6 +413,18 @@ main(int argc, char **argv)
                       "  subsection Explicit\n    set Safety factor = 0\n"
                       "  end\nend\n",
                "Safety factor");
+  // Issue 21: finite kinematics with what is still small-strain only.
+  expect_error("Kinematics = finite with a DE region",
+               "set Kinematics = finite\n" + good +
+                 "subsection Discrete elements\n  set Region = all\nend\n",
+               "Kinematics");
+  expect_error("Kinematics = finite with tied surfaces",
+               "set Kinematics = finite\n" + good +
+                 "subsection Contact\n  set Tied surfaces = 2:3\nend\n",
+               "Kinematics");
+  expect_error("Kinematics = large",
+               "set Kinematics = large\n" + good,
+               "Kinematics");
   // Issue 22: a directory or a file without entries given as the
   // parameter file, and a step count of 0, are refused (they used to run
   // the default case).

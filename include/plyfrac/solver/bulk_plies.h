@@ -15,6 +15,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
 
 #include <array>
@@ -32,12 +33,18 @@ namespace plyfrac
     /// Cell-averaged fields for output (one entry per active cell).
     struct CellFields
     {
-      /// Global stress (MPa), Voigt xx, yy, zz, xy, yz, zx.
+      /// Global (Cauchy) stress (MPa), Voigt xx, yy, zz, xy, yz, zx.
       std::vector<std::array<double, 6>> stress;
-      /// Stress in the ply frame (MPa), Voigt 11, 22, 33, 12, 23, 31.
+      /// Stress in the ply frame (MPa), Voigt 11, 22, 33, 12, 23, 31; with
+      /// finite kinematics the Cauchy stress in the current ply frame (the
+      /// fibres rotated by R of F = R U).
       std::vector<std::array<double, 6>> ply_stress;
       /// Fibre direction (global, unit vector).
       std::vector<std::array<double, 3>> fibre;
+      /// Rotation of each cell (degrees): finite kinematics the angle of R
+      /// of the polar decomposition of the cell-mean F, else the
+      /// infinitesimal rotation |skew grad u|.
+      std::vector<double> rotation;
       /// Largest rotation of a cell (degrees).
       double max_rotation = 0.;
       /// Internal variable kappa (cell average; dimensionless).
@@ -275,10 +282,20 @@ namespace plyfrac
         unsigned int q;
         /// JxW (mm^dim) times the out-of-plane scale (mm^3 in all cases).
         double JxW;
-        /// Symmetric gradients of the cell's shape functions at q.
+        /// Symmetric gradients of the cell's shape functions at q; with
+        /// finite kinematics the variations of E, sym(F^T grad phi_i).
         const std::vector<dealii::SymmetricTensor<2, dim>> &sym_grad;
-        /// Strain of u, and of du if one was given (else zero).
+        /// Strain of u (finite kinematics: Green-Lagrange E), and its
+        /// derivative along du if one was given (else zero).
         dealii::SymmetricTensor<2, dim> strain, dstrain;
+        /// Finite kinematics only (else null): the scalar shape gradients
+        /// (1/mm) at q, shape function i being scalar function
+        /// shape[i].second in component shape[i].first, the deformation
+        /// gradient F, its determinant J and grad du.
+        const dealii::Tensor<1, dim>                             *gradient;
+        const std::vector<std::pair<unsigned int, unsigned int>> *shape;
+        dealii::Tensor<2, dim>                                    F, grad_du;
+        double                                                    J;
       };
 
       /// The DoFs of a cell as the cell loop hands them to finish_cell():
@@ -299,7 +316,10 @@ namespace plyfrac
        * The geometry comes from the kernel data of setup_kernel_data(), so
        * no FEValues is reinitialised: the gradients and JxW are those an
        * hp::FEValues gives, bit for bit. @p target: the vector the loop
-       * adds to, if any (its layout decides CellDoFs::local).
+       * adds to, if any (its layout decides CellDoFs::local). With
+       * finite kinematics the points carry E(u), its variations and F
+       * (doc/theory/kinematics.md), unless @p linear (the elastic operator
+       * and the bulk viscosity are linear in their argument).
        */
       template <typename StartCell, typename Point, typename FinishCell>
       void
@@ -308,7 +328,15 @@ namespace plyfrac
                      const VectorType *target,
                      const StartCell  &start_cell,
                      const Point      &point,
-                     const FinishCell &finish_cell) const;
+                     const FinishCell &finish_cell,
+                     const bool        linear = false) const;
+
+      /// Whether the loops use finite kinematics (Kinematics = finite).
+      bool
+      finite_kinematics() const
+      {
+        return parameters.finite_kinematics();
+      }
 
       /// f += local_f on the DoFs of @p dofs (the hanging-node constraints
       /// applied).
@@ -386,6 +414,17 @@ namespace plyfrac
       add_residual(const VectorType &u,
                    VectorType       &f,
                    const bool        secant_face_symmetry);
+
+      /// local_K += the initial-stress term of finite kinematics at point
+      /// @p p with the second Piola-Kirchhoff stress @p S (MPa).
+      void
+      add_geometric_stiffness(const PointData                       &p,
+                              const dealii::SymmetricTensor<2, dim> &S,
+                              dealii::FullMatrix<double> &local_K) const;
+
+      /// What the residual reports for an inverted point @p p.
+      std::string
+      inverted_cell_message(const PointData &p) const;
 
       /// f += K_t(u) du, and the cells' tangent corrections.
       void

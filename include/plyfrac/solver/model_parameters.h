@@ -18,6 +18,16 @@ namespace plyfrac
 {
   namespace solver
   {
+    /// Kinematics of the bulk cells (doc/theory/kinematics.md).
+    enum class Kinematics
+    {
+      /// Linear strain sym(grad u), Cauchy stress (the default).
+      small_strain,
+      /// Total Lagrangian: Green-Lagrange strain, second Piola-Kirchhoff
+      /// stress, the geometric tangent.
+      finite
+    };
+
     /// Which solver drives the model.
     enum class SolverType
     {
@@ -126,6 +136,11 @@ namespace plyfrac
       material::PlaneAssumption assumption =
         (dim == 3 ? material::PlaneAssumption::three_dimensional
                   : material::PlaneAssumption::plane_stress);
+      /// Top-level entry Kinematics.
+      Kinematics kinematics = Kinematics::small_strain;
+      /// Finite kinematics: a quadrature point whose det F falls below this
+      /// (dimensionless) is an inverted cell and stops the run.
+      double                                    minimum_jacobian = 0.01;
       geometry::GeometryParameters              geometry;
       std::vector<material::MaterialParameters> materials;
       LoadingParameters<dim>                    loading;
@@ -146,6 +161,13 @@ namespace plyfrac
       ply_of(const Iterator &cell) const
       {
         return geometry.laminate.plies[cell->material_id()];
+      }
+
+      /// True with Kinematics = finite.
+      bool
+      finite_kinematics() const
+      {
+        return kinematics == Kinematics::finite;
       }
 
       /// True if some cells are discrete elements (FE_DGQ).

@@ -1,0 +1,621 @@
+// Finite kinematics (issue 21, Kinematics = finite; doc/theory/kinematics.md)
+// where users meet it, each check against its own reference:
+//
+// 1. Rigid rotation by 90 degrees about an oblique axis of a [0/90/0]
+//    T300/1034-C laminate (2-D plane stress, Q2) and of a [0/45/90] one
+//    (3-D, Q1), the field u = (R - I) X imposed: an unloaded body in
+//    equilibrium, so every internal force and every cell's Cauchy stress
+//    must be below 1e-8 E11 (x the reference area for forces). The same
+//    field in small strain carries stresses of order E11 (printed as the
+//    ratio to E11, for contrast: that is the defect removed).
+// 2. Finite-strain patch test: a distorted mesh (interior nodes moved, the
+//    sides straight) of an isotropic St Venant-Kirchhoff square (E = 1000
+//    MPa, nu = 0.3) under a dead uniaxial load P11 = 150 MPa (about 13 %
+//    stretch), symmetry supports on x = 0 and y = 0; 2-D plane strain and
+//    3-D, Q1 and Q2. The solution is the homogeneous stretch with
+//    E' E11 sqrt(1 + 2 E11) = P11 (E' = E/(1 - nu^2) in plane strain, E in
+//    3-D) and E22 = -nu/(1 - nu) E11 (plane strain) or -nu E11 (3-D), so
+//    sigma11 = P11 / lambda2 (plane strain) or P11 / lambda2^2 (3-D):
+//    every cell's Cauchy stress within 1e-10 of it, sigma22 within 1e-10
+//    P11 of 0. Newton from zero in one step: the residual ratios show
+//    order >= 1.8 (the geometric tangent term is in the Jacobian).
+// 3. The tangent action K(u) du against the central difference
+//    (f(u + h du) - f(u - h du)) / 2h at the bent cantilever of 4 (h =
+//    1e-6 of the field's size): relative difference below 1e-6.
+// 4. The inextensible elastica: a cantilever L = 100 mm, h = b = 1 mm, E =
+//    1e5 MPa, nu = 0 (EI = 8333.3 N mm^2), Q2 cells 1 x 0.5 mm, a tip force
+//    of fixed direction (a dead patch load on the end face) raised to
+//    P L^2 / (EI) = 10 in 40 load steps; tip deflection, shortening and end
+//    rotation at P L^2 / EI = 1, 2 and 10 within 1 % of the elastica,
+//    computed here by shooting on theta'' = -alpha cos theta, theta(0) = 0,
+//    theta'(1) = 0 (RK4, 4000 steps, bisection). 2-D plane stress and 3-D.
+// 5. A free spinning fragment (explicit): a 10 x 10 mm plate (2-D plane
+//    strain, and 3-D 1 mm thick) set spinning at 7850 rad/s about its
+//    centre for two revolutions: the energy balance error and the change
+//    of angular momentum about the z axis stay below 1e-4 of their initial
+//    values (central differences conserve both for an objective internal
+//    force), and the plate turns by the angle omega t within 1 %.
+#include <deal.II/base/function.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "../tests.h"
+
+using namespace plyfrac_tests;
+
+namespace
+{
+  /// u = (Q - I) X for a rotation Q (mm).
+  template <int dim>
+  class RigidMotion : public dealii::Function<dim>
+  {
+  public:
+    explicit RigidMotion(const dealii::Tensor<2, dim> &Q)
+        : dealii::Function<dim>(dim)
+        , Q(Q)
+    {}
+
+    double
+    value(const dealii::Point<dim> &p, const unsigned int c) const override
+    {
+      double x = 0.;
+      for (unsigned int j = 0; j < dim; ++j)
+        x += Q[c][j] * p[j];
+      return x - p[c];
+    }
+
+  private:
+    const dealii::Tensor<2, dim> Q;
+  };
+
+  /// Rotation by @p angle (rad) about the unit axis @p a (3-D), or about z.
+  template <int dim>
+  dealii::Tensor<2, dim>
+  rotation(const double angle, const dealii::Tensor<1, 3> &a)
+  {
+    const double           c = std::cos(angle), s = std::sin(angle);
+    dealii::Tensor<2, dim> Q;
+    if constexpr (dim == 2)
+      {
+        Q[0][0] = c;
+        Q[0][1] = -s;
+        Q[1][0] = s;
+        Q[1][1] = c;
+      }
+    else
+      {
+        // Rodrigues: Q = c I + s [a]x + (1 - c) a a^T.
+        const double cross[3][3] = {{0, -a[2], a[1]},
+                                    {a[2], 0, -a[0]},
+                                    {-a[1], a[0], 0}};
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            Q[i][j] =
+              (i == j ? c : 0.) + s * cross[i][j] + (1. - c) * a[i] * a[j];
+      }
+    return Q;
+  }
+
+  double
+  max_abs_cell_stress(const solver::CellFields &fields)
+  {
+    double m = 0.;
+    for (const auto &s : fields.stress)
+      for (const double x : s)
+        m = std::max(m, std::abs(x));
+    return dealii::Utilities::MPI::max(m, MPI_COMM_WORLD);
+  }
+
+  std::string
+  laminate_text(const unsigned int dim, const std::string &kinematics)
+  {
+    return "set Dimension = " + std::to_string(dim) +
+           "\nset Kinematics = " + kinematics +
+           "\nsubsection Geometry\n"
+           "  set Stacking sequence = " +
+           (dim == 2 ? "0/90/0" : "0/45/90") +
+           "\n  set Ply thicknesses = 1\n  set Width = 4\n"
+           "  set Cells along width = 2\n"
+           "  subsection Laminate\n    set Length = 12\n"
+           "    set Cells along length = 6\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = " +
+           (dim == 2 ? "2" : "1") + "\nend\n";
+  }
+
+  template <int dim>
+  void
+  rigid_rotation()
+  {
+    const double         E11 = 146800.;
+    dealii::Tensor<1, 3> axis({1., 2., 2.});
+    axis /= axis.norm();
+    const dealii::Tensor<2, dim> Q = rotation<dim>(M_PI / 2., axis);
+    double                       stress[2], force = 0.;
+    for (const std::string kinematics : {"small strain", "finite"})
+      {
+        solver::SolidModel<dim> model(
+          model_from_text<dim>(laminate_text(dim, kinematics)), MPI_COMM_WORLD);
+        model.setup();
+        solver::VectorType u, f;
+        model.initialize_vector(u);
+        model.initialize_vector(f);
+        dealii::VectorTools::interpolate(model.space->mapping,
+                                         model.space->dof_handler,
+                                         RigidMotion<dim>(Q),
+                                         u);
+        u.update_ghost_values();
+        model.internal_force(u, f);
+        const bool finite = kinematics == std::string("finite");
+        stress[finite]    = max_abs_cell_stress(model.cell_fields(u)) / E11;
+        if (finite)
+          force = f.linfty_norm() / E11;
+      }
+    const std::string name = std::to_string(dim) + "-D " +
+                             (dim == 2 ? "[0/90/0] Q2" : "[0/45/90] Q1") +
+                             ", rigid rotation by 90 degrees: ";
+    if (root())
+      std::cout << name << "small strain: largest stress / E11 = "
+                << std::setprecision(2) << stress[0] << std::endl;
+    check(name + "finite: largest cell stress below 1e-8 E11",
+          stress[1] < 1e-8);
+    check(name + "finite: largest internal force below 1e-8 E11 mm^2",
+          force < 1e-8);
+  }
+
+  /// @p x as the parameter file reads it (all digits).
+  std::string
+  number(const double x)
+  {
+    std::ostringstream s;
+    s << std::setprecision(17) << x;
+    return s.str();
+  }
+
+  /// An isotropic ply material "iso" (MPa, t/mm^3).
+  std::string
+  iso_material(const double E, const double nu, const double rho)
+  {
+    const std::string e = number(E), g = number(E / (2. * (1. + nu))),
+                      n = number(nu);
+    return "subsection Materials\n  set Names = iso\n  subsection iso\n"
+           "    set Symmetry = orthotropic\n    set E11 = " +
+           e + "\n    set E22 = " + e + "\n    set E33 = " + e +
+           "\n    set G12 = " + g + "\n    set G13 = " + g +
+           "\n    set G23 = " + g + "\n    set nu12 = " + n +
+           "\n    set nu13 = " + n + "\n    set nu23 = " + n +
+           "\n    set Density = " + number(rho) + "\n  end\nend\n";
+  }
+
+  /// The largest order log(r_k+1 / r_k) / log(r_k / r_k-1) of a Newton
+  /// residual history above round-off (1e-11 of the first).
+  double
+  newton_order(const std::vector<double> &r)
+  {
+    double order = 0.;
+    for (unsigned int k = 1; k + 1 < r.size(); ++k)
+      if (r[k + 1] > 1e-11 * r[0] && r[k] < r[k - 1])
+        order = std::max(order,
+                         std::log(r[k + 1] / r[k]) / std::log(r[k] / r[k - 1]));
+    return order;
+  }
+
+  /// Records every report and keeps the last displacement.
+  template <int dim>
+  class DisplacementRecorder : public Recorder<dim>
+  {
+  public:
+    DisplacementRecorder()
+        : Recorder<dim>(true)
+    {}
+    void
+    report(const solver::SolidModel<dim> &model,
+           const solver::StepReport<dim> &r,
+           const solver::VectorType      &u,
+           const solver::VectorType      &v) override
+    {
+      Recorder<dim>::report(model, r, u, v);
+      displacement = u;
+    }
+    solver::VectorType displacement;
+  };
+
+  template <int dim>
+  void
+  patch_test(const unsigned int degree)
+  {
+    const double      E = 1000., nu = 0.3, P = 150.;
+    const double      width = (dim == 2 ? 1. : 10.), area = 10. * width;
+    const std::string text =
+      "set Dimension = " + std::to_string(dim) +
+      "\nset Kinematics = finite\nset Plane assumption = plane strain\n"
+      "subsection Geometry\n  set Stacking sequence = 0\n"
+      "  set Ply thicknesses = 10\n  set Ply materials = iso\n"
+      "  set Cells per ply = 4\n  set Width = " +
+      number(width) +
+      "\n  set Cells along width = 3\n"
+      "  subsection Laminate\n    set Length = 10\n"
+      "    set Cells along length = 4\n    set Distortion = 0.3\n  end\nend\n" +
+      iso_material(E, nu, 1.5e-9) +
+      "subsection Finite elements\n  set Degree = " + std::to_string(degree) +
+      "\nend\nsubsection Boundary conditions\n  set Symmetry = 0:x, 2:y" +
+      (dim == 3 ? ", 4:z" : "") +
+      "\nend\nsubsection Loads\n  subsection Patch load\n"
+      "    set Boundary id = 1\n    set Total force = " +
+      number(P * area) + (dim == 2 ? ", 0" : ", 0, 0") +
+      "\n  end\nend\n"
+      "subsection Solver\n  subsection Static\n"
+      "    set Newton tolerance = 1e-12\n    set Max Newton iterations = 20\n"
+      "  end\nend\n";
+    solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
+    model.setup();
+    DisplacementRecorder<dim> recorder;
+    const std::string         stop = run_static_until_stop(model, recorder);
+    const std::string         name = std::to_string(dim) + "-D Q" +
+                             std::to_string(degree) +
+                             " distorted patch, dead load P11 = 150 MPa: ";
+    check(name + "the static run converges", stop.empty());
+    if (!stop.empty())
+      {
+        if (root())
+          std::cout << stop << std::endl;
+        return;
+      }
+    // Closed form of the homogeneous stretch.
+    const double Ep  = (dim == 2 ? E / (1. - nu * nu) : E);
+    const double c   = (dim == 2 ? -nu / (1. - nu) : -nu);
+    double       E11 = P / Ep;
+    for (unsigned int k = 0; k < 50; ++k)
+      {
+        const double l = std::sqrt(1. + 2. * E11);
+        E11 -= (Ep * E11 * l - P) / (Ep * (l + E11 / l));
+      }
+    const double lambda2 = std::sqrt(1. + 2. * c * E11);
+    const double sigma11 = (dim == 2 ? P / lambda2 : P / (lambda2 * lambda2));
+    const solver::CellFields fields  = model.cell_fields(recorder.displacement);
+    double                   error11 = 0., error_other = 0.;
+    for (unsigned int k = 0; k < fields.stress.size(); ++k)
+      if (fields.stress[k][0] != 0.)
+        {
+          error11 =
+            std::max(error11, std::abs(fields.stress[k][0] / sigma11 - 1.));
+          // In plane strain sigma33 = lambda3^2 S33 / J is not zero.
+          for (const unsigned int i : {1u, 2u, 3u, 4u, 5u})
+            if (i != 2 || dim == 3)
+              error_other =
+                std::max(error_other, std::abs(fields.stress[k][i]) / P);
+        }
+    error11     = dealii::Utilities::MPI::max(error11, MPI_COMM_WORLD);
+    error_other = dealii::Utilities::MPI::max(error_other, MPI_COMM_WORLD);
+    if (root())
+      std::cout << name << "stretch " << std::setprecision(6)
+                << std::sqrt(1. + 2. * E11) << ", sigma11 = " << sigma11
+                << " MPa (closed form)" << std::endl;
+    check(name + "every cell's Cauchy sigma11 within 1e-10 of the closed form",
+          error11 < 1e-10);
+    check(name + "every cell's other Cauchy components (22, 12, 23, 31; "
+                 "33 in 3-D) below 1e-10 P11",
+          error_other < 1e-10);
+    const double order = newton_order(recorder.reports.back().newton_residuals);
+    check(name + "Newton converges with order >= 1.8", order >= 1.8);
+  }
+
+  /// The elastica of a cantilever under a tip force of fixed direction
+  /// (alpha = P L^2 / EI): tip deflection v / L, shortening u / L and end
+  /// rotation theta(1) (rad), by shooting on theta'(0).
+  std::array<double, 3>
+  elastica(const double alpha)
+  {
+    const unsigned int n     = 4000;
+    const auto         shoot = [&](const double k0) {
+      // State theta, theta', x, y along s in [0, 1] (RK4).
+      std::array<double, 4> y   = {{0., k0, 0., 0.}};
+      const auto            rhs = [&](const std::array<double, 4> &z) {
+        return std::array<double, 4>{
+          {z[1], -alpha * std::cos(z[0]), std::cos(z[0]), std::sin(z[0])}};
+      };
+      const double ds = 1. / n;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          std::array<double, 4> k[4], z = y;
+          k[0] = rhs(z);
+          for (unsigned int j = 0; j < 4; ++j)
+            z[j] = y[j] + 0.5 * ds * k[0][j];
+          k[1] = rhs(z);
+          for (unsigned int j = 0; j < 4; ++j)
+            z[j] = y[j] + 0.5 * ds * k[1][j];
+          k[2] = rhs(z);
+          for (unsigned int j = 0; j < 4; ++j)
+            z[j] = y[j] + ds * k[2][j];
+          k[3] = rhs(z);
+          for (unsigned int j = 0; j < 4; ++j)
+            y[j] += ds / 6. * (k[0][j] + 2. * k[1][j] + 2. * k[2][j] + k[3][j]);
+        }
+      return y;
+    };
+    // theta'(1) < 0 at k0 = 0 and > 0 at k0 = alpha: bisection.
+    double lo = 0., hi = alpha;
+    for (unsigned int i = 0; i < 60; ++i)
+      {
+        const double mid               = 0.5 * (lo + hi);
+        (shoot(mid)[1] < 0. ? lo : hi) = mid;
+      }
+    const auto y = shoot(0.5 * (lo + hi));
+    return {{y[3], 1. - y[2], y[0]}};
+  }
+
+  /// Relative max-norm difference of K(u) du and the central difference
+  /// of the internal force at @p u, with Dirichlet DoFs of du zero.
+  template <int dim>
+  double
+  tangent_error(solver::SolidModel<dim> &model, const solver::VectorType &u)
+  {
+    solver::VectorType du, up, um, fp, fm, Kdu;
+    for (solver::VectorType *x : {&du, &up, &um, &fp, &fm, &Kdu})
+      model.initialize_vector(*x);
+    for (const auto i : model.space->locally_owned_dofs)
+      du(i) = std::sin(0.37 * i + 0.1);
+    model.zero_dirichlet(du);
+    model.hanging_constraints.distribute(du);
+    const double h = 1e-6 * u.linfty_norm() / du.linfty_norm();
+    up             = u;
+    up.add(h, du);
+    um = u;
+    um.add(-h, du);
+    up.update_ghost_values();
+    um.update_ghost_values();
+    du.update_ghost_values();
+    model.internal_force(up, fp);
+    model.internal_force(um, fm);
+    model.tangent_action(u, du, Kdu);
+    fp.add(-1., fm);
+    fp *= 0.5 / h;
+    model.zero_dirichlet(fp);
+    model.zero_dirichlet(Kdu);
+    fp.add(-1., Kdu);
+    return fp.linfty_norm() / Kdu.linfty_norm();
+  }
+
+  template <int dim>
+  void
+  cantilever_elastica()
+  {
+    const double      E = 1e5, L = 100., h = 1., EI = E * h * h * h / 12.;
+    const double      alpha_max = 10., P = alpha_max * EI / (L * L);
+    const std::string text =
+      "set Dimension = " + std::to_string(dim) +
+      "\nset Kinematics = finite\nset Plane assumption = plane stress\n"
+      "subsection Geometry\n  set Stacking sequence = 0\n"
+      "  set Ply thicknesses = 1\n  set Ply materials = iso\n"
+      "  set Cells per ply = 2\n  set Width = 1\n"
+      "  set Cells along width = 1\n"
+      "  subsection Laminate\n    set Length = 100\n"
+      "    set Cells along length = " +
+      (dim == 2 ? "100" : "50") + "\n  end\nend\n" +
+      iso_material(E, 0., 1.5e-9) +
+      "subsection Finite elements\n  set Degree = 2\nend\n"
+      "subsection Boundary conditions\n  set Clamped = 0\nend\n"
+      "subsection Loads\n  subsection Patch load\n"
+      "    set Boundary id = 1\n    set Total force = " +
+      (dim == 2 ? "0, " : "0, 0, ") + number(-P) +
+      "\n    set History = t\n  end\nend\n"
+      "subsection Solver\n  subsection Static\n    set Load steps = 40\n"
+      "    set Linear solver = direct\n"
+      "    set Max Newton iterations = 20\n  end\nend\n"
+      "subsection Output\n  set Probe points = " +
+      (dim == 2 ? "100, 0; 100, 1" : "100, 0.5, 0; 100, 0.5, 1") + "\nend\n";
+    solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
+    model.setup();
+    DisplacementRecorder<dim> recorder;
+    const std::string         stop = run_static_until_stop(model, recorder);
+    const std::string         name = std::to_string(dim) + "-D elastica, ";
+    check(name + "the static run converges", stop.empty());
+    if (!stop.empty())
+      {
+        if (root())
+          std::cout << stop << std::endl;
+        return;
+      }
+    for (const double alpha : {1., 2., 10.})
+      {
+        const std::array<double, 3>    reference = elastica(alpha);
+        const solver::StepReport<dim> *at        = nullptr;
+        for (const auto &r : recorder.reports)
+          if (r.increment == 0 && std::abs(r.time - alpha / alpha_max) < 1e-9)
+            at = &r;
+        check(name + "P L^2/EI = " + std::to_string(int(alpha)) + " reported",
+              at != nullptr);
+        if (!at)
+          continue;
+        const auto  &bottom = at->probes[0], &top = at->probes[1];
+        const double v = -0.5 * (bottom[dim - 1] + top[dim - 1]);
+        const double u = -0.5 * (bottom[0] + top[0]);
+        const double theta =
+          std::atan2(top[0] - bottom[0], h + top[dim - 1] - bottom[dim - 1]);
+        const std::string a = name + "P L^2/EI = " + std::to_string(int(alpha));
+        check_relative(a + ": tip deflection (mm)", v, L * reference[0], 0.01);
+        check_relative(a + ": tip shortening (mm)", u, L * reference[1], 0.01);
+        check_relative(a + ": end rotation (rad)", theta, reference[2], 0.01);
+      }
+    check(name + "no rotation warning",
+          std::none_of(recorder.messages.begin(),
+                       recorder.messages.end(),
+                       [](const std::string &m) {
+                         return m.find("rotates by") != std::string::npos;
+                       }));
+    const double error = tangent_error(model, recorder.displacement);
+    check(name + "P L^2/EI = 10: the tangent action against the central "
+                 "difference of the internal force within 1e-6",
+          error < 1e-6);
+  }
+
+  /// Angular momentum about z through (5, 5) (N mm s) and the energy
+  /// balance of a spinning plate.
+  template <int dim>
+  class SpinRecorder : public Recorder<dim>
+  {
+  public:
+    SpinRecorder()
+        : Recorder<dim>(true)
+    {}
+    void
+    report(const solver::SolidModel<dim> &model,
+           const solver::StepReport<dim> &r,
+           const solver::VectorType      &u,
+           const solver::VectorType      &v) override
+    {
+      if (support.empty())
+        dealii::DoFTools::map_dofs_to_support_points(model.space->mapping,
+                                                     model.space->dof_handler,
+                                                     support);
+      const auto                                  &M = model.lumped_mass();
+      double                                       L = 0.;
+      std::vector<dealii::types::global_dof_index> dofs;
+      for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const auto &fe = cell->get_fe();
+            dofs.resize(fe.n_dofs_per_cell());
+            cell->get_dof_indices(dofs);
+            for (unsigned int a = 0; a < fe.base_element(0).n_dofs_per_cell();
+                 ++a)
+              {
+                const auto ix = dofs[fe.component_to_system_index(0, a)];
+                const auto iy = dofs[fe.component_to_system_index(1, a)];
+                if (!model.space->locally_owned_dofs.is_element(ix) ||
+                    !counted.insert(ix).second)
+                  continue;
+                const double x = support[ix][0] + u(ix) - 5.,
+                             y = support[iy][1] + u(iy) - 5.;
+                L += M(ix) * (x * v(iy) - y * v(ix));
+              }
+          }
+      counted.clear();
+      L = dealii::Utilities::MPI::sum(L, MPI_COMM_WORLD);
+      if (momentum.empty())
+        momentum.push_back(L);
+      momentum_error =
+        std::max(momentum_error,
+                 std::abs(L - momentum[0]) / std::abs(momentum[0]));
+      energy_error =
+        std::max(energy_error, r.energy_error() / r.initial_energy);
+      // Angle of the probe (10, 5), unwrapped.
+      const double phi = std::atan2(r.probes[0][1], 5. + r.probes[0][0]);
+      double       d   = phi - last_phi;
+      d -= 2. * M_PI * std::round(d / (2. * M_PI));
+      angle += d;
+      last_phi = phi;
+      time     = r.time;
+    }
+    std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+    std::set<dealii::types::global_dof_index>                     counted;
+    std::vector<double>                                           momentum;
+    double momentum_error = 0., energy_error = 0., angle = 0., last_phi = 0.,
+           time = 0.;
+  };
+
+  template <int dim>
+  void
+  spinning_fragment()
+  {
+    const double      omega = 7850., end_time = 4. * M_PI / omega;
+    const std::string w = number(omega);
+    const std::string text =
+      "set Dimension = " + std::to_string(dim) +
+      "\nset Kinematics = finite\nset Plane assumption = plane strain\n"
+      "subsection Geometry\n  set Stacking sequence = 0\n"
+      "  set Ply thicknesses = " +
+      (dim == 2 ? "10" : "2") +
+      "\n  set Ply materials = iso\n  set Cells per ply = " +
+      (dim == 2 ? "4" : "1") + "\n  set Width = " + (dim == 2 ? "1" : "10") +
+      "\n  set Cells along width = 4\n"
+      "  subsection Laminate\n    set Length = 10\n"
+      "    set Cells along length = 4\n  end\nend\n" +
+      iso_material(1e5, 0.3, 1e-9) +
+      "subsection Finite elements\n  set Degree = 1\nend\n"
+      "subsection Initial conditions\n  set Velocity = " +
+      "-" + w + " * (y - 5); " + w + " * (x - 5)" + (dim == 3 ? "; 0" : "") +
+      "\nend\n"
+      "subsection Solver\n  set Type = explicit\n  set End time = " +
+      number(end_time) +
+      "\nend\n"
+      "subsection Output\n  set Probe points = " +
+      (dim == 2 ? "10, 5" : "10, 5, 1") + "\nend\n";
+    solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
+    model.setup();
+    SpinRecorder<dim> recorder;
+    solver::run_explicit(model, recorder);
+    const std::string name = std::to_string(dim) +
+                             "-D plate spinning at 7850 rad/s, two "
+                             "revolutions: ";
+    check(name + "energy balance error below 1e-4 of the initial energy",
+          recorder.energy_error < 1e-4);
+    check(name + "angular momentum conserved within 1e-4",
+          recorder.momentum_error < 1e-4);
+    check_relative(name + "angle turned (rad)",
+                   recorder.angle,
+                   omega * recorder.time,
+                   0.01);
+  }
+
+  /// A plate crushed in one explicit step (initial velocity -1e7 x mm/s):
+  /// the run stops naming the inverted cell, with no NaN anywhere.
+  void
+  inverted_cell()
+  {
+    const std::string text =
+      "set Dimension = 2\nset Kinematics = finite\n"
+      "subsection Geometry\n  set Stacking sequence = 0\n"
+      "  set Ply thicknesses = 10\n  set Ply materials = iso\n"
+      "  set Cells per ply = 4\n"
+      "  subsection Laminate\n    set Length = 10\n"
+      "    set Cells along length = 4\n  end\nend\n" +
+      iso_material(1e5, 0.3, 1e-9) +
+      "subsection Finite elements\n  set Degree = 1\nend\n"
+      "subsection Initial conditions\n  set Velocity = -1e7 * x; 0\nend\n"
+      "subsection Solver\n  set Type = explicit\n  set End time = 1e-5\n"
+      "end\n";
+    solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
+    model.setup();
+    Recorder<2> recorder;
+    std::string message;
+    try
+      {
+        solver::run_explicit(model, recorder);
+      }
+    catch (const std::exception &e)
+      {
+        message = e.what();
+      }
+    check("2-D plate crushed in one step: the run stops naming an inverted "
+          "cell and det F",
+          message.find("is inverted: det F = ") != std::string::npos &&
+            message.find("Minimum Jacobian") != std::string::npos &&
+            message.find("nan") == std::string::npos);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  rigid_rotation<2>();
+  rigid_rotation<3>();
+  patch_test<2>(1);
+  patch_test<2>(2);
+  patch_test<3>(1);
+  patch_test<3>(2);
+  cantilever_elastica<2>();
+  cantilever_elastica<3>();
+  spinning_fragment<2>();
+  spinning_fragment<3>();
+  inverted_cell();
+  return failures();
+}
