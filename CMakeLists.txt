@@ -76,6 +76,19 @@ configure_file(${CMAKE_SOURCE_DIR}/source/tools/plyfrac_plot.py
 install(TARGETS plyfrac plyfrac_lib RUNTIME DESTINATION bin
   LIBRARY DESTINATION lib)
 install(PROGRAMS ${CMAKE_BINARY_DIR}/plyfrac-plot DESTINATION bin)
+# plyfrac-pictures: PNG pictures of a run's fields, a launcher of
+# ParaView's pvpython (Debian's python3-paraview; xvfb-run without a
+# display) and its script, which it finds beside itself or in
+# ../share/plyfrac.
+configure_file(${CMAKE_SOURCE_DIR}/source/tools/plyfrac_pictures.sh
+  ${CMAKE_BINARY_DIR}/plyfrac-pictures COPYONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+  GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+configure_file(${CMAKE_SOURCE_DIR}/source/tools/plyfrac_pictures.py
+  ${CMAKE_BINARY_DIR}/plyfrac_pictures.py COPYONLY)
+install(PROGRAMS ${CMAKE_BINARY_DIR}/plyfrac-pictures DESTINATION bin)
+install(FILES ${CMAKE_SOURCE_DIR}/source/tools/plyfrac_pictures.py
+  DESTINATION share/plyfrac)
 
 enable_testing()
 add_subdirectory(tests)

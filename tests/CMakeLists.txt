@@ -51,6 +51,17 @@ add_test(NAME application/plot
 set_tests_properties(application/plot PROPERTIES LABELS application
   ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# plyfrac-pictures on two short cases (tests/pictures.cmake); skipped
+# without pvpython.
+add_test(NAME application/pictures
+  COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac>
+          -DPICTURES=${CMAKE_BINARY_DIR}/plyfrac-pictures
+          -DPYTHON=${PLYFRAC_PYTHON} -DSOURCE=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pictures
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/pictures.cmake)
+set_tests_properties(application/pictures PROPERTIES LABELS application
+  ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # summary.json against statistics.csv (tests/summary.cmake).
 add_test(NAME application/summary_json
   COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac>
