@@ -78,6 +78,19 @@ namespace plyfrac
 
 
 
+    template <int dim>
+    Tensor<1, dim>
+    InterfaceValues<dim>::scalar_gradient(const unsigned int i,
+                                          const unsigned int q) const
+    {
+      const auto        &side  = (i < n0 ? *sides[0] : *sides[1]);
+      const unsigned int local = (i < n0 ? i : i - n0);
+      return side.shape_grad_component(
+        local, q, side.get_fe().system_to_component_index(local).first);
+    }
+
+
+
     template class InterfaceValues<2>;
     template class InterfaceValues<3>;
   } // namespace discretization

@@ -201,6 +201,7 @@ namespace plyfrac
       face_points.clear();
       face_jumps.clear();
       face_tractions.clear();
+      face_gradients.clear();
       discretization::InterfaceValues<dim> face(space,
                                                 update_values |
                                                   update_gradients |
@@ -273,6 +274,8 @@ namespace plyfrac
                       face_tractions.push_back(
                         0.5 * ((*C[face.side_of(i)]) * face.strain(i, q)) *
                         normal);
+                      if (finite_kinematics)
+                        face_gradients.push_back(face.scalar_gradient(i, q));
                     }
                 }
               kernel_faces.push_back(k);
@@ -292,8 +295,83 @@ namespace plyfrac
         face_dofs.size() * (sizeof(types::global_dof_index) +
                             sizeof(unsigned int) + sizeof(unsigned char)) +
         face_points.size() * sizeof(KernelPoint) +
-        face_jumps.size() * (sizeof(double) + sizeof(Tensor<1, dim>));
+        face_jumps.size() * (sizeof(double) + sizeof(Tensor<1, dim>)) +
+        face_gradients.size() * sizeof(Tensor<1, dim>);
       return bytes / kernel_faces.size();
+    }
+
+
+
+    namespace
+    {
+      /**
+       * Finite kinematics (doc/theory/kinematics.md): the consistency flux
+       * {P} N = 1/2 (F_0 S_0 + F_1 S_1) N (MPa) at a face point from the
+       * joint DoF values @p u (side 0: the first @p n0), S_s = C_s E_s -
+       * correction_s, into @p traction; into @p derivative[j] its
+       * derivative along joint shape function j (MPa/mm), d(F S N) = e_c
+       * (g . S N) + F dS N with dS = C sym(F^T e_c (x) g) less the cell's
+       * tangent correction.
+       */
+      template <int dim>
+      void
+      finite_consistency_flux(
+        const Vector<double>                             &u,
+        const unsigned int                                n0,
+        const unsigned char                              *component,
+        const Tensor<1, dim>                             *gradient,
+        const SymmetricTensor<4, dim> *const              C[2],
+        const std::array<SymmetricTensor<2, dim>, 2>     &correction,
+        const std::vector<SymmetricTensor<2, dim>> *const tangent_correction[2],
+        const Tensor<1, dim>                             &normal,
+        Tensor<1, dim>                                   &traction,
+        std::vector<Tensor<1, dim>>                      &derivative)
+      {
+        const unsigned int n    = u.size();
+        Tensor<2, dim>     F[2] = {unit_symmetric_tensor<dim>(),
+                                   unit_symmetric_tensor<dim>()};
+        for (unsigned int i = 0; i < n; ++i)
+          F[i < n0 ? 0 : 1][component[i]] += u(i) * gradient[i];
+        SymmetricTensor<2, dim> S[2];
+        Tensor<1, dim>          SN[2];
+        traction = Tensor<1, dim>();
+        for (unsigned int s = 0; s < 2; ++s)
+          {
+            const Tensor<2, dim> H = F[s] - unit_symmetric_tensor<dim>();
+            const SymmetricTensor<2, dim> E =
+              symmetrize(H) + 0.5 * symmetrize(transpose(H) * H);
+            S[s]  = (*C[s]) * E - correction[s];
+            SN[s] = S[s] * normal;
+            traction += 0.5 * (F[s] * SN[s]);
+          }
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            const unsigned int      s = (j < n0 ? 0 : 1);
+            const unsigned int      c = component[j];
+            SymmetricTensor<2, dim> dS =
+              (*C[s]) * symmetrize(outer_product(F[s][c], gradient[j]));
+            if (tangent_correction[s])
+              dS -= (*tangent_correction[s])[s == 0 ? j : j - n0];
+            Tensor<1, dim> d = F[s] * (dS * normal);
+            d[c] += gradient[j] * SN[s];
+            derivative[j] = 0.5 * d;
+          }
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    std::array<SymmetricTensor<2, dim>, 2>
+    DEFaceCoupling<dim>::side_stress_correction(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const typename DoFHandler<dim>::active_cell_iterator &neighbor) const
+    {
+      if (coupling.stress_correction.size() !=
+          space.dof_handler.get_triangulation().n_active_cells())
+        return {};
+      return {{coupling.stress_correction[cell->active_cell_index()],
+               coupling.stress_correction[neighbor->active_cell_index()]}};
     }
 
 
@@ -312,6 +390,13 @@ namespace plyfrac
       const bool update_states = evaluation.updates_states();
       const bool penalty_only_inelastic_faces =
         evaluation.penalty_only_inelastic_faces;
+      // Finite kinematics, except the elastic operator (linear in u).
+      const bool finite =
+        finite_kinematics &&
+        evaluation.mode != discretization::Evaluation::Mode::elastic_operator;
+      AssertThrow(!finite || !reference_kernel,
+                  ExcMessage("the reference face kernel is small-strain "
+                             "only"));
       // The reference path reads the geometry from the face values.
       std::unique_ptr<discretization::InterfaceValues<dim>> face_values;
       if (reference_kernel)
@@ -493,6 +578,18 @@ namespace plyfrac
                        normal);
                 }
               traction_u -= stress_correction * normal;
+              if (finite)
+                finite_consistency_flux<dim>(local_u,
+                                             n0,
+                                             &face_components[k.dof_offset],
+                                             &face_gradients[shape],
+                                             C,
+                                             side_stress_correction(cell,
+                                                                    neighbor),
+                                             tangent_correction,
+                                             normal,
+                                             traction_u,
+                                             consistency_traction);
 
               FacePoint<dim> point;
               point.n                    = n;

@@ -98,6 +98,8 @@ namespace plyfrac
           thickness_scale(),
           coupling,
           registry);
+      if (de_faces)
+        de_faces->use_finite_kinematics(parameters.finite_kinematics());
       crack_inserter.reset();
       if (registry.crack_law())
         crack_inserter = std::make_unique<interface::CrackInserter<dim>>(

@@ -3,7 +3,9 @@
 //
 // 1. Rigid rotation by 90 degrees about an oblique axis of a [0/90/0]
 //    T300/1034-C laminate (2-D plane stress, Q2) and of a [0/45/90] one
-//    (3-D, Q1), the field u = (R - I) X imposed: an unloaded body in
+//    (3-D, Q1), FE cells and every cell a discrete element (bonded plies:
+//    the DE faces' finite consistency flux), the field u = (R - I) X
+//    imposed: an unloaded body in
 //    equilibrium, so every internal force and every cell's Cauchy stress
 //    must be below 1e-8 E11 (x the reference area for forces). The same
 //    field in small strain carries stresses of order E11 (printed as the
@@ -28,7 +30,8 @@
 //    P L^2 / (EI) = 10 in 40 load steps; tip deflection, shortening and end
 //    rotation at P L^2 / EI = 1, 2 and 10 within 1 % of the elastica,
 //    computed here by shooting on theta'' = -alpha cos theta, theta(0) = 0,
-//    theta'(1) = 0 (RK4, 4000 steps, bisection). 2-D plane stress and 3-D.
+//    theta'(1) = 0 (RK4, 4000 steps, bisection). 2-D plane stress and 3-D,
+//    and 2-D with every cell a discrete element (intact DE faces).
 // 5. A free spinning fragment (explicit): a 10 x 10 mm plate (2-D plane
 //    strain, and 3-D 1 mm thick) set spinning at 7850 rad/s about its
 //    centre for two revolutions: the energy balance error and the change
@@ -114,8 +117,14 @@ namespace
     return dealii::Utilities::MPI::max(m, MPI_COMM_WORLD);
   }
 
+  /// The whole model discrete elements (FE_DGQ cells, intact faces).
+  const std::string de_region =
+    "subsection Discrete elements\n  set Region = all\nend\n";
+
   std::string
-  laminate_text(const unsigned int dim, const std::string &kinematics)
+  laminate_text(const unsigned int dim,
+                const std::string &kinematics,
+                const bool         de)
   {
     return "set Dimension = " + std::to_string(dim) +
            "\nset Kinematics = " + kinematics +
@@ -127,12 +136,12 @@ namespace
            "  subsection Laminate\n    set Length = 12\n"
            "    set Cells along length = 6\n  end\nend\n"
            "subsection Finite elements\n  set Degree = " +
-           (dim == 2 ? "2" : "1") + "\nend\n";
+           (dim == 2 ? "2" : "1") + "\nend\n" + (de ? de_region : "");
   }
 
   template <int dim>
   void
-  rigid_rotation()
+  rigid_rotation(const bool de)
   {
     const double         E11 = 146800.;
     dealii::Tensor<1, 3> axis({1., 2., 2.});
@@ -141,8 +150,9 @@ namespace
     double                       stress[2], force = 0.;
     for (const std::string kinematics : {"small strain", "finite"})
       {
-        solver::SolidModel<dim> model(
-          model_from_text<dim>(laminate_text(dim, kinematics)), MPI_COMM_WORLD);
+        solver::SolidModel<dim> model(model_from_text<dim>(
+                                        laminate_text(dim, kinematics, de)),
+                                      MPI_COMM_WORLD);
         model.setup();
         solver::VectorType u, f;
         model.initialize_vector(u);
@@ -160,6 +170,7 @@ namespace
       }
     const std::string name = std::to_string(dim) + "-D " +
                              (dim == 2 ? "[0/90/0] Q2" : "[0/45/90] Q1") +
+                             (de ? " bonded DE plies" : "") +
                              ", rigid rotation by 90 degrees: ";
     if (root())
       std::cout << name << "small strain: largest stress / E11 = "
@@ -385,7 +396,7 @@ namespace
 
   template <int dim>
   void
-  cantilever_elastica()
+  cantilever_elastica(const bool de)
   {
     const double      E = 1e5, L = 100., h = 1., EI = E * h * h * h / 12.;
     const double      alpha_max = 10., P = alpha_max * EI / (L * L);
@@ -410,12 +421,14 @@ namespace
       "    set Linear solver = direct\n"
       "    set Max Newton iterations = 20\n  end\nend\n"
       "subsection Output\n  set Probe points = " +
-      (dim == 2 ? "100, 0; 100, 1" : "100, 0.5, 0; 100, 0.5, 1") + "\nend\n";
+      (dim == 2 ? "100, 0; 100, 1" : "100, 0.5, 0; 100, 0.5, 1") + "\nend\n" +
+      (de ? de_region : "");
     solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
     model.setup();
     DisplacementRecorder<dim> recorder;
     const std::string         stop = run_static_until_stop(model, recorder);
-    const std::string         name = std::to_string(dim) + "-D elastica, ";
+    const std::string         name =
+      std::to_string(dim) + "-D elastica" + (de ? " (DE cells)" : "") + ", ";
     check(name + "the static run converges", stop.empty());
     if (!stop.empty())
       {
@@ -606,14 +619,18 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  rigid_rotation<2>();
-  rigid_rotation<3>();
+  for (const bool de : {false, true})
+    {
+      rigid_rotation<2>(de);
+      rigid_rotation<3>(de);
+    }
   patch_test<2>(1);
   patch_test<2>(2);
   patch_test<3>(1);
   patch_test<3>(2);
-  cantilever_elastica<2>();
-  cantilever_elastica<3>();
+  cantilever_elastica<2>(false);
+  cantilever_elastica<3>(false);
+  cantilever_elastica<2>(true);
   spinning_fragment<2>();
   spinning_fragment<3>();
   inverted_cell();

@@ -75,6 +75,11 @@ namespace plyfrac
       dealii::SymmetricTensor<2, dim>
       strain(const unsigned int i, const unsigned int q) const;
 
+      /// Gradient (1/mm) of the scalar shape function behind joint shape
+      /// function @p i at @p q (its one nonzero vector component).
+      dealii::Tensor<1, dim>
+      scalar_gradient(const unsigned int i, const unsigned int q) const;
+
       /// Side (0 or 1) of joint shape function i.
       unsigned int
       side_of(const unsigned int i) const

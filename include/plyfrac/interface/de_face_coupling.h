@@ -11,6 +11,7 @@
 
 #include <deal.II/lac/affine_constraints.h>
 
+#include <array>
 #include <memory>
 
 namespace plyfrac
@@ -102,6 +103,19 @@ namespace plyfrac
         reference_kernel = reference;
       }
 
+      /**
+       * With @p finite, the consistency flux is the total Lagrangian
+       * {P} N = 1/2 (F_0 S_0 + F_1 S_1) N of the two sides (S = C E less
+       * the side's stress correction) and its exact derivative; the
+       * symmetry and penalty terms keep their form
+       * (doc/theory/kinematics.md). Call before setup_faces().
+       */
+      void
+      use_finite_kinematics(const bool finite)
+      {
+        finite_kinematics = finite;
+      }
+
       /// Memory of the kernel data per face (bytes).
       double
       kernel_bytes_per_face() const;
@@ -137,6 +151,14 @@ namespace plyfrac
       template <typename Visit>
       void
       for_each_face_between_de_cells(const Visit &visit) const;
+
+      /// The stress corrections (MPa) of a face's two cells from the last
+      /// residual (zero without them).
+      std::array<dealii::SymmetricTensor<2, dim>, 2>
+      side_stress_correction(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &neighbor)
+        const;
 
       /// Create the missing records of interlaminar faces.
       void
@@ -182,7 +204,11 @@ namespace plyfrac
       std::vector<double> face_jumps;
       /// 0.5 (C eps(phi_i)) n of joint shape function i at q (MPa/mm).
       std::vector<dealii::Tensor<1, dim>> face_tractions;
-      bool                                reference_kernel = false;
+      /// Finite kinematics: the scalar shape gradient (1/mm) of joint
+      /// shape function i at q (same layout as face_jumps).
+      std::vector<dealii::Tensor<1, dim>> face_gradients;
+      bool                                reference_kernel  = false;
+      bool                                finite_kinematics = false;
 
       const discretization::FESpace<dim>             &space;
       const dealii::AffineConstraints<double>        &hanging_constraints;

@@ -281,7 +281,11 @@ namespace plyfrac
       bool
       tangent_may_be_unsymmetric() const
       {
-        return has_material_history() || registry.interlaminar_law() != nullptr;
+        // Finite kinematics: the DE faces' consistency flux is
+        // differentiated exactly, their symmetry term keeps its linear form.
+        return has_material_history() ||
+               registry.interlaminar_law() != nullptr ||
+               (parameters.finite_kinematics() && has_discrete_region());
       }
 
       /// True if the locally owned DoF with local index k (0 <= k <
