@@ -38,6 +38,12 @@
 //    of angular momentum about the z axis stay below 1e-4 of their initial
 //    values (central differences conserve both for an objective internal
 //    force), and the plate turns by the angle omega t within 1 %.
+// 6. The one-cell Hoffman bar of prm/bar_hoffman.prm (smeared crack) in
+//    finite kinematics: peak Yt A within 2 %, dissipated G_Ic A within
+//    1 %, and on the softening branch the tangent action against the
+//    central difference of the internal force within 1e-6.
+// 7. A plate crushed in one explicit step: the run stops naming the
+//    inverted cell.
 #include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -233,9 +239,11 @@ namespace
            const solver::VectorType      &v) override
     {
       Recorder<dim>::report(model, r, u, v);
+      previous     = displacement;
       displacement = u;
     }
-    solver::VectorType displacement;
+    /// The displacement of the last report and of the one before.
+    solver::VectorType displacement, previous;
   };
 
   template <int dim>
@@ -578,6 +586,89 @@ namespace
                    0.01);
   }
 
+  /// The one-cell Hoffman bar of prm/bar_hoffman.prm (90-degree
+  /// T300/1034-C, 0.5 x 0.25 mm, plane stress, smeared crack, pulled along
+  /// x by 0.012 mm t in 120 steps per unit t) with finite kinematics, to
+  /// t = @p end_time.
+  std::string
+  hoffman_bar_text(const double end_time)
+  {
+    return "set Dimension = 2\nset Kinematics = finite\n"
+           "set Plane assumption = plane stress\n"
+           "subsection Geometry\n  set Stacking sequence = 90\n"
+           "  set Ply thicknesses = 0.25\n  set Cells per ply = 2\n"
+           "  set Width = 1\n  subsection Laminate\n    set Length = 0.5\n"
+           "    set Cells along length = 1\n  end\nend\n"
+           "subsection Materials\n  subsection T300-1034C\n"
+           "    set Model = Hoffman\n    set Softening = true\n"
+           "    set Softening model = smeared crack\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = 1\nend\n"
+           "subsection Boundary conditions\n  set Symmetry = 0:x, 2:y\n"
+           "  set Prescribed displacement = 1:x:0.012:t\nend\n"
+           "subsection Solver\n  set End time = " +
+           number(end_time) + "\n  subsection Static\n    set Load steps = " +
+           std::to_string(int(std::round(120 * end_time))) +
+           "\n    set Max Newton iterations = 20\n  end\nend\n";
+  }
+
+  /// The bar to the end: the peak reaction Yt A = 16.625 N within 2 % and
+  /// the dissipated energy G_Ic A = 0.06925 mJ within 1 %; stopped half
+  /// way down the softening branch (t = 0.5): the tangent action half a
+  /// load step further on against the central difference of the internal
+  /// force within 1e-6.
+  void
+  hoffman_bar()
+  {
+    const std::string name = "2-D Hoffman bar, smeared crack, finite: ";
+    for (const double end_time : {1., 0.5})
+      {
+        solver::SolidModel<2> model(
+          model_from_text<2>(hoffman_bar_text(end_time)), MPI_COMM_WORLD);
+        model.setup();
+        DisplacementRecorder<2> recorder;
+        const std::string       stop = run_static_until_stop(model, recorder);
+        check(name + "the static run to t = " + number(end_time) + " converges",
+              stop.empty());
+        if (!stop.empty())
+          {
+            if (root())
+              std::cout << stop << std::endl;
+            return;
+          }
+        double peak = 0.;
+        for (const auto &r : recorder.reports)
+          {
+            const auto found = r.reactions.find(1);
+            if (found != r.reactions.end())
+              peak = std::max(peak, std::abs(found->second[0]));
+          }
+        if (end_time == 1.)
+          {
+            check_relative(name + "peak reaction (N)", peak, 66.5 * 0.25, 0.02);
+            check_relative(name + "dissipated energy (mJ)",
+                           recorder.reports.back().dissipated_energy,
+                           0.277 * 0.25,
+                           0.01);
+            continue;
+          }
+        const double now = std::abs(recorder.reports.back().reactions.at(1)[0]);
+        check(name + "at t = 0.5 the reaction has fallen below 90 % of "
+                     "its peak",
+              now < 0.9 * peak);
+        // Half a step further on from the committed state: every point
+        // stays on its branch within the difference (at the committed
+        // state itself a softening point has a kink: loading one way,
+        // unloading the other).
+        solver::VectorType ahead(recorder.displacement);
+        ahead.add(0.5, recorder.displacement, -0.5, recorder.previous);
+        ahead.update_ghost_values();
+        check(name + "softening, half a step ahead: the tangent action "
+                     "against the central difference of the internal force "
+                     "within 1e-6",
+              tangent_error(model, ahead) < 1e-6);
+      }
+  }
+
   /// A plate crushed in one explicit step (initial velocity -1e7 x mm/s):
   /// the run stops naming the inverted cell, with no NaN anywhere.
   void
@@ -633,6 +724,7 @@ main(int argc, char **argv)
   cantilever_elastica<2>(true);
   spinning_fragment<2>();
   spinning_fragment<3>();
+  hoffman_bar();
   inverted_cell();
   return failures();
 }
