@@ -19,21 +19,10 @@ endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
-function(run _label)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK}
-    RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
-  if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "${_label} exited with ${_rc}:\n${_out}\n${_err}")
-  endif()
-  message(STATUS "${_label}: ok")
-endfunction()
+include(${SOURCE}/tests/run_in_work.cmake)
 
 foreach(_case default plate_impact)
-  file(READ ${SOURCE}/prm/${_case}.prm _text)
-  string(REGEX REPLACE "set Directory *= *[^\n]*" "set Directory = ${_case}"
-    _text "${_text}")
-  file(WRITE ${WORK}/${_case}.prm "${_text}")
-  run("plyfrac ${_case}.prm" ${PLYFRAC} ${_case}.prm)
+  run_shipped_case(${_case})
   run("plyfrac-pictures ${_case}" ${PICTURES} ${_case})
 endforeach()
 

@@ -17,14 +17,7 @@ endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
-function(run _label)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK}
-    RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
-  if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "${_label} exited with ${_rc}:\n${_out}\n${_err}")
-  endif()
-  message(STATUS "${_label}: ok")
-endfunction()
+include(${SOURCE}/tests/run_in_work.cmake)
 
 # tests/check_png.py on the PNGs after @p _why: 700 x 500, not blank.
 function(check_pngs _why)
@@ -38,11 +31,7 @@ function(check_pngs _why)
 endfunction()
 
 foreach(_case default plate_impact)
-  file(READ ${SOURCE}/prm/${_case}.prm _text)
-  string(REGEX REPLACE "set Directory *= *[^\n]*" "set Directory = ${_case}"
-    _text "${_text}")
-  file(WRITE ${WORK}/${_case}.prm "${_text}")
-  run("plyfrac ${_case}.prm" ${PLYFRAC} ${_case}.prm)
+  run_shipped_case(${_case})
 endforeach()
 run("plyfrac-plot default" ${PLOT} default)
 run("plyfrac-plot plate_impact --mirror" ${PLOT} plate_impact --mirror)

@@ -689,9 +689,10 @@ namespace plyfrac
         coupling.trial_symmetry_weight.assign(triangulation.n_active_cells(),
                                               1.);
       SymmetricTensor<2, dim> correction, elastic_stress;
-      double                  cell_volume  = 0.;
-      unsigned int            current_cell = 0;
-      const auto              start        = [&](const unsigned int n) {
+      double                  largest_stretch_squared = 1.;
+      double                  cell_volume             = 0.;
+      unsigned int            current_cell            = 0;
+      const auto              start = [&](const unsigned int n) {
         local_f.reinit(n);
         correction     = SymmetricTensor<2, dim>();
         elastic_stress = SymmetricTensor<2, dim>();
@@ -709,6 +710,10 @@ namespace plyfrac
             ++statistics.n_failed;
             return;
           }
+        if (p.shape)
+          largest_stretch_squared =
+            std::max(largest_stretch_squared,
+                     eigenvalues(symmetrize(transpose(p.F) * p.F))[0]);
         SymmetricTensor<2, dim>          stress;
         material::MaterialState         &state = inelastic_material[p.material]
                                                    ? history.trial_state(c, p.q)
@@ -769,6 +774,9 @@ namespace plyfrac
       if (track_correction)
         exchange_to_ghosts(triangulation, coupling.stress_correction);
 
+      if (finite_kinematics())
+        statistics.largest_stretch =
+          std::sqrt(Utilities::MPI::max(largest_stretch_squared, comm));
       if (has_history())
         {
           double local[4] = {double(statistics.n_failed),

@@ -97,6 +97,26 @@ namespace plyfrac
       model.apply_dirichlet_values(t, u);
       model.hanging_constraints.distribute(u);
 
+      // Finite kinematics: a St Venant-Kirchhoff cell stretched by lambda
+      // is about lambda^2 stiffer, its highest frequency lambda times
+      // higher; the step estimated at the start is checked against that
+      // bound every step (doc/theory/kinematics.md).
+      const auto check_stretched_time_step =
+        [&](const double stretch, const unsigned int step, const double time) {
+          const double stable = summary.estimated_critical_time_step / stretch;
+          if (prm.allow_unstable_time_step || !(dt > stable))
+            return;
+          std::ostringstream s;
+          s << "explicit step " << step << " (t = " << time
+            << " s): finite kinematics: a cell is stretched by " << stretch
+            << " (its largest principal stretch), which raises the highest "
+               "frequency about as much; the stable step is now about "
+            << stable << " s, below the time step " << dt
+            << " s. Lower Solver/Explicit/Safety factor (to about "
+            << 0.9 / stretch
+            << ") or Time step. Nothing of this step was written.";
+          throw RunError(s.str());
+        };
       // Internal forces with the return map at every material point; the
       // history is committed every step (explicit: no iterations).
       unsigned int plastic_points = 0;
@@ -114,6 +134,7 @@ namespace plyfrac
                  "Nothing of this step was written.";
             throw RunError(s.str());
           }
+        check_stretched_time_step(statistics.largest_stretch, step, time);
         model.commit_material_state();
         model.insert_cracks();
         if (contact.update_opened_faces())

@@ -217,6 +217,16 @@ def plies(reader, time, bounds, three_d):
     save(view, "plies.png")
 
 
+def faces_of_type(reader, kind):
+    """The interface faces of interface_type @p kind (1 interlaminar, 2
+    crack faces opened inside plies)."""
+    faces = pv.Threshold(Input=reader)
+    faces.Scalars = ["CELLS", "interface_type"]
+    faces.LowerThreshold = kind - 0.5
+    faces.UpperThreshold = kind + 0.5
+    return faces
+
+
 def interfaces(time_of_solution, bounds, three_d):
     path = os.path.join(args.run, args.base + "_interfaces.pvd")
     if not os.path.isfile(path):
@@ -226,10 +236,7 @@ def interfaces(time_of_solution, bounds, three_d):
     reader, time = open_step(path)
     kinds = reader.CellData["interface_type"].GetRange()
     if kinds[0] <= 1. <= kinds[1]:
-        faces = pv.Threshold(Input=reader)
-        faces.Scalars = ["CELLS", "interface_type"]
-        faces.LowerThreshold = 0.5
-        faces.UpperThreshold = 1.5
+        faces = faces_of_type(reader, 1)
         view = new_view(time)
         shown = faces
         if three_d:
@@ -247,10 +254,7 @@ def interfaces(time_of_solution, bounds, three_d):
         look(view, shown.GetDataInformation().GetBounds(), three_d)
         save(view, "interface_damage.png")
     if kinds[0] <= 2. <= kinds[1]:
-        cracks = pv.Threshold(Input=reader)
-        cracks.Scalars = ["CELLS", "interface_type"]
-        cracks.LowerThreshold = 1.5
-        cracks.UpperThreshold = 2.5
+        cracks = faces_of_type(reader, 2)
         view = new_view(time)
         display = pv.Show(cracks, view)
         color(display, view, "CELLS", "normal_gap_mm", "",

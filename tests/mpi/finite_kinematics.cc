@@ -42,8 +42,9 @@
 //    finite kinematics: peak Yt A within 2 %, dissipated G_Ic A within
 //    1 %, and on the softening branch the tangent action against the
 //    central difference of the internal force within 1e-6.
-// 7. A plate crushed in one explicit step: the run stops naming the
-//    inverted cell.
+// 7. Explicit: a plate expanding fast stops when its stretch makes the
+//    time step unstable (the per-step bound of the stable step); a plate
+//    crushed in one step stops naming the inverted cell.
 #include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -669,13 +670,16 @@ namespace
       }
   }
 
-  /// A plate crushed in one explicit step (initial velocity -1e7 x mm/s):
-  /// the run stops naming the inverted cell, with no NaN anywhere.
-  void
-  inverted_cell()
+  /// The message an explicit run of a free 10 x 10 mm isotropic plate
+  /// (2-D plane strain, 4 x 4 Q1 cells, finite kinematics) stops with,
+  /// given its initial velocity (mm/s) and end time (s); empty if it does
+  /// not stop.
+  std::string
+  explicit_plate_stop(const std::string &velocity, const double end_time)
   {
     const std::string text =
       "set Dimension = 2\nset Kinematics = finite\n"
+      "set Plane assumption = plane strain\n"
       "subsection Geometry\n  set Stacking sequence = 0\n"
       "  set Ply thicknesses = 10\n  set Ply materials = iso\n"
       "  set Cells per ply = 4\n"
@@ -683,26 +687,46 @@ namespace
       "    set Cells along length = 4\n  end\nend\n" +
       iso_material(1e5, 0.3, 1e-9) +
       "subsection Finite elements\n  set Degree = 1\nend\n"
-      "subsection Initial conditions\n  set Velocity = -1e7 * x; 0\nend\n"
-      "subsection Solver\n  set Type = explicit\n  set End time = 1e-5\n"
-      "end\n";
+      "subsection Initial conditions\n  set Velocity = " +
+      velocity +
+      "\nend\nsubsection Solver\n  set Type = explicit\n"
+      "  set End time = " +
+      number(end_time) + "\nend\n";
     solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder;
-    std::string message;
     try
       {
         solver::run_explicit(model, recorder);
       }
     catch (const std::exception &e)
       {
-        message = e.what();
+        return e.what();
       }
+    return "";
+  }
+
+  /// A plate set expanding at 3e5 (x - 5, y - 5) mm/s: its cells stretch
+  /// by about 1.3 before it springs back, past the 1 / 0.9 that the
+  /// default safety factor leaves; the run stops at the step the bound
+  /// (estimated step / largest stretch) falls below the time step, saying
+  /// so, instead of going unstable. A plate crushed in one step (-1e7 x
+  /// mm/s): the run stops naming the inverted cell, with no NaN anywhere.
+  void
+  explicit_stops()
+  {
+    const std::string stretched =
+      explicit_plate_stop("3e5 * (x - 5); 3e5 * (y - 5)", 2e-5);
+    check("2-D plate expanding fast: the run stops when the stretch makes "
+          "the time step unstable, naming the stretch and Safety factor",
+          stretched.find("a cell is stretched by") != std::string::npos &&
+            stretched.find("Safety factor") != std::string::npos);
+    const std::string crushed = explicit_plate_stop("-1e7 * x; 0", 1e-5);
     check("2-D plate crushed in one step: the run stops naming an inverted "
           "cell and det F",
-          message.find("is inverted: det F = ") != std::string::npos &&
-            message.find("Minimum Jacobian") != std::string::npos &&
-            message.find("nan") == std::string::npos);
+          crushed.find("is inverted: det F = ") != std::string::npos &&
+            crushed.find("Minimum Jacobian") != std::string::npos &&
+            crushed.find("nan") == std::string::npos);
   }
 } // namespace
 
@@ -725,6 +749,6 @@ main(int argc, char **argv)
   spinning_fragment<2>();
   spinning_fragment<3>();
   hoffman_bar();
-  inverted_cell();
+  explicit_stops();
   return failures();
 }

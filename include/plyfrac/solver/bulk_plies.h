@@ -75,6 +75,10 @@ namespace plyfrac
       unsigned int n_plastic = 0;
       /// Local Newton iterations, summed.
       double local_iterations = 0.;
+      /// Finite kinematics: the largest principal stretch of any point
+      /// (dimensionless; 1 in small strain), the cheap bound of the explicit
+      /// stable step (doc/theory/kinematics.md).
+      double largest_stretch = 1.;
       /// Where and why the first failure happened (empty if none).
       std::string failure;
     };
