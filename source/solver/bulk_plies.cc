@@ -371,7 +371,7 @@ namespace plyfrac
        * into @p variation, and with @p du grad du and dE = sym(F^T grad
        * du).
        */
-      template <int dim, typename PointData>
+      template <int dim, typename PointData, typename FinitePoint>
       void
       finite_point_kinematics(
         const Vector<double>                                     &u,
@@ -379,7 +379,8 @@ namespace plyfrac
         const std::vector<std::pair<unsigned int, unsigned int>> &shape,
         const Tensor<1, dim>                                     *gradient,
         std::vector<SymmetricTensor<2, dim>>                     &variation,
-        PointData                                                &data)
+        PointData                                                &data,
+        FinitePoint                                              &finite)
       {
         Tensor<2, dim> H, dH;
         for (unsigned int i = 0; i < shape.size(); ++i)
@@ -389,13 +390,13 @@ namespace plyfrac
               dH[shape[i].first] += (*du)(i)*gradient[shape[i].second];
           }
         const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + H;
-        data.F                 = F;
-        data.J                 = determinant(F);
-        data.strain   = symmetrize(H) + 0.5 * symmetrize(transpose(H) * H);
-        data.grad_du  = dH;
-        data.dstrain  = symmetrize(transpose(F) * dH);
-        data.gradient = gradient;
-        data.shape    = &shape;
+        finite.F               = F;
+        finite.J               = determinant(F);
+        data.strain     = symmetrize(H) + 0.5 * symmetrize(transpose(H) * H);
+        finite.grad_du  = dH;
+        data.dstrain    = symmetrize(transpose(F) * dH);
+        finite.gradient = gradient;
+        finite.shape    = &shape;
         for (unsigned int i = 0; i < shape.size(); ++i)
           variation[i] = symmetrize(
             outer_product(F[shape[i].first], gradient[shape[i].second]));
@@ -537,6 +538,7 @@ namespace plyfrac
       std::vector<SymmetricTensor<2, dim>> sym_grad;
       // The reference path's scalar gradients at a point (finite).
       std::vector<Tensor<1, dim>> reference_gradient;
+      FinitePoint                 finite_point;
       for (std::size_t c = 0; c < kernel_cells.size(); ++c)
         {
           const KernelCell   &k           = kernel_cells[c];
@@ -603,18 +605,15 @@ namespace plyfrac
                              sym_grad,
                              {},
                              {},
-                             nullptr,
-                             nullptr,
-                             {},
-                             {},
-                             1.};
+                             finite ? &finite_point : nullptr};
               if (finite)
                 finite_point_kinematics(local_u,
                                         du ? &local_du : nullptr,
                                         shape,
                                         gradient,
                                         sym_grad,
-                                        data);
+                                        data,
+                                        finite_point);
               else
                 for (unsigned int i = 0; i < n; ++i)
                   {
@@ -701,7 +700,7 @@ namespace plyfrac
       const auto point = [&](const PointData &p) {
         const unsigned int c = p.cell->active_cell_index();
         current_cell         = c;
-        if (p.J < parameters.minimum_jacobian)
+        if (p.finite && p.finite->J < parameters.minimum_jacobian)
           {
             // An inverted cell (finite kinematics): nothing of the point
             // enters the forces, the driver stops on the failure.
@@ -710,10 +709,11 @@ namespace plyfrac
             ++statistics.n_failed;
             return;
           }
-        if (p.shape)
+        if (p.finite)
           largest_stretch_squared =
             std::max(largest_stretch_squared,
-                     eigenvalues(symmetrize(transpose(p.F) * p.F))[0]);
+                     eigenvalues(
+                       symmetrize(transpose(p.finite->F) * p.finite->F))[0]);
         SymmetricTensor<2, dim>          stress;
         material::MaterialState         &state = inelastic_material[p.material]
                                                    ? history.trial_state(c, p.q)
@@ -813,14 +813,15 @@ namespace plyfrac
                                             FullMatrix<double> &local_K) const
     {
       // Initial-stress term delta_cd grad N_a . S grad N_b (N/mm).
-      const auto        &shape = *p.shape;
-      const unsigned int n     = shape.size();
+      const auto        &shape    = *p.finite->shape;
+      const auto        *gradient = p.finite->gradient;
+      const unsigned int n        = shape.size();
       for (unsigned int i = 0; i < n; ++i)
         {
-          const Tensor<1, dim> Sg = S * p.gradient[shape[i].second];
+          const Tensor<1, dim> Sg = S * gradient[shape[i].second];
           for (unsigned int j = 0; j < n; ++j)
             if (shape[j].first == shape[i].first)
-              local_K(i, j) += (Sg * p.gradient[shape[j].second]) * p.JxW;
+              local_K(i, j) += (Sg * gradient[shape[j].second]) * p.JxW;
         }
     }
 
@@ -832,8 +833,9 @@ namespace plyfrac
     {
       std::ostringstream s;
       s << "the cell centred at (" << p.cell->center()
-        << ") mm is inverted: det F = " << p.J << " at its quadrature point "
-        << p.q << ", below Minimum Jacobian = " << parameters.minimum_jacobian
+        << ") mm is inverted: det F = " << p.finite->J
+        << " at its quadrature point " << p.q
+        << ", below Minimum Jacobian = " << parameters.minimum_jacobian
         << " (the mesh cannot follow this deformation there: refine it, "
            "or shorten the load or time step)";
       return s.str();
@@ -961,13 +963,15 @@ namespace plyfrac
           const SymmetricTensor<2, dim> dstress = D * p.dstrain;
           for (unsigned int i = 0; i < local_f.size(); ++i)
             local_f(i) += (p.sym_grad[i] * dstress) * p.JxW;
-          if (p.shape)
+          if (p.finite)
             {
               // Geometric term: (grad du S)_c . grad N_a.
-              const Tensor<2, dim> G = p.grad_du * Tensor<2, dim>(stress);
+              const Tensor<2, dim> G =
+                p.finite->grad_du * Tensor<2, dim>(stress);
               for (unsigned int i = 0; i < local_f.size(); ++i)
                 local_f(i) +=
-                  (G[(*p.shape)[i].first] * p.gradient[(*p.shape)[i].second]) *
+                  (G[(*p.finite->shape)[i].first] *
+                   p.finite->gradient[(*p.finite->shape)[i].second]) *
                   p.JxW;
             }
           if (track)
@@ -1015,7 +1019,7 @@ namespace plyfrac
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = 0; j < n; ++j)
               local_K(i, j) += (p.sym_grad[i] * D_grad[j]) * p.JxW;
-          if (p.shape)
+          if (p.finite)
             add_geometric_stiffness(p, stress, local_K);
           if (track)
             add_tangent_correction(p, scratch, D, correction);

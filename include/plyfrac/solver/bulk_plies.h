@@ -276,6 +276,19 @@ namespace plyfrac
       cell_fields(const VectorType &u) const;
 
     private:
+      /// What a point of finite kinematics carries besides PointData, kept
+      /// apart so that the small-strain loop fills none of it.
+      struct FinitePoint
+      {
+        /// The scalar shape gradients (1/mm) at q, shape function i being
+        /// scalar function shape[i].second in component shape[i].first.
+        const dealii::Tensor<1, dim>                             *gradient;
+        const std::vector<std::pair<unsigned int, unsigned int>> *shape;
+        /// The deformation gradient, its determinant and grad du.
+        dealii::Tensor<2, dim> F, grad_du;
+        double                 J;
+      };
+
       /// What the cell loop of for_each_point() hands to a kernel at one
       /// quadrature point of a locally owned cell.
       struct PointData
@@ -292,15 +305,10 @@ namespace plyfrac
         /// Strain of u (finite kinematics: Green-Lagrange E), and its
         /// derivative along du if one was given (else zero).
         dealii::SymmetricTensor<2, dim> strain, dstrain;
-        /// Finite kinematics only (else null): the scalar shape gradients
-        /// (1/mm) at q, shape function i being scalar function
-        /// shape[i].second in component shape[i].first, the deformation
-        /// gradient F, its determinant J and grad du.
-        const dealii::Tensor<1, dim>                             *gradient;
-        const std::vector<std::pair<unsigned int, unsigned int>> *shape;
-        dealii::Tensor<2, dim>                                    F, grad_du;
-        double                                                    J;
+        /// Finite kinematics only (else null).
+        const FinitePoint *finite;
       };
+
 
       /// The DoFs of a cell as the cell loop hands them to finish_cell():
       /// global indices, and the vectors' local indices (null if the
