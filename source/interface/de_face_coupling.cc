@@ -311,7 +311,8 @@ namespace plyfrac
        * correction_s, into @p traction; into @p derivative[j] its
        * derivative along joint shape function j (MPa/mm), d(F S N) = e_c
        * (g . S N) + F dS N with dS = C sym(F^T e_c (x) g) less the cell's
-       * tangent correction.
+       * tangent correction. The sides' mean deformation gradient
+       * 1/2 (F_0 + F_1) goes into @p mean_deformation.
        */
       template <int dim>
       void
@@ -325,13 +326,15 @@ namespace plyfrac
         const std::vector<SymmetricTensor<2, dim>> *const tangent_correction[2],
         const Tensor<1, dim>                             &normal,
         Tensor<1, dim>                                   &traction,
-        std::vector<Tensor<1, dim>>                      &derivative)
+        std::vector<Tensor<1, dim>>                      &derivative,
+        Tensor<2, dim>                                   &mean_deformation)
       {
         const unsigned int n    = u.size();
         Tensor<2, dim>     F[2] = {unit_symmetric_tensor<dim>(),
                                    unit_symmetric_tensor<dim>()};
         for (unsigned int i = 0; i < n; ++i)
           F[i < n0 ? 0 : 1][component[i]] += u(i) * gradient[i];
+        mean_deformation = 0.5 * (F[0] + F[1]);
         SymmetricTensor<2, dim> S[2];
         Tensor<1, dim>          SN[2];
         traction = Tensor<1, dim>();
@@ -578,6 +581,7 @@ namespace plyfrac
                        normal);
                 }
               traction_u -= stress_correction * normal;
+              Tensor<2, dim> mean_deformation;
               if (finite)
                 finite_consistency_flux<dim>(local_u,
                                              n0,
@@ -589,7 +593,8 @@ namespace plyfrac
                                              tangent_correction,
                                              normal,
                                              traction_u,
-                                             consistency_traction);
+                                             consistency_traction,
+                                             mean_deformation);
 
               FacePoint<dim> point;
               point.n                    = n;
@@ -604,6 +609,12 @@ namespace plyfrac
               point.JxW                  = JxW;
               point.symmetry_weight      = weights.symmetry;
               point.consistency_weight   = weights.consistency;
+              if (finite)
+                {
+                  point.mean_deformation = &mean_deformation;
+                  point.components       = &face_components[k.dof_offset];
+                  point.gradients        = &face_gradients[shape];
+                }
               add_face_point(point,
                              registry,
                              interlaminar ? record : nullptr,

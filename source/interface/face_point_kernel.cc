@@ -2,11 +2,54 @@
 
 #include <Eigen/Dense>
 
+#include <array>
+#include <cmath>
+
 namespace plyfrac
 {
   namespace interface
   {
     using namespace dealii;
+
+
+
+    namespace
+    {
+      /**
+       * Finite kinematics: the tangent of the law's force through its
+       * frame. The global traction is T = R^T tau(R [[u]]), so along joint
+       * shape function j, with dR_j = dR/dF : 1/2 e_c (x) grad N_j,
+       * dT_j = dR_j^T tau + R^T D dR_j [[u]] on top of R^T D R d[[u]]_j;
+       * the virtual work is -T . jump_i (see add_face_point()).
+       */
+      template <int dim>
+      void
+      add_frame_derivative(const FacePoint<dim>                 &p,
+                           const Eigen::Matrix3d                &R,
+                           const std::array<Eigen::Matrix3d, 9> &dR_dF,
+                           const Eigen::Vector3d                &opening,
+                           const InterfaceResponse              &response,
+                           FullMatrix<double>                   &local_K)
+      {
+        const auto &jumps = *p.jumps;
+        for (unsigned int j = 0; j < p.n; ++j)
+          {
+            const unsigned int    c  = p.components[j];
+            const Tensor<1, dim> &g  = p.gradients[j];
+            Eigen::Matrix3d       dR = Eigen::Matrix3d::Zero();
+            for (unsigned int b = 0; b < dim; ++b)
+              dR += (0.5 * g[b]) * dR_dF[3 * c + b];
+            const Eigen::Vector3d dT =
+              dR.transpose() * response.traction +
+              R.transpose() * (response.tangent * (dR * opening));
+            Tensor<1, dim> dT_j;
+            for (unsigned int d = 0; d < dim; ++d)
+              dT_j[d] = dT[d];
+            for (unsigned int i = 0; i < p.n; ++i)
+              local_K(i, j) -= (jumps[i] * dT_j) * p.JxW;
+          }
+      }
+    } // namespace
 
 
 
@@ -38,8 +81,23 @@ namespace plyfrac
               j3[d] = -p.jump_u[d];
               t3[d] = intact[d];
             }
-          const Eigen::Matrix3d R = interface_frame(n3, dim);
-          InterfaceState        scratch;
+          // Finite kinematics: the frame co-rotates with the mean
+          // deformation of the two sides. A face next to an inverted cell
+          // keeps the reference frame (the cell's points stop the run).
+          Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+          if (p.mean_deformation)
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = 0; b < dim; ++b)
+                F(a, b) = (*p.mean_deformation)[a][b];
+          const bool finite = p.mean_deformation &&
+                              std::isfinite(F.determinant()) &&
+                              F.determinant() > 0.;
+          std::array<Eigen::Matrix3d, 9> dR_dF;
+          const Eigen::Matrix3d          R =
+            finite
+                       ? current_interface_frame(F, n3, dim, local_K ? &dR_dF : nullptr)
+                       : interface_frame(n3, dim);
+          InterfaceState scratch;
           // Onset is deferred to the converged state
           // (commit_material_state()).
           InterfaceState &state = update_states ? record->trial[q] : scratch;
@@ -79,6 +137,8 @@ namespace plyfrac
                 for (unsigned int i = 0; i < p.n; ++i)
                   for (unsigned int j = 0; j < p.n; ++j)
                     (*local_K)(i, j) += (jumps[i] * (D * jumps[j])) * p.JxW;
+              if (local_K && finite)
+                add_frame_derivative(p, R, dR_dF, j3, r, *local_K);
               return;
             }
         }

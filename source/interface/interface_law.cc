@@ -77,6 +77,63 @@ namespace plyfrac
 
 
 
+    Eigen::Matrix3d
+    current_interface_frame(const Eigen::Matrix3d          &F,
+                            const Eigen::Vector3d          &normal,
+                            const unsigned int              dim,
+                            std::array<Eigen::Matrix3d, 9> *derivative)
+    {
+      const Eigen::Matrix3d R0        = interface_frame(normal, dim);
+      const Eigen::Matrix3d F_inverse = F.inverse();
+      // Nanson: the current normal is along F^-T N.
+      const Eigen::Vector3d m = F_inverse.transpose() * R0.row(0).transpose();
+      const Eigen::Vector3d a = F * R0.row(1).transpose();
+      const double          m_length = m.norm();
+      if (!(m_length > 0.) || !std::isfinite(m_length))
+        throw std::invalid_argument(
+          "current_interface_frame: the deformation gradient is singular.");
+      const Eigen::Vector3d n        = m / m_length;
+      const Eigen::Vector3d b        = a - a.dot(n) * n;
+      const double          b_length = b.norm();
+      if (!(b_length > 0.))
+        throw std::invalid_argument(
+          "current_interface_frame: the tangent is stretched onto the "
+          "normal.");
+      const Eigen::Vector3d t1 = b / b_length;
+      Eigen::Matrix3d       R;
+      R.row(0) = n.transpose();
+      R.row(1) = t1.transpose();
+      R.row(2) = n.cross(t1).transpose();
+      if (!derivative)
+        return R;
+      const Eigen::Matrix3d P_n =
+        Eigen::Matrix3d::Identity() - n * n.transpose();
+      const Eigen::Matrix3d P_t1 =
+        Eigen::Matrix3d::Identity() - t1 * t1.transpose();
+      for (unsigned int k = 0; k < 3; ++k)
+        for (unsigned int l = 0; l < 3; ++l)
+          {
+            Eigen::Matrix3d &dR = (*derivative)[3 * k + l];
+            dR.setZero();
+            if (k >= dim || l >= dim)
+              continue;
+            // dF = e_k (x) e_l: dm = -F^-T dF^T m = -m_k (row l of F^-1).
+            const Eigen::Vector3d dm = -m[k] * F_inverse.row(l).transpose();
+            const Eigen::Vector3d dn = P_n * dm / m_length;
+            Eigen::Vector3d       da = Eigen::Vector3d::Zero();
+            da[k]                    = R0(1, l);
+            const Eigen::Vector3d db =
+              da - da.dot(n) * n - a.dot(dn) * n - a.dot(n) * dn;
+            const Eigen::Vector3d dt1 = P_t1 * db / b_length;
+            dR.row(0)                 = dn.transpose();
+            dR.row(1)                 = dt1.transpose();
+            dR.row(2) = (dn.cross(t1) + n.cross(dt1)).transpose();
+          }
+      return R;
+    }
+
+
+
     double
     InterfaceParameters::critical_energy(const double mode_mixity) const
     {

@@ -44,10 +44,9 @@ namespace plyfrac
           "rigid rotation produces stress) or 'finite' (total Lagrangian: "
           "Green-Lagrange strain, second Piola-Kirchhoff stress in the "
           "reference fibre frame, the geometric tangent; rigid rotations "
-          "carry no stress; doc/theory/kinematics.md). In this version "
-          "finite kinematics take FE cells and DE cells with intact faces "
-          "(Discrete elements/Interlaminar/Law = intact, no Open faces of "
-          "cracked cells), without Tied surfaces.");
+          "carry no stress; the interlaminar and crack laws act in the "
+          "co-rotated interface frame; doc/theory/kinematics.md). In this "
+          "version finite kinematics do not take Contact/Tied surfaces.");
         prm.declare_entry("Minimum Jacobian",
                           "0.01",
                           Patterns::Double(0., 1.),
@@ -223,7 +222,7 @@ namespace plyfrac
 
 
 
-      /// Kinematics = finite covers the FE cells only in this version
+      /// Kinematics = finite does not cover tied surfaces in this version
       /// (doc/theory/kinematics.md): refuse what is still small-strain.
       template <int dim>
       void
@@ -234,21 +233,6 @@ namespace plyfrac
         const std::string why =
           " is small-strain only in this version (its face terms use "
           "sigma = C eps); Kinematics = finite needs ";
-        if (model.has_discrete_region() && model.interlaminar.law != "intact")
-          throw InputError("",
-                           "Kinematics",
-                           "an interlaminar law (Discrete elements/"
-                           "Interlaminar/Law)" +
-                             why.substr(0, why.find(" (")) +
-                             " (its separation is split with the reference "
-                             "normal); Kinematics = finite needs Law = intact");
-        if (model.has_discrete_region() && model.discrete.open_cracked_faces)
-          throw InputError("",
-                           "Kinematics",
-                           "crack faces that open (Discrete elements/Open "
-                           "faces of cracked cells) are small-strain only in "
-                           "this version; Kinematics = finite needs it "
-                           "false");
         if (!model.contact.tied.empty())
           throw InputError("",
                            "Kinematics",

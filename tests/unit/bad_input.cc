@@ -414,17 +414,6 @@ main(int argc, char **argv)
                       "  end\nend\n",
                "Safety factor");
   // Issue 21: finite kinematics with what is still small-strain only.
-  expect_error("Kinematics = finite with an interlaminar law",
-               "set Kinematics = finite\n" + good +
-                 "subsection Discrete elements\n  set Region = all\n"
-                 "  subsection Interlaminar\n    set Law = bilinear\n"
-                 "  end\nend\n",
-               "Kinematics");
-  expect_error("Kinematics = finite with crack faces that open",
-               "set Kinematics = finite\n" + good +
-                 "subsection Discrete elements\n  set Region = all\n"
-                 "  set Open faces of cracked cells = true\nend\n",
-               "Kinematics");
   expect_error("Kinematics = finite with tied surfaces",
                "set Kinematics = finite\n" + good +
                  "subsection Contact\n  set Tied surfaces = 2:3\nend\n",

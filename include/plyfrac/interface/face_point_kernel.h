@@ -141,6 +141,16 @@ namespace plyfrac
       double JxW                = 0.;
       double symmetry_weight    = 1.;
       double consistency_weight = 1.;
+      /**
+       * Finite kinematics (else null): the mean deformation gradient
+       * 1/2 (F_0 + F_1) of the two sides at the point (dimensionless), and
+       * per shape function its vector component and the reference gradient
+       * of its scalar shape function (1/mm). An interface law is then
+       * evaluated in the co-rotated frame current_interface_frame().
+       */
+      const dealii::Tensor<2, dim> *mean_deformation = nullptr;
+      const unsigned char          *components       = nullptr;
+      const dealii::Tensor<1, dim> *gradients        = nullptr;
     };
 
     /**
@@ -149,7 +159,10 @@ namespace plyfrac
      * law once active (doc/theory/de_faces.md; the trial state is updated
      * with @p update_states), else the symmetric interior-penalty coupling
      * {sigma} n . [[phi]] + {C eps(phi)} n . [[u]] + (eta / h) A [[u]] .
-     * [[phi]] with the point's weights.
+     * [[phi]] with the point's weights. With finite kinematics the law's
+     * frame follows the mean deformation of the two sides, and the tangent
+     * holds the derivative of that frame
+     * (doc/theory/kinematics.md, "Interlaminar laws").
      */
     template <int dim>
     void

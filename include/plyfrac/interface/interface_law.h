@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -118,6 +119,26 @@ namespace plyfrac
      */
     Eigen::Matrix3d
     interface_frame(const Eigen::Vector3d &normal, const unsigned int dim);
+
+    /**
+     * Finite kinematics (doc/theory/kinematics.md, "Interlaminar laws"):
+     * the co-rotated frame of an interface point whose reference frame is
+     * interface_frame(@p normal, @p dim) = rows (N, T1, T2), under the
+     * mean deformation gradient @p F of its two sides (dimensionless; in
+     * 2-D F_33 = 1 and F_i3 = F_3i = 0). Rows n, t1, t2 with n = F^-T N /
+     * |F^-T N| (the current normal, Nanson's formula), t1 = F T1 made
+     * orthogonal to n and normalised, t2 = n x t1. For F = I it is the
+     * reference frame; for a rotation F = Q it is R0 Q^T, so a superposed
+     * rigid rotation changes neither the local jump nor the local
+     * traction. With @p derivative: (*derivative)[3 k + l] = dR / dF_kl
+     * (zero for k or l >= dim). Throws std::invalid_argument for a
+     * singular F.
+     */
+    Eigen::Matrix3d
+    current_interface_frame(const Eigen::Matrix3d          &F,
+                            const Eigen::Vector3d          &normal,
+                            const unsigned int              dim,
+                            std::array<Eigen::Matrix3d, 9> *derivative);
 
     /**
      * Parameters of every interface law. Defaults: the IM7/8552 interface of

@@ -1,0 +1,359 @@
+// Finite kinematics at the interlaminar faces (issue 21; doc/theory/
+// kinematics.md, "Interlaminar laws"): the laws act in the co-rotated
+// interface frame, so a rotated pair opens in mode I and slides in mode
+// II. Each check against its reference:
+//
+// 1. A bonded ply pair ([0/0] T300/1034-C, every cell a discrete element,
+//    Q1, 2-D plane strain and 3-D, penalty-bond law: Kn = 2e5, Ks = 1.54e5
+//    N/mm^3) turned rigidly by 60 degrees (about z in 2-D, about (1, 2, 2)
+//    in 3-D): every internal force below 1e-8 E11 mm^2. The upper ply then
+//    also displaced by delta = 1e-4 mm (below onset) along the rotated
+//    normal Q N, or along the rotated tangent Q T1: the resultant of the
+//    internal forces on the upper ply is the interface force, which must
+//    be Kn delta A along Q N (pure mode I) or Ks delta A along Q T1 (pure
+//    mode II), magnitude and direction within 1e-9. Small strain splits
+//    the jump with the reference normal instead: the angle its force makes
+//    with the rotated direction is printed for contrast.
+// 2. The tangent action K(u) du against the central difference of the
+//    internal force (h = 3e-8 of the field; its truncation error falls as
+//    h^2: 1.2e-5, 1.3e-6, 1.2e-7 at 3e-7, 1e-7, 3e-8), relative difference
+//    below 1e-6, at the rotated pair strained by a smooth field and opened past
+//    onset (penalty-bond law softening from a committed softening state at
+//    90 % of that opening: the frame's derivative enters),
+//    and at a failed pair (Initial crack over the whole interface) pressed
+//    together and slipping (contact and Coulomb slip in the current
+//    frame).
+// 3. The coarse 120 degree bend of tests.h (Hoffman plies with the seed's
+//    softening, bilinear interlaminar law) under load-point control to
+//    0.9 mm in 45 steps with finite kinematics: it runs through the peak;
+//    the peak within 5 % of the small-strain one (the bend rotates little
+//    before it); in the steps where the plies soften and whose residual
+//    history shows an order (three residuals above 100 times the run's
+//    round-off floor), the median Newton order is >= 1.8 and the lowest
+//    is within 0.2 of the small-strain run's lowest (Newton's steps far
+//    from the solution show lower orders in both).
+#include <deal.II/base/tensor.h>
+#include <deal.II/fe/mapping.h>
+
+#include <cmath>
+
+#include "../finite_kinematics.h"
+#include "../tests.h"
+
+using namespace plyfrac_tests;
+
+namespace
+{
+  const double E11 = 146800.;
+
+  /// Two 1 mm plies [0/0], 4 x 2 mm, Q1, every cell a DE, the law
+  /// @p law; @p cracked: the whole interface starts failed.
+  std::string
+  pair_text(const unsigned int dim,
+            const std::string &kinematics,
+            const std::string &law,
+            const bool         cracked)
+  {
+    return "set Dimension = " + std::to_string(dim) +
+           "\nset Kinematics = " + kinematics +
+           "\nset Plane assumption = plane strain\n"
+           "subsection Geometry\n  set Stacking sequence = 0/0\n"
+           "  set Ply thicknesses = 1\n  set Width = 2\n"
+           "  set Cells along width = 1\n"
+           "  subsection Laminate\n    set Length = 4\n"
+           "    set Cells along length = 2\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = 1\nend\n"
+           "subsection Discrete elements\n  set Region = all\n"
+           "  subsection Interlaminar\n    set Law = " +
+           law + "\n" +
+           (cracked ? (dim == 2 ? "    set Initial crack min = -1, -1\n"
+                                  "    set Initial crack max = 10, 10\n"
+                                : "    set Initial crack min = -1, -1, -1\n"
+                                  "    set Initial crack max = 10, 10, 10\n")
+                    : "") +
+           "  end\nend\n";
+  }
+
+  /// The field u = Q (X + delta d0 [X in the upper ply]) - X, set DoF by
+  /// DoF at the support points of each cell (the jump is a step across
+  /// the interface, which an interpolation could not give).
+  template <int dim>
+  void
+  set_moved_pair(const solver::SolidModel<dim> &model,
+                 const dealii::Tensor<2, dim>  &Q,
+                 const dealii::Tensor<1, dim>  &offset,
+                 solver::VectorType            &u)
+  {
+    u.zero_out_ghost_values();
+    std::vector<dealii::types::global_dof_index> dofs;
+    for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto &fe = cell->get_fe();
+          dofs.resize(fe.n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          const bool upper = cell->center()[dim - 1] > 1.;
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            {
+              const dealii::Point<dim> X =
+                model.space->mapping[0].transform_unit_to_real_cell(
+                  cell, fe.unit_support_point(i));
+              const unsigned int     c = fe.system_to_component_index(i).first;
+              dealii::Tensor<1, dim> moved = X;
+              if (upper)
+                moved += offset;
+              u(dofs[i]) = (Q * moved)[c] - X[c];
+            }
+        }
+    u.update_ghost_values();
+  }
+
+  /// Sum over the upper ply's DoFs of the internal force @p f, per
+  /// component (N), over all ranks.
+  template <int dim>
+  dealii::Tensor<1, dim>
+  upper_ply_resultant(const solver::SolidModel<dim> &model,
+                      const solver::VectorType      &f)
+  {
+    dealii::Tensor<1, dim>                       sum;
+    std::vector<dealii::types::global_dof_index> dofs;
+    for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->center()[dim - 1] > 1.)
+        {
+          const auto &fe = cell->get_fe();
+          dofs.resize(fe.n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            sum[fe.system_to_component_index(i).first] += f(dofs[i]);
+        }
+    for (unsigned int d = 0; d < dim; ++d)
+      sum[d] = dealii::Utilities::MPI::sum(sum[d], MPI_COMM_WORLD);
+    return sum;
+  }
+
+  template <int dim>
+  dealii::Tensor<2, dim>
+  pair_rotation()
+  {
+    dealii::Tensor<1, 3> axis({1., 2., 2.});
+    axis /= axis.norm();
+    return rotation<dim>(M_PI / 3., axis);
+  }
+
+  /// Check 1 (see the top of the file).
+  template <int dim>
+  void
+  rotated_pair()
+  {
+    const dealii::Tensor<2, dim> Q    = pair_rotation<dim>();
+    const double                 area = 4. * 2., delta = 1e-4;
+    const std::string            name =
+      std::to_string(dim) + "-D bonded [0/0] pair turned by 60 degrees: ";
+    dealii::Tensor<1, dim> N, T1;
+    N[dim - 1] = 1.;
+    T1[0]      = 1.;
+    for (const std::string kinematics : {"finite", "small strain"})
+      {
+        const bool              finite = kinematics == std::string("finite");
+        solver::SolidModel<dim> model(
+          model_from_text<dim>(
+            pair_text(dim, kinematics, "penalty bond", false)),
+          MPI_COMM_WORLD);
+        model.setup();
+        solver::VectorType u, f;
+        model.initialize_vector(u);
+        model.initialize_vector(f);
+        if (finite)
+          {
+            set_moved_pair<dim>(model, Q, dealii::Tensor<1, dim>(), u);
+            model.internal_force(u, f);
+            check(name + "rigid: every internal force below 1e-8 E11 mm^2",
+                  f.linfty_norm() / E11 < 1e-8);
+          }
+        for (const bool opening : {true, false})
+          {
+            const dealii::Tensor<1, dim> d0 = opening ? N : T1;
+            const double                 K  = opening ? 2e5 : 1.54e5;
+            set_moved_pair<dim>(model, Q, delta * d0, u);
+            model.internal_force(u, f);
+            const dealii::Tensor<1, dim> r     = upper_ply_resultant(model, f);
+            const dealii::Tensor<1, dim> d     = Q * d0;
+            const double                 along = std::abs(r * d),
+                         across                = (r - (r * d) * d).norm();
+            const std::string what =
+              opening ? "opened along Q N" : "slid along Q T1";
+            if (!finite)
+              {
+                if (root())
+                  std::cout << name << what << ", small strain: force at "
+                            << std::fixed << std::setprecision(1)
+                            << std::atan2(across, along) * 180. / M_PI
+                            << " degrees to it" << std::defaultfloat
+                            << std::endl;
+                continue;
+              }
+            check_relative(name + what + ": interface force (N) = " +
+                             (opening ? "Kn" : "Ks") + " delta A",
+                           along,
+                           K * delta * area,
+                           1e-9);
+            check(name + what + ": no force across that direction (1e-9)",
+                  across < 1e-9 * K * delta * area);
+          }
+      }
+  }
+
+  /// Check 2 (see the top of the file): the pair turned, strained by a
+  /// smooth field and displaced by @p offset (reference frame).
+  template <int dim>
+  void
+  pair_tangent(const std::string            &law,
+               const bool                    cracked,
+               const dealii::Tensor<1, dim> &offset,
+               const std::string            &what)
+  {
+    solver::SolidModel<dim> model(model_from_text<dim>(
+                                    pair_text(dim, "finite", law, cracked)),
+                                  MPI_COMM_WORLD);
+    model.setup();
+    solver::VectorType u, f;
+    model.initialize_vector(u);
+    model.initialize_vector(f);
+    // A committed state at 90 % of the offset first: a softening point
+    // then loads on from softening (the point's mode mixity is fixed at
+    // its onset, which the law's tangent does not differentiate).
+    set_moved_pair<dim>(model, pair_rotation<dim>(), 0.9 * offset, u);
+    model.internal_force(u, f);
+    model.commit_material_state();
+    set_moved_pair<dim>(model, pair_rotation<dim>(), offset, u);
+    // A smooth strain of about 1e-3 on top (the same on both sides of the
+    // interface), so the mean deformation is not a rotation.
+    solver::VectorType strained(u);
+    strained.zero_out_ghost_values();
+    std::vector<dealii::types::global_dof_index> dofs;
+    for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto &fe = cell->get_fe();
+          dofs.resize(fe.n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            {
+              const dealii::Point<dim> X =
+                model.space->mapping[0].transform_unit_to_real_cell(
+                  cell, fe.unit_support_point(i));
+              const unsigned int c = fe.system_to_component_index(i).first;
+              strained(dofs[i]) +=
+                1e-3 * std::sin(0.7 * X[0] + 0.3 * c) * (1. + 0.2 * X[dim - 1]);
+            }
+        }
+    strained.update_ghost_values();
+    const double error = tangent_error(model, strained, 3e-8);
+    check(std::to_string(dim) + "-D turned pair, " + what +
+            ": the tangent action against the central difference within 1e-6",
+          error < 1e-6);
+  }
+
+  template <int dim>
+  void
+  pair_tangents()
+  {
+    dealii::Tensor<1, dim> open, press;
+    open[dim - 1]  = 5e-4;
+    open[0]        = 2e-4;
+    press[dim - 1] = -2e-4;
+    press[0]       = 1e-3;
+    pair_tangent<dim>("penalty bond",
+                      false,
+                      open,
+                      "penalty bond opened past onset (softening)");
+    pair_tangent<dim>("bilinear",
+                      true,
+                      press,
+                      "failed interface pressed and slipping (contact, "
+                      "Coulomb slip)");
+  }
+
+  /// Check 3 (see the top of the file).
+  void
+  coarse_bend()
+  {
+    double              peak[2] = {0., 0.};
+    std::vector<double> orders[2];
+    for (const std::string kinematics : {"small strain", "finite"})
+      {
+        const bool        finite = kinematics == std::string("finite");
+        const std::string text =
+          "set Kinematics = " + kinematics + "\n" +
+          coarse_bend_text("  set Type = static\n  subsection Static\n"
+                           "    set Load steps = 45\n"
+                           "    set Linear solver = direct\n"
+                           "    set Path following = load point\n"
+                           "    set Load point displacement = 0.9\n  end\n");
+        solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
+        model.setup();
+        Recorder<2>       recorder(true);
+        const std::string stop = run_static_until_stop(model, recorder);
+        check("coarse bend, " + kinematics + ": the run reaches 0.9 mm",
+              stop.empty());
+        if (!stop.empty() && root())
+          std::cout << stop << std::endl;
+        // Round-off: the direct solver's residuals end at about 2e-9 N
+        // here (the smallest of the run); a triple of residuals counts
+        // only above 100 times that.
+        double floor = 1e30;
+        for (const auto &r : recorder.reports)
+          for (const double x : r.newton_residuals)
+            if (x > 0.)
+              floor = std::min(floor, x);
+        for (const auto &r : recorder.reports)
+          {
+            peak[finite]       = std::max(peak[finite], -r.applied_load[1]);
+            const double order = newton_order(r.newton_residuals, 100. * floor);
+            if (r.dissipated_energy > 0. && order > 0.)
+              orders[finite].push_back(order);
+          }
+        std::sort(orders[finite].begin(), orders[finite].end());
+      }
+    const auto median = [](const std::vector<double> &x) {
+      return x.empty() ? 0. : x[x.size() / 2];
+    };
+    const auto lowest = [](const std::vector<double> &x) {
+      return x.empty() ? 0. : x.front();
+    };
+    if (root())
+      std::cout << "coarse bend: peak " << std::setprecision(4) << peak[1]
+                << " N finite, " << peak[0] << " N small strain; Newton "
+                << "order of the softening steps (median, lowest): finite "
+                << std::setprecision(2) << median(orders[1]) << ", "
+                << lowest(orders[1]) << " in " << orders[1].size()
+                << " steps; small strain " << median(orders[0]) << ", "
+                << lowest(orders[0]) << " in " << orders[0].size() << " steps"
+                << std::endl;
+    check_relative("coarse bend, finite: peak against small strain (N)",
+                   peak[1],
+                   peak[0],
+                   0.05);
+    check("coarse bend, finite: at least 20 softening steps show an order",
+          orders[1].size() >= 20);
+    check("coarse bend, finite: median Newton order >= 1.8",
+          median(orders[1]) >= 1.8);
+    check("coarse bend, finite: lowest order within 0.2 of small strain's "
+          "(the same pre-asymptotic steps)",
+          lowest(orders[1]) >= lowest(orders[0]) - 0.2);
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  rotated_pair<2>();
+  rotated_pair<3>();
+  pair_tangents<2>();
+  pair_tangents<3>();
+  coarse_bend();
+  return failures();
+}
