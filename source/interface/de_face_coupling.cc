@@ -514,6 +514,11 @@ namespace plyfrac
           // search (Contact/Opened DE faces): no coupling here.
           if (k.record && k.record->open && opened_faces_by_search)
             continue;
+          // A face next to an eroded cell (Inverted cells = erode) is gone
+          // with it.
+          if (coupling.is_eroded(cell->active_cell_index()) ||
+              coupling.is_eroded(neighbor->active_cell_index()))
+            continue;
 
           if (f)
             local_f.reinit(n);

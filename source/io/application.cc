@@ -113,6 +113,10 @@ namespace plyfrac
               << " mm^2\n";
         if (last.opened_crack_area > 0.)
           out << "Opened crack faces: " << last.opened_crack_area << " mm^2\n";
+        if (last.eroded_cells > 0)
+          out << "Eroded cells (inverted): " << last.eroded_cells
+              << "; the elastic energy they held: " << last.eroded_energy
+              << " mJ, part of the internal work\n";
         if (last.has_contact)
           {
             out << "Contact: ";

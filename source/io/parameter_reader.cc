@@ -54,6 +54,16 @@ namespace plyfrac
                           "volume ratio det F (dimensionless) falls below "
                           "this marks an inverted cell; the run stops "
                           "naming the cell.");
+        prm.declare_entry(
+          "Inverted cells",
+          "stop",
+          Patterns::Selection("stop|erode"),
+          "Kinematics = finite, explicit runs: what a cell with a point "
+          "below Minimum Jacobian does. 'stop': the run stops naming the "
+          "cell. 'erode': the cell is removed from then on, as explicit "
+          "codes do (its internal forces and its DE faces go, its mass "
+          "stays on its nodes); the elastic energy it held (mJ) is reported "
+          "as eroded energy, part of the internal work.");
         prm.enter_subsection("Finite elements");
         prm.declare_entry("Degree",
                           "2",
@@ -224,6 +234,35 @@ namespace plyfrac
 
       /// Kinematics = finite does not cover tied surfaces in this version
       /// (doc/theory/kinematics.md): refuse what is still small-strain.
+      /// Inverted cells = erode needs an explicit run with finite
+      /// kinematics and no refinement (the erosion flags are per cell).
+      template <int dim>
+      void
+      check_erosion(const solver::ModelParameters<dim> &model)
+      {
+        if (!model.erode_inverted_cells)
+          return;
+        if (!model.finite_kinematics())
+          throw InputError("",
+                           "Inverted cells",
+                           "erode needs Kinematics = finite (in small strain "
+                           "no cell inverts: det F is not evaluated)");
+        if (model.solver.type != solver::SolverType::explicit_dynamics)
+          throw InputError("",
+                           "Inverted cells",
+                           "erode works with the explicit solver only "
+                           "(Solver/Type = explicit); a static run stops at "
+                           "an inverted cell");
+        if (model.solver.refinement_threshold > 0.)
+          throw InputError("",
+                           "Inverted cells",
+                           "erode cannot be combined with refinement "
+                           "(Solver/Refinement/Failure index threshold > 0) "
+                           "yet");
+      }
+
+
+
       template <int dim>
       void
       check_finite_kinematics(const solver::ModelParameters<dim> &model)
@@ -257,10 +296,11 @@ namespace plyfrac
                                : material::PlaneAssumption::plane_stress;
         else
           model.assumption = material::PlaneAssumption::three_dimensional;
-        model.kinematics       = prm.get("Kinematics") == "finite"
-                                   ? solver::Kinematics::finite
-                                   : solver::Kinematics::small_strain;
-        model.minimum_jacobian = prm.get_double("Minimum Jacobian");
+        model.kinematics           = prm.get("Kinematics") == "finite"
+                                       ? solver::Kinematics::finite
+                                       : solver::Kinematics::small_strain;
+        model.minimum_jacobian     = prm.get_double("Minimum Jacobian");
+        model.erode_inverted_cells = prm.get("Inverted cells") == "erode";
         prm.enter_subsection("Finite elements");
         model.degree             = prm.get_integer("Degree");
         model.global_refinements = prm.get_integer("Global refinements");
@@ -307,6 +347,7 @@ namespace plyfrac
                                         model.geometry.laminate.plies.size());
         model.interlaminar.parse_parameters(prm, dim);
         check_finite_kinematics(model);
+        check_erosion(model);
         for (const unsigned int ply : model.refined_plies)
           if (ply >= model.geometry.laminate.plies.size())
             throw InputError("Finite elements",

@@ -691,15 +691,39 @@ namespace plyfrac
       double                  largest_stretch_squared = 1.;
       double                  cell_volume             = 0.;
       unsigned int            current_cell            = 0;
-      const auto              start = [&](const unsigned int n) {
+      // Inverted cells = erode: the cell being evaluated inverts in this
+      // update, and the elastic energy of its valid points (mJ).
+      bool       eroding     = false;
+      double     cell_energy = 0.;
+      const bool erosion     = parameters.erode_inverted_cells;
+      const auto start       = [&](const unsigned int n) {
         local_f.reinit(n);
         correction     = SymmetricTensor<2, dim>();
         elastic_stress = SymmetricTensor<2, dim>();
         cell_volume    = 0.;
+        eroding        = false;
+        cell_energy    = 0.;
       };
       const auto point = [&](const PointData &p) {
         const unsigned int c = p.cell->active_cell_index();
         current_cell         = c;
+        if (coupling.is_eroded(c))
+          return;
+        if (erosion && p.finite && p.finite->J < parameters.minimum_jacobian)
+          {
+            // Eroded at the end of the cell (finish): its forces are
+            // dropped, the valid points still count their energy.
+            if (!eroding && statistics.n_eroded == 0)
+              {
+                std::ostringstream where;
+                where << "the cell centred at (" << p.cell->center()
+                      << ") mm (det F = " << p.finite->J
+                      << " at its quadrature point " << p.q << ")";
+                statistics.first_erosion = where.str();
+              }
+            eroding = true;
+            return;
+          }
         if (p.finite && p.finite->J < parameters.minimum_jacobian)
           {
             // An inverted cell (finite kinematics): nothing of the point
@@ -755,10 +779,31 @@ namespace plyfrac
               }
             cell_volume += p.JxW;
           }
+        if (erosion)
+          {
+            // The elastic energy 1/2 S : C^-1 : S (mJ) the point holds,
+            // for the cell's eroded energy (kept in case the cell
+            // inverts).
+            const SymmetricTensor<4, dim> &C =
+              point_stiffness[c * n_q_points + p.q];
+            cell_energy += 0.5 * (stress * (invert(C) * stress)) * p.JxW;
+          }
         for (unsigned int i = 0; i < local_f.size(); ++i)
           local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
       };
       const auto finish = [&](const CellDoFs &dofs) {
+        if (eroding)
+          {
+            erode_cell(current_cell);
+            ++statistics.n_eroded;
+            statistics.eroded_energy += cell_energy;
+            if (track_correction)
+              coupling.stress_correction[current_cell] =
+                SymmetricTensor<2, dim>();
+            return;
+          }
+        if (coupling.is_eroded(current_cell))
+          return;
         distribute(local_f, dofs, f);
         if (track_correction && cell_volume > 0.)
           {
@@ -773,6 +818,26 @@ namespace plyfrac
       for_each_point(u, nullptr, &f, start, point, finish);
       if (track_correction)
         exchange_to_ghosts(triangulation, coupling.stress_correction);
+      if (erosion)
+        {
+          const unsigned int local_eroded = statistics.n_eroded;
+          statistics.n_eroded = Utilities::MPI::sum(local_eroded, comm);
+          statistics.eroded_energy =
+            Utilities::MPI::sum(statistics.eroded_energy, comm);
+          if (statistics.n_eroded > 0)
+            {
+              const unsigned int rank =
+                Utilities::MPI::min(local_eroded > 0
+                                      ? Utilities::MPI::this_mpi_process(comm)
+                                      : numbers::invalid_unsigned_int,
+                                    comm);
+              statistics.first_erosion =
+                Utilities::MPI::broadcast(comm, statistics.first_erosion, rank);
+              if (coupling.eroded.size() != triangulation.n_active_cells())
+                coupling.eroded.assign(triangulation.n_active_cells(), 0.);
+              exchange_to_ghosts(triangulation, coupling.eroded);
+            }
+        }
 
       if (finite_kinematics())
         statistics.largest_stretch =
@@ -802,6 +867,17 @@ namespace plyfrac
           statistics.local_iterations = global[3];
         }
       last_update = statistics;
+    }
+
+
+
+    template <int dim>
+    void
+    BulkPlies<dim>::erode_cell(const unsigned int c)
+    {
+      if (coupling.eroded.size() != triangulation.n_active_cells())
+        coupling.eroded.assign(triangulation.n_active_cells(), 0.);
+      coupling.eroded[c] = 1.;
     }
 
 
@@ -1309,7 +1385,9 @@ namespace plyfrac
       const bool                       finite       = finite_kinematics();
       double                           max_rotation = 0.;
       for (const auto &cell : space.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
+        if (cell->is_locally_owned() &&
+            // An eroded cell (Inverted cells = erode) shows zero fields.
+            !coupling.is_eroded(cell->active_cell_index()))
           {
             hp_values.reinit(cell);
             const auto &values = hp_values.get_present_fe_values();

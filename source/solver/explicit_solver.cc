@@ -101,10 +101,26 @@ namespace plyfrac
       // is about lambda^2 stiffer, its highest frequency lambda times
       // higher; the step estimated at the start is checked against that
       // bound every step (doc/theory/kinematics.md).
+      // The stable step of the undeformed stiffness (contact and
+      // refinement renew it), and, with an automatic step (Time step = 0),
+      // a shorter stable step the stretch asks for (0: none).
+      double     undeformed_critical = summary.estimated_critical_time_step;
+      double     stretch_critical    = 0.;
+      bool       stretch_adapted     = false;
       const auto check_stretched_time_step =
         [&](const double stretch, const unsigned int step, const double time) {
-          const double stable = summary.estimated_critical_time_step / stretch;
-          if (prm.allow_unstable_time_step || !(dt > stable))
+          const double stable = undeformed_critical / stretch;
+          if (prm.allow_unstable_time_step)
+            return;
+          // Automatic step: shortened (renew_time_step() after this step)
+          // before it reaches the bound; never lengthened again.
+          if (prm.time_step == 0.)
+            {
+              if (dt > prm.safety_factor * stable * (1. + 1e-12))
+                stretch_critical = stable;
+              return;
+            }
+          if (!(dt > stable))
             return;
           std::ostringstream s;
           s << "explicit step " << step << " (t = " << time
@@ -112,18 +128,37 @@ namespace plyfrac
             << " (its largest principal stretch), which raises the highest "
                "frequency about as much; the stable step is now about "
             << stable << " s, below the time step " << dt
-            << " s. Lower Solver/Explicit/Safety factor (to about "
-            << 0.9 / stretch
-            << ") or Time step. Nothing of this step was written.";
+            << " s. Lower Solver/Explicit/Time step (to about "
+            << prm.safety_factor * stable
+            << " s), or set it to 0: the automatic step follows the "
+               "stretch. Nothing of this step was written.";
           throw RunError(s.str());
         };
       // Internal forces with the return map at every material point; the
       // history is committed every step (explicit: no iterations).
       unsigned int plastic_points = 0;
+      // Inverted cells = erode: cells eroded so far and their elastic
+      // energy at erosion (mJ).
+      unsigned int eroded_cells  = 0;
+      double       eroded_energy = 0.;
       auto compute_forces = [&](const double time, const unsigned int step) {
         u.update_ghost_values();
         const MaterialUpdateStatistics statistics =
           model.internal_force(u, f_int);
+        if (statistics.n_eroded > 0)
+          {
+            eroded_cells += statistics.n_eroded;
+            eroded_energy += statistics.eroded_energy;
+            // The first erosions one by one, then every tenth.
+            if (eroded_cells <= 10 ||
+                eroded_cells / 10 != (eroded_cells - statistics.n_eroded) / 10)
+              observer.message(
+                "Eroded at explicit step " + std::to_string(step) +
+                " (t = " + Utilities::to_string(time) +
+                " s): " + std::to_string(statistics.n_eroded) +
+                " inverted cell(s), the first " + statistics.first_erosion +
+                "; " + std::to_string(eroded_cells) + " eroded so far");
+          }
         if (statistics.n_failed > 0)
           {
             std::ostringstream s;
@@ -254,6 +289,8 @@ namespace plyfrac
         r.damping_work    = W_damp;
         r.contact_energy  = -(W_contact + contact.impactor_work());
         r.initial_energy  = E_0;
+        r.eroded_cells    = eroded_cells;
+        r.eroded_energy   = eroded_energy;
         r.progress        = t / prm.end_time;
         r.last            = last;
         return r;
@@ -323,9 +360,14 @@ namespace plyfrac
       // After a change of the stable step to @p critical (s) at @p step:
       // the remaining steps, equal and no longer than before.
       const auto renew_time_step = [&](const double       critical,
-                                       const unsigned int step) {
-        summary.estimated_critical_time_step =
-          std::min(summary.estimated_critical_time_step, critical);
+                                       const unsigned int step,
+                                       const bool         undeformed = true) {
+        if (undeformed)
+          {
+            undeformed_critical = critical;
+            summary.estimated_critical_time_step =
+              std::min(summary.estimated_critical_time_step, critical);
+          }
         const double dt_new =
           prm.time_step > 0. ? prm.time_step : prm.safety_factor * critical;
         const unsigned int left = std::max<unsigned int>(
@@ -335,6 +377,8 @@ namespace plyfrac
         summary.time_step = std::min(summary.time_step, dt);
       };
 
+      // The step before (the velocity update of a variable step).
+      double dt_previous = dt;
       // Largest load factor so far (load-point control).
       double peak_factor = 0.;
       // Load factor after the low-pass filter of the quasi-static control.
@@ -349,8 +393,11 @@ namespace plyfrac
           f_int_old     = f_int;
           f_ext_old     = f_ext;
           f_contact_old = f_contact;
-          // Half-step velocity and new displacement.
-          v.add(dt, a);
+          // Half-step velocity (central difference with a variable step:
+          // v_{n+1/2} = v_{n-1/2} + (dt_{n-1/2} + dt_{n+1/2}) / 2 a_n) and
+          // new displacement.
+          v.add(0.5 * (dt_previous + dt), a);
+          dt_previous = dt;
           u.add(dt, v);
           contact.advance_impactor(dt);
           model.apply_dirichlet_values(t_new, u);
@@ -473,6 +520,19 @@ namespace plyfrac
             {
               n_steps = step;
               break;
+            }
+          // Finite kinematics: the stretch asks for a shorter step.
+          if (!last && stretch_critical > 0.)
+            {
+              if (!stretch_adapted)
+                observer.message(
+                  "Finite kinematics: the time step follows the stretch of "
+                  "the cells from t = " +
+                  Utilities::to_string(t) + " s on (stable step about " +
+                  Utilities::to_string(stretch_critical) + " s)");
+              renew_time_step(stretch_critical, step, false);
+              stretch_critical = 0.;
+              stretch_adapted  = true;
             }
           // Opened DE faces joined the search: the stable step with their
           // contact penalty (the next step on).

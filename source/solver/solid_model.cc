@@ -997,6 +997,30 @@ namespace plyfrac
     {
       f = 0.;
       external_loads.add(discretization::Evaluation::external_force(t, f));
+      remove_loads_of_eroded_cells(f);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::remove_loads_of_eroded_cells(VectorType &f) const
+    {
+      if (coupling.eroded.empty())
+        return;
+      // A DE cell's DoFs are its own: the loads on an eroded one go with
+      // it (an FE cell shares its nodes with cells that still carry them).
+      std::vector<types::global_dof_index> dofs;
+      for (const auto &cell : space->dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            coupling.is_eroded(cell->active_cell_index()) &&
+            cell->get_fe().n_dofs_per_vertex() == 0)
+          {
+            dofs.resize(cell->get_fe().n_dofs_per_cell());
+            cell->get_dof_indices(dofs);
+            for (const auto d : dofs)
+              f(d) = 0.;
+          }
     }
 
 

@@ -42,9 +42,12 @@
 //    finite kinematics: peak Yt A within 2 %, dissipated G_Ic A within
 //    1 %, and on the softening branch the tangent action against the
 //    central difference of the internal force within 1e-6.
-// 7. Explicit: a plate expanding fast stops when its stretch makes the
-//    time step unstable (the per-step bound of the stable step); a plate
-//    crushed in one step stops naming the inverted cell.
+// 7. Explicit: a plate expanding fast: with the automatic step the step
+//    follows its stretch (the per-step bound of the stable step), with a
+//    fixed step the run stops when the stretch makes it unstable; a plate
+//    crushed in one step stops naming the inverted cell, or with Inverted
+//    cells = erode runs to its end with its cells eroded and the energy
+//    balance within 1e-4.
 #include "../finite_kinematics.h"
 
 #include <deal.II/base/function.h>
@@ -509,15 +512,28 @@ namespace
       }
   }
 
-  /// The message an explicit run of a free 10 x 10 mm isotropic plate
-  /// (2-D plane strain, 4 x 4 Q1 cells, finite kinematics) stops with,
-  /// given its initial velocity (mm/s) and end time (s); empty if it does
-  /// not stop.
-  std::string
-  explicit_plate_stop(const std::string &velocity, const double end_time)
+  /// An explicit run of a free 10 x 10 mm isotropic plate (2-D plane
+  /// strain, 4 x 4 Q1 cells, finite kinematics, E = 1e5 MPa, rho = 1e-9
+  /// t/mm^3) from an initial velocity (mm/s) to an end time (s), with
+  /// @p extra entries (top level and Solver/Explicit).
+  struct PlateRun
+  {
+    /// The message the run stopped with; empty if it reached its end.
+    std::string              stop;
+    solver::ExplicitSummary  summary;
+    std::vector<std::string> messages;
+    solver::StepReport<2>    last;
+  };
+
+  PlateRun
+  explicit_plate(const std::string &velocity,
+                 const double       end_time,
+                 const std::string &top_level      = "",
+                 const std::string &time_step      = "0",
+                 const bool         allow_unstable = false)
   {
     const std::string text =
-      "set Dimension = 2\nset Kinematics = finite\n"
+      "set Dimension = 2\nset Kinematics = finite\n" + top_level +
       "set Plane assumption = plane strain\n"
       "subsection Geometry\n  set Stacking sequence = 0\n"
       "  set Ply thicknesses = 10\n  set Ply materials = iso\n"
@@ -530,42 +546,109 @@ namespace
       velocity +
       "\nend\nsubsection Solver\n  set Type = explicit\n"
       "  set End time = " +
-      number(end_time) + "\nend\n";
+      number(end_time) +
+      "\n  subsection Explicit\n    set Time step = " + time_step +
+      "\n    set Allow unstable time step = " +
+      (allow_unstable ? "true" : "false") + "\n  end\nend\n";
     solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
     model.setup();
     Recorder<2> recorder;
+    PlateRun    run;
     try
       {
-        solver::run_explicit(model, recorder);
+        run.summary = solver::run_explicit(model, recorder);
       }
     catch (const std::exception &e)
       {
-        return e.what();
+        run.stop = e.what();
       }
-    return "";
+    run.messages = recorder.messages;
+    if (!recorder.reports.empty())
+      run.last = recorder.reports.back();
+    return run;
+  }
+
+  /// Energy balance error of @p r over the energy put in (the initial
+  /// kinetic energy).
+  double
+  relative_balance_error(const solver::StepReport<2> &r)
+  {
+    return r.energy_error() / r.initial_energy;
   }
 
   /// A plate set expanding at 3e5 (x - 5, y - 5) mm/s: its cells stretch
   /// by about 1.3 before it springs back, past the 1 / 0.9 that the
-  /// default safety factor leaves; the run stops at the step the bound
-  /// (estimated step / largest stretch) falls below the time step, saying
-  /// so, instead of going unstable. A plate crushed in one step (-1e7 x
-  /// mm/s): the run stops naming the inverted cell, with no NaN anywhere.
+  /// default safety factor leaves. With the automatic step the step
+  /// follows the stretch (ending below 0.85 of the start's), and its
+  /// largest energy balance error is below that of the start's step kept
+  /// fixed (with Allow unstable time step; this violent motion costs the
+  /// central difference 19-42 % at 110-133 steps whatever the step, and
+  /// the error at the end time is not monotone in the step); with a fixed
+  /// step of 0.9 times the undeformed estimate the run stops at the step
+  /// the bound (estimated step / largest stretch) falls below it, saying
+  /// so, instead of going unstable. A plate crushed in one step (-1e7 x mm/s):
+  /// the run stops naming the inverted cell, with no NaN anywhere; with
+  /// Inverted cells = erode it runs to the end with its inverted cells eroded
+  /// and the energy balance within 1e-4.
   void
   explicit_stops()
   {
-    const std::string stretched =
-      explicit_plate_stop("3e5 * (x - 5); 3e5 * (y - 5)", 2e-5);
-    check("2-D plate expanding fast: the run stops when the stretch makes "
-          "the time step unstable, naming the stretch and Safety factor",
-          stretched.find("a cell is stretched by") != std::string::npos &&
-            stretched.find("Safety factor") != std::string::npos);
-    const std::string crushed = explicit_plate_stop("-1e7 * x; 0", 1e-5);
+    const std::string expanding = "3e5 * (x - 5); 3e5 * (y - 5)";
+    const PlateRun    adaptive  = explicit_plate(expanding, 2e-5);
+    const double initial = 0.9 * adaptive.summary.estimated_critical_time_step;
+    bool         told    = false;
+    for (const auto &m : adaptive.messages)
+      told = told ||
+             m.find("the time step follows the stretch") != std::string::npos;
+    check("2-D plate expanding fast, automatic step: the run reaches its "
+          "end, saying that the step follows the stretch",
+          adaptive.stop.empty() && told);
+    check("2-D plate expanding fast, automatic step: the step ends below "
+          "0.85 of the undeformed one",
+          adaptive.summary.time_step < 0.85 * initial);
+    const PlateRun kept_step =
+      explicit_plate(expanding, 2e-5, "", number(initial), true);
+    const PlateRun final_step =
+      explicit_plate(expanding, 2e-5, "", number(adaptive.summary.time_step));
+    if (root())
+      std::cout << "2-D plate expanding fast: largest energy balance error / "
+                << "energy: automatic " << std::setprecision(2)
+                << adaptive.summary.max_relative_energy_error << " ("
+                << adaptive.summary.steps << " steps), fixed initial "
+                << kept_step.summary.max_relative_energy_error << " ("
+                << kept_step.summary.steps << "), fixed final "
+                << final_step.summary.max_relative_energy_error << " ("
+                << final_step.summary.steps << ")" << std::endl;
+    check("2-D plate expanding fast, automatic step: its largest energy "
+          "balance error below that of the undeformed step kept fixed "
+          "(Allow unstable time step = true)",
+          adaptive.summary.max_relative_energy_error <
+            kept_step.summary.max_relative_energy_error);
+    const PlateRun fixed = explicit_plate(expanding, 2e-5, "", number(initial));
+    check("2-D plate expanding fast, fixed step: the run stops when the "
+          "stretch makes the time step unstable, naming the stretch and "
+          "the time step that would do",
+          fixed.stop.find("a cell is stretched by") != std::string::npos &&
+            fixed.stop.find("Time step (to about") != std::string::npos);
+    const PlateRun crushed = explicit_plate("-1e7 * x; 0", 1e-5);
     check("2-D plate crushed in one step: the run stops naming an inverted "
           "cell and det F",
-          crushed.find("is inverted: det F = ") != std::string::npos &&
-            crushed.find("Minimum Jacobian") != std::string::npos &&
-            crushed.find("nan") == std::string::npos);
+          crushed.stop.find("is inverted: det F = ") != std::string::npos &&
+            crushed.stop.find("Minimum Jacobian") != std::string::npos &&
+            crushed.stop.find("nan") == std::string::npos);
+    const PlateRun eroded =
+      explicit_plate("-1e7 * x; 0", 1e-5, "set Inverted cells = erode\n");
+    if (root())
+      std::cout << "2-D plate crushed, Inverted cells = erode: "
+                << eroded.last.eroded_cells << " of 16 cells eroded"
+                << std::endl;
+    check("2-D plate crushed in one step, Inverted cells = erode: the run "
+          "reaches its end with eroded cells",
+          eroded.stop.empty() && eroded.last.eroded_cells > 0 &&
+            std::isfinite(eroded.last.kinetic_energy));
+    check("2-D plate crushed, eroded: energy balance error below 1e-4 of "
+          "the energy put in",
+          relative_balance_error(eroded.last) < 1e-4);
   }
 } // namespace
 

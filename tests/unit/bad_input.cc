@@ -418,6 +418,12 @@ main(int argc, char **argv)
                "set Kinematics = finite\n" + good +
                  "subsection Contact\n  set Tied surfaces = 2:3\nend\n",
                "Kinematics");
+  expect_error("Inverted cells = erode in small strain",
+               "set Inverted cells = erode\n" + good,
+               "Inverted cells");
+  expect_error("Inverted cells = erode in a static run",
+               "set Kinematics = finite\nset Inverted cells = erode\n" + good,
+               "Inverted cells");
   expect_error("Kinematics = large",
                "set Kinematics = large\n" + good,
                "Kinematics");

@@ -43,6 +43,19 @@ namespace plyfrac
       /// Per ply (material id of the cells): whether its material has
       /// history (plasticity, softening).
       std::vector<bool> inelastic_ply;
+      /**
+       * Inverted cells = erode: 1 for a cell removed after it inverted
+       * (its forces and the faces next to it are skipped), 0 otherwise;
+       * empty while no cell has been eroded.
+       */
+      std::vector<double> eroded;
+
+      /// True if the cell with active index @p c has been eroded.
+      bool
+      is_eroded(const unsigned int c) const
+      {
+        return c < eroded.size() && eroded[c] != 0.;
+      }
 
       /// True if @p cell belongs to a ply with an inelastic material.
       template <typename Iterator>

@@ -81,6 +81,14 @@ namespace plyfrac
       double largest_stretch = 1.;
       /// Where and why the first failure happened (empty if none).
       std::string failure;
+      /**
+       * Inverted cells = erode: cells eroded in this update, the elastic
+       * energy 1/2 S : C^-1 : S (mJ) of their points that were still valid,
+       * and where the first one was.
+       */
+      unsigned int n_eroded      = 0;
+      double       eroded_energy = 0.;
+      std::string  first_erosion;
     };
 
     /// A ply material point that has begun to soften (a crack band).
@@ -437,6 +445,11 @@ namespace plyfrac
       /// What the residual reports for an inverted point @p p.
       std::string
       inverted_cell_message(const PointData &p) const;
+
+      /// Inverted cells = erode: mark the cell with active index @p c as
+      /// eroded (CellCouplingData::eroded).
+      void
+      erode_cell(const unsigned int c);
 
       /// f += K_t(u) du, and the cells' tangent corrections.
       void

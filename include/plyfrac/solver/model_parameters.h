@@ -140,7 +140,14 @@ namespace plyfrac
       Kinematics kinematics = Kinematics::small_strain;
       /// Finite kinematics: a quadrature point whose det F falls below this
       /// (dimensionless) is an inverted cell and stops the run.
-      double                                    minimum_jacobian = 0.01;
+      double minimum_jacobian = 0.01;
+      /**
+       * Top-level entry Inverted cells = erode (explicit runs with finite
+       * kinematics): a cell with a point below minimum_jacobian loses its
+       * internal forces and its DE faces for the rest of the run, its mass
+       * stays; false (stop): the run stops naming the cell.
+       */
+      bool                                      erode_inverted_cells = false;
       geometry::GeometryParameters              geometry;
       std::vector<material::MaterialParameters> materials;
       LoadingParameters<dim>                    loading;

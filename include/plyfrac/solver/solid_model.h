@@ -254,6 +254,11 @@ namespace plyfrac
       void
       external_force(const double t, VectorType &f);
 
+      /// Inverted cells = erode: zero @p f at the DoFs of eroded DE cells
+      /// (their loads go with them).
+      void
+      remove_loads_of_eroded_cells(VectorType &f) const;
+
       /**
        * Assemble the tangent stiffness K (N/mm) at @p u (ghosted) with the
        * (homogeneous) constraints eliminated: the elastic stiffness, or the

@@ -47,6 +47,13 @@ namespace plyfrac
       /// Area of the crack faces opened inside plies (mm^2; x width in
       /// 2-D; Discrete elements/Open faces of cracked cells).
       double opened_crack_area = 0.;
+      /**
+       * Explicit runs with Inverted cells = erode: cells eroded so far and
+       * the elastic energy they held at erosion (mJ), part of
+       * internal_energy.
+       */
+      unsigned int eroded_cells  = 0;
+      double       eroded_energy = 0.;
       /// Cracked area of each ply (mm^2): the crack areas of its ply
       /// points past the crack limit; empty without a softening material.
       std::vector<double> cracked_area;
