@@ -10,7 +10,8 @@
 # Usage, from the repository root after the build:
 #   doc/cases/finite_kinematics.sh [plyfrac binary] [output folder]
 # Defaults: build/plyfrac, output/finite_kinematics. About 15 min on one
-# core (the two bends take most of it).
+# core (the two bends take most of it); ALL=1 adds the 96-cell bend (as
+# shipped) with finite kinematics, about 8 min more.
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
 out=$(realpath -m "${2:-output/finite_kinematics}")
@@ -78,7 +79,12 @@ for name in plate_small plate_finite plate_268_small plate_268_finite; do
   plate_summary "$out/$name/statistics.csv"
   grep -m1 "Warning: a cell rotates" "$out/$name.log" | sed 's/^/  first /' || true
 done
-for name in bend_48_small bend_48_finite; do
+bends="bend_48_small bend_48_finite"
+if [ -n "${ALL:-}" ]; then
+  variant bend_120 bend_96_finite "$finite"
+  bends="$bends bend_96_finite"
+fi
+for name in $bends; do
   run $name
   bend_summary "$out/$name/statistics.csv"
 done

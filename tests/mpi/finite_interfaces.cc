@@ -74,6 +74,29 @@ namespace
            "  end\nend\n";
   }
 
+  /// Call @p action(dof, X, c, cell) for every DoF of every locally owned
+  /// cell: its global index, its support point X (mm) and its vector
+  /// component c.
+  template <int dim, typename Action>
+  void
+  for_each_owned_dof(const solver::SolidModel<dim> &model, const Action &action)
+  {
+    std::vector<dealii::types::global_dof_index> dofs;
+    for (const auto &cell : model.space->dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto &fe = cell->get_fe();
+          dofs.resize(fe.n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            action(dofs[i],
+                   model.space->mapping[0].transform_unit_to_real_cell(
+                     cell, fe.unit_support_point(i)),
+                   fe.system_to_component_index(i).first,
+                   cell);
+        }
+  }
+
   /// The field u = Q (X + delta d0 [X in the upper ply]) - X, set DoF by
   /// DoF at the support points of each cell (the jump is a step across
   /// the interface, which an interpolation could not give).
@@ -85,26 +108,16 @@ namespace
                  solver::VectorType            &u)
   {
     u.zero_out_ghost_values();
-    std::vector<dealii::types::global_dof_index> dofs;
-    for (const auto &cell : model.space->dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          const auto &fe = cell->get_fe();
-          dofs.resize(fe.n_dofs_per_cell());
-          cell->get_dof_indices(dofs);
-          const bool upper = cell->center()[dim - 1] > 1.;
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            {
-              const dealii::Point<dim> X =
-                model.space->mapping[0].transform_unit_to_real_cell(
-                  cell, fe.unit_support_point(i));
-              const unsigned int     c = fe.system_to_component_index(i).first;
-              dealii::Tensor<1, dim> moved = X;
-              if (upper)
-                moved += offset;
-              u(dofs[i]) = (Q * moved)[c] - X[c];
-            }
-        }
+    for_each_owned_dof(model,
+                       [&](const dealii::types::global_dof_index dof,
+                           const dealii::Point<dim>             &X,
+                           const unsigned int                    c,
+                           const auto                           &cell) {
+                         dealii::Tensor<1, dim> moved = X;
+                         if (cell->center()[dim - 1] > 1.)
+                           moved += offset;
+                         u(dof) = (Q * moved)[c] - X[c];
+                       });
     u.update_ghost_values();
   }
 
@@ -115,17 +128,15 @@ namespace
   upper_ply_resultant(const solver::SolidModel<dim> &model,
                       const solver::VectorType      &f)
   {
-    dealii::Tensor<1, dim>                       sum;
-    std::vector<dealii::types::global_dof_index> dofs;
-    for (const auto &cell : model.space->dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned() && cell->center()[dim - 1] > 1.)
-        {
-          const auto &fe = cell->get_fe();
-          dofs.resize(fe.n_dofs_per_cell());
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            sum[fe.system_to_component_index(i).first] += f(dofs[i]);
-        }
+    dealii::Tensor<1, dim> sum;
+    for_each_owned_dof(model,
+                       [&](const dealii::types::global_dof_index dof,
+                           const dealii::Point<dim> &,
+                           const unsigned int c,
+                           const auto        &cell) {
+                         if (cell->center()[dim - 1] > 1.)
+                           sum[c] += f(dof);
+                       });
     for (unsigned int d = 0; d < dim; ++d)
       sum[d] = dealii::Utilities::MPI::sum(sum[d], MPI_COMM_WORLD);
     return sum;
@@ -230,23 +241,15 @@ namespace
     // interface), so the mean deformation is not a rotation.
     solver::VectorType strained(u);
     strained.zero_out_ghost_values();
-    std::vector<dealii::types::global_dof_index> dofs;
-    for (const auto &cell : model.space->dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          const auto &fe = cell->get_fe();
-          dofs.resize(fe.n_dofs_per_cell());
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            {
-              const dealii::Point<dim> X =
-                model.space->mapping[0].transform_unit_to_real_cell(
-                  cell, fe.unit_support_point(i));
-              const unsigned int c = fe.system_to_component_index(i).first;
-              strained(dofs[i]) +=
-                1e-3 * std::sin(0.7 * X[0] + 0.3 * c) * (1. + 0.2 * X[dim - 1]);
-            }
-        }
+    for_each_owned_dof(model,
+                       [&](const dealii::types::global_dof_index dof,
+                           const dealii::Point<dim>             &X,
+                           const unsigned int                    c,
+                           const auto &) {
+                         strained(dof) += 1e-3 *
+                                          std::sin(0.7 * X[0] + 0.3 * c) *
+                                          (1. + 0.2 * X[dim - 1]);
+                       });
     strained.update_ghost_values();
     const double error = tangent_error(model, strained, 3e-8);
     check(std::to_string(dim) + "-D turned pair, " + what +
