@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 namespace plyfrac
 {
@@ -692,17 +693,19 @@ namespace plyfrac
       double                  cell_volume             = 0.;
       unsigned int            current_cell            = 0;
       // Inverted cells = erode: the cell being evaluated inverts in this
-      // update, and the elastic energy of its valid points (mJ).
-      bool       eroding     = false;
-      double     cell_energy = 0.;
-      const bool erosion     = parameters.erode_inverted_cells;
-      const auto start       = [&](const unsigned int n) {
+      // update; the stresses of its evaluated points (quadrature index,
+      // S, JxW) for the energy it held.
+      bool       eroding = false;
+      const bool erosion = parameters.erode_inverted_cells;
+      std::vector<std::tuple<unsigned int, SymmetricTensor<2, dim>, double>>
+                 cell_stresses;
+      const auto start = [&](const unsigned int n) {
         local_f.reinit(n);
         correction     = SymmetricTensor<2, dim>();
         elastic_stress = SymmetricTensor<2, dim>();
         cell_volume    = 0.;
         eroding        = false;
-        cell_energy    = 0.;
+        cell_stresses.clear();
       };
       const auto point = [&](const PointData &p) {
         const unsigned int c = p.cell->active_cell_index();
@@ -780,14 +783,7 @@ namespace plyfrac
             cell_volume += p.JxW;
           }
         if (erosion)
-          {
-            // The elastic energy 1/2 S : C^-1 : S (mJ) the point holds,
-            // for the cell's eroded energy (kept in case the cell
-            // inverts).
-            const SymmetricTensor<4, dim> &C =
-              point_stiffness[c * n_q_points + p.q];
-            cell_energy += 0.5 * (stress * (invert(C) * stress)) * p.JxW;
-          }
+          cell_stresses.emplace_back(p.q, stress, p.JxW);
         for (unsigned int i = 0; i < local_f.size(); ++i)
           local_f(i) += (stress * p.sym_grad[i]) * p.JxW;
       };
@@ -796,7 +792,13 @@ namespace plyfrac
           {
             erode_cell(current_cell);
             ++statistics.n_eroded;
-            statistics.eroded_energy += cell_energy;
+            // The elastic energy 1/2 S : C^-1 : S (mJ) of its valid points.
+            for (const auto &[q, S, JxW] : cell_stresses)
+              statistics.eroded_energy +=
+                0.5 *
+                (S *
+                 (invert(point_stiffness[current_cell * n_q_points + q]) * S)) *
+                JxW;
             if (track_correction)
               coupling.stress_correction[current_cell] =
                 SymmetricTensor<2, dim>();
