@@ -19,16 +19,6 @@ file(MAKE_DIRECTORY ${WORK})
 
 include(${SOURCE}/tests/run_in_work.cmake)
 
-# tests/check_png.py on the PNGs after @p _why: 700 x 500, not blank.
-function(check_pngs _why)
-  execute_process(COMMAND ${PYTHON} ${SOURCE}/tests/check_png.py 700 500 ${ARGN}
-    WORKING_DIRECTORY ${WORK} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out
-    ERROR_VARIABLE _err)
-  message(STATUS "${_out}${_err}")
-  if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "${_why}")
-  endif()
-endfunction()
 
 foreach(_case default plate_impact)
   run_shipped_case(${_case})
@@ -47,7 +37,7 @@ endif()
 foreach(_png load_displacement energies areas cscan fracture_map)
   list(APPEND _pngs plate_impact/${_png}.png)
 endforeach()
-check_pngs("a plot is missing, of the wrong size or blank" ${_pngs})
+check_pngs(700 500 "a plot is missing, of the wrong size or blank" ${_pngs})
 
 # Output/Plots = true: plyfrac runs plyfrac-plot itself at the end.
 file(READ ${SOURCE}/prm/plate_impact_elastic.prm _text)
@@ -55,7 +45,7 @@ string(REGEX REPLACE "set Directory *= *[^\n]*"
   "set Directory = elastic\n  set Plots = true" _text "${_text}")
 file(WRITE ${WORK}/elastic.prm "${_text}")
 run("plyfrac elastic.prm with Output/Plots = true" ${PLYFRAC} elastic.prm)
-check_pngs("Output/Plots = true: the plots are missing or blank"
+check_pngs(700 500 "Output/Plots = true: the plots are missing or blank"
   elastic/load_displacement.png elastic/energies.png)
 
 # Not a run folder.

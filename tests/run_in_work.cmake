@@ -1,5 +1,5 @@
 # Helpers of the script tests (tests/plot.cmake, tests/pictures.cmake):
-# run a command in ${WORK}, and run a shipped prm file there.
+# run a command in ${WORK}, run a shipped prm file there, check PNGs.
 
 # Run the command ${ARGN} in ${WORK}; stop the test, with its output, if
 # it fails.
@@ -19,4 +19,18 @@ function(run_shipped_case _case)
     _text "${_text}")
   file(WRITE ${WORK}/${_case}.prm "${_text}")
   run("plyfrac ${_case}.prm" ${PLYFRAC} ${_case}.prm)
+endfunction()
+
+# tests/check_png.py on the PNGs ${ARGN} (paths in ${WORK}): each exactly
+# @p _width x @p _height pixels and not blank; stop the test with @p _why
+# otherwise.
+function(check_pngs _width _height _why)
+  execute_process(
+    COMMAND ${PYTHON} ${SOURCE}/tests/check_png.py ${_width} ${_height} ${ARGN}
+    WORKING_DIRECTORY ${WORK} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out
+    ERROR_VARIABLE _err)
+  message(STATUS "${_out}${_err}")
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "${_why}")
+  endif()
 endfunction()
