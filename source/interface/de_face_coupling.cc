@@ -619,6 +619,7 @@ namespace plyfrac
                   point.mean_deformation = &mean_deformation;
                   point.components       = &face_components[k.dof_offset];
                   point.gradients        = &face_gradients[shape];
+                  point.objective = evaluation.formulation.objective_face_terms;
                 }
               add_face_point(point,
                              registry,

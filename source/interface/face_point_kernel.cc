@@ -143,11 +143,44 @@ namespace plyfrac
             }
         }
 
-      const auto &mean_traction        = *p.mean_traction;
-      const auto &consistency_traction = *p.consistency_traction;
+      // Finite kinematics, explicit (Formulation::objective_face_terms):
+      // the symmetry term is the derivative of the consistency flux {P} N
+      // (the face terms are then the variation of one energy) and the
+      // penalty's acoustic tensor turns with the face (Q A Q^T, Q the
+      // rotation of the co-rotated frame).
+      const bool  finite_face = p.mean_deformation != nullptr && p.objective;
+      const auto &mean_traction =
+        finite_face ? *p.consistency_traction : *p.mean_traction;
+      const auto    &consistency_traction = *p.consistency_traction;
+      Tensor<2, dim> A                    = p.A;
+      if (finite_face)
+        {
+          Eigen::Matrix3d F  = Eigen::Matrix3d::Identity();
+          Eigen::Vector3d n3 = Eigen::Vector3d::Zero();
+          for (unsigned int a = 0; a < dim; ++a)
+            {
+              n3[a] = p.normal[a];
+              for (unsigned int b = 0; b < dim; ++b)
+                F(a, b) = (*p.mean_deformation)[a][b];
+            }
+          if (std::isfinite(F.determinant()) && F.determinant() > 0.)
+            {
+              const Eigen::Matrix3d Q =
+                current_interface_frame(F, n3, dim, nullptr).transpose() *
+                interface_frame(n3, dim);
+              Eigen::Matrix3d A3 = Eigen::Matrix3d::Zero();
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int b = 0; b < dim; ++b)
+                  A3(a, b) = p.A[a][b];
+              const Eigen::Matrix3d turned = Q * A3 * Q.transpose();
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int b = 0; b < dim; ++b)
+                  A[a][b] = turned(a, b);
+            }
+        }
       if (local_f)
         {
-          const Tensor<1, dim> penalty = p.penalty * (p.A * p.jump_u);
+          const Tensor<1, dim> penalty = p.penalty * (A * p.jump_u);
           for (unsigned int i = 0; i < p.n; ++i)
             (*local_f)(i) +=
               (-p.consistency_weight * (p.traction_u * jumps[i]) -
@@ -161,7 +194,7 @@ namespace plyfrac
             (*local_K)(i, j) +=
               (-p.consistency_weight * (consistency_traction[j] * jumps[i]) -
                p.symmetry_weight * (mean_traction[i] * jumps[j]) +
-               p.penalty * ((p.A * jumps[j]) * jumps[i])) *
+               p.penalty * ((A * jumps[j]) * jumps[i])) *
               p.JxW;
     }
 

@@ -26,6 +26,7 @@ namespace plyfrac
       {
         discretization::Formulation formulation;
         formulation.secant_face_symmetry = true;
+        formulation.objective_face_terms = true;
         model.set_formulation(formulation);
       }
       VectorType M = model.lumped_mass();

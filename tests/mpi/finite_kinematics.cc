@@ -33,7 +33,9 @@
 //    theta'(1) = 0 (RK4, 4000 steps, bisection). 2-D plane stress and 3-D,
 //    and 2-D with every cell a discrete element (intact DE faces).
 // 5. A free spinning fragment (explicit): a 10 x 10 mm plate (2-D plane
-//    strain, and 3-D 1 mm thick) set spinning at 7850 rad/s about its
+//    strain, and 3-D 1 mm thick; and in 2-D two 5 mm DE plies bonded by the
+//    penalty-bond law, with the objective face terms of explicit runs) set
+//    spinning at 7850 rad/s about its
 //    centre for two revolutions: the energy balance error and the change
 //    of angular momentum about the z axis stay below 1e-4 of their initial
 //    values (central differences conserve both for an objective internal
@@ -387,25 +389,35 @@ namespace
 
   template <int dim>
   void
-  spinning_fragment()
+  spinning_fragment(const bool bonded_pair = false)
   {
     const double      omega = 7850., end_time = 4. * M_PI / omega;
     const std::string w = number(omega);
     const std::string text =
       "set Dimension = " + std::to_string(dim) +
       "\nset Kinematics = finite\nset Plane assumption = plane strain\n"
-      "subsection Geometry\n  set Stacking sequence = 0\n"
-      "  set Ply thicknesses = " +
-      (dim == 2 ? "10" : "2") +
-      "\n  set Ply materials = iso\n  set Cells per ply = " +
-      (dim == 2 ? "4" : "1") + "\n  set Width = " + (dim == 2 ? "1" : "10") +
+      "subsection Geometry\n  set Stacking sequence = " +
+      (bonded_pair ? "0/0" : "0") + "\n  set Ply thicknesses = " +
+      (bonded_pair ? "5"
+       : dim == 2  ? "10"
+                   : "2") +
+      "\n  set Ply materials = " + (bonded_pair ? "iso, iso" : "iso") +
+      "\n  set Cells per ply = " +
+      (bonded_pair ? "2"
+       : dim == 2  ? "4"
+                   : "1") +
+      "\n  set Width = " + (dim == 2 ? "1" : "10") +
       "\n  set Cells along width = 4\n"
       "  subsection Laminate\n    set Length = 10\n"
       "    set Cells along length = 4\n  end\nend\n" +
       iso_material(1e5, 0.3, 1e-9) +
-      "subsection Finite elements\n  set Degree = 1\nend\n"
-      "subsection Initial conditions\n  set Velocity = " +
-      "-" + w + " * (y - 5); " + w + " * (x - 5)" + (dim == 3 ? "; 0" : "") +
+      "subsection Finite elements\n  set Degree = 1\nend\n" +
+      (bonded_pair ? "subsection Discrete elements\n  set Region = all\n"
+                     "  subsection Interlaminar\n"
+                     "    set Law = penalty bond\n  end\nend\n"
+                   : "") +
+      "subsection Initial conditions\n  set Velocity = " + "-" + w +
+      " * (y - 5); " + w + " * (x - 5)" + (dim == 3 ? "; 0" : "") +
       "\nend\n"
       "subsection Solver\n  set Type = explicit\n  set End time = " +
       number(end_time) +
@@ -416,9 +428,10 @@ namespace
     model.setup();
     SpinRecorder<dim> recorder;
     solver::run_explicit(model, recorder);
-    const std::string name = std::to_string(dim) +
-                             "-D plate spinning at 7850 rad/s, two "
-                             "revolutions: ";
+    const std::string name =
+      std::to_string(dim) + "-D plate" +
+      (bonded_pair ? " of two DE plies bonded by the penalty-bond law" : "") +
+      " spinning at 7850 rad/s, two revolutions: ";
     check(name + "energy balance error below 1e-4 of the initial energy",
           recorder.energy_error < 1e-4);
     check(name + "angular momentum conserved within 1e-4",
@@ -670,6 +683,7 @@ main(int argc, char **argv)
   cantilever_elastica<2>(true);
   spinning_fragment<2>();
   spinning_fragment<3>();
+  spinning_fragment<2>(true);
   hoffman_bar();
   explicit_stops();
   return failures();

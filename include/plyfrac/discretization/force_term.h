@@ -47,6 +47,18 @@ namespace plyfrac
        * active-set check changes it (SolidModel::update_held_branches()).
        */
       bool hold_softening_branches = false;
+      /**
+       * Finite kinematics (doc/theory/kinematics.md, "DE faces"). True
+       * (explicit dynamics): the intact DE faces' symmetry term is the
+       * derivative of the consistency flux {P} N and the penalty's
+       * acoustic tensor turns with the face, so the face terms are the
+       * variation of one objective energy; without it a freely spinning DE
+       * body gained energy and went unstable within a fraction of a
+       * revolution. False (implicit): the linear symmetry term and the
+       * reference penalty, whose tangent is exact (the objective terms'
+       * tangent would need second derivatives of P and of the frame).
+       */
+      bool objective_face_terms = false;
     };
 
     /**

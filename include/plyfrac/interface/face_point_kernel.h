@@ -151,6 +151,9 @@ namespace plyfrac
       const dealii::Tensor<2, dim> *mean_deformation = nullptr;
       const unsigned char          *components       = nullptr;
       const dealii::Tensor<1, dim> *gradients        = nullptr;
+      /// Finite kinematics, explicit (Formulation::objective_face_terms):
+      /// the intact coupling in its objective form.
+      bool objective = false;
     };
 
     /**
