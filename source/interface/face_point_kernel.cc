@@ -16,6 +16,27 @@ namespace plyfrac
     namespace
     {
       /**
+       * Finite kinematics: the mean deformation gradient of the point
+       * @p p into @p F (3 x 3; F_33 = 1 in 2-D). True if the point has
+       * one and it is not inverted (a face next to an inverted cell keeps
+       * the reference frame; the cell's points stop the run or erode it).
+       */
+      template <int dim>
+      bool
+      mean_deformation(const FacePoint<dim> &p, Eigen::Matrix3d &F)
+      {
+        F.setIdentity();
+        if (!p.mean_deformation)
+          return false;
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = 0; b < dim; ++b)
+            F(a, b) = (*p.mean_deformation)[a][b];
+        return std::isfinite(F.determinant()) && F.determinant() > 0.;
+      }
+
+
+
+      /**
        * Finite kinematics: the tangent of the law's force through its
        * frame. The global traction is T = R^T tau(R [[u]]), so along joint
        * shape function j, with dR_j = dR/dF : 1/2 e_c (x) grad N_j,
@@ -82,16 +103,9 @@ namespace plyfrac
               t3[d] = intact[d];
             }
           // Finite kinematics: the frame co-rotates with the mean
-          // deformation of the two sides. A face next to an inverted cell
-          // keeps the reference frame (the cell's points stop the run).
-          Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
-          if (p.mean_deformation)
-            for (unsigned int a = 0; a < dim; ++a)
-              for (unsigned int b = 0; b < dim; ++b)
-                F(a, b) = (*p.mean_deformation)[a][b];
-          const bool finite = p.mean_deformation &&
-                              std::isfinite(F.determinant()) &&
-                              F.determinant() > 0.;
+          // deformation of the two sides.
+          Eigen::Matrix3d                F;
+          const bool                     finite = mean_deformation(p, F);
           std::array<Eigen::Matrix3d, 9> dR_dF;
           const Eigen::Matrix3d          R =
             finite
@@ -151,32 +165,23 @@ namespace plyfrac
       const bool  finite_face = p.mean_deformation != nullptr && p.objective;
       const auto &mean_traction =
         finite_face ? *p.consistency_traction : *p.mean_traction;
-      const auto    &consistency_traction = *p.consistency_traction;
-      Tensor<2, dim> A                    = p.A;
-      if (finite_face)
+      const auto     &consistency_traction = *p.consistency_traction;
+      Tensor<2, dim>  A                    = p.A;
+      Eigen::Matrix3d F;
+      if (finite_face && mean_deformation(p, F))
         {
-          Eigen::Matrix3d F  = Eigen::Matrix3d::Identity();
+          // In 2-D both frames keep t2 = -e_z: Q acts in the plane.
           Eigen::Vector3d n3 = Eigen::Vector3d::Zero();
           for (unsigned int a = 0; a < dim; ++a)
-            {
-              n3[a] = p.normal[a];
-              for (unsigned int b = 0; b < dim; ++b)
-                F(a, b) = (*p.mean_deformation)[a][b];
-            }
-          if (std::isfinite(F.determinant()) && F.determinant() > 0.)
-            {
-              const Eigen::Matrix3d Q =
-                current_interface_frame(F, n3, dim, nullptr).transpose() *
-                interface_frame(n3, dim);
-              Eigen::Matrix3d A3 = Eigen::Matrix3d::Zero();
-              for (unsigned int a = 0; a < dim; ++a)
-                for (unsigned int b = 0; b < dim; ++b)
-                  A3(a, b) = p.A[a][b];
-              const Eigen::Matrix3d turned = Q * A3 * Q.transpose();
-              for (unsigned int a = 0; a < dim; ++a)
-                for (unsigned int b = 0; b < dim; ++b)
-                  A[a][b] = turned(a, b);
-            }
+            n3[a] = p.normal[a];
+          const Eigen::Matrix3d Q3 =
+            current_interface_frame(F, n3, dim, nullptr).transpose() *
+            interface_frame(n3, dim);
+          Tensor<2, dim> Q;
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              Q[a][b] = Q3(a, b);
+          A = Q * p.A * transpose(Q);
         }
       if (local_f)
         {
