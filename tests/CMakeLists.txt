@@ -71,3 +71,13 @@ add_test(NAME application/summary_json
           -P ${CMAKE_CURRENT_SOURCE_DIR}/summary.cmake)
 set_tests_properties(application/summary_json PROPERTIES LABELS application
   ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300)
+
+# The figures quoted in README.md and doc/ against what the code prints
+# (tests/quoted_figures.cmake, doc/quoted_figures.txt).
+add_test(NAME application/quoted_figures
+  COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac>
+          -DPYTHON=${PLYFRAC_PYTHON} -DSOURCE=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/quoted_figures
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/quoted_figures.cmake)
+set_tests_properties(application/quoted_figures PROPERTIES LABELS application
+  ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 600)

@@ -71,7 +71,7 @@ namespace plyfrac
       template <int dim>
       void
       print_energy_balance(const solver::StepReport<dim> &last,
-                           std::ostream                  &out)
+                           ConditionalOStream            &out)
       {
         const double put_in = last.external_work + last.initial_energy;
         out << "Energy balance (mJ): kinetic " << last.kinetic_energy
@@ -92,9 +92,38 @@ namespace plyfrac
 
 
 
+      /// The areas per interface and per ply of the summary (collective).
       template <int dim>
       void
-      print_summary(const solver::StepReport<dim> &last, std::ostream &out)
+      print_areas(const solver::SolidModel<dim> &model,
+                  const solver::StepReport<dim> &last,
+                  ConditionalOStream            &out)
+      {
+        if (last.delaminated_area > 0. || last.damaged_area > 0.)
+          {
+            out << "Delaminated area (failed): " << last.delaminated_area
+                << " mm^2; damaged (softening): " << last.damaged_area
+                << " mm^2\n";
+            for (const auto &area : model.interface_areas_by_ply_pair())
+              if (area.delaminated > 0. || area.damaged > 0.)
+                out << "  interface ply " << area.lower_ply << " / ply "
+                    << area.upper_ply << ": delaminated " << area.delaminated
+                    << " mm^2, damaged " << area.damaged << " mm^2\n";
+          }
+        for (unsigned int k = 0; k < last.cracked_area.size(); ++k)
+          if (last.cracked_area[k] > 0.)
+            out << "Cracked area in ply " << k << ": " << last.cracked_area[k]
+                << " mm^2\n";
+      }
+
+
+
+      /// The run's summary on the terminal (collective; rank 0 writes).
+      template <int dim>
+      void
+      print_summary(const solver::SolidModel<dim> &model,
+                    const solver::StepReport<dim> &last,
+                    ConditionalOStream            &out)
       {
         out << "Final time " << last.time << " s";
         if (last.probes.size() > 0)
@@ -104,13 +133,21 @@ namespace plyfrac
               out << " (" << p << ")";
           }
         out << "\n";
+        if (!last.probe_fields.empty())
+          {
+            out << "Probe fields:";
+            for (const auto &field : last.probe_fields)
+              out << " " << field.first << " = " << field.second;
+            out << "\n";
+          }
         for (const auto &r : last.reactions)
           out << "Reaction on boundary " << int(r.first) << " (N): " << r.second
               << "\n";
-        if (last.delaminated_area > 0. || last.damaged_area > 0.)
-          out << "Delaminated area (failed): " << last.delaminated_area
-              << " mm^2; damaged (softening): " << last.damaged_area
-              << " mm^2\n";
+        for (unsigned int p = 0; p < last.pinned_reactions.size(); ++p)
+          out << "Reaction at pinned point " << p << " ("
+              << model.pinned_points()[p]
+              << ") (N): " << last.pinned_reactions[p] << "\n";
+        print_areas(model, last, out);
         if (last.opened_crack_area > 0.)
           out << "Opened crack faces: " << last.opened_crack_area << " mm^2\n";
         if (last.eroded_cells > 0)
@@ -181,6 +218,7 @@ namespace plyfrac
         const auto   phases  = model.profiler.max_wall_times(comm);
         const double n_cells = model.triangulation.n_global_active_cells();
         const double n_dofs  = model.space->dof_handler.n_dofs();
+        const auto   interface_areas = model.interface_areas_by_ply_pair();
         if (Utilities::MPI::this_mpi_process(comm) != 0)
           return;
         const bool is_explicit =
@@ -243,21 +281,36 @@ namespace plyfrac
               peak_json.add("load_point_displacement_mm",
                             peak.load_point_displacement);
             json.add("peak", peak_json);
+            JsonObject per_interface;
+            for (const auto &area : interface_areas)
+              per_interface.add("ply " + std::to_string(area.lower_ply) +
+                                  " / ply " + std::to_string(area.upper_ply),
+                                JsonObject()
+                                  .add("delaminated", area.delaminated)
+                                  .add("damaged", area.damaged));
             json.add("areas_mm2",
                      JsonObject()
                        .add("delaminated", r.delaminated_area)
                        .add("damaged", r.damaged_area)
                        .add("opened_crack", r.opened_crack_area)
-                       .add("cracked_per_ply", r.cracked_area));
+                       .add("cracked_per_ply", r.cracked_area)
+                       .add("per_interface", per_interface));
             JsonObject reactions;
             for (const auto &reaction : r.reactions)
               reactions.add("boundary " + std::to_string(reaction.first),
                             vector_of(reaction.second));
+            for (unsigned int p = 0; p < r.pinned_reactions.size(); ++p)
+              reactions.add("pinned point " + std::to_string(p),
+                            vector_of(r.pinned_reactions[p]));
             json.add("reactions_N", reactions);
             JsonObject probes;
             for (unsigned int i = 0; i < r.probes.size(); ++i)
               probes.add("probe" + std::to_string(i), vector_of(r.probes[i]));
             json.add("probe_displacements_mm", probes);
+            JsonObject probe_fields;
+            for (const auto &field : r.probe_fields)
+              probe_fields.add(field.first, field.second);
+            json.add("probe_fields", probe_fields);
           }
         if (summary && is_explicit)
           {
@@ -266,6 +319,8 @@ namespace plyfrac
                      JsonObject()
                        .add("steps", double(s.steps))
                        .add("time_step_s", s.time_step)
+                       .add("first_time_step_s", s.first_time_step)
+                       .add("time_step_changes", double(s.time_step_changes))
                        .add("estimated_stable_step_s",
                             s.estimated_critical_time_step));
           }
@@ -313,7 +368,12 @@ namespace plyfrac
             const auto &s = summary.explicit_run;
             out << "Explicit: " << s.steps << " steps of " << s.time_step
                 << " s (estimated stable step "
-                << s.estimated_critical_time_step << " s)" << std::endl;
+                << s.estimated_critical_time_step << " s)";
+            if (s.time_step_changes > 0)
+              out << "; the smallest step, the first was "
+                  << s.first_time_step << " s and the step changed "
+                  << s.time_step_changes << " time(s)";
+            out << std::endl;
             if (s.load_point_control)
               out << "Quasi-static: peak load " << s.peak_load
                   << " N at a load point displacement of "
@@ -323,8 +383,7 @@ namespace plyfrac
                   << " % of the internal energy"
                   << (s.collapsed ? "; ended at the collapse" : "")
                   << std::endl;
-            if (root)
-              print_summary(writer.last_report(), terminal);
+            print_summary(model, writer.last_report(), out);
             print_crack_alignment(model, out);
             if (run.output.print_timing)
               {
@@ -364,8 +423,7 @@ namespace plyfrac
               out << "Stabilisation: the springs carried at most "
                   << s.max_stabilisation_ratio << " of the load (force norms)"
                   << std::endl;
-            if (root)
-              print_summary(writer.last_report(), terminal);
+            print_summary(model, writer.last_report(), out);
             if (run.output.print_timing && s.linear_iterations > 0)
               out << std::setprecision(4) << "Linear solver: "
                   << 1e6 * s.wall_seconds_linear * n_ranks /
@@ -499,6 +557,8 @@ namespace plyfrac
 
         solver::SolidModel<dim> model(parameters, comm);
         model.setup();
+        const ProbeFields<dim> probe_selection =
+          select_probe_fields(run.output.probe_fields, model);
         // Explicit load-point control needs loads that change with t:
         // checked here, before anything is written.
         if (parameters.solver.type == solver::SolverType::explicit_dynamics)
@@ -574,7 +634,8 @@ namespace plyfrac
         for (const std::string &warning : warnings)
           out << warning << std::endl;
 
-        OutputWriter<dim>  writer(run.output, comm, terminal);
+        OutputWriter<dim> writer(run.output, comm, terminal);
+        writer.set_probe_fields(probe_selection);
         solver::RunSummary summary;
         std::string        status = "completed";
         try
@@ -587,16 +648,15 @@ namespace plyfrac
             status = "stopped at the step limit";
             out << "Stopped after step " << run.output.step_limit
                 << ", as asked (--steps); the state there:" << std::endl;
-            if (root)
-              print_summary(writer.last_report(), terminal);
+            print_summary(model, writer.last_report(), out);
           }
         catch (const RunError &e)
           {
             // The reason follows (run_parameters); first the state reached.
-            if (root && writer.has_report())
+            if (writer.has_report())
               {
-                terminal << "The run failed; the last state it reached:\n";
-                print_summary(writer.last_report(), terminal);
+                out << "The run failed; the last state it reached:\n";
+                print_summary(model, writer.last_report(), out);
               }
             write_summary_json(run,
                                parameters,

@@ -1,3 +1,4 @@
+#include <plyfrac/base/input_error.h>
 #include <plyfrac/io/output_fields.h>
 #include <plyfrac/io/output_writer.h>
 
@@ -57,12 +58,17 @@ namespace plyfrac
     {
       const auto timing = model.profiler.scope(Profiler::Phase::output);
       last              = r;
+      if (!probe_fields.displacement)
+        last.probes.clear();
+      if (probe_fields.velocity || !probe_fields.cell_fields.empty())
+        last.probe_fields =
+          evaluate_probe_fields(probe_fields, model, displacement, velocity);
       ++n_reports;
-      track_peak(r);
+      track_peak(last);
       if (fields_due)
-        write_fields(model, r, displacement, velocity);
+        write_fields(model, last, displacement, velocity);
       if (statistics_due)
-        write_statistics(r);
+        write_statistics(last);
       if (limit_due)
         throw StepLimitReached();
     }
@@ -89,14 +95,12 @@ namespace plyfrac
     void
     OutputWriter<dim>::track_peak(const solver::StepReport<dim> &r)
     {
-      // what: -1 the applied load, else the boundary id of a reaction.
-      const auto consider = [&](const double load, const int what) {
+      // The label is built only for a new peak.
+      const auto consider = [&](const double load, const auto &label) {
         if (load > largest.load)
           {
             largest.load                    = load;
-            largest.what                    = what < 0
-                                                ? std::string("applied load")
-                                                : "reaction on boundary " + std::to_string(what);
+            largest.what                    = label();
             largest.time                    = r.time;
             largest.step                    = r.step;
             largest.increment               = r.increment;
@@ -104,10 +108,139 @@ namespace plyfrac
             largest.load_point_displacement = r.load_point_displacement;
           }
       };
-      consider(r.applied_load.norm(), -1);
+      consider(r.applied_load.norm(),
+               [] { return std::string("applied load"); });
       for (const auto &reaction : r.reactions)
-        consider(reaction.second.norm(), int(reaction.first));
+        consider(reaction.second.norm(), [&] {
+          return "reaction on boundary " + std::to_string(reaction.first);
+        });
+      for (unsigned int p = 0; p < r.pinned_reactions.size(); ++p)
+        consider(r.pinned_reactions[p].norm(), [p] {
+          return "reaction at pinned point " + std::to_string(p);
+        });
     }
+
+
+
+    namespace
+    {
+      /**
+       * The <CellData> element of this rank's piece: one Float32 array per
+       * cell field (its components together), each cell's value repeated
+       * for the @p degree^dim output cells DataOut writes it as.
+       */
+      template <int dim>
+      std::string
+      cell_data_block(const solver::SolidModel<dim>                   &model,
+                      const solver::CellFields                        &fields,
+                      const std::vector<const CellOutputField<dim> *> &table,
+                      const unsigned int                               degree)
+      {
+        const unsigned int sub = Utilities::fixed_power<dim>(degree);
+        std::ostringstream block;
+        block << std::setprecision(7) << "<CellData>\n";
+        std::vector<float> values;
+        for (const auto *field : table)
+          {
+            block << "<DataArray type=\"Float32\" Name=\"" << field->name
+                  << "\" NumberOfComponents=\"" << field->n_components
+                  << "\" format=\"ascii\">\n";
+            for (const auto &cell : model.triangulation.active_cell_iterators())
+              if (cell->is_locally_owned())
+                {
+                  values.assign(field->n_components, 0.f);
+                  field->get(CellFieldSource<dim>{model,
+                                                  fields,
+                                                  cell,
+                                                  cell->active_cell_index()},
+                             values.data());
+                  for (unsigned int k = 0; k < sub; ++k)
+                    for (unsigned int c = 0; c < values.size(); ++c)
+                      block << values[c]
+                            << (c + 1 < values.size() ? ' ' : '\n');
+                }
+            block << "</DataArray>\n";
+          }
+        block << "</CellData>\n";
+        return block.str();
+      }
+
+
+
+      /// @p text with @p block inserted before the first @p tag.
+      std::string
+      insert_before(const std::string &text,
+                    const std::string &tag,
+                    const std::string &block)
+      {
+        const std::size_t at = text.find(tag);
+        if (at == std::string::npos)
+          throw std::logic_error("plyfrac: no " + tag +
+                                 " in deal.II's VTU output");
+        return text.substr(0, at) + block + text.substr(at);
+      }
+
+
+
+      /**
+       * This rank's `<base>_NNNN.<rank>.vtu` (DataOut's point data with
+       * @p cell_data, the <CellData> element, added) and, on rank 0, the
+       * `.pvtu` record that lists the pieces and declares @p cell_fields;
+       * returns the record's name.
+       */
+      template <int dim>
+      std::string
+      write_pieces(const DataOut<dim>                              &data_out,
+                   const std::string                               &cell_data,
+                   const std::vector<const CellOutputField<dim> *> &cell_fields,
+                   const OutputParameters                          &parameters,
+                   const unsigned int                               counter,
+                   MPI_Comm                                         comm)
+      {
+        // The names of write_vtu_with_pvtu_record(): <base>_NNNN.<rank>.vtu
+        // and <base>_NNNN.pvtu.
+        const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+        const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
+        const std::string  stem =
+          parameters.base_name + "_" + Utilities::int_to_string(counter, 4);
+        const auto piece = [&](const unsigned int r) {
+          return stem + "." +
+                 Utilities::int_to_string(r,
+                                          Utilities::needed_digits(n_ranks -
+                                                                   1)) +
+                 ".vtu";
+        };
+        const std::string prefix = parameters.directory + "/";
+        {
+          std::ostringstream vtu;
+          data_out.write_vtu(vtu);
+          std::ofstream file(prefix + piece(rank));
+          file << insert_before(vtu.str(), "</Piece>", cell_data);
+          if (!file)
+            throw RunError("cannot write the field file " + prefix +
+                           piece(rank));
+        }
+        const std::string pvtu = stem + ".pvtu";
+        if (rank == 0)
+          {
+            std::vector<std::string> pieces;
+            for (unsigned int r = 0; r < n_ranks; ++r)
+              pieces.push_back(piece(r));
+            std::ostringstream record;
+            data_out.write_pvtu_record(record, pieces);
+            std::ostringstream declared;
+            declared << "<PCellData>\n";
+            for (const auto *field : cell_fields)
+              declared << "<PDataArray type=\"Float32\" Name=\"" << field->name
+                       << "\" NumberOfComponents=\"" << field->n_components
+                       << "\"/>\n";
+            declared << "</PCellData>\n";
+            std::ofstream(prefix + pvtu)
+              << insert_before(record.str(), "<PPoints>", declared.str());
+          }
+        return pvtu;
+      }
+    } // namespace
 
 
 
@@ -136,39 +269,6 @@ namespace plyfrac
               field.n_components,
               DataComponentInterpretation::component_is_part_of_vector));
 
-      // The cell fields of the table, one vector per component.
-      std::vector<const CellOutputField<dim> *> cell_fields;
-      unsigned int                              n_values = 0;
-      for (const auto &field : cell_output_fields<dim>())
-        if (!field.written || field.written(model))
-          {
-            cell_fields.push_back(&field);
-            n_values += field.n_components;
-          }
-      std::vector<Vector<float>> cell_data(
-        n_values, Vector<float>(model.triangulation.n_active_cells()));
-      std::vector<float> values;
-      for (const auto &cell : model.triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            const CellFieldSource<dim> source{model,
-                                              fields,
-                                              cell,
-                                              cell->active_cell_index()};
-            unsigned int               first = 0;
-            for (const auto *field : cell_fields)
-              {
-                values.assign(field->n_components, 0.f);
-                field->get(source, values.data());
-                for (unsigned int c = 0; c < field->n_components; ++c)
-                  cell_data[first + c](source.index) = values[c];
-                first += field->n_components;
-              }
-          }
-      unsigned int next = 0;
-      for (const auto *field : cell_fields)
-        for (const std::string &name : component_names(*field))
-          data_out.add_data_vector(cell_data[next++], name);
       data_out.build_patches(space.mapping[0], space.degree);
       // zlib's fastest level: deal.II's default (best compression) took a
       // third of an explicit run's wall time (prm/plate_impact.prm) for
@@ -177,9 +277,19 @@ namespace plyfrac
       vtk_flags.compression_level = DataOutBase::VtkFlags::best_speed;
       data_out.set_flags(vtk_flags);
 
+      // The cell fields of the table go in as VTK cell data (DataOut
+      // writes point data only): each cell is written as degree^dim
+      // output cells, in the order of DataOut's patches.
+      std::vector<const CellOutputField<dim> *> cell_fields;
+      for (const auto &field : cell_output_fields<dim>())
+        if (!field.written || field.written(model))
+          cell_fields.push_back(&field);
+      const std::string cell_data =
+        cell_data_block(model, fields, cell_fields, space.degree);
+
       const unsigned int counter = pvd_records.size();
-      const std::string  pvtu    = data_out.write_vtu_with_pvtu_record(
-        parameters.directory + "/", parameters.base_name, counter, comm, 4);
+      const std::string  pvtu    = write_pieces(
+        data_out, cell_data, cell_fields, parameters, counter, comm);
       pvd_records.emplace_back(r.time, pvtu);
       if (model.has_material_history())
         write_fracture_points(model, counter);

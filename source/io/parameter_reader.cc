@@ -2,6 +2,7 @@
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/io/input_location.h>
 #include <plyfrac/io/parameter_reader.h>
+#include <plyfrac/io/probe_fields.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
@@ -120,9 +121,22 @@ namespace plyfrac
         prm.declare_entry("Probe points",
                           "",
                           Patterns::Anything(),
-                          "Points (mm) whose displacement (mm) enters the "
-                          "statistics, separated by ';', each 'x, y' or "
-                          "'x, y, z'.");
+                          "Points (mm) whose fields (Probe fields) enter "
+                          "statistics.csv and summary.json, separated by "
+                          "';', each 'x, y' or 'x, y, z'.");
+        prm.declare_entry(
+          "Probe fields",
+          "displacement",
+          Patterns::Anything(),
+          "The fields written at every probe point, separated by ',': "
+          "displacement (mm; columns probe<k>_ux_mm, ...), velocity (mm/s; "
+          "explicit runs), stress (the six global components, MPa), "
+          "ply_stress (the six in the ply frame, MPa) or any cell field of "
+          "the .vtu files by its name (" +
+            probe_field_help() +
+            "; stresses in MPa, the others dimensionless): the value of the "
+            "cell holding the point, as ParaView shows it; columns "
+            "probe<k>_<field>[_<unit>].");
         prm.declare_entry("Progress interval",
                           "10",
                           Patterns::Double(0.),
@@ -594,6 +608,8 @@ namespace plyfrac
             run.output.progress_interval = prm.get_double("Progress interval");
             run.output.print_timing      = prm.get_bool("Print timing");
             run.output.plots             = prm.get_bool("Plots");
+            run.output.probe_fields =
+              Utilities::split_string_list(prm.get("Probe fields"), ',');
             const auto probes =
               parse_points(prm.get("Probe points"), run.dimension);
             prm.leave_subsection();

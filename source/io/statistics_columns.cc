@@ -146,6 +146,21 @@ namespace plyfrac
                                       &R::reactions,
                                       nullptr);
           },
+          // Reactions at the pinned points (N).
+          [](const R &first) {
+            C columns;
+            for (unsigned int p = 0; p < first.pinned_reactions.size(); ++p)
+              for (unsigned int d = 0; d < dim; ++d)
+                columns.push_back(
+                  {"reaction_pin" + std::to_string(p) + "_" + axes[d] + "_N",
+                   "N",
+                   [p, d](const R &r) -> StatisticsValue {
+                     if (p >= r.pinned_reactions.size())
+                       return {};
+                     return r.pinned_reactions[p][d];
+                   }});
+            return columns;
+          },
           // Probe displacements (mm).
           [](const R &first) {
             C columns;
@@ -159,6 +174,19 @@ namespace plyfrac
                        return {};
                      return r.probes[p][d];
                    }});
+            return columns;
+          },
+          // Further probe fields (Output/Probe fields).
+          [](const R &first) {
+            C columns;
+            for (unsigned int k = 0; k < first.probe_fields.size(); ++k)
+              columns.push_back({first.probe_fields[k].first,
+                                 "",
+                                 [k](const R &r) -> StatisticsValue {
+                                   if (k >= r.probe_fields.size())
+                                     return {};
+                                   return r.probe_fields[k].second;
+                                 }});
             return columns;
           },
           // Cracked area of each ply (softening materials; mm^2).

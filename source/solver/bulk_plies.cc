@@ -1367,8 +1367,24 @@ namespace plyfrac
     CellFields
     BulkPlies<dim>::cell_fields(const VectorType &u) const
     {
+      std::vector<typename DoFHandler<dim>::active_cell_iterator> cells(
+        triangulation.n_active_cells());
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        cells[cell->active_cell_index()] = cell;
+      return cell_fields(u, cells);
+    }
+
+
+
+    template <int dim>
+    CellFields
+    BulkPlies<dim>::cell_fields(
+      const VectorType                                                  &u,
+      const std::vector<typename DoFHandler<dim>::active_cell_iterator> &cells)
+      const
+    {
       CellFields         fields;
-      const unsigned int n_cells = triangulation.n_active_cells();
+      const unsigned int n_cells = cells.size();
       fields.stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.ply_stress.assign(n_cells, {{0, 0, 0, 0, 0, 0}});
       fields.fibre.assign(n_cells, {{0, 0, 0}});
@@ -1386,8 +1402,9 @@ namespace plyfrac
       std::vector<Tensor<2, dim>>      gradients(n_q_points);
       const bool                       finite       = finite_kinematics();
       double                           max_rotation = 0.;
-      for (const auto &cell : space.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() &&
+      for (unsigned int slot = 0; slot < n_cells; ++slot)
+        if (const auto &cell = cells[slot];
+            cell.state() == IteratorState::valid && cell->is_locally_owned() &&
             // An eroded cell (Inverted cells = erode) shows zero fields.
             !coupling.is_eroded(cell->active_cell_index()))
           {
@@ -1425,18 +1442,17 @@ namespace plyfrac
                     kappa += values.JxW(q) * state.kappa;
                     plastic +=
                       values.JxW(q) * equivalent_strain(state.plastic_strain);
-                    fields.failure_index[index] =
-                      std::max(fields.failure_index[index],
-                               state.failure_index);
+                    fields.failure_index[slot] =
+                      std::max(fields.failure_index[slot], state.failure_index);
                     if (state.failure_mode != 0 &&
                         state.fracture_indicator > largest_indicator)
                       {
                         largest_indicator = state.fracture_indicator;
-                        fields.fracture_indicator[index] =
+                        fields.fracture_indicator[slot] =
                           state.fracture_indicator;
                         const Eigen::Vector3d n = R * state.crack_normal;
                         for (unsigned int d = 0; d < 3; ++d)
-                          fields.crack_normal[index][d] = n[d];
+                          fields.crack_normal[slot][d] = n[d];
                       }
                   }
                 else
@@ -1494,15 +1510,15 @@ namespace plyfrac
               }
             for (unsigned int k = 0; k < 6; ++k)
               {
-                fields.stress[index][k]     = sigma_avg(k);
-                fields.ply_stress[index][k] = ply_avg(k);
+                fields.stress[slot][k]     = sigma_avg(k);
+                fields.ply_stress[slot][k] = ply_avg(k);
               }
-            fields.kappa[index]          = kappa / volume;
-            fields.plastic_strain[index] = plastic / volume;
+            fields.kappa[slot]          = kappa / volume;
+            fields.plastic_strain[slot] = plastic / volume;
             for (unsigned int d = 0; d < 3; ++d)
-              fields.fibre[index][d] = R0[d][0];
-            fields.rotation[index] = rotation * 180. / M_PI;
-            max_rotation = std::max(max_rotation, fields.rotation[index]);
+              fields.fibre[slot][d] = R0[d][0];
+            fields.rotation[slot] = rotation * 180. / M_PI;
+            max_rotation = std::max(max_rotation, fields.rotation[slot]);
           }
       fields.max_rotation = Utilities::MPI::max(max_rotation, comm);
       return fields;

@@ -65,8 +65,9 @@ namespace plyfrac
       summary.time_step = dt;
       unsigned int n_steps =
         std::max<unsigned int>(1, std::ceil(prm.end_time / dt - 1e-9));
-      dt                = prm.end_time / n_steps;
-      summary.time_step = dt;
+      dt                      = prm.end_time / n_steps;
+      summary.time_step       = dt;
+      summary.first_time_step = dt;
 
       VectorType u, u_old, f_contact, f_contact_old, v, a, f_int, f_int_old,
         f_ext, f_ext_old, f_damp, residual, du, v_full;
@@ -312,9 +313,10 @@ namespace plyfrac
         r.opened_crack_area   = interfaces.opened_crack_area;
         if (model.has_material_history())
           r.cracked_area = model.cracked_area_by_ply();
-        r.plastic_points = plastic_points;
-        r.reactions      = model.reactions(residual);
-        r.tied_points    = model.n_tied_points();
+        r.plastic_points   = plastic_points;
+        r.reactions        = model.reactions(residual);
+        r.pinned_reactions = model.pinned_reactions(residual);
+        r.tied_points      = model.n_tied_points();
         if (contact.active())
           {
             const contact::ContactStatistics<dim> &c = contact.statistics();
@@ -373,8 +375,11 @@ namespace plyfrac
           prm.time_step > 0. ? prm.time_step : prm.safety_factor * critical;
         const unsigned int left = std::max<unsigned int>(
           1, std::ceil((prm.end_time - t) / std::min(dt, dt_new) - 1e-9));
-        n_steps           = step + left;
-        dt                = (prm.end_time - t) / left;
+        n_steps = step + left;
+        const double dt_old = dt;
+        dt                  = (prm.end_time - t) / left;
+        if (std::abs(dt - dt_old) > 1e-12 * dt_old)
+          ++summary.time_step_changes;
         summary.time_step = std::min(summary.time_step, dt);
       };
 

@@ -464,8 +464,22 @@ namespace plyfrac
         box.extend(1e-9 * cell->diameter());
         return box.point_inside(p);
       };
+      pinned_locations.clear();
+      pinned_dofs.clear();
       for (const auto &pin : parameters.loading.pinned)
         {
+          // The reactions are summed per distinct point.
+          const auto        same  = std::find_if(pinned_locations.begin(),
+                                         pinned_locations.end(),
+                                         [&](const Point<dim> &p) {
+                                           return p.distance(pin.first) == 0.;
+                                         });
+          const std::size_t point = same - pinned_locations.begin();
+          if (same == pinned_locations.end())
+            {
+              pinned_locations.push_back(pin.first);
+              pinned_dofs.emplace_back();
+            }
           unsigned int found = 0;
           for (const auto &cell : space->dof_handler.active_cell_iterators())
             if (cell->is_locally_owned() && near_cell(cell, pin.first))
@@ -482,6 +496,8 @@ namespace plyfrac
                           .distance(pin.first) < tolerance)
                     {
                       fix_dof(dofs[i], -1, pinned);
+                      if (space->locally_owned_dofs.is_element(dofs[i]))
+                        pinned_dofs[point].emplace_back(dofs[i], pin.second);
                       ++found;
                     }
               }
@@ -741,6 +757,32 @@ namespace plyfrac
     SolidModel<dim>::cell_fields(const VectorType &u) const
     {
       return bulk->cell_fields(u);
+    }
+
+
+
+    template <int dim>
+    CellFields
+    SolidModel<dim>::cell_fields(
+      const VectorType                                                  &u,
+      const std::vector<typename DoFHandler<dim>::active_cell_iterator> &cells)
+      const
+    {
+      return bulk->cell_fields(u, cells);
+    }
+
+
+
+    template <int dim>
+    std::vector<typename DoFHandler<dim>::active_cell_iterator>
+    SolidModel<dim>::probe_cells() const
+    {
+      std::vector<typename DoFHandler<dim>::active_cell_iterator> cells(
+        probe_locations.size());
+      for (unsigned int p = 0; p < probe_locations.size(); ++p)
+        if (probe_locations[p].found)
+          cells[p] = probe_locations[p].cell;
+      return cells;
     }
 
 
@@ -1055,6 +1097,26 @@ namespace plyfrac
 
     template <int dim>
     std::vector<Tensor<1, dim>>
+    SolidModel<dim>::pinned_reactions(const VectorType &residual) const
+    {
+      std::vector<Tensor<1, dim>> result(pinned_dofs.size());
+      for (unsigned int p = 0; p < pinned_dofs.size(); ++p)
+        {
+          // A DoF is listed once per cell around the point: count it once.
+          std::set<std::pair<types::global_dof_index, unsigned int>> unique(
+            pinned_dofs[p].begin(), pinned_dofs[p].end());
+          for (const auto &dof : unique)
+            result[p][dof.second] += residual(dof.first);
+          for (unsigned int d = 0; d < dim; ++d)
+            result[p][d] = Utilities::MPI::sum(result[p][d], comm);
+        }
+      return result;
+    }
+
+
+
+    template <int dim>
+    std::vector<Tensor<1, dim>>
     SolidModel<dim>::probe_values(const VectorType &u) const
     {
       std::vector<Tensor<1, dim>> result(probe_locations.size());
@@ -1136,6 +1198,43 @@ namespace plyfrac
                             face.second.crack,
                             face.second.committed[q]});
       return points;
+    }
+
+
+
+    template <int dim>
+    std::vector<typename SolidModel<dim>::InterfaceArea>
+    SolidModel<dim>::interface_areas_by_ply_pair() const
+    {
+      // Per pair (a, b) of plies: points, delaminated and damaged area.
+      const unsigned int  n = parameters.geometry.laminate.plies.size();
+      std::vector<double> sums(3 * n * n, 0.);
+      std::vector<typename Triangulation<dim>::active_cell_iterator> cells(
+        triangulation.n_active_cells());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        cells[cell->active_cell_index()] = cell;
+      for (const InterfacePoint &p : interface_points())
+        // Opened crack faces are inside plies; tied faces lie on the
+        // boundary.
+        if (!p.crack && !cells[p.cell]->at_boundary(p.face))
+          {
+            const auto        &cell = cells[p.cell];
+            const unsigned int a    = cell->material_id();
+            const unsigned int b    = cell->neighbor(p.face)->material_id();
+            const unsigned int pair = n * std::min(a, b) + std::max(a, b);
+            sums[3 * pair] += 1.;
+            if (p.state.status == interface::InterfaceStatus::failed)
+              sums[3 * pair + 1] += p.area;
+            else if (p.state.status == interface::InterfaceStatus::softening)
+              sums[3 * pair + 2] += p.area;
+          }
+      Utilities::MPI::sum(sums, comm, sums);
+      std::vector<InterfaceArea> areas;
+      for (unsigned int pair = 0; pair < n * n; ++pair)
+        if (sums[3 * pair] > 0.)
+          areas.push_back(
+            {pair / n, pair % n, sums[3 * pair + 1], sums[3 * pair + 2]});
+      return areas;
     }
 
 

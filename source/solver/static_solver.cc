@@ -73,6 +73,7 @@ namespace plyfrac
         r.external_work     = W_ext;
         r.applied_load      = model.applied_load(t);
         r.reactions         = model.reactions(newton.residual);
+        r.pinned_reactions  = model.pinned_reactions(newton.residual);
         r.newton_iterations = counters.iterations;
         r.linear_iterations = counters.linear_iterations;
         r.progress          = double(step) / prm.load_steps;

@@ -170,7 +170,7 @@ def deformed(reader, time, bounds, three_d):
 
 def plies(reader, time, bounds, three_d):
     """Each ply translated along x by its index times the length + a gap."""
-    ply_range = reader.PointData["ply"].GetRange()
+    ply_range = reader.CellData["ply"].GetRange()
     n = int(round(ply_range[1])) + 1
     length = bounds[1] - bounds[0]
     gap = 0.1 * length
@@ -179,7 +179,7 @@ def plies(reader, time, bounds, three_d):
     shown = []
     for k in range(n):
         one = pv.Threshold(Input=reader)
-        one.Scalars = ["POINTS", "ply"]
+        one.Scalars = ["CELLS", "ply"]
         one.LowerThreshold = k - 0.5
         one.UpperThreshold = k + 0.5
         try:

@@ -223,6 +223,14 @@ main(int argc, char **argv)
                        "  set Clamped = 0\n"
                        "  set Pinned points = 1.2345, 0.1 : y\n"),
                "Pinned points");
+  expect_error("probe field that is no output field",
+               good + "subsection Output\n  set Probe points = 10, 1.5\n"
+                      "  set Probe fields = displacement, stres\nend\n",
+               "Probe fields");
+  expect_error("probe field the model does not have",
+               good + "subsection Output\n  set Probe points = 10, 1.5\n"
+                      "  set Probe fields = kappa\nend\n",
+               "Probe fields");
   const std::string explicit_control =
     "subsection Solver\n  set Type = explicit\n  set End time = 1e-6\n"
     "  subsection Explicit\n    subsection Quasi-static\n"

@@ -3,6 +3,7 @@
 
 #include <plyfrac/io/interface_output.h>
 #include <plyfrac/io/parameter_reader.h>
+#include <plyfrac/io/probe_fields.h>
 #include <plyfrac/io/statistics_columns.h>
 #include <plyfrac/solver/step_observer.h>
 
@@ -79,6 +80,14 @@ namespace plyfrac
       void
       message(const std::string &text) override;
 
+      /// The fields of the probes (select_probe_fields(); default: the
+      /// displacement only).
+      void
+      set_probe_fields(const ProbeFields<dim> &selection)
+      {
+        probe_fields = selection;
+      }
+
       /// The last report (of a load step or of an increment inside one),
       /// for the run's summary.
       const solver::StepReport<dim> &
@@ -128,6 +137,7 @@ namespace plyfrac
       void
       write_statistics(const solver::StepReport<dim> &report);
 
+
       /**
        * <base>_fracture_<counter>.csv (rank 0, all ranks' points): one line
        * per softening ply point with its location (mm), ply, failure mode,
@@ -163,7 +173,8 @@ namespace plyfrac
       /// estimated from the steps' own pace, not the setup's.
       double                  first_step_wall = -1., first_step_progress = 0.;
       solver::StepReport<dim> last;
-      unsigned int            n_reports = 0;
+      unsigned int            n_reports    = 0;
+      ProbeFields<dim>        probe_fields = {true, false, {}};
     };
   } // namespace io
 } // namespace plyfrac

@@ -27,6 +27,8 @@ namespace plyfrac
       bool plots = false;
       /// Write VTU/PVD files at all.
       bool write_fields = true;
+      /// The fields written at the probe points (Output/Probe fields).
+      std::vector<std::string> probe_fields = {"displacement"};
       /// Stop after this many steps (load steps or time steps), with a full
       /// report there (0: no limit; the command line's --steps N).
       unsigned int step_limit = 0;

@@ -279,9 +279,21 @@ namespace plyfrac
       double
       process_zone_strain(VectorType &c, double *strain_scale) const;
 
-      /// Cell-averaged stresses, fibre directions and rotations of @p u.
+      /// Cell-averaged stresses, fibre directions and rotations of @p u
+      /// (indexed by active_cell_index(); collective).
       CellFields
       cell_fields(const VectorType &u) const;
+
+      /**
+       * The same for the cells of @p cells only: entry k of each field is
+       * cells[k]'s; zero where cells[k] is invalid or not locally owned.
+       * Collective (every rank calls it, with its own list).
+       */
+      CellFields
+      cell_fields(
+        const VectorType &u,
+        const std::vector<
+          typename dealii::DoFHandler<dim>::active_cell_iterator> &cells) const;
 
     private:
       /// What a point of finite kinematics carries besides PointData, kept

@@ -11,8 +11,13 @@ namespace plyfrac
     /// Figures of an explicit run.
     struct ExplicitSummary
     {
-      unsigned int steps     = 0;
-      double       time_step = 0.;
+      unsigned int steps = 0;
+      /// The smallest time step of the run (s), and the first.
+      double time_step       = 0.;
+      double first_time_step = 0.;
+      /// How often the step was changed during the run (refinement, opened
+      /// faces, stretch, contact).
+      unsigned int time_step_changes = 0;
       /// Stable step estimated by power iteration (s), before the safety
       /// factor.
       double estimated_critical_time_step = 0.;

@@ -342,6 +342,22 @@ namespace plyfrac
       std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>>
       reactions(const VectorType &residual) const;
 
+      /**
+       * Reaction (N) at each point of Boundary conditions/Pinned points,
+       * in the order of pinned_points(): the sum over every node held at
+       * the point (the DE cells meeting there each have their own) of the
+       * residual on its held components; the other components are zero.
+       */
+      std::vector<dealii::Tensor<1, dim>>
+      pinned_reactions(const VectorType &residual) const;
+
+      /// The distinct pinned points (mm), in the order of the entry.
+      const std::vector<dealii::Point<dim>> &
+      pinned_points() const
+      {
+        return pinned_locations;
+      }
+
       /// Displacement (mm) at each probe point.
       std::vector<dealii::Tensor<1, dim>>
       probe_values(const VectorType &u) const;
@@ -349,6 +365,18 @@ namespace plyfrac
       /// Cell-averaged stresses, fibre directions and rotations.
       CellFields
       cell_fields(const VectorType &u) const;
+
+      /// The same for @p cells only (BulkPlies::cell_fields(); collective).
+      CellFields
+      cell_fields(
+        const VectorType &u,
+        const std::vector<
+          typename dealii::DoFHandler<dim>::active_cell_iterator> &cells) const;
+
+      /// The cell holding each probe point on the one rank that evaluates
+      /// it; an invalid iterator on the other ranks.
+      std::vector<typename dealii::DoFHandler<dim>::active_cell_iterator>
+      probe_cells() const;
 
       /// Total applied load factors: the vector sum of point, patch and
       /// body forces at time t (N).
@@ -438,6 +466,21 @@ namespace plyfrac
       /// its points that passed the crack limit.
       std::vector<double>
       cracked_area_by_ply() const;
+
+      /// Areas of one interlaminar interface (the faces between two plies).
+      struct InterfaceArea
+      {
+        /// The plies on either side (lower number first).
+        unsigned int lower_ply, upper_ply;
+        /// Failed (delaminated) and softening (damaged) area (mm^2; x width
+        /// in 2-D), as in interface_statistics().
+        double delaminated, damaged;
+      };
+
+      /// The areas of every pair of plies with interlaminar points, ordered
+      /// by the pair (all ranks). Collective.
+      std::vector<InterfaceArea>
+      interface_areas_by_ply_pair() const;
 
       /// Opened crack faces of each ply (3-D): their area (mm^2, all ranks)
       /// and the part of it whose normals lie within @p tolerance degrees
@@ -664,6 +707,12 @@ namespace plyfrac
         dealii::types::boundary_id,
         std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>>
         reaction_dofs;
+      /// The distinct pinned points and, per point, its held DoFs that this
+      /// rank owns (with their component).
+      std::vector<dealii::Point<dim>> pinned_locations;
+      std::vector<
+        std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>>
+        pinned_dofs;
 
       ExternalLoads<dim> external_loads;
       /// See continue_histories_after().

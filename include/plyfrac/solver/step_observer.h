@@ -34,7 +34,13 @@ namespace plyfrac
       double                 damping_work    = 0.;
       dealii::Tensor<1, dim> applied_load;
       std::map<dealii::types::boundary_id, dealii::Tensor<1, dim>> reactions;
-      std::vector<dealii::Tensor<1, dim>>                          probes;
+      /// Reaction (N) at each pinned point (SolidModel::pinned_points()).
+      std::vector<dealii::Tensor<1, dim>> pinned_reactions;
+      std::vector<dealii::Tensor<1, dim>> probes;
+      /// Further probe fields (Output/Probe fields), filled by the io
+      /// layer's observer: (statistics.csv header, value) per component and
+      /// probe.
+      std::vector<std::pair<std::string, double>> probe_fields;
       /// Energy dissipated by the ply material (mJ), part of the internal
       /// work internal_energy.
       double dissipated_energy = 0.;
