@@ -8,8 +8,9 @@ shows, or within the line's tolerance or bound. The value is that of the
 and output lines; the recorded value of the manifest for the reference
 lines, and for the long and timing lines unless --long gives the keys of
 a LONG run (then the recorded date must still be shown by the document
-next to the figure). Every failure names the document, the quoted text,
-the figure, the value, and the manifest line.
+next to the figure: in its paragraph or list item, or for a table in the
+paragraph that introduces it). Every failure names the document, the
+quoted text, the figure, the value, and the manifest line.
 Usage: python3 check_quoted_figures.py --figures FILE [--long FILE]
          [--docs ROOT] [--manifest FILE]
 ROOT (default: the repository of this script) holds the documents."""
@@ -163,8 +164,16 @@ for n, line in enumerate(manifest_lines, start=1):
             compare = "digits"  # the manifest's recorded value, as printed
     if date:
         # The paragraph or list item of the figure shows the date of its run.
+        # A table counts with the paragraph that introduces it: a table
+        # has no place for a date of its own.
         raw = open(os.path.join(args.docs, doc), encoding="utf-8").read()
-        blocks = [normalise(b) for b in re.split(r"\n\s*\n|\n(?=\s*- )", raw)]
+        blocks = []
+        for b in re.split(r"\n\s*\n|\n(?=\s*- )", raw):
+            if blocks and b.lstrip().startswith("|"):
+                blocks[-1] += " " + b
+            else:
+                blocks.append(b)
+        blocks = [normalise(b) for b in blocks]
         if not any(text in b and date in b for b in blocks):
             report(n, False, doc, text, "the paragraph of the figure does not give "
                    "the date of its run, %s (%s)" % (date, source))

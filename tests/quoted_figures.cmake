@@ -2,7 +2,7 @@
 # (issue: documentation that cannot drift). doc/cases/regenerate.sh runs
 # the short cases (prm/default.prm, prm/plate_impact.prm with and without
 # its DE faces and at 4 times the penalty, prm/plate_impact_elastic.prm;
-# about 1 min on one core) into ${WORK}/runs and prints their figures,
+# about 2 min on one core) into ${WORK}/runs and prints their figures,
 # and those of the tests' expected outputs, as "key = value" lines;
 # tests/check_quoted_figures.py then checks every line of
 # doc/quoted_figures.txt: its text is in its document, and the figure in

@@ -6,16 +6,22 @@
 # script and compares its lines with the text of the documents
 # (tests/check_quoted_figures.py).
 #
-# Short (about 1 min on one core, all on one rank):
+# Short (about 2 min on one core, all on one rank):
 #   - prm/default.prm (the cantilever's tip deflection);
 #   - prm/plate_impact.prm as shipped (cells, steps, areas, energies), the
 #     same plate without DE faces (Discrete elements/Region = none) and
 #     with 4 times the default interior penalty (Penalty factor = 16), as
 #     doc/cases/de_face_check.sh makes them;
 #   - prm/plate_impact_elastic.prm (cells, degree, steps);
+#   - prm/bar_hoffman.prm (peak reaction, dissipated energy);
+#   - prm/plate_impactor.prm and prm/plate_impact.prm with Contact/Opened
+#     DE faces = true (doc/cases/plate_contact_rows.sh's rows), and
+#     prm/plate_impact.prm with Yc = Zc = 268 MPa (the seed's softening);
+#   - the first load step of prm/bend_120.prm (0.02 mm, elastic; 5 s):
+#     the 96-cell bend's stiffness of the load point;
 #   - the parameters the runs read (their parameters.prm: load, pulse,
 #     strengths, DE box) and plyfrac --print-parameters (Contact defaults);
-#   - the expected outputs of the ctest tests that README quotes
+#   - the expected outputs of the ctest tests that README and doc/ quote
 #     (tests/application/*.output, tests/mpi/*.output: ctest keeps those
 #     equal to what the test programs print).
 # LONG=1 adds the scripts of the long figures that print keys here, or a
@@ -62,7 +68,21 @@ variant plate_impact plate_impact_fe -e 's/^\( *\)set Region *= *box/\1set Regio
 variant plate_impact plate_impact_penalty16 \
   -e 's/^\( *\)set Region *= *box/\1set Region = box\n\1set Penalty factor = 16/'
 variant plate_impact_elastic plate_impact_elastic
-for name in default plate_impact plate_impact_fe plate_impact_penalty16 plate_impact_elastic; do
+variant bar_hoffman bar_hoffman
+# doc/cases/plate_contact_rows.sh's two runs, and the plate with
+# Yc = Zc = 268 MPa as doc/cases/rerun_seed_cases.sh and
+# doc/cases/finite_kinematics.sh make it.
+variant plate_impactor plate_impactor
+variant plate_impact plate_impact_opened \
+  -e 's/^subsection Solver/subsection Contact\n  set Opened DE faces = true\nend\nsubsection Solver/'
+variant plate_impact plate_impact_268 \
+  -e 's/^\( *set Softening model = .*\)/\1\n    subsection Strengths\n      set Yc = 268\n      set Zc = 268\n    end/'
+# The 96-cell bend's first load step: 0.02 mm of the load point, elastic.
+variant bend_120 bend_120_elastic_step \
+  -e 's/^\( *set Load steps *=\).*/\1 1/' \
+  -e 's/^\( *set Load point displacement *=\).*/\1 0.02/'
+for name in default plate_impact plate_impact_fe plate_impact_penalty16 plate_impact_elastic \
+            bar_hoffman plate_impactor plate_impact_opened plate_impact_268 bend_120_elastic_step; do
   run $name
 done
 "$plyfrac" --print-parameters > "$out/print_parameters.prm"
