@@ -5,8 +5,8 @@ Usage:
                               [--scale S]
 
 Renders, with ParaView's pvpython offscreen, from the run's field files
-(<base>.pvd and <base>_interfaces.pvd; --step N: the N-th field output,
-default the last):
+(<base>.pvd and <base>_interfaces.pvd; --step N: the N-th field output
+in the order written, default the last):
   deformed.png         the deformed shape (displacement x S; by default S
                        makes the largest displacement a tenth of the
                        model's size) coloured by |displacement| (mm)
@@ -60,16 +60,52 @@ os.makedirs(out, exist_ok=True)
 from paraview import simple as pv  # noqa: E402 (after the argument check)
 
 
-def open_step(path):
-    """The reader of a .pvd at the chosen field output, and its time."""
-    reader = pv.PVDReader(FileName=path)
-    times = list(reader.TimestepValues) if reader.TimestepValues else [0.]
-    if args.step >= len(times) or args.step < -len(times):
-        fail("--step %d: the run has %d field outputs" %
-             (args.step, len(times)))
-    time = times[args.step]
-    reader.UpdatePipeline(time)
+def pvd_records(path):
+    """(time, file) of each DataSet of a .pvd, in the order written: the
+    times of a path-following run are load factors, which fall after the
+    peak, so the last output is the last record, not the largest time."""
+    import xml.etree.ElementTree as ElementTree
+    records = []
+    for data_set in ElementTree.parse(path).getroot().iter("DataSet"):
+        records.append((float(data_set.get("timestep", "0")),
+                        os.path.join(os.path.dirname(path),
+                                     data_set.get("file"))))
+    return records
+
+
+def field_counter(file_name):
+    """The output number NNNN of <base>_NNNN.pvtu or
+    <base>_interfaces_NNNN.pvtu."""
+    return os.path.basename(file_name).rsplit(".", 1)[0].rsplit("_", 1)[-1]
+
+
+def open_file(time, file_name):
+    """The reader of one .pvtu, and @p time."""
+    reader = pv.OpenDataFile(file_name)
+    reader.UpdatePipeline()
     return reader, time
+
+
+def open_step(path):
+    """The reader of the chosen field output of a .pvd (--step, in the
+    order written), its time and its file."""
+    records = pvd_records(path)
+    if not records:
+        fail(path + " lists no output")
+    if args.step >= len(records) or args.step < -len(records):
+        fail("--step %d: the run has %d field outputs" %
+             (args.step, len(records)))
+    reader, time = open_file(*records[args.step])
+    return reader, time, records[args.step][1]
+
+
+def open_interfaces_of(path, solution_file):
+    """The interface output written with the field output @p solution_file
+    (the same number NNNN), or None."""
+    for record in pvd_records(path):
+        if field_counter(record[1]) == field_counter(solution_file):
+            return open_file(*record)
+    return None
 
 
 def new_view(time):
@@ -233,7 +269,12 @@ def interfaces(time_of_solution, bounds, three_d):
         print("plyfrac-pictures: no interface output (" + path +
               "): no interface_damage.png, crack_faces.png")
         return
-    reader, time = open_step(path)
+    opened = open_interfaces_of(path, solution_file)
+    if opened is None:
+        print("plyfrac-pictures: the field output drawn has no interface "
+              "output: no interface_damage.png, crack_faces.png")
+        return
+    reader, time = opened
     kinds = reader.CellData["interface_type"].GetRange()
     if kinds[0] <= 1. <= kinds[1]:
         faces = faces_of_type(reader, 1)
@@ -259,7 +300,7 @@ def interfaces(time_of_solution, bounds, three_d):
         display = pv.Show(cracks, view)
         color(display, view, "CELLS", "normal_gap_mm", "",
               "crack opening (mm)")
-        body, _ = open_step(os.path.join(args.run, args.base + ".pvd"))
+        body, _ = open_file(time_of_solution, solution_file)
         outline = pv.Show(pv.Outline(Input=body), view)
         outline.AmbientColor = [0., 0., 0.]
         outline.DiffuseColor = [0., 0., 0.]
@@ -279,7 +320,7 @@ def interfaces(time_of_solution, bounds, three_d):
               "crack_faces.png")
 
 
-solution_reader, solution_time = open_step(solution)
+solution_reader, solution_time, solution_file = open_step(solution)
 model_bounds = solution_reader.GetDataInformation().GetBounds()
 is_3d = model_bounds[5] - model_bounds[4] > 1e-12 * max(
     model_bounds[1] - model_bounds[0], 1.)
