@@ -199,6 +199,31 @@ s = summary("bar_hoffman")
 emit("bar_hoffman.peak_reaction_N", s["peak"]["load_N"])
 emit("bar_hoffman.dissipated_mJ", s["energy_mJ"]["dissipated"])
 
+# doc/examples.md (doc/cases/gallery.sh runs each shipped prm as shipped):
+# the figures of summary.json that gallery.sh prints of the short cases,
+# "examples.CASE.steps" (state/step), ".peak_N", ".peak_step", ".peak_t"
+# (peak/load_N, step, time_s), ".dissipated_mJ", ".delaminated_mm2",
+# ".damaged_mm2", ".opened_crack_mm2", ".probe0_last_mm" (the last
+# component of probe0's displacement) and ".probe0_down_mm" (its negative).
+for name in ("default", "bar_hoffman", "bend_120_elastic", "plate_impact_elastic",
+             "plate_impact", "plate_impactor"):
+    s = summary(name)
+    emit("examples.%s.steps" % name, s["state"]["step"])
+    emit("examples.%s.peak_N" % name, s["peak"]["load_N"])
+    emit("examples.%s.peak_step" % name, s["peak"]["step"])
+    emit("examples.%s.peak_t" % name, s["peak"]["time_s"])
+    emit("examples.%s.dissipated_mJ" % name, s["energy_mJ"]["dissipated"])
+    for what in ("delaminated", "damaged", "opened_crack"):
+        emit("examples.%s.%s_mm2" % (name, what), s["areas_mm2"][what])
+    if s["probe_displacements_mm"].get("probe0"):
+        emit("examples.%s.probe0_last_mm" % name, s["probe_displacements_mm"]["probe0"][-1])
+        emit("examples.%s.probe0_down_mm" % name, -s["probe_displacements_mm"]["probe0"][-1])
+# The shipped plate's largest cell rotation its log warns of ("Warning: a
+# cell rotates by 85.1 degrees at t = ...").
+emit("plate_impact.largest_rotation_warning_deg",
+     max(grep(os.path.join(out, "plate_impact.log"),
+              r"Warning: a cell rotates by ([0-9.]+) degrees", every=True)))
+
 # prm/plate_impact_elastic.prm.
 s = summary("plate_impact_elastic")
 emit("plate_impact_elastic.dimension", s["model"]["dimension"])

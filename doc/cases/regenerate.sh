@@ -14,6 +14,7 @@
 #     doc/cases/de_face_check.sh makes them;
 #   - prm/plate_impact_elastic.prm (cells, degree, steps);
 #   - prm/bar_hoffman.prm (peak reaction, dissipated energy);
+#   - prm/bend_120_elastic.prm (the reaction; doc/examples.md);
 #   - prm/plate_impactor.prm and prm/plate_impact.prm with Contact/Opened
 #     DE faces = true (doc/cases/plate_contact_rows.sh's rows), and
 #     prm/plate_impact.prm with Yc = Zc = 268 MPa (the seed's softening);
@@ -69,6 +70,8 @@ variant plate_impact plate_impact_penalty16 \
   -e 's/^\( *\)set Region *= *box/\1set Region = box\n\1set Penalty factor = 16/'
 variant plate_impact_elastic plate_impact_elastic
 variant bar_hoffman bar_hoffman
+# prm/bend_120_elastic.prm as shipped (doc/examples.md; 2 s).
+variant bend_120_elastic bend_120_elastic
 # doc/cases/plate_contact_rows.sh's two runs, and the plate with
 # Yc = Zc = 268 MPa as doc/cases/rerun_seed_cases.sh and
 # doc/cases/finite_kinematics.sh make it.
@@ -82,7 +85,8 @@ variant bend_120 bend_120_elastic_step \
   -e 's/^\( *set Load steps *=\).*/\1 1/' \
   -e 's/^\( *set Load point displacement *=\).*/\1 0.02/'
 for name in default plate_impact plate_impact_fe plate_impact_penalty16 plate_impact_elastic \
-            bar_hoffman plate_impactor plate_impact_opened plate_impact_268 bend_120_elastic_step; do
+            bar_hoffman bend_120_elastic plate_impactor plate_impact_opened plate_impact_268 \
+            bend_120_elastic_step; do
   run $name
 done
 "$plyfrac" --print-parameters > "$out/print_parameters.prm"

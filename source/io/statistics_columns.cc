@@ -80,6 +80,33 @@ namespace plyfrac
       }
 
       /**
+       * The columns of a list of @p n vectors of the report (@p member,
+       * e.g. the probes' displacements), named by @p name (item, axis);
+       * empty where a row's list is shorter (an increment's row).
+       */
+      template <int dim, typename Name>
+      std::vector<StatisticsColumn<dim>>
+      vector_list_columns(
+        const std::size_t                   n,
+        const Name                         &name,
+        const std::string                  &unit,
+        std::vector<dealii::Tensor<1, dim>> Report<dim>::*member)
+      {
+        std::vector<StatisticsColumn<dim>> columns;
+        for (unsigned int k = 0; k < n; ++k)
+          for (unsigned int d = 0; d < dim; ++d)
+            columns.push_back(
+              {name(k, d), unit, [=](const Report<dim> &r) -> StatisticsValue {
+                 if (k >= (r.*member).size())
+                   return {};
+                 return (r.*member)[k][d];
+               }});
+        return columns;
+      }
+
+
+
+      /**
        * The columns of statistics.csv, in order. Each entry gives one
        * column or a group of columns generated from the run's first report.
        */
@@ -148,33 +175,24 @@ namespace plyfrac
           },
           // Reactions at the pinned points (N).
           [](const R &first) {
-            C columns;
-            for (unsigned int p = 0; p < first.pinned_reactions.size(); ++p)
-              for (unsigned int d = 0; d < dim; ++d)
-                columns.push_back(
-                  {"reaction_pin" + std::to_string(p) + "_" + axes[d] + "_N",
-                   "N",
-                   [p, d](const R &r) -> StatisticsValue {
-                     if (p >= r.pinned_reactions.size())
-                       return {};
-                     return r.pinned_reactions[p][d];
-                   }});
-            return columns;
+            return vector_list_columns<dim>(
+              first.pinned_reactions.size(),
+              [](const unsigned int p, const unsigned int d) {
+                return "reaction_pin" + std::to_string(p) + "_" + axes[d] +
+                       "_N";
+              },
+              "N",
+              &R::pinned_reactions);
           },
           // Probe displacements (mm).
           [](const R &first) {
-            C columns;
-            for (unsigned int p = 0; p < first.probes.size(); ++p)
-              for (unsigned int d = 0; d < dim; ++d)
-                columns.push_back(
-                  {"probe" + std::to_string(p) + "_u" + axes[d] + "_mm",
-                   "mm",
-                   [p, d](const R &r) -> StatisticsValue {
-                     if (p >= r.probes.size())
-                       return {};
-                     return r.probes[p][d];
-                   }});
-            return columns;
+            return vector_list_columns<dim>(
+              first.probes.size(),
+              [](const unsigned int p, const unsigned int d) {
+                return "probe" + std::to_string(p) + "_u" + axes[d] + "_mm";
+              },
+              "mm",
+              &R::probes);
           },
           // Further probe fields (Output/Probe fields).
           [](const R &first) {
