@@ -5,6 +5,8 @@
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <zlib.h>
+
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -125,26 +127,58 @@ namespace plyfrac
     namespace
     {
       /**
+       * @p values as a VTK binary array of a zlib-compressed file: the
+       * base64 of the header (one block: 1, its size, the size of the last
+       * block, the compressed size; UInt32) followed by the base64 of the
+       * block compressed by zlib.
+       */
+      std::string
+      compressed_base64(const std::vector<float> &values)
+      {
+        const uLong                size  = values.size() * sizeof(float);
+        uLongf                     bytes = compressBound(size);
+        std::vector<unsigned char> packed(bytes);
+        if (compress2(packed.data(),
+                      &bytes,
+                      reinterpret_cast<const Bytef *>(values.data()),
+                      size,
+                      Z_BEST_SPEED) != Z_OK)
+          throw RunError("zlib could not compress the cell data");
+        packed.resize(bytes);
+        const std::uint32_t header[4] = {1,
+                                         std::uint32_t(size),
+                                         std::uint32_t(size),
+                                         std::uint32_t(bytes)};
+        const auto *first = reinterpret_cast<const unsigned char *>(header);
+        return Utilities::encode_base64(
+                 std::vector<unsigned char>(first, first + sizeof(header))) +
+               Utilities::encode_base64(packed);
+      }
+
+
+
+      /**
        * The <CellData> element of this rank's piece: one Float32 array per
        * cell field (its components together), each cell's value repeated
-       * for the @p degree^dim output cells DataOut writes it as.
+       * for the @p degree^dim output cells DataOut writes it as; compressed
+       * like DataOut's arrays when @p compressed (the file declares the
+       * zlib compressor), else ascii.
        */
       template <int dim>
       std::string
       cell_data_block(const solver::SolidModel<dim>                   &model,
                       const solver::CellFields                        &fields,
                       const std::vector<const CellOutputField<dim> *> &table,
-                      const unsigned int                               degree)
+                      const unsigned int                               degree,
+                      const bool compressed)
       {
         const unsigned int sub = Utilities::fixed_power<dim>(degree);
         std::ostringstream block;
         block << std::setprecision(7) << "<CellData>\n";
-        std::vector<float> values;
+        std::vector<float> values, array;
         for (const auto *field : table)
           {
-            block << "<DataArray type=\"Float32\" Name=\"" << field->name
-                  << "\" NumberOfComponents=\"" << field->n_components
-                  << "\" format=\"ascii\">\n";
+            array.clear();
             for (const auto &cell : model.triangulation.active_cell_iterators())
               if (cell->is_locally_owned())
                 {
@@ -155,10 +189,18 @@ namespace plyfrac
                                                   cell->active_cell_index()},
                              values.data());
                   for (unsigned int k = 0; k < sub; ++k)
-                    for (unsigned int c = 0; c < values.size(); ++c)
-                      block << values[c]
-                            << (c + 1 < values.size() ? ' ' : '\n');
+                    array.insert(array.end(), values.begin(), values.end());
                 }
+            const bool binary = compressed && !array.empty();
+            block << "<DataArray type=\"Float32\" Name=\"" << field->name
+                  << "\" NumberOfComponents=\"" << field->n_components
+                  << "\" format=\"" << (binary ? "binary" : "ascii") << "\">\n";
+            if (binary)
+              block << compressed_base64(array) << '\n';
+            else
+              for (unsigned int k = 0; k < array.size(); ++k)
+                block << array[k]
+                      << ((k + 1) % field->n_components == 0 ? '\n' : ' ');
             block << "</DataArray>\n";
           }
         block << "</CellData>\n";
@@ -184,14 +226,15 @@ namespace plyfrac
 
       /**
        * This rank's `<base>_NNNN.<rank>.vtu` (DataOut's point data with
-       * @p cell_data, the <CellData> element, added) and, on rank 0, the
+       * the <CellData> element that @p cell_data (compressed) gives added) and,
+       * on rank 0, the
        * `.pvtu` record that lists the pieces and declares @p cell_fields;
        * returns the record's name.
        */
-      template <int dim>
+      template <int dim, typename CellData>
       std::string
       write_pieces(const DataOut<dim>                              &data_out,
-                   const std::string                               &cell_data,
+                   const CellData                                  &cell_data,
                    const std::vector<const CellOutputField<dim> *> &cell_fields,
                    const OutputParameters                          &parameters,
                    const unsigned int                               counter,
@@ -215,7 +258,11 @@ namespace plyfrac
           std::ostringstream vtu;
           data_out.write_vtu(vtu);
           std::ofstream file(prefix + piece(rank));
-          file << insert_before(vtu.str(), "</Piece>", cell_data);
+          // The cell arrays in the file's own binary form if it has one.
+          const bool compressed =
+            vtu.str().find("compressor=\"vtkZLibDataCompressor\"") !=
+            std::string::npos;
+          file << insert_before(vtu.str(), "</Piece>", cell_data(compressed));
           if (!file)
             throw RunError("cannot write the field file " + prefix +
                            piece(rank));
@@ -284,8 +331,10 @@ namespace plyfrac
       for (const auto &field : cell_output_fields<dim>())
         if (!field.written || field.written(model))
           cell_fields.push_back(&field);
-      const std::string cell_data =
-        cell_data_block(model, fields, cell_fields, space.degree);
+      const auto cell_data = [&](const bool compressed) {
+        return cell_data_block(
+          model, fields, cell_fields, space.degree, compressed);
+      };
 
       const unsigned int counter = pvd_records.size();
       const std::string  pvtu    = write_pieces(

@@ -11,7 +11,8 @@
 //     -sigma s c (Q1 is exact for this linear field; relative 1e-6, the
 //     fields are written in single precision). The reaction at x = L is
 //     sigma_xx times the section (1e-6), the pins' reactions vanish
-//     (< 1e-8 N). The .vtu pieces hold the stress as VTK cell data: every
+//     (< 1e-8 N). The .vtu pieces hold the stress as VTK cell data
+//     (zlib-compressed binary, as DataOut's arrays; decoded here): every
 //     output cell of every piece carries sigma_xx (1e-6), the pieces' cell
 //     counts add up to the model's cells and the .pvtu declares the array.
 //  2. A pinned point that holds two DE cells (2-D, two 0 degree plies of
@@ -31,8 +32,11 @@
 #include <deal.II/base/mpi.h>
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -94,8 +98,33 @@ namespace
   }
 
   /**
-   * The values of the cell data array @p name in a .vtu piece, and its
-   * NumberOfCells.
+   * The values of a VTK binary array of a zlib-compressed file (one block:
+   * the base64 of the UInt32 header 1, size, last size, compressed size,
+   * then the base64 of the compressed block).
+   */
+  std::vector<double>
+  decode_compressed(const std::string &text)
+  {
+    const std::size_t header_chars = 24; // 16 bytes in base64
+    const auto        header =
+      dealii::Utilities::decode_base64(text.substr(0, header_chars));
+    const auto packed =
+      dealii::Utilities::decode_base64(text.substr(header_chars));
+    std::uint32_t sizes[4];
+    std::memcpy(sizes, header.data(), sizeof(sizes));
+    std::vector<float> floats(sizes[1] / sizeof(float));
+    uLongf             bytes = sizes[1];
+    if (uncompress(reinterpret_cast<Bytef *>(floats.data()),
+                   &bytes,
+                   reinterpret_cast<const Bytef *>(packed.data()),
+                   packed.size()) != Z_OK)
+      return {};
+    return std::vector<double>(floats.begin(), floats.end());
+  }
+
+  /**
+   * The values of the cell data array @p name in a .vtu piece (ascii or
+   * zlib-compressed binary), and its NumberOfCells.
    */
   std::pair<std::vector<double>, unsigned int>
   cell_array(const std::string &piece, const std::string &name)
@@ -108,12 +137,22 @@ namespace
     std::vector<double> values;
     if (data != std::string::npos && start != std::string::npos)
       {
-        std::istringstream in(text.substr(text.find('>', start) + 1,
-                                          text.find("</DataArray>", start) -
-                                            text.find('>', start) - 1));
-        double             x;
-        while (in >> x)
-          values.push_back(x);
+        const std::size_t  open = text.find('>', start) + 1;
+        std::istringstream in(
+          text.substr(open, text.find("</DataArray>", start) - open));
+        if (text.substr(start, open - start).find("format=\"binary\"") !=
+            std::string::npos)
+          {
+            std::string encoded;
+            in >> encoded;
+            values = decode_compressed(encoded);
+          }
+        else
+          {
+            double x;
+            while (in >> x)
+              values.push_back(x);
+          }
       }
     return {values, cells.empty() ? 0u : unsigned(std::stoul(cells[1]))};
   }
