@@ -19,34 +19,17 @@
 // converged state on the softening branch lies on u(sigma) (0.1 % of the
 // peak displacement), the displacement at separation is 2 G_c / t0 (1 %),
 // and the dissipated energy is G_c * area (0.5 %).
+#include "../pulled_plies.h"
 #include "../tests.h"
 
 using namespace plyfrac_tests;
 
 namespace
 {
-  const std::string bar =
-    "set Dimension = 2\nset Plane assumption = plane strain\n"
-    "subsection Geometry\n  set Stacking sequence = 0/0\n"
-    "  set Ply thicknesses = 2\n  set Cells per ply = 1\n"
-    "  set Width = 1\n  subsection Laminate\n    set Length = 1\n"
-    "    set Cells along length = 1\n  end\nend\n"
-    "subsection Finite elements\n  set Degree = 1\nend\n"
-    "subsection Discrete elements\n  set Region = all\n"
-    "  subsection Interlaminar\n    set Law = bilinear\n  end\nend\n"
-    "subsection Boundary conditions\n  set Symmetry = 2:y, 0:x\n"
-    "  set Prescribed displacement = 3:y:0.04:t\nend\n"
-    "subsection Solver\n  set Type = static\n"
-    "  subsection Static\n    set Load steps = 100\n"
-    "    set Max Newton iterations = 30\n"
-    "    set Path following = FOLLOWING\n  end\nend\n";
-
   std::string
   with_path_following(const std::string &mode)
   {
-    std::string text = bar;
-    text.replace(text.find("FOLLOWING"), 9, mode);
-    return text;
+    return pulled_plies_text("0/0", "  set Region = all\n", mode);
   }
 } // namespace
 

@@ -23,6 +23,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../pulled_plies.h"
 #include "../statistics_file.h"
 
 using namespace plyfrac_tests;
@@ -38,20 +39,7 @@ main(int argc, char **argv)
   std::filesystem::create_directories(folder);
 
   const std::string text =
-    "set Dimension = 2\nset Plane assumption = plane strain\n"
-    "subsection Geometry\n  set Stacking sequence = 0/0\n"
-    "  set Ply thicknesses = 2\n  set Cells per ply = 1\n"
-    "  set Width = 1\n  subsection Laminate\n    set Length = 1\n"
-    "    set Cells along length = 1\n  end\nend\n"
-    "subsection Finite elements\n  set Degree = 1\nend\n"
-    "subsection Discrete elements\n  set Region = all\n"
-    "  subsection Interlaminar\n    set Law = bilinear\n  end\nend\n"
-    "subsection Boundary conditions\n  set Symmetry = 2:y, 0:x\n"
-    "  set Prescribed displacement = 3:y:0.04:t\nend\n"
-    "subsection Solver\n  set Type = static\n"
-    "  subsection Static\n    set Load steps = 100\n"
-    "    set Max Newton iterations = 30\n"
-    "    set Path following = crack opening\n  end\nend\n"
+    pulled_plies_text("0/0", "  set Region = all\n", "crack opening") +
     "subsection Output\n  set Probe points = 0.5, 4\nend\n";
   solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
   model.setup();
