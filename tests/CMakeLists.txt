@@ -41,6 +41,16 @@ add_test(NAME application/output_directory
 set_tests_properties(application/output_directory PROPERTIES LABELS application
   ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 300)
 
+# Checkpoint and restart of an explicit run with cracks, delamination and
+# contact, on 1 and 2 ranks, after SIGTERM and SIGKILL
+# (tests/checkpoint_restart.py).
+add_test(NAME application/checkpoint_restart
+  COMMAND ${PLYFRAC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_restart.py
+          $<TARGET_FILE:plyfrac> ${DEAL_II_MPIEXEC}
+          ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_restart)
+set_tests_properties(application/checkpoint_restart PROPERTIES
+  LABELS application ENVIRONMENT "${_plyfrac_test_env}" TIMEOUT 600)
+
 # plyfrac-plot on two short cases (tests/plot.cmake).
 add_test(NAME application/plot
   COMMAND ${CMAKE_COMMAND} -DPLYFRAC=$<TARGET_FILE:plyfrac>

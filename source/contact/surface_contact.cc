@@ -104,6 +104,10 @@ namespace plyfrac
       shape_tables.clear();
       anchors.clear();
       search.reset();
+      searched_since_reinit = false;
+      displacement_at_search.reinit(context.space->locally_owned_dofs,
+                                    context.space->locally_relevant_dofs,
+                                    context.comm);
       if (!active())
         return;
       const double modulus      = largest_modulus(*context.materials);
@@ -423,10 +427,170 @@ namespace plyfrac
         {
           search->search(current);
           ++stats.n_searches;
+          displacement_at_search = u;
+          searched_since_reinit  = true;
           stats.n_late_pairs += search->statistics().n_late_pairs;
         }
       else
         search->update_partner_vertices(current);
+    }
+
+
+
+    template <int dim>
+    std::vector<std::pair<contact::FaceId, std::vector<double>>>
+    SurfaceContact<dim>::named_faces() const
+    {
+      // Flat: FaceId, then the CellId's 4 words and the face number.
+      std::vector<double> local;
+      for (const SurfaceFace &face : faces)
+        {
+          local.push_back(
+            face_id(face.cell->global_active_cell_index(), face.face_no));
+          const auto binary = face.cell->id().template to_binary<dim>();
+          local.insert(local.end(), binary.begin(), binary.end());
+          local.push_back(face.face_no);
+        }
+      std::vector<std::pair<contact::FaceId, std::vector<double>>> named;
+      for (const std::vector<double> &part :
+           Utilities::MPI::all_gather(context.comm, local))
+        for (std::size_t k = 0; k + 6 <= part.size(); k += 6)
+          named.emplace_back(static_cast<contact::FaceId>(part[k]),
+                             std::vector<double>(part.begin() + k + 1,
+                                                 part.begin() + k + 6));
+      return named;
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::save_state(StateRecord &state) const
+    {
+      const auto named = named_faces();
+      const std::map<contact::FaceId, std::vector<double>> name(named.begin(),
+                                                                named.end());
+      // Per anchor: both faces' names, the point, its reference point on
+      // the partner and whether it touched; per gap: the point's face
+      // name, the point and the gap (mm).
+      std::vector<double> local_anchors, local_gaps;
+      for (const auto &anchor : anchors)
+        {
+          const auto &a = name.at(std::get<0>(anchor.first));
+          const auto &b = name.at(std::get<1>(anchor.first));
+          local_anchors.insert(local_anchors.end(), a.begin(), a.end());
+          local_anchors.insert(local_anchors.end(), b.begin(), b.end());
+          local_anchors.push_back(std::get<2>(anchor.first));
+          for (unsigned int d = 0; d < dim - 1; ++d)
+            local_anchors.push_back(anchor.second.reference_point[d]);
+          local_anchors.push_back(anchor.second.touched ? 1. : 0.);
+        }
+      for (const auto &gap : previous_gaps)
+        {
+          const auto &a = name.at(std::get<0>(gap.first));
+          local_gaps.insert(local_gaps.end(), a.begin(), a.end());
+          local_gaps.push_back(std::get<2>(gap.first));
+          local_gaps.push_back(gap.second);
+        }
+      const auto flat = [this](const std::vector<double> &local) {
+        std::vector<double> all;
+        for (const auto &part : Utilities::MPI::gather(context.comm, local))
+          all.insert(all.end(), part.begin(), part.end());
+        return all;
+      };
+      state.set("contact_anchors", flat(local_anchors));
+      state.set("contact_gaps", flat(local_gaps));
+      state.set("contact_counts",
+                {double(stats.n_searches),
+                 double(stats.n_late_pairs),
+                 stats.friction_dissipation,
+                 searched_since_reinit ? 1. : 0.,
+                 impactor_work_done});
+      std::vector<double> impactor;
+      for (unsigned int d = 0; d < dim; ++d)
+        for (const double x : {impactor_center[d],
+                               impactor_velocity[d],
+                               impactor_acceleration[d],
+                               impactor_force_old[d],
+                               impactor_center_old[d]})
+          impactor.push_back(x);
+      state.set("contact_impactor", impactor);
+    }
+
+
+
+    template <int dim>
+    void
+    SurfaceContact<dim>::restore_state(const StateRecord &state)
+    {
+      const std::vector<double> counts   = state.get_vector("contact_counts");
+      stats.n_searches                   = counts.at(0);
+      stats.n_late_pairs                 = counts.at(1);
+      stats.friction_dissipation         = counts.at(2);
+      impactor_work_done                 = counts.at(4);
+      const std::vector<double> impactor = state.get_vector("contact_impactor");
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          impactor_center[d]       = impactor.at(5 * d);
+          impactor_velocity[d]     = impactor.at(5 * d + 1);
+          impactor_acceleration[d] = impactor.at(5 * d + 2);
+          impactor_force_old[d]    = impactor.at(5 * d + 3);
+          impactor_center_old[d]   = impactor.at(5 * d + 4);
+        }
+      // The FaceIds of this partition, by name; this rank keeps the points
+      // of its own faces.
+      std::map<std::vector<double>, contact::FaceId> id;
+      for (const auto &face : named_faces())
+        id[face.second] = face.first;
+      std::set<contact::FaceId> own;
+      for (const SurfaceFace &face : faces)
+        own.insert(
+          face_id(face.cell->global_active_cell_index(), face.face_no));
+      const auto face_at = [&](const std::vector<double> &data,
+                               const std::size_t          k) {
+        const auto it =
+          id.find(std::vector<double>(data.begin() + k, data.begin() + k + 5));
+        AssertThrow(it != id.end(),
+                    ExcMessage("a contact face of the checkpoint is not a "
+                               "contact face of the restored model"));
+        return it->second;
+      };
+      anchors.clear();
+      const std::vector<double> a      = state.get_vector("contact_anchors");
+      const std::size_t         stride = 5 + 5 + 1 + (dim - 1) + 1;
+      for (std::size_t k = 0; k + stride <= a.size(); k += stride)
+        {
+          const contact::FaceId local = face_at(a, k);
+          if (own.count(local) == 0)
+            continue;
+          Anchor anchor;
+          for (unsigned int d = 0; d < dim - 1; ++d)
+            anchor.reference_point[d] = a[k + 11 + d];
+          anchor.touched = a[k + 11 + dim - 1] > 0.5;
+          anchors[std::make_tuple(
+            local, face_at(a, k + 5), static_cast<unsigned int>(a[k + 10]))] =
+            anchor;
+        }
+      previous_gaps.clear();
+      const std::vector<double> g = state.get_vector("contact_gaps");
+      for (std::size_t k = 0; k + 7 <= g.size(); k += 7)
+        {
+          const contact::FaceId local = face_at(g, k);
+          if (own.count(local) != 0)
+            previous_gaps[std::make_tuple(
+              local, local, static_cast<unsigned int>(g[k + 5]))] = g[k + 6];
+        }
+      // The last search again, where it was, not counted.
+      if (search && counts.at(3) > 0.5)
+        {
+          displacement_at_search.update_ghost_values();
+          current.resize(searched.size());
+          for (unsigned int k = 0; k < searched.size(); ++k)
+            current[k] =
+              deformed_face(faces[searched[k]], displacement_at_search);
+          search->search(current);
+          searched_since_reinit = true;
+        }
     }
 
 

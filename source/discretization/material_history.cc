@@ -78,6 +78,48 @@ namespace plyfrac
     MaterialHistory<dim>::prepare_for_refinement(
       parallel::distributed::Triangulation<dim> &triangulation)
     {
+      pack(triangulation);
+      transfer->prepare_for_coarsening_and_refinement(packed);
+    }
+
+
+
+    template <int dim>
+    void
+    MaterialHistory<dim>::prepare_for_serialization(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      pack(triangulation);
+      transfer->prepare_for_serialization(packed);
+    }
+
+
+
+    template <int dim>
+    void
+    MaterialHistory<dim>::unpack_after_refinement(
+      const parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      unpack(triangulation, false);
+    }
+
+
+
+    template <int dim>
+    void
+    MaterialHistory<dim>::deserialize(
+      const parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      unpack(triangulation, true);
+    }
+
+
+
+    template <int dim>
+    void
+    MaterialHistory<dim>::pack(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
       const unsigned int N = material::MaterialState::n_doubles;
       packed.assign(triangulation.n_active_cells(), std::vector<double>());
       for (const auto &cell : triangulation.active_cell_iterators())
@@ -111,19 +153,28 @@ namespace plyfrac
       transfer = std::make_unique<
         parallel::distributed::CellDataTransfer<dim, dim, CellData>>(
         triangulation, true, refine, coarsen);
-      transfer->prepare_for_coarsening_and_refinement(packed);
     }
 
 
 
     template <int dim>
     void
-    MaterialHistory<dim>::unpack_after_refinement(
-      const parallel::distributed::Triangulation<dim> &triangulation)
+    MaterialHistory<dim>::unpack(
+      const parallel::distributed::Triangulation<dim> &triangulation,
+      const bool                                       from_checkpoint)
     {
       const unsigned int N = material::MaterialState::n_doubles;
       CellData           received(triangulation.n_active_cells());
-      transfer->unpack(received);
+      if (from_checkpoint)
+        {
+          // A cell of a loaded mesh keeps its own data.
+          transfer = std::make_unique<
+            parallel::distributed::CellDataTransfer<dim, dim, CellData>>(
+            triangulation, true);
+          transfer->deserialize(received);
+        }
+      else
+        transfer->unpack(received);
       transfer.reset();
       packed.clear();
       committed.assign(triangulation.n_active_cells() * n_q,
@@ -148,3 +199,10 @@ namespace plyfrac
     template class MaterialHistory<3>;
   } // namespace discretization
 } // namespace plyfrac
+
+// The cell data of the histories and checkpoints (deal.II instantiates
+// CellDataTransfer for its vector types only).
+template class dealii::parallel::distributed::
+  CellDataTransfer<2, 2, std::vector<std::vector<double>>>;
+template class dealii::parallel::distributed::
+  CellDataTransfer<3, 3, std::vector<std::vector<double>>>;

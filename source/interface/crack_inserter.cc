@@ -52,6 +52,77 @@ namespace plyfrac
     }
 
     template <int dim>
+    std::vector<double>
+    CrackInserter<dim>::cell_state(const unsigned int c) const
+    {
+      std::vector<double> data(n_cell_doubles, 0.);
+      if (c < crack_face_masks.size())
+        {
+          const discretization::CrackPlane<dim> &plane = crack_planes[c];
+          data[0]                                      = crack_face_masks[c];
+          data[1]                                      = plane.valid ? 1. : 0.;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              data[2 + d]       = plane.point[d];
+              data[2 + dim + d] = plane.normal[d];
+            }
+        }
+      return data;
+    }
+
+
+
+    template <int dim>
+    void
+    CrackInserter<dim>::restore_cell_states(
+      const std::vector<std::vector<double>> &states)
+    {
+      const unsigned int n_cells = triangulation.n_active_cells();
+      crack_face_masks.assign(n_cells, 0u);
+      crack_planes.assign(n_cells, {});
+      crack_vertex_cells.clear();
+      for (unsigned int c = 0;
+           c < std::min<std::size_t>(n_cells, states.size());
+           ++c)
+        if (states[c].size() == n_cell_doubles)
+          {
+            const std::vector<double> &data = states[c];
+            crack_face_masks[c] = static_cast<unsigned int>(data[0]);
+            discretization::CrackPlane<dim> &plane = crack_planes[c];
+            plane.valid                            = data[1] > 0.5;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                plane.point[d]  = data[2 + d];
+                plane.normal[d] = data[2 + dim + d];
+              }
+          }
+      exchange_to_ghosts(triangulation, crack_face_masks);
+      using Packed = std::array<double, 2 * dim + 1>;
+      exchange_to_ghosts<Packed>(
+        triangulation,
+        [&](const unsigned int c) {
+          Packed packed;
+          packed[0] = crack_planes[c].valid ? 1. : 0.;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              packed[1 + d]       = crack_planes[c].point[d];
+              packed[1 + dim + d] = crack_planes[c].normal[d];
+            }
+          return packed;
+        },
+        [&](const unsigned int c, const Packed &packed) {
+          crack_planes[c].valid = packed[0] > 0.5;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              crack_planes[c].point[d]  = packed[1 + d];
+              crack_planes[c].normal[d] = packed[1 + dim + d];
+            }
+        });
+    }
+
+
+
+    template <int dim>
     unsigned int
     CrackInserter<dim>::insert()
     {

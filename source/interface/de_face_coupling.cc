@@ -150,6 +150,24 @@ namespace plyfrac
 
 
     template <int dim>
+    std::vector<std::vector<typename FaceHistoryTransfer<dim>::FacePoint>>
+    DEFaceCoupling<dim>::points_by_cell(const unsigned int n_cells) const
+    {
+      // Interface points go with the canonical cell of their face.
+      std::vector<std::vector<typename FaceHistoryTransfer<dim>::FacePoint>>
+        points(n_cells);
+      for (const auto &face : registry)
+        for (unsigned int q = 0; q < face.second.committed.size(); ++q)
+          points[face.first.first].push_back({face.second.location[q],
+                                              face.second.normal[q],
+                                              face.second.crack,
+                                              face.second.committed[q]});
+      return points;
+    }
+
+
+
+    template <int dim>
     void
     DEFaceCoupling<dim>::prepare_refinement(
       parallel::distributed::Triangulation<dim> &triangulation)
@@ -158,17 +176,37 @@ namespace plyfrac
       if (!Utilities::MPI::logical_or(!registry.empty(),
                                       triangulation.get_communicator()))
         return;
-      // Interface points go with the canonical cell of their face.
-      std::vector<std::vector<typename FaceHistoryTransfer<dim>::FacePoint>>
-        points(triangulation.n_active_cells());
-      for (const auto &face : registry)
-        for (unsigned int q = 0; q < face.second.committed.size(); ++q)
-          points[face.first.first].push_back({face.second.location[q],
-                                              face.second.normal[q],
-                                              face.second.crack,
-                                              face.second.committed[q]});
       transfer = std::make_unique<FaceHistoryTransfer<dim>>();
-      transfer->prepare(triangulation, points);
+      transfer->prepare(triangulation,
+                        points_by_cell(triangulation.n_active_cells()));
+    }
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::prepare_checkpoint(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      // Always attached (also when empty): a restart cannot know.
+      transfer = std::make_unique<FaceHistoryTransfer<dim>>();
+      transfer->prepare_for_serialization(
+        triangulation, points_by_cell(triangulation.n_active_cells()));
+    }
+
+
+
+    template <int dim>
+    void
+    DEFaceCoupling<dim>::finish_restart(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      transfer = std::make_unique<FaceHistoryTransfer<dim>>();
+      transfer->deserialize(triangulation);
+      rebuild_records(*transfer);
+      registry.update_open_flags();
+      transfer.reset();
+      setup_faces();
     }
 
 
@@ -182,6 +220,9 @@ namespace plyfrac
         {
           transfer->unpack(triangulation);
           rebuild_records(*transfer);
+          // The opened faces stay open (the contact search takes them
+          // at once, not after the next commit).
+          registry.update_open_flags();
           transfer.reset();
         }
       setup_faces();

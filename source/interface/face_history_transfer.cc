@@ -17,6 +17,30 @@ namespace plyfrac
       parallel::distributed::Triangulation<dim> &triangulation,
       const std::vector<std::vector<FacePoint>> &points)
     {
+      pack(triangulation, points);
+      transfer->prepare_for_coarsening_and_refinement(packed);
+    }
+
+
+
+    template <int dim>
+    void
+    FaceHistoryTransfer<dim>::prepare_for_serialization(
+      parallel::distributed::Triangulation<dim> &triangulation,
+      const std::vector<std::vector<FacePoint>> &points)
+    {
+      pack(triangulation, points);
+      transfer->prepare_for_serialization(packed);
+    }
+
+
+
+    template <int dim>
+    void
+    FaceHistoryTransfer<dim>::pack(
+      parallel::distributed::Triangulation<dim> &triangulation,
+      const std::vector<std::vector<FacePoint>> &points)
+    {
       packed.assign(triangulation.n_active_cells(), std::vector<double>());
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned() &&
@@ -53,7 +77,6 @@ namespace plyfrac
       transfer = std::make_unique<
         parallel::distributed::CellDataTransfer<dim, dim, CellData>>(
         triangulation, true, refine, coarsen);
-      transfer->prepare_for_coarsening_and_refinement(packed);
     }
 
 
@@ -65,6 +88,32 @@ namespace plyfrac
     {
       CellData data(triangulation.n_active_cells());
       transfer->unpack(data);
+      receive(triangulation, data);
+    }
+
+
+
+    template <int dim>
+    void
+    FaceHistoryTransfer<dim>::deserialize(
+      const parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      CellData data(triangulation.n_active_cells());
+      transfer = std::make_unique<
+        parallel::distributed::CellDataTransfer<dim, dim, CellData>>(
+        triangulation, true);
+      transfer->deserialize(data);
+      receive(triangulation, data);
+    }
+
+
+
+    template <int dim>
+    void
+    FaceHistoryTransfer<dim>::receive(
+      const parallel::distributed::Triangulation<dim> &triangulation,
+      CellData                                        &data)
+    {
       transfer.reset();
       packed.clear();
       exchange_to_ghosts(triangulation, data);

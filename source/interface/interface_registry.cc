@@ -79,13 +79,31 @@ namespace plyfrac
             law(record).initiate_pending(state);
           record.committed = record.trial;
           record.restore_held_branches();
-          record.open =
-            !record.tied &&
-            (record.crack ||
-             std::all_of(record.committed.begin(),
-                         record.committed.end(),
-                         [](const InterfaceState &s) { return s.failed(); }));
+          record.update_open();
         }
+    }
+
+
+
+    template <int dim>
+    void
+    FaceRecord<dim>::update_open()
+    {
+      open = !tied && (crack || std::all_of(committed.begin(),
+                                            committed.end(),
+                                            [](const InterfaceState &s) {
+                                              return s.failed();
+                                            }));
+    }
+
+
+
+    template <int dim>
+    void
+    InterfaceRegistry<dim>::update_open_flags()
+    {
+      for (auto &record : records)
+        record.second.update_open();
     }
 
 

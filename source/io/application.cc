@@ -1,4 +1,6 @@
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/base/state_record.h>
+#include <plyfrac/base/stop_signal.h>
 #include <plyfrac/io/application.h>
 #include <plyfrac/io/input_location.h>
 #include <plyfrac/io/model_size.h>
@@ -40,6 +42,9 @@ namespace plyfrac
         "  plyfrac case.prm                run the case (also under mpirun)\n"
         "  plyfrac --steps N case.prm      run only its first N load or time\n"
         "                                  steps (a check of the case)\n"
+        "  plyfrac --resume DIR            continue the run whose output\n"
+        "                                  folder is DIR from its checkpoint\n"
+        "                                  (any number of MPI ranks)\n"
         "  plyfrac --print-parameters      print every parameter with its\n"
         "                                  documentation as a valid .prm\n"
         "  plyfrac --version               version, deal.II version, build\n"
@@ -354,6 +359,7 @@ namespace plyfrac
                  const solver::ModelParameters<dim> &parameters,
                  solver::SolidModel<dim>            &model,
                  OutputWriter<dim>                  &writer,
+                 solver::RestartData                *restart,
                  MPI_Comm                            comm,
                  std::ostream                       &terminal)
       {
@@ -362,7 +368,7 @@ namespace plyfrac
         const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
         const auto n_cells = model.triangulation.n_global_active_cells();
         const auto n_dofs  = model.space->dof_handler.n_dofs();
-        const solver::RunSummary summary = solver::run(model, writer);
+        const solver::RunSummary summary = solver::run(model, writer, restart);
         if (summary.type == solver::SolverType::explicit_dynamics)
           {
             const auto &s = summary.explicit_run;
@@ -370,9 +376,9 @@ namespace plyfrac
                 << " s (estimated stable step "
                 << s.estimated_critical_time_step << " s)";
             if (s.time_step_changes > 0)
-              out << "; the smallest step, the first was "
-                  << s.first_time_step << " s and the step changed "
-                  << s.time_step_changes << " time(s)";
+              out << "; the smallest step, the first was " << s.first_time_step
+                  << " s and the step changed " << s.time_step_changes
+                  << " time(s)";
             out << std::endl;
             if (s.load_point_control)
               out << "Quasi-static: peak load " << s.peak_load
@@ -534,6 +540,37 @@ namespace plyfrac
 
 
 
+      /**
+       * The checkpoint of the output folder @p directory: checkpoint, or
+       * checkpoint.old if a run was stopped while it put a new one in place
+       * (FOLDER/state.txt complete). Returns why there is none ("" if
+       * found).
+       */
+      std::string
+      find_checkpoint(const std::string &directory, std::string &folder)
+      {
+        namespace fs = std::filesystem;
+        if (!fs::is_directory(directory))
+          return "no such folder";
+        for (const char *name : {"checkpoint", "checkpoint.old"})
+          {
+            const std::string candidate = directory + "/" + name;
+            std::ifstream     in(candidate + "/state.txt");
+            StateRecord       state;
+            state.read(in, candidate + "/state.txt");
+            if (state.has("complete"))
+              {
+                folder = candidate;
+                return "";
+              }
+          }
+        return "it holds no complete checkpoint (write one with "
+               "Output/Checkpoint interval or Checkpoint minutes, or stop an "
+               "explicit run with SIGTERM or Ctrl-C)";
+      }
+
+
+
       template <int dim>
       int
       run_model(const RunParameters                &run,
@@ -555,8 +592,35 @@ namespace plyfrac
               << size.cells << " cells (" << size.dofs << " DoFs, at least "
               << size.bytes / 1e9 << " GB) ..." << std::endl;
 
+        const bool explicit_run =
+          parameters.solver.type == solver::SolverType::explicit_dynamics;
+        if (!explicit_run && (run.output.checkpoint_interval > 0 ||
+                              run.output.checkpoint_minutes > 0.))
+          throw InputError("Output",
+                           run.output.checkpoint_interval > 0
+                             ? "Checkpoint interval"
+                             : "Checkpoint minutes",
+                           "static runs cannot write checkpoints yet (issue "
+                           "22): set it to 0");
         solver::SolidModel<dim> model(parameters, comm);
-        model.setup();
+        solver::RestartData     restart;
+        const bool              resuming = !run.output.resume_from.empty();
+        if (resuming)
+          {
+            if (!explicit_run)
+              throw RunError("static runs cannot resume from a checkpoint "
+                             "yet (issue 22)");
+            const std::string folder = run.output.resume_from;
+            std::ifstream     in(folder + "/state.txt");
+            restart.state.read(in, folder + "/state.txt");
+            restart.vectors.resize(solver::n_explicit_checkpoint_vectors);
+            model.setup_from_checkpoint(folder + "/model", restart.vectors);
+          }
+        else
+          model.setup();
+        // A stop signal writes a checkpoint of an explicit run (issue 22).
+        if (explicit_run)
+          install_stop_signal_handlers();
         const ProbeFields<dim> probe_selection =
           select_probe_fields(run.output.probe_fields, model);
         // Explicit load-point control needs loads that change with t:
@@ -568,7 +632,8 @@ namespace plyfrac
         // A fixed explicit time step above the model's stable one (without
         // contact, which only lowers it): refused before anything is
         // written (the explicit solver checks again with contact).
-        if (parameters.solver.type == solver::SolverType::explicit_dynamics &&
+        if (!resuming &&
+            parameters.solver.type == solver::SolverType::explicit_dynamics &&
             parameters.solver.time_step > 0. &&
             !parameters.solver.allow_unstable_time_step)
           {
@@ -596,9 +661,10 @@ namespace plyfrac
         OutputDirectory directory;
         if (root)
           {
-            disk_error =
-              directory.acquire(run.output.directory, run.output.base_name);
-            if (disk_error.empty())
+            disk_error = directory.acquire(run.output.directory,
+                                           run.output.base_name,
+                                           !resuming);
+            if (disk_error.empty() && !resuming)
               {
                 std::ofstream(run.output.directory + "/original.prm")
                   << run.input_text;
@@ -636,12 +702,26 @@ namespace plyfrac
 
         OutputWriter<dim> writer(run.output, comm, terminal);
         writer.set_probe_fields(probe_selection);
+        writer.set_input(run.input_file, run.input_text);
+        if (resuming)
+          writer.resume(restart.state);
         solver::RunSummary summary;
         std::string        status = "completed";
         try
           {
-            summary =
-              run_solver(run, parameters, model, writer, comm, terminal);
+            summary = run_solver(run,
+                                 parameters,
+                                 model,
+                                 writer,
+                                 resuming ? &restart : nullptr,
+                                 comm,
+                                 terminal);
+          }
+        catch (const solver::RunStopped &)
+          {
+            status = "stopped by a signal after a checkpoint";
+            out << "The state at the checkpoint:" << std::endl;
+            print_summary(model, writer.last_report(), out);
           }
         catch (const StepLimitReached &)
           {
@@ -761,7 +841,16 @@ namespace plyfrac
         {
           // plyfrac [--steps N] case.prm
           std::vector<std::string> arguments(argv + 1, argv + argc);
-          unsigned int             step_limit = 0;
+          // plyfrac [--steps N] --resume DIR
+          std::string resume_directory;
+          if (arguments.size() >= 2 &&
+              arguments[arguments.size() - 2] == "--resume")
+            {
+              resume_directory = arguments.back();
+              arguments.pop_back();
+              arguments.back() = "(resume)";
+            }
+          unsigned int step_limit = 0;
           if (arguments.size() == 3 && arguments[0] == "--steps")
             {
               const std::string &n = arguments[1];
@@ -806,6 +895,49 @@ namespace plyfrac
               return 1;
             }
           RunParameters run;
+          if (!resume_directory.empty())
+            {
+              std::string       folder;
+              const std::string message =
+                find_checkpoint(resume_directory, folder);
+              if (!message.empty())
+                {
+                  if (root)
+                    std::cerr << "plyfrac: error: --resume " << resume_directory
+                              << ": " << message << std::endl;
+                  return 1;
+                }
+              try
+                {
+                  std::ifstream in(folder + "/state.txt");
+                  StateRecord   state;
+                  state.read(in, folder + "/state.txt");
+                  std::ifstream     input(folder + "/input.prm");
+                  std::stringstream text;
+                  text << input.rdbuf();
+                  const std::string name  = state.get_text("input_file");
+                  const std::size_t slash = name.rfind('/');
+                  run = read_parameters_from_text(text.str(),
+                                                  name,
+                                                  slash == std::string::npos
+                                                    ? "."
+                                                    : name.substr(0, slash));
+                }
+              catch (const std::exception &e)
+                {
+                  if (root)
+                    std::cerr << "plyfrac: error: --resume " << resume_directory
+                              << ": " << e.what() << std::endl;
+                  return 1;
+                }
+              run.output.directory   = resume_directory;
+              run.output.resume_from = folder;
+              run.output.step_limit  = step_limit;
+              if (root)
+                std::cout << "Resuming the run of " << run.input_file
+                          << " from " << folder << std::endl;
+              return run_parameters(run, comm, std::cout, std::cerr);
+            }
           try
             {
               run = read_parameters(argument);

@@ -67,7 +67,8 @@ namespace plyfrac
 
     std::string
     OutputDirectory::acquire(const std::string &directory,
-                             const std::string &base_name)
+                             const std::string &base_name,
+                             const bool         clear_earlier_run)
     {
       namespace fs = std::filesystem;
       std::error_code error;
@@ -107,6 +108,16 @@ namespace plyfrac
         }
 
       removed = 0;
+      if (!clear_earlier_run)
+        return "";
+      // An earlier run's checkpoints would resume that run.
+      for (const char *folder :
+           {"checkpoint", "checkpoint.new", "checkpoint.old"})
+        if (fs::exists(directory + "/" + folder, error))
+          {
+            fs::remove_all(directory + "/" + folder, error);
+            ++removed;
+          }
       for (const auto &entry : fs::directory_iterator(directory, error))
         if (entry.is_regular_file(error) &&
             is_run_file(entry.path().filename().string(), base_name) &&

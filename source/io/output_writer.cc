@@ -1,4 +1,5 @@
 #include <plyfrac/base/input_error.h>
+#include <plyfrac/base/stop_signal.h>
 #include <plyfrac/io/output_fields.h>
 #include <plyfrac/io/output_writer.h>
 
@@ -7,6 +8,8 @@
 
 #include <zlib.h>
 
+#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -480,11 +483,16 @@ namespace plyfrac
       if (!statistics)
         {
           // The columns, fixed by the first report for the whole run.
-          statistics_table = statistics_columns(r);
-          statistics = std::make_unique<std::ofstream>(parameters.directory +
-                                                       "/statistics.csv");
-          write_statistics_header(*statistics, statistics_table);
-          *statistics << '\n';
+          statistics_table       = statistics_columns(r);
+          const std::string file = parameters.directory + "/statistics.csv";
+          if (resumed_statistics)
+            statistics = std::make_unique<std::ofstream>(file, std::ios::app);
+          else
+            {
+              statistics = std::make_unique<std::ofstream>(file);
+              write_statistics_header(*statistics, statistics_table);
+              *statistics << '\n';
+            }
         }
       std::ostream &s = *statistics;
       s << std::setprecision(10);
@@ -534,6 +542,208 @@ namespace plyfrac
     OutputWriter<dim>::message(const std::string &text)
     {
       out << text << std::endl;
+    }
+
+
+
+    namespace
+    {
+      /// (time, name) records as a list of times and a text of names.
+      void
+      save_records(StateRecord                                       &state,
+                   const std::string                                 &name,
+                   const std::vector<std::pair<double, std::string>> &records)
+      {
+        std::vector<double> times;
+        std::string         names;
+        for (const auto &record : records)
+          {
+            times.push_back(record.first);
+            names += (names.empty() ? "" : "|") + record.second;
+          }
+        state.set(name + "_times", times);
+        state.set_text(name + "_names", names);
+      }
+
+      std::vector<std::pair<double, std::string>>
+      read_records(const StateRecord &state, const std::string &name)
+      {
+        const std::vector<double> times = state.get_vector(name + "_times");
+        const std::vector<std::string> names =
+          times.empty()
+            ? std::vector<std::string>()
+            : Utilities::split_string_list(state.get_text(name + "_names"),
+                                           '|');
+        AssertThrow(names.size() == times.size(),
+                    ExcMessage("the checkpoint's " + name + " is damaged"));
+        std::vector<std::pair<double, std::string>> records;
+        for (unsigned int k = 0; k < times.size(); ++k)
+          records.emplace_back(times[k], names[k]);
+        return records;
+      }
+
+      const char *
+      signal_name(const int signal)
+      {
+        return signal == SIGTERM  ? "SIGTERM"
+               : signal == SIGINT ? "SIGINT"
+                                  : "a signal";
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    bool
+    OutputWriter<dim>::checkpoint_due(const unsigned int step, const double)
+    {
+      const bool interval = parameters.checkpoint_interval > 0 &&
+                            step % parameters.checkpoint_interval == 0;
+      // Rank 0's clock decides the wall-time checkpoints.
+      const bool minutes = Utilities::MPI::this_mpi_process(comm) == 0 &&
+                           parameters.checkpoint_minutes > 0. &&
+                           wall.wall_time() - last_checkpoint_wall >=
+                             60. * parameters.checkpoint_minutes;
+      const int signal   = stop_signal_received();
+      const int local[2] = {(interval || minutes) ? 1 : 0, signal};
+      int       global[2];
+      Utilities::MPI::max(local, comm, global);
+      if (global[1] != 0 && !stop_requested)
+        {
+          stop_requested = true;
+          out << "Received " << signal_name(global[1])
+              << ": writing a checkpoint and stopping" << std::endl;
+        }
+      return global[0] != 0 || stop_requested;
+    }
+
+
+
+    template <int dim>
+    std::string
+    OutputWriter<dim>::begin_checkpoint()
+    {
+      namespace fs             = std::filesystem;
+      const std::string folder = parameters.directory + "/checkpoint.new";
+      std::string       error;
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::error_code code;
+          fs::remove_all(folder, code);
+          fs::create_directories(folder, code);
+          if (code)
+            error = code.message();
+        }
+      error = Utilities::MPI::broadcast(comm, error, 0);
+      if (!error.empty())
+        throw RunError("cannot make the checkpoint folder '" + folder +
+                       "': " + error);
+      return folder + "/model";
+    }
+
+
+
+    template <int dim>
+    bool
+    OutputWriter<dim>::finish_checkpoint(StateRecord &state)
+    {
+      namespace fs = std::filesystem;
+      save_records(state, "pvd", pvd_records);
+      save_records(state, "interface_pvd", interface_output.records());
+      state.set("n_reports", n_reports);
+      state.set("peak",
+                {largest.load,
+                 largest.time,
+                 double(largest.step),
+                 double(largest.increment),
+                 largest.has_load_point ? 1. : 0.,
+                 largest.load_point_displacement});
+      state.set_text("peak_what", largest.what);
+      state.set_text("input_file", input_file);
+      const unsigned int step = state.get_unsigned("step");
+      const double       t    = state.get("t");
+      std::string        error;
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          if (statistics)
+            statistics->flush();
+          state.set("statistics_bytes",
+                    statistics ? double(statistics->tellp()) : 0.);
+          const std::string dir    = parameters.directory;
+          const std::string folder = dir + "/checkpoint.new";
+          {
+            std::ofstream(folder + "/input.prm") << input_text;
+            std::ofstream file(folder + "/state.txt");
+            state.write(file);
+            file << "complete = 1\n";
+            if (!file)
+              error = "cannot write " + folder + "/state.txt";
+          }
+          // The new one in place of the previous, which stays until then.
+          std::error_code code;
+          if (error.empty())
+            {
+              if (fs::exists(dir + "/checkpoint"))
+                {
+                  fs::remove_all(dir + "/checkpoint.old", code);
+                  fs::rename(dir + "/checkpoint",
+                             dir + "/checkpoint.old",
+                             code);
+                }
+              if (!code)
+                fs::rename(folder, dir + "/checkpoint", code);
+              if (!code)
+                fs::remove_all(dir + "/checkpoint.old", code);
+              if (code)
+                error = "cannot put the checkpoint in place: " + code.message();
+            }
+        }
+      error = Utilities::MPI::broadcast(comm, error, 0);
+      if (!error.empty())
+        throw RunError(error);
+      last_checkpoint_wall =
+        Utilities::MPI::broadcast(comm, wall.wall_time(), 0);
+      out << "Checkpoint after step " << step << " (t = " << t << " s) in "
+          << parameters.directory << "/checkpoint" << std::endl;
+      if (stop_requested)
+        out << "Stopped; resume with: plyfrac --resume " << parameters.directory
+            << std::endl;
+      return stop_requested;
+    }
+
+
+
+    template <int dim>
+    void
+    OutputWriter<dim>::resume(const StateRecord &state)
+    {
+      pvd_records                     = read_records(state, "pvd");
+      interface_output.records()      = read_records(state, "interface_pvd");
+      n_reports                       = state.get_unsigned("n_reports");
+      const std::vector<double> p     = state.get_vector("peak");
+      largest.load                    = p.at(0);
+      largest.time                    = p.at(1);
+      largest.step                    = p.at(2);
+      largest.increment               = p.at(3);
+      largest.has_load_point          = p.at(4) != 0.;
+      largest.load_point_displacement = p.at(5);
+      largest.what                    = state.get_text("peak_what");
+      resumed_statistics              = true;
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          // The rows after the checkpoint (an interrupted run wrote them)
+          // go; the resumed run writes them again.
+          std::error_code   code;
+          const std::string file = parameters.directory + "/statistics.csv";
+          if (std::filesystem::exists(file))
+            std::filesystem::resize_file(file,
+                                         static_cast<std::uintmax_t>(
+                                           state.get("statistics_bytes")),
+                                         code);
+          if (code)
+            throw RunError("cannot cut " + file +
+                           " to the checkpoint's rows: " + code.message());
+        }
     }
 
 

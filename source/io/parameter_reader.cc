@@ -137,6 +137,21 @@ namespace plyfrac
             "; stresses in MPa, the others dimensionless): the value of the "
             "cell holding the point, as ParaView shows it; columns "
             "probe<k>_<field>[_<unit>].");
+        prm.declare_entry(
+          "Checkpoint interval",
+          "0",
+          Patterns::Integer(0),
+          "Write a checkpoint into Directory/checkpoint every this many "
+          "steps (0: none); explicit runs only. Resume with 'plyfrac "
+          "--resume Directory', on any number of MPI ranks. A checkpoint is "
+          "also written on SIGTERM or SIGINT (Ctrl-C), after which the run "
+          "stops.");
+        prm.declare_entry(
+          "Checkpoint minutes",
+          "0",
+          Patterns::Double(0.),
+          "Write a checkpoint every this many minutes of wall-clock time "
+          "(0: none), besides Checkpoint interval.");
         prm.declare_entry("Progress interval",
                           "10",
                           Patterns::Double(0.),
@@ -606,8 +621,12 @@ namespace plyfrac
             run.output.statistics_interval =
               prm.get_integer("Statistics interval");
             run.output.progress_interval = prm.get_double("Progress interval");
-            run.output.print_timing      = prm.get_bool("Print timing");
-            run.output.plots             = prm.get_bool("Plots");
+            run.output.checkpoint_interval =
+              prm.get_integer("Checkpoint interval");
+            run.output.checkpoint_minutes =
+              prm.get_double("Checkpoint minutes");
+            run.output.print_timing = prm.get_bool("Print timing");
+            run.output.plots        = prm.get_bool("Plots");
             run.output.probe_fields =
               Utilities::split_string_list(prm.get("Probe fields"), ',');
             const auto probes =

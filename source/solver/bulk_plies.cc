@@ -990,6 +990,29 @@ namespace plyfrac
 
     template <int dim>
     void
+    BulkPlies<dim>::prepare_checkpoint(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      if (has_history())
+        material_history().prepare_for_serialization(triangulation);
+    }
+
+
+
+    template <int dim>
+    void
+    BulkPlies<dim>::finish_restart(
+      parallel::distributed::Triangulation<dim> &triangulation)
+    {
+      if (has_history())
+        material_history().deserialize(triangulation);
+      setup_mesh_data();
+    }
+
+
+
+    template <int dim>
+    void
     BulkPlies<dim>::add_bulk_viscosity(const VectorType &v,
                                        VectorType       &f,
                                        const double      linear,

@@ -19,9 +19,12 @@ namespace plyfrac
 
     template <int dim>
     ExplicitSummary
-    run_explicit(SolidModel<dim> &model, StepObserver<dim> &observer)
+    run_explicit(SolidModel<dim>   &model,
+                 StepObserver<dim> &observer,
+                 RestartData       *restart)
     {
-      const SolverParameters &prm = model.parameters.solver;
+      const StateRecord      *resumed = restart ? &restart->state : nullptr;
+      const SolverParameters &prm     = model.parameters.solver;
       ExplicitSummary         summary;
       {
         discretization::Formulation formulation;
@@ -36,13 +39,20 @@ namespace plyfrac
       // The stable step of the model alone: the contact part is added
       // again when opened DE faces join the search.
       double model_critical = 0.;
-      summary.estimated_critical_time_step =
-        estimate_critical_time_step(model, contact, M, model_critical);
+      if (resumed)
+        {
+          model_critical = resumed->get("model_critical");
+          summary.estimated_critical_time_step =
+            resumed->get("estimated_critical_time_step");
+        }
+      else
+        summary.estimated_critical_time_step =
+          estimate_critical_time_step(model, contact, M, model_critical);
       bool   opened_faces_changed = false;
       double dt                   = prm.time_step > 0.
                                       ? prm.time_step
                                       : prm.safety_factor * summary.estimated_critical_time_step;
-      if (prm.time_step > summary.estimated_critical_time_step &&
+      if (!resumed && prm.time_step > summary.estimated_critical_time_step &&
           !prm.allow_unstable_time_step)
         {
           std::ostringstream s;
@@ -54,7 +64,7 @@ namespace plyfrac
                "Solver/Explicit/Allow unstable time step = true";
           throw InputError("Solver/Explicit", "Time step", s.str());
         }
-      if (prm.time_step > summary.estimated_critical_time_step)
+      if (!resumed && prm.time_step > summary.estimated_critical_time_step)
         {
           std::ostringstream s;
           s << "Warning: the time step " << prm.time_step
@@ -89,6 +99,15 @@ namespace plyfrac
       model.initialize_vector(v);
       for (VectorType *x : work)
         model.initialize_vector(*x);
+      // The vectors of a checkpoint, in this order.
+      const std::vector<VectorType *> saved = {
+        &u, &v, &a, &f_int, &f_ext, &f_contact, &contact.search_displacement()};
+      if (restart)
+        {
+          for (unsigned int i = 0; i < saved.size(); ++i)
+            *saved[i] = restart->vectors.at(i);
+          contact.restore_state(*resumed);
+        }
 
       ExplicitDamping<dim>  damping(model, prm, M);
       LoadPointControl<dim> control(model, prm);
@@ -207,13 +226,16 @@ namespace plyfrac
       };
 
       control.setup(M, 1.);
-      compute_forces(t, 0);
-      f_damp = 0.;
-      compute_acceleration();
+      if (!resumed)
+        {
+          compute_forces(t, 0);
+          f_damp = 0.;
+          compute_acceleration();
+        }
       // Initial velocity v_0: the stored half-step velocity is
       // v_{-1/2} = v_0 - dt / 2 a_0.
       double E_0 = contact.impactor_kinetic_energy(0.);
-      if (model.parameters.loading.initial_velocity)
+      if (!resumed && model.parameters.loading.initial_velocity)
         {
           VectorType v0;
           model.initialize_vector(v0);
@@ -354,11 +376,12 @@ namespace plyfrac
         v_full.zero_out_ghost_values();
       };
 
-      {
-        StepReport<dim> r0 = make_report(0, false);
-        if (observer.wants_report(0, t, false))
-          full_report(r0);
-      }
+      if (!resumed)
+        {
+          StepReport<dim> r0 = make_report(0, false);
+          if (observer.wants_report(0, t, false))
+            full_report(r0);
+        }
 
       // After a change of the stable step to @p critical (s) at @p step:
       // the remaining steps, equal and no longer than before.
@@ -375,7 +398,7 @@ namespace plyfrac
           prm.time_step > 0. ? prm.time_step : prm.safety_factor * critical;
         const unsigned int left = std::max<unsigned int>(
           1, std::ceil((prm.end_time - t) / std::min(dt, dt_new) - 1e-9));
-        n_steps = step + left;
+        n_steps             = step + left;
         const double dt_old = dt;
         dt                  = (prm.end_time - t) / left;
         if (std::abs(dt - dt_old) > 1e-12 * dt_old)
@@ -389,9 +412,86 @@ namespace plyfrac
       double peak_factor = 0.;
       // Load factor after the low-pass filter of the quasi-static control.
       double filtered_load = 0.;
-      Timer  timer;
+      // Every scalar the loop carries from step to step: the checkpoint's
+      // record, and the restart from one.
+      unsigned int first_step   = 1;
+      const auto   record_state = [&](StateRecord &r, const unsigned int step) {
+        r.set_text("solver", "explicit");
+        r.set("step", step);
+        r.set("n_steps", n_steps);
+        r.set("t", t);
+        r.set("dt", dt);
+        r.set("dt_previous", dt_previous);
+        r.set("energies", {E_0, E_int, W_ext, W_damp, E_kin, W_contact});
+        r.set("max_work", max_work);
+        r.set("max_energy", max_energy);
+        r.set("negative_work_warned", negative_work_warned);
+        r.set("peak_factor", peak_factor);
+        r.set("filtered_load", filtered_load);
+        r.set("load_factor", control.load_factor());
+        r.set("undeformed_critical", undeformed_critical);
+        r.set("stretch_adapted", stretch_adapted);
+        r.set("eroded_cells", eroded_cells);
+        r.set("eroded_energy", eroded_energy);
+        r.set("plastic_points", plastic_points);
+        r.set("model_critical", model_critical);
+        r.set("estimated_critical_time_step",
+              summary.estimated_critical_time_step);
+        r.set("summary",
+              {summary.time_step,
+               summary.first_time_step,
+               double(summary.time_step_changes),
+               summary.max_relative_energy_error,
+               double(summary.refinements),
+               summary.peak_load,
+               summary.peak_load_point_displacement,
+               summary.kinetic_ratio_at_peak});
+      };
+      if (resumed)
+        {
+          const StateRecord &r = *resumed;
+          if (r.get_text("solver") != "explicit")
+            throw RunError("the checkpoint was written by a static run; "
+                           "it cannot resume an explicit one");
+          first_step                         = r.get_unsigned("step") + 1;
+          n_steps                            = r.get_unsigned("n_steps");
+          t                                  = r.get("t");
+          dt                                 = r.get("dt");
+          dt_previous                        = r.get("dt_previous");
+          const std::vector<double> energies = r.get_vector("energies");
+          E_0                                = energies.at(0);
+          E_int                              = energies.at(1);
+          W_ext                              = energies.at(2);
+          W_damp                             = energies.at(3);
+          E_kin                              = energies.at(4);
+          W_contact                          = energies.at(5);
+          max_work                           = r.get("max_work");
+          max_energy                         = r.get("max_energy");
+          negative_work_warned = r.get_bool("negative_work_warned");
+          peak_factor          = r.get("peak_factor");
+          filtered_load        = r.get("filtered_load");
+          control.restore_load_factor(r.get("load_factor"));
+          undeformed_critical               = r.get("undeformed_critical");
+          stretch_adapted                   = r.get_bool("stretch_adapted");
+          eroded_cells                      = r.get_unsigned("eroded_cells");
+          eroded_energy                     = r.get("eroded_energy");
+          plastic_points                    = r.get_unsigned("plastic_points");
+          const std::vector<double> s       = r.get_vector("summary");
+          summary.time_step                 = s.at(0);
+          summary.first_time_step           = s.at(1);
+          summary.time_step_changes         = s.at(2);
+          summary.max_relative_energy_error = s.at(3);
+          summary.refinements               = s.at(4);
+          summary.peak_load                 = s.at(5);
+          summary.peak_load_point_displacement = s.at(6);
+          summary.kinetic_ratio_at_peak        = s.at(7);
+          observer.message("Resumed from the checkpoint of step " +
+                           std::to_string(first_step - 1) +
+                           " (t = " + Utilities::to_string(t) + " s)");
+        }
+      Timer timer;
       timer.start();
-      for (unsigned int step = 1; step <= n_steps; ++step)
+      for (unsigned int step = first_step; step <= n_steps; ++step)
         {
           const double t_new = (step == n_steps) ? prm.end_time : t + dt;
           u.zero_out_ghost_values();
@@ -572,6 +672,19 @@ namespace plyfrac
                 << " cells, time step " << dt << " s";
               observer.message(m.str());
             }
+          // A checkpoint of the state at the end of this step.
+          if (!last && observer.checkpoint_due(step, t))
+            {
+              const std::string file = observer.begin_checkpoint();
+              std::vector<const VectorType *> vectors(saved.begin(),
+                                                      saved.end());
+              model.save_checkpoint(file, vectors);
+              StateRecord state;
+              record_state(state, step);
+              contact.save_state(state);
+              if (observer.finish_checkpoint(state))
+                throw RunStopped();
+            }
         }
       timer.stop();
       summary.steps                 = n_steps;
@@ -583,8 +696,8 @@ namespace plyfrac
 
 
     template ExplicitSummary
-    run_explicit<2>(SolidModel<2> &, StepObserver<2> &);
+    run_explicit<2>(SolidModel<2> &, StepObserver<2> &, RestartData *);
     template ExplicitSummary
-    run_explicit<3>(SolidModel<3> &, StepObserver<3> &);
+    run_explicit<3>(SolidModel<3> &, StepObserver<3> &, RestartData *);
   } // namespace solver
 } // namespace plyfrac

@@ -1,3 +1,4 @@
+#include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/run.h>
 
 namespace plyfrac
@@ -6,16 +7,21 @@ namespace plyfrac
   {
     template <int dim>
     RunSummary
-    run(SolidModel<dim> &model, StepObserver<dim> &observer)
+    run(SolidModel<dim>   &model,
+        StepObserver<dim> &observer,
+        RestartData       *restart)
     {
       RunSummary summary;
       summary.type = model.parameters.solver.type;
       switch (summary.type)
         {
           case SolverType::explicit_dynamics:
-            summary.explicit_run = run_explicit(model, observer);
+            summary.explicit_run = run_explicit(model, observer, restart);
             break;
           case SolverType::static_implicit:
+            if (restart)
+              throw RunError("static runs cannot resume from a checkpoint "
+                             "yet (issue 22): only explicit runs write them");
             summary.static_run = run_static(model, observer);
             break;
         }
@@ -25,8 +31,8 @@ namespace plyfrac
 
 
     template RunSummary
-    run<2>(SolidModel<2> &, StepObserver<2> &);
+    run<2>(SolidModel<2> &, StepObserver<2> &, RestartData *);
     template RunSummary
-    run<3>(SolidModel<3> &, StepObserver<3> &);
+    run<3>(SolidModel<3> &, StepObserver<3> &, RestartData *);
   } // namespace solver
 } // namespace plyfrac

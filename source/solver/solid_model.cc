@@ -10,6 +10,7 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/cell_data_transfer.h>
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
@@ -54,9 +55,136 @@ namespace plyfrac
     void
     SolidModel<dim>::setup()
     {
+      setup_model("", nullptr);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_from_checkpoint(const std::string       &file,
+                                           std::vector<VectorType> &vectors)
+    {
+      setup_model(file, &vectors);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::save_checkpoint(
+      const std::string                     &file,
+      const std::vector<const VectorType *> &vectors)
+    {
+      // The order of attachment is the order of setup_model()'s reading.
+      std::vector<VectorType>         ghosted(vectors.size());
+      std::vector<const VectorType *> in;
+      for (unsigned int i = 0; i < vectors.size(); ++i)
+        {
+          initialize_vector(ghosted[i]);
+          ghosted[i] = *vectors[i];
+          ghosted[i].update_ghost_values();
+          in.push_back(&ghosted[i]);
+        }
+      parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+        space->dof_handler);
+      transfer.prepare_for_serialization(in);
+      for (discretization::ForceTerm<dim> *term : force_terms)
+        term->prepare_checkpoint(triangulation);
+      // Per cell: the vector count, erosion, the crack inserter's state.
+      CellStates states(triangulation.n_active_cells());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int   c    = cell->active_cell_index();
+            std::vector<double> &data = states[c];
+            data.push_back(vectors.size());
+            data.push_back(coupling.is_eroded(c) ? 1. : 0.);
+            // The committed secant ratio of the DE faces' symmetry term
+            // (-1: none kept).
+            data.push_back(coupling.symmetry_weight.size() ==
+                               triangulation.n_active_cells()
+                             ? coupling.symmetry_weight[c]
+                             : -1.);
+            if (crack_inserter)
+              {
+                const std::vector<double> crack = crack_inserter->cell_state(c);
+                data.insert(data.end(), crack.begin(), crack.end());
+              }
+          }
+      parallel::distributed::CellDataTransfer<dim, dim, CellStates>
+        cell_transfer(triangulation, true);
+      cell_transfer.prepare_for_serialization(states);
+      triangulation.save(file);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::restore_cell_states(std::vector<VectorType> &vectors)
+    {
+      CellStates states(triangulation.n_active_cells());
+      parallel::distributed::CellDataTransfer<dim, dim, CellStates>
+        cell_transfer(triangulation, true);
+      cell_transfer.deserialize(states);
+      std::vector<std::vector<double>> crack(states.size());
+      bool                             eroded = false, weights = false;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int         c    = cell->active_cell_index();
+            const std::vector<double> &data = states[c];
+            AssertThrow(data.size() >= 3 && data[0] == vectors.size(),
+                        ExcMessage("the checkpoint's cell data do not match "
+                                   "this model"));
+            if (data[1] != 0.)
+              {
+                if (coupling.eroded.size() != triangulation.n_active_cells())
+                  coupling.eroded.assign(triangulation.n_active_cells(), 0.);
+                coupling.eroded[c] = 1.;
+                eroded             = true;
+              }
+            if (data[2] >= 0.)
+              {
+                if (coupling.symmetry_weight.size() !=
+                    triangulation.n_active_cells())
+                  coupling.symmetry_weight.assign(
+                    triangulation.n_active_cells(), 1.);
+                coupling.symmetry_weight[c] = data[2];
+                weights                     = true;
+              }
+            crack[c].assign(data.begin() + 3, data.end());
+          }
+      if (Utilities::MPI::logical_or(weights, comm))
+        {
+          if (coupling.symmetry_weight.size() != triangulation.n_active_cells())
+            coupling.symmetry_weight.assign(triangulation.n_active_cells(), 1.);
+          exchange_to_ghosts(triangulation, coupling.symmetry_weight);
+        }
+      if (Utilities::MPI::logical_or(eroded, comm))
+        {
+          if (coupling.eroded.size() != triangulation.n_active_cells())
+            coupling.eroded.assign(triangulation.n_active_cells(), 0.);
+          exchange_to_ghosts(triangulation, coupling.eroded);
+        }
+      if (crack_inserter)
+        crack_inserter->restore_cell_states(crack);
+    }
+
+
+
+    template <int dim>
+    void
+    SolidModel<dim>::setup_model(const std::string       &checkpoint,
+                                 std::vector<VectorType> *vectors)
+    {
       geometry::create_mesh(parameters.geometry, triangulation);
-      triangulation.refine_global(parameters.global_refinements);
-      if (!parameters.refined_plies.empty())
+      if (!checkpoint.empty())
+        triangulation.load(checkpoint);
+      else
+        triangulation.refine_global(parameters.global_refinements);
+      if (checkpoint.empty() && !parameters.refined_plies.empty())
         {
           for (const auto &cell : triangulation.active_cell_iterators())
             if (cell->is_locally_owned() &&
@@ -122,9 +250,31 @@ namespace plyfrac
 
       bulk->setup_models();
 
-      bulk->setup_mesh_data();
-      if (de_faces)
-        de_faces->setup_faces();
+      if (!checkpoint.empty())
+        {
+          // In the order of save_checkpoint().
+          parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+            space->dof_handler);
+          std::vector<VectorType *> out;
+          for (VectorType &v : *vectors)
+            {
+              initialize_vector(v);
+              out.push_back(&v);
+            }
+          transfer.deserialize(out);
+          for (VectorType &v : *vectors)
+            v.update_ghost_values();
+          bulk->finish_restart(triangulation);
+          if (de_faces)
+            de_faces->finish_restart(triangulation);
+          restore_cell_states(*vectors);
+        }
+      else
+        {
+          bulk->setup_mesh_data();
+          if (de_faces)
+            de_faces->setup_faces();
+        }
       setup_mass();
       setup_dirichlet_dofs();
       setup_dof_lists();

@@ -1,6 +1,7 @@
 #ifndef plyfrac_contact_surface_contact_h
 #define plyfrac_contact_surface_contact_h
 
+#include <plyfrac/base/state_record.h>
 #include <plyfrac/contact/contact_context.h>
 #include <plyfrac/contact/contact_search.h>
 #include <plyfrac/discretization/force_term.h>
@@ -136,6 +137,33 @@ namespace plyfrac
       bool
       update_opened_faces();
 
+      /**
+       * A checkpoint (issue 22): the friction anchors, the gaps of the
+       * normal damping, the accumulated statistics and the impactor, added
+       * to @p state (rank 0 writes it). Faces are named by their cell's
+       * CellId and face number, which do not depend on the partition.
+       * Collective.
+       */
+      void
+      save_state(StateRecord &state) const;
+
+      /**
+       * A restart: what save_state() wrote, after reinit() on the restored
+       * model; the search is redone at the displacement of the last one
+       * (search_displacement(), restored with the model's vectors), so that
+       * the next searches come when they came. Collective.
+       */
+      void
+      restore_state(const StateRecord &state);
+
+      /// The displacement (mm) of the last search since reinit(), kept for
+      /// the checkpoints.
+      VectorType &
+      search_displacement()
+      {
+        return displacement_at_search;
+      }
+
       /// The opened DE faces of ply k appear under the boundary id
       /// opened_face_id + k (in the statistics' forces).
       static constexpr dealii::types::boundary_id opened_face_id = 200;
@@ -213,6 +241,20 @@ namespace plyfrac
       };
       /// By face id, for the locally owned opened faces.
       std::map<contact::FaceId, OpenedNeighbors> opened_neighbors;
+
+      /// See search_displacement(); whether a search was done since
+      /// reinit().
+      VectorType displacement_at_search;
+      bool       searched_since_reinit = false;
+
+      /**
+       * Every face of the contact surfaces on all ranks: its FaceId and
+       * its name independent of the partition (the cell's CellId as
+       * binary, the face number). Collective.
+       */
+      std::vector<std::pair<contact::FaceId, std::vector<double>>>
+      named_faces() const;
+
       /// Opened faces at the last reinit(), all ranks.
       std::uint64_t n_opened = 0;
 

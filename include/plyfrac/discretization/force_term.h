@@ -273,6 +273,26 @@ namespace plyfrac
       {
         (void)triangulation;
       }
+
+      /// A checkpoint: attach the term's history to the cells before
+      /// Triangulation::save() (issue 22). Collective.
+      virtual void
+      prepare_checkpoint(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation)
+      {
+        (void)triangulation;
+      }
+
+      /// A restart: @p triangulation was load()ed and the DoFs distributed;
+      /// take the history back from the cells (in the order of
+      /// prepare_checkpoint()) and build what depends on the mesh.
+      /// Collective.
+      virtual void
+      finish_restart(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation)
+      {
+        (void)triangulation;
+      }
     };
   } // namespace discretization
 } // namespace plyfrac

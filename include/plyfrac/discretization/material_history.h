@@ -92,11 +92,31 @@ namespace plyfrac
       unpack_after_refinement(
         const dealii::parallel::distributed::Triangulation<dim> &triangulation);
 
+      /// Attach the committed states to the cells for
+      /// Triangulation::save() (a checkpoint). Collective.
+      void
+      prepare_for_serialization(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
+      /// The committed (and trial) states from the cells of a triangulation
+      /// just load()ed, in the order the data were attached. Collective.
+      void
+      deserialize(
+        const dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
     private:
       using CellData = std::vector<std::vector<double>>;
 
       std::vector<double>
       pack_cell(const unsigned int cell) const;
+
+      void
+      pack(dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
+      void
+      unpack(
+        const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+        const bool from_checkpoint);
 
       unsigned int                         n_q = 0;
       std::vector<dealii::Point<dim>>      points;

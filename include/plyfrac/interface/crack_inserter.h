@@ -67,6 +67,20 @@ namespace plyfrac
       void
       clear();
 
+      /// The number of doubles of cell_state().
+      static constexpr unsigned int n_cell_doubles = 2 * dim + 2;
+
+      /// The opened-face mask and the tracked crack plane of the owned cell
+      /// with active index @p c, for a checkpoint.
+      std::vector<double>
+      cell_state(const unsigned int c) const;
+
+      /// Restore what cell_state() gave, for every owned cell (@p states
+      /// indexed by active cell index; empty: nothing), then send the masks
+      /// and planes to the ghosts. Collective.
+      void
+      restore_cell_states(const std::vector<std::vector<double>> &states);
+
     private:
       MPI_Comm                                                 comm;
       const dealii::parallel::distributed::Triangulation<dim> &triangulation;

@@ -65,6 +65,16 @@ namespace plyfrac
       finish_refinement(dealii::parallel::distributed::Triangulation<dim>
                           &triangulation) override;
 
+      /// The same data as for a refinement, for a checkpoint.
+      void
+      prepare_checkpoint(dealii::parallel::distributed::Triangulation<dim>
+                           &triangulation) override;
+
+      /// The data of prepare_checkpoint() from a load()ed mesh.
+      void
+      finish_restart(dealii::parallel::distributed::Triangulation<dim>
+                       &triangulation) override;
+
       /// The faces' force (N) and/or tangent (N/mm) of @p evaluation; a
       /// residual creates the records of interlaminar faces met for the
       /// first time and updates the trial states.
@@ -126,6 +136,11 @@ namespace plyfrac
        * (FaceHistoryTransfer); intra-ply faces only where a crack had
        * opened.
        */
+      /// The committed points of the records, by the active cell index of
+      /// their faces' canonical side.
+      std::vector<std::vector<typename FaceHistoryTransfer<dim>::FacePoint>>
+      points_by_cell(const unsigned int n_cells) const;
+
       void
       rebuild_records(const FaceHistoryTransfer<dim> &transfer);
 

@@ -58,6 +58,17 @@ namespace plyfrac
       unpack(
         const dealii::parallel::distributed::Triangulation<dim> &triangulation);
 
+      /// As prepare(), for Triangulation::save() (a checkpoint).
+      void
+      prepare_for_serialization(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation,
+        const std::vector<std::vector<FacePoint>>         &points);
+
+      /// As unpack(), from the cells of a triangulation just load()ed.
+      void
+      deserialize(
+        const dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
       /**
        * The old point nearest to @p x among those received by the cells
        * @p a and @p b (active cell indices) that lie on the plane through
@@ -74,6 +85,16 @@ namespace plyfrac
 
     private:
       using CellData = std::vector<std::vector<double>>;
+
+      void
+      pack(dealii::parallel::distributed::Triangulation<dim> &triangulation,
+           const std::vector<std::vector<FacePoint>>         &points);
+
+      void
+      receive(
+        const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+        CellData                                                &data);
+
       static constexpr unsigned int n_doubles =
         2 * dim + 1 + interface::InterfaceState::n_doubles;
 

@@ -51,6 +51,11 @@ namespace plyfrac
       void
       restore_held_branches();
 
+      /// open from the committed states: a crack face, or an interlaminar
+      /// face whose points all failed (not tied).
+      void
+      update_open();
+
       /**
        * Trial states = committed ones, held branches restored, and the
        * area (mm^2; times @p thickness_scale, the width in 2-D), location
@@ -205,6 +210,11 @@ namespace plyfrac
        */
       void
       commit();
+
+      /// Every record's open flag from its committed states (records
+      /// rebuilt on a new mesh or from a checkpoint).
+      void
+      update_open_flags();
 
       /// Go back to the committed states.
       void

@@ -149,6 +149,14 @@ namespace plyfrac
       MPI_Comm    comm;
       /// (time in s, .pvtu name) of every step written.
       std::vector<std::pair<double, std::string>> pvd_records;
+
+    public:
+      /// The series written so far (a checkpoint keeps it).
+      std::vector<std::pair<double, std::string>> &
+      records()
+      {
+        return pvd_records;
+      }
     };
   } // namespace io
 } // namespace plyfrac

@@ -38,7 +38,9 @@ namespace plyfrac
        * InputError of Output/Directory); on failure nothing was removed.
        */
       std::string
-      acquire(const std::string &directory, const std::string &base_name);
+      acquire(const std::string &directory,
+              const std::string &base_name,
+              const bool         clear_earlier_run = true);
 
       /// Files of an earlier run that acquire() removed.
       unsigned int

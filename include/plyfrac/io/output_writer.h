@@ -80,6 +80,33 @@ namespace plyfrac
       void
       message(const std::string &text) override;
 
+      /// Output/Checkpoint interval, Checkpoint minutes, or a stop signal
+      /// (collective).
+      bool
+      checkpoint_due(const unsigned int step, const double t) override;
+
+      /// Directory/checkpoint.new/model, the folder made empty.
+      std::string
+      begin_checkpoint() override;
+
+      /// state.txt with the solver's and the writer's state and the input
+      /// into checkpoint.new, which then replaces Directory/checkpoint.
+      bool
+      finish_checkpoint(StateRecord &state) override;
+
+      /// What a checkpoint holds of the input: its file name and text.
+      void
+      set_input(const std::string &file, const std::string &text)
+      {
+        input_file = file;
+        input_text = text;
+      }
+
+      /// A resumed run: the series, the peak, the report count, and
+      /// statistics.csv cut to the checkpoint's rows, to be continued.
+      void
+      resume(const StateRecord &state);
+
       /// The fields of the probes (select_probe_fields(); default: the
       /// displacement only).
       void
@@ -175,6 +202,13 @@ namespace plyfrac
       solver::StepReport<dim> last;
       unsigned int            n_reports    = 0;
       ProbeFields<dim>        probe_fields = {true, false, {}};
+
+      std::string input_file, input_text;
+      /// Wall time (s) of the last checkpoint; a stop signal was received.
+      double last_checkpoint_wall = 0.;
+      bool   stop_requested       = false;
+      /// A resumed run appends to statistics.csv without a header.
+      bool resumed_statistics = false;
     };
   } // namespace io
 } // namespace plyfrac

@@ -32,6 +32,16 @@ namespace plyfrac
       /// Stop after this many steps (load steps or time steps), with a full
       /// report there (0: no limit; the command line's --steps N).
       unsigned int step_limit = 0;
+
+      /// Steps between checkpoints (0: none).
+      unsigned int checkpoint_interval = 0;
+
+      /// Wall-clock minutes between checkpoints (0: none).
+      double checkpoint_minutes = 0.;
+
+      /// Set by --resume: the run continues from the checkpoint in this
+      /// folder (empty: a new run).
+      std::string resume_from;
     };
 
     /// A complete run: dimension, model and output, as read from a file.

@@ -179,6 +179,16 @@ namespace plyfrac
       finish_refinement(dealii::parallel::distributed::Triangulation<dim>
                           &triangulation) override;
 
+      /// The same data as for a refinement, for a checkpoint.
+      void
+      prepare_checkpoint(dealii::parallel::distributed::Triangulation<dim>
+                           &triangulation) override;
+
+      /// The data of prepare_checkpoint() from a load()ed mesh.
+      void
+      finish_restart(dealii::parallel::distributed::Triangulation<dim>
+                       &triangulation) override;
+
       /// The material updates of the last residual, summed over all ranks.
       const MaterialUpdateStatistics &
       statistics() const

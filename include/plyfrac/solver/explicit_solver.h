@@ -52,10 +52,22 @@ namespace plyfrac
      * run ends when the load collapses after its peak. Throws RunError when the
      * energy grows without bound (unstable step) or becomes NaN, before
      * anything invalid is reported.
+     *
+     * Checkpoints (issue 22): at the end of the steps the observer asks for
+     * (StepObserver::checkpoint_due()) the model, the vectors and every
+     * scalar of the loop are saved; with @p restart the run continues from
+     * such a checkpoint (the model set up from it) as if it had not
+     * stopped. Throws RunStopped after a checkpoint a signal asked for.
      */
     template <int dim>
     ExplicitSummary
-    run_explicit(SolidModel<dim> &model, StepObserver<dim> &observer);
+    run_explicit(SolidModel<dim>   &model,
+                 StepObserver<dim> &observer,
+                 RestartData       *restart = nullptr);
+
+    /// The vectors of an explicit checkpoint: u, v_{n-1/2}, a, f_int,
+    /// f_ext, f_contact and the displacement of the last contact search.
+    constexpr unsigned int n_explicit_checkpoint_vectors = 7;
   } // namespace solver
 } // namespace plyfrac
 

@@ -65,6 +65,13 @@ namespace plyfrac
         return lambda;
       }
 
+      /// A restart: the load factor of the checkpoint's last step.
+      void
+      restore_load_factor(const double load_factor)
+      {
+        lambda = load_factor;
+      }
+
       /// The load point's displacement c . u (mm).
       double
       displacement(const VectorType &u) const;

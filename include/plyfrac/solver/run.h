@@ -21,10 +21,14 @@ namespace plyfrac
      * Solver/Type, explicit dynamics (run_explicit()) or quasi-static load
      * stepping (run_static()), reporting every step to @p observer. A new
      * solver is one driver file and one case here (doc/architecture.md).
+     * With @p restart the run continues from a checkpoint (explicit runs
+     * only; a static one throws RunError).
      */
     template <int dim>
     RunSummary
-    run(SolidModel<dim> &model, StepObserver<dim> &observer);
+    run(SolidModel<dim>   &model,
+        StepObserver<dim> &observer,
+        RestartData       *restart = nullptr);
   } // namespace solver
 } // namespace plyfrac
 

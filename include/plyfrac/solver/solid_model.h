@@ -70,6 +70,29 @@ namespace plyfrac
       void
       setup();
 
+      /**
+       * setup() on the mesh of the checkpoint @p file (written by
+       * save_checkpoint() on any number of ranks, from the same
+       * parameters): the refined p4est forest instead of the refinements
+       * of the input, the material and face histories, the crack planes,
+       * the opened faces and the eroded cells of the checkpoint, and
+       * @p vectors (as many as were saved; owned values, ghosts updated).
+       * Collective.
+       */
+      void
+      setup_from_checkpoint(const std::string       &file,
+                            std::vector<VectorType> &vectors);
+
+      /**
+       * Write the model's part of a checkpoint to @p file (deal.II's
+       * Triangulation::save(): the files @p file, @p file_fixed.data,
+       * @p file_variable.data and @p file.info): the forest, @p vectors
+       * and every cell's history. Collective.
+       */
+      void
+      save_checkpoint(const std::string                     &file,
+                      const std::vector<const VectorType *> &vectors);
+
       /// A vector with the owned and (locally relevant) ghost layout.
       void
       initialize_vector(VectorType &v) const;
@@ -592,6 +615,18 @@ namespace plyfrac
       }
 
     private:
+      using CellStates = std::vector<std::vector<double>>;
+
+      /// setup() or setup_from_checkpoint() (@p checkpoint not empty).
+      void
+      setup_model(const std::string       &checkpoint,
+                  std::vector<VectorType> *vectors);
+
+      /// The last cell data of a checkpoint: erosion and the crack
+      /// inserter's masks and planes; checks the vector count.
+      void
+      restore_cell_states(std::vector<VectorType> &vectors);
+
       /// The bulk plies (ply points, their history and crack tracking),
       /// the first force term.
       std::unique_ptr<BulkPlies<dim>> bulk;

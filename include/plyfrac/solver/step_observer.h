@@ -1,11 +1,13 @@
 #ifndef plyfrac_solver_step_observer_h
 #define plyfrac_solver_step_observer_h
 
+#include <plyfrac/base/state_record.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -113,6 +115,28 @@ namespace plyfrac
     /**
      * Receives the steps of a driver (the io layer writes files from it).
      */
+    /// Thrown by a solver after the checkpoint that a stop signal asked
+    /// for: the run ends cleanly, to be resumed.
+    struct RunStopped : std::exception
+    {
+      const char *
+      what() const noexcept override
+      {
+        return "stopped by a signal after a checkpoint";
+      }
+    };
+
+    /**
+     * What a solver resumes from (issue 22): the scalar state of the
+     * solver and of the observer, and the solver's vectors, read by the
+     * model from the checkpoint (SolidModel::setup_from_checkpoint()).
+     */
+    struct RestartData
+    {
+      StateRecord             state;
+      std::vector<VectorType> vectors;
+    };
+
     template <int dim>
     class StepObserver
     {
@@ -165,6 +189,42 @@ namespace plyfrac
       /// A warning or information line.
       virtual void
       message(const std::string &text) = 0;
+
+      /**
+       * Checkpoints (issue 22): true if the state at the end of @p step
+       * (time @p t, s) is to be saved, the same answer on every rank
+       * (Output/Checkpoint interval, Checkpoint minutes, a stop signal).
+       * Collective.
+       */
+      virtual bool
+      checkpoint_due(const unsigned int step, const double t)
+      {
+        (void)step;
+        (void)t;
+        return false;
+      }
+
+      /// The file name (no suffix) for SolidModel::save_checkpoint(), in an
+      /// empty folder of its own. Collective.
+      virtual std::string
+      begin_checkpoint()
+      {
+        return "";
+      }
+
+      /**
+       * Complete the checkpoint begun by begin_checkpoint(): the observer
+       * adds its own state to the solver's @p state, writes it and puts
+       * the checkpoint in place of the previous one (atomically). Returns
+       * true if the run is to stop now (a signal asked for it).
+       * Collective.
+       */
+      virtual bool
+      finish_checkpoint(StateRecord &state)
+      {
+        (void)state;
+        return false;
+      }
     };
   } // namespace solver
 } // namespace plyfrac

@@ -1,0 +1,325 @@
+#!/usr/bin/env python3
+"""Checkpoint and restart of an explicit run (issue 22, item 1).
+
+The model: the crack-face plate of the plate-impact case made small (a
+quarter of a 24 x 24 mm [0/90]s plate, 12 x 12 x 4 Q1 cells, the DE region
+the central 5 x 5 mm, Hoffman plies with the seed's softening, opened crack
+faces, the bilinear interlaminar law, contact of the opened faces with
+Coulomb friction 0.3, a 400 N triangular patch pulse). In its 160 steps
+cracks open (1 mm^2 of crack faces), the interface delaminates (1.25 mm^2
+failed) and the crack faces touch and slip, so a restart must bring back the
+material and face histories, the opened faces, the crack masks, the friction
+anchors, the contact search and the solver's energies.
+
+Checks, each against the uninterrupted run:
+ 1. same ranks (1 -> 1): checkpoint at step 80 (Output/Checkpoint interval,
+    the run cut by --steps 81), resume: every column of statistics.csv the
+    same as printed (10 digits), and the solver state of the step-120
+    checkpoint (energies, time, step, hexadecimal floats) bit for bit;
+ 2. other rank counts (1 -> 2 and 2 -> 1): every column within 1e-9 of its
+    largest magnitude in the run, and the step-120 energies within 1e-12
+    relative (round-off of the sums on other partitions);
+ 3. the .pvd of the resumed run lists the same files at the same times;
+ 4. SIGTERM during the run: exit 0, "Received SIGTERM", a complete
+    checkpoint; resuming it gives the uninterrupted rows (1e-9 as in 2:
+    the stop step is not known in advance, which changes nothing);
+ 5. SIGKILL while checkpoints are written every step: the resume uses the
+    last complete one (checkpoint or checkpoint.old) and gives the
+    uninterrupted rows; a half-written checkpoint.new is ignored;
+ 6. --resume of a folder without a checkpoint, and Checkpoint interval in a
+    static run: exit 1, one line naming the problem.
+Arguments: PLYFRAC MPIEXEC WORK.
+"""
+import csv
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+PLYFRAC, MPIEXEC, WORK = sys.argv[1:4]
+
+PLATE = """set Dimension = 3
+subsection Geometry
+  set Stacking sequence = [0/90]s
+  set Ply thicknesses   = 0.5
+  set Cells per ply     = 1
+  set Width             = 12
+  set Cells along width = 12
+  subsection Laminate
+    set Length             = 12
+    set Cells along length = 12
+  end
+end
+subsection Materials
+  subsection T300-1034C
+    set Model = Hoffman
+    set Softening model = seed
+  end
+end
+subsection Finite elements
+  set Degree = 1
+end
+subsection Discrete elements
+  set Region  = box
+  set Box min = 0, 0, 0
+  set Box max = 5, 5, 2
+  set Open faces of cracked cells = true
+  subsection Interlaminar
+    set Law = bilinear
+  end
+end
+subsection Contact
+  set Opened DE faces = true
+  set Friction coefficient = 0.3
+end
+subsection Boundary conditions
+  set Clamped  = 1, 3
+  set Symmetry = 0:x, 2:y
+end
+subsection Loads
+  subsection Patch load
+    set Boundary id  = 5
+    set Patch center = 0, 0, 2
+    set Patch size   = 2, 2, 1
+    set Total force  = 0, 0, -400
+    set History      = triangle(2.5e-6, 5e-6)
+  end
+end
+subsection Solver
+  set Type     = explicit
+  set End time = 6e-6
+end
+subsection Output
+  set Directory         = DIRECTORY
+  set Field interval    = 40
+  set Progress interval = 0
+  set Print timing      = false
+  set Probe points      = 0, 0, 2; 0, 0, 0
+  CHECKPOINT
+end
+"""
+
+failures = []
+
+
+def check(condition, text):
+    print(("ok:   " if condition else "FAIL: ") + text)
+    if not condition:
+        failures.append(text)
+
+
+def write_case(name, directory, checkpoint=""):
+    text = PLATE.replace("DIRECTORY", directory).replace("CHECKPOINT",
+                                                         checkpoint)
+    with open(os.path.join(WORK, name), "w") as f:
+        f.write(text)
+    return name
+
+
+def run(ranks, *arguments, expect=0):
+    command = ([MPIEXEC, "-np", str(ranks)] if ranks > 1 else []) + [
+        PLYFRAC
+    ] + list(arguments)
+    p = subprocess.run(command, cwd=WORK, capture_output=True, text=True)
+    if expect is not None and p.returncode != expect:
+        print(p.stdout)
+        print(p.stderr)
+        sys.exit("'%s' exited with %d, expected %d" %
+                 (" ".join(arguments), p.returncode, expect))
+    return p
+
+
+def rows(directory):
+    with open(os.path.join(WORK, directory, "statistics.csv")) as f:
+        table = list(csv.reader(f))
+    return table[0], table[1:]
+
+
+def state(folder):
+    entries = {}
+    with open(os.path.join(WORK, folder, "state.txt")) as f:
+        for line in f:
+            if " = " in line:
+                key, value = line.rstrip("\n").split(" = ", 1)
+                entries[key] = value
+    return entries
+
+
+def hex_values(entry):
+    words = entry.split()
+    return [float.fromhex(w) for w in words[1:]] if len(words) > 1 else [
+        float.fromhex(words[0])
+    ]
+
+
+def largest_difference(reference, other):
+    """Largest |a - b| / (largest |a| of the column), and where."""
+    header, a = reference
+    header_b, b = other
+    if header != header_b or len(a) != len(b):
+        return float("inf"), "header or row count (%d, %d) differ" % (len(a),
+                                                                       len(b))
+    scale = [
+        max(abs(float(r[k])) for r in a) or 1. for k in range(len(header))
+    ]
+    worst, where = 0., ""
+    for i, (ra, rb) in enumerate(zip(a, b)):
+        for k in range(len(header)):
+            d = abs(float(ra[k]) - float(rb[k])) / scale[k]
+            if d > worst:
+                worst, where = d, "row %d, %s: %s against %s" % (
+                    i, header[k], ra[k], rb[k])
+    return worst, where
+
+
+def pvd(directory):
+    with open(os.path.join(WORK, directory, "solution.pvd")) as f:
+        return [l.strip() for l in f if "DataSet" in l]
+
+
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+
+# The uninterrupted runs; the one on 1 rank keeps a checkpoint at step 120.
+run(1, write_case("full1.prm", "full1", "set Checkpoint interval = 120"))
+run(2, write_case("full2.prm", "full2", "set Checkpoint interval = 120"))
+full1, full2 = rows("full1"), rows("full2")
+steps = len(full1[1]) - 1
+print("uninterrupted: %d steps" % steps)
+check(steps > 150, "the uninterrupted run has more than 150 steps (%d)" % steps)
+header = full1[0]
+last = dict(zip(header, full1[1][-1]))
+check(
+    float(last["opened_crack_area_mm2"]) > 0.
+    and float(last["delaminated_area_mm2"]) > 0.
+    and float(last["contact_points"]) + float(last["contact_searches"]) > 1,
+    "the run opens cracks (%s mm^2), delaminates (%s mm^2) and searches "
+    "contact (%s searches)" %
+    (last["opened_crack_area_mm2"], last["delaminated_area_mm2"],
+     last["contact_searches"]))
+reference_state = state("full1/checkpoint")
+
+
+def restart_case(label, ranks_before, ranks_after, reference):
+    """Checkpoint at step 80 on ranks_before, resume on ranks_after."""
+    directory = "restart_%s" % label
+    run(ranks_before, "--steps", "81",
+        write_case("%s.prm" % directory, directory,
+                   "set Checkpoint interval = 40"))
+    p = run(ranks_after, "--resume", directory)
+    check("Resumed from the checkpoint of step 80" in p.stdout,
+          "%s: resumed from step 80" % label)
+    return directory, rows(directory)
+
+
+# 1. Same ranks.
+directory, resumed = restart_case("1to1", 1, 1, full1)
+check(resumed == full1,
+      "1 -> 1: every statistics.csv row as in the uninterrupted run "
+      "(%d rows)" % len(resumed[1]))
+# The step-120 checkpoint of the resumed run (interval 40) against the
+# uninterrupted one's.
+again = state(directory + "/checkpoint")
+check(again["step"] == reference_state["step"] and
+      all(again[k] == reference_state[k]
+          for k in ("t", "dt", "energies", "max_work", "contact_counts")),
+      "1 -> 1: the solver state at step %d is the same bit for bit "
+      "(energies %s)" % (int(float.fromhex(again["step"])), again["energies"]))
+check(pvd(directory) == pvd("full1"),
+      "1 -> 1: the .pvd lists the same %d files at the same times" %
+      len(pvd("full1")))
+
+# 2. Other rank counts.
+for label, before, after, reference in (("1to2", 1, 2, full2),
+                                        ("2to1", 2, 1, full1)):
+    directory, resumed = restart_case(label, before, after, reference)
+    worst, where = largest_difference(reference, resumed)
+    check(worst < 1e-9,
+          "%s: every column within 1e-9 of its scale (largest %.1e, %s)" %
+          (label, worst, where))
+    e_a = hex_values(state(directory + "/checkpoint")["energies"])
+    e_b = hex_values(reference_state["energies"])
+    rel = max(abs(x - y) / max(abs(y), 1e-300) for x, y in zip(e_a, e_b)
+              if y != 0.)
+    check(rel < 1e-12,
+          "%s: the energies at step 120 within 1e-12 relative (%.1e)" %
+          (label, rel))
+
+# 4. SIGTERM.
+write_case("term.prm", "term")
+process = subprocess.Popen([PLYFRAC, "term.prm"],
+                           cwd=WORK,
+                           stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT,
+                           text=True)
+statistics = os.path.join(WORK, "term", "statistics.csv")
+deadline = time.time() + 120
+while time.time() < deadline and process.poll() is None:
+    if os.path.exists(statistics):
+        with open(statistics) as f:
+            if sum(1 for _ in f) > 40:
+                break
+    time.sleep(0.01)
+process.send_signal(signal.SIGTERM)
+output = process.communicate()[0]
+check(process.returncode == 0, "SIGTERM: exit 0 (%s)" % process.returncode)
+check("Received SIGTERM" in output and "resume with" in output,
+      "SIGTERM: the run says it stops and how to resume")
+stopped = state("term/checkpoint")
+check("complete" in stopped, "SIGTERM: a complete checkpoint, step %d" %
+      int(float.fromhex(stopped["step"])))
+run(1, "--resume", "term")
+worst, where = largest_difference(full1, rows("term"))
+check(worst < 1e-9, "SIGTERM then resume: the uninterrupted rows "
+      "(largest difference %.1e %s)" % (worst, where))
+
+# 5. SIGKILL with a checkpoint every step (a kill likely in mid-write).
+write_case("kill.prm", "kill", "set Checkpoint interval = 1")
+process = subprocess.Popen([PLYFRAC, "kill.prm"],
+                           cwd=WORK,
+                           stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+statistics = os.path.join(WORK, "kill", "statistics.csv")
+deadline = time.time() + 120
+while time.time() < deadline and process.poll() is None:
+    if os.path.exists(statistics):
+        with open(statistics) as f:
+            if sum(1 for _ in f) > 60:
+                break
+    time.sleep(0.003)
+process.kill()
+process.wait()
+left = sorted(d for d in os.listdir(os.path.join(WORK, "kill"))
+              if d.startswith("checkpoint"))
+print("after SIGKILL: %s" % ", ".join(left))
+# A half-written checkpoint.new besides (a kill inside the writing).
+os.makedirs(os.path.join(WORK, "kill", "checkpoint.new"), exist_ok=True)
+with open(os.path.join(WORK, "kill", "checkpoint.new", "state.txt"), "w") as f:
+    f.write("step = 0x1p+")
+p = run(1, "--resume", "kill")
+check("Resuming" in p.stdout, "SIGKILL: the run resumes from %s" %
+      p.stdout.splitlines()[0].split(" from ")[-1])
+worst, where = largest_difference(full1, rows("kill"))
+check(worst < 1e-9, "SIGKILL then resume: the uninterrupted rows "
+      "(largest difference %.1e %s)" % (worst, where))
+
+# 6. Refusals.
+os.makedirs(os.path.join(WORK, "empty"), exist_ok=True)
+p = run(1, "--resume", "empty", expect=1)
+lines = [l for l in p.stderr.splitlines() if l.strip()]
+check(len(lines) == 1 and "no complete checkpoint" in lines[0],
+      "--resume of a folder without a checkpoint: exit 1, one line: " +
+      (lines[0] if lines else ""))
+with open(os.path.join(WORK, "static.prm"), "w") as f:
+    f.write("subsection Output\n  set Directory = static\n"
+            "  set Checkpoint interval = 10\nend\n")
+p = run(1, "static.prm", expect=1)
+lines = [l for l in p.stderr.splitlines() if l.strip()]
+check(len(lines) == 1 and "Checkpoint interval" in lines[0],
+      "a static run with Checkpoint interval: exit 1, one line: " +
+      (lines[0] if lines else ""))
+
+print("%d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)
