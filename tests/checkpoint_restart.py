@@ -26,8 +26,14 @@ Checks, each against the uninterrupted run:
  5. SIGKILL while checkpoints are written every step: the resume uses the
     last complete one (checkpoint or checkpoint.old) and gives the
     uninterrupted rows; a half-written checkpoint.new is ignored;
- 6. --resume of a folder without a checkpoint, and Checkpoint interval in a
-    static run: exit 1, one line naming the problem.
+ 6. static: a DCB through propagation under crack-opening path following,
+    checkpointed at load step 10 and resumed: 1 -> 1 every row the same
+    (each increment and Newton iteration count); 1 -> 2 against the
+    uninterrupted run on 2 ranks, within the difference of the
+    uninterrupted runs on 1 and 2 ranks (3e-5 of a column's scale: the
+    snap-back path amplifies the round-off of other partitions);
+ 7. --resume of a folder without a checkpoint, or of a checkpoint whose
+    input was replaced by another model: a non-zero exit and one line.
 Arguments: PLYFRAC MPIEXEC WORK.
 """
 import csv
@@ -164,6 +170,12 @@ def largest_difference(reference, other):
     scale = [
         max(abs(float(r[k])) for r in a) or 1. for k in range(len(header))
     ]
+    # The energy error is a small difference of large works: measured
+    # against the work put in.
+    if "energy_error_mJ" in header and "external_work_mJ" in header:
+        scale[header.index("energy_error_mJ")] = max(
+            scale[header.index("energy_error_mJ")],
+            scale[header.index("external_work_mJ")])
     worst, where = 0., ""
     for i, (ra, rb) in enumerate(zip(a, b)):
         for k in range(len(header)):
@@ -305,21 +317,128 @@ worst, where = largest_difference(full1, rows("kill"))
 check(worst < 1e-9, "SIGKILL then resume: the uninterrupted rows "
       "(largest difference %.1e %s)" % (worst, where))
 
-# 6. Refusals.
+# 6. Static: a DCB through propagation under crack-opening path following
+# (2-D plane strain, IM7/8552 arms of 3.8 mm, 40 mm long, a0 = 15.5 mm, the
+# bilinear law, 40 load steps to 1.2 mm each side), checkpointed at load
+# step 10 while the crack grows.
+DCB = """set Dimension        = 2
+set Plane assumption = plane strain
+subsection Geometry
+  set Type              = laminate
+  set Stacking sequence = 0/0/0/0
+  set Ply thicknesses   = 3.3, 0.5, 0.5, 3.3
+  set Ply materials     = IM7-8552
+  set Cells per ply     = 1, 1, 1, 1
+  set Width             = 1
+  set End faces by ply  = true
+  subsection Laminate
+    set Length             = 40
+    set Cells along length = 80
+  end
+end
+subsection Materials
+  set Names = IM7-8552
+  subsection IM7-8552
+    set E11     = 171420
+    set E22     = 9080
+    set E33     = 9080
+    set G12     = 5290
+    set G13     = 5290
+    set G23     = 2977
+    set nu12    = 0.32
+    set nu13    = 0.32
+    set nu23    = 0.525
+    set Density = 1.57e-9
+  end
+end
+subsection Discrete elements
+  set Region = plies
+  set Plies  = 1, 2
+  subsection Interlaminar
+    set Law               = bilinear
+    set Initial crack min = 0, 3.7
+    set Initial crack max = 15.5, 3.9
+  end
+end
+subsection Boundary conditions
+  set Symmetry                = 11:x, 13:x, 15:x, 17:x
+  set Prescribed displacement = 10:y:-1.2:t; 12:y:-1.2:t; 14:y:1.2:t; 16:y:1.2:t
+end
+subsection Solver
+  set Type = static
+  subsection Static
+    set Load steps            = 40
+    set Max Newton iterations = 30
+    set Linear solver         = direct
+    set Path following        = crack opening
+  end
+end
+subsection Output
+  set Directory         = DIRECTORY
+  set Field interval    = 20
+  set Progress interval = 0
+  set Print timing      = false
+  CHECKPOINT
+end
+"""
+
+
+def write_dcb(name, directory, checkpoint=""):
+    with open(os.path.join(WORK, name), "w") as f:
+        f.write(DCB.replace("DIRECTORY", directory).replace("CHECKPOINT",
+                                                            checkpoint))
+    return name
+
+
+run(1, write_dcb("dcb_full.prm", "dcb_full"))
+run(2, write_dcb("dcb_full2.prm", "dcb_full2"))
+dcb1, dcb2 = rows("dcb_full"), rows("dcb_full2")
+end = dict(zip(dcb1[0], dcb1[1][-1]))
+middle = [r for r in dcb1[1] if r[0] == "10" and r[1] == "0"][0]
+check(
+    float(end["delaminated_area_mm2"]) > 20. + float(
+        dict(zip(dcb1[0], middle))["delaminated_area_mm2"]) - 15.5,
+    "DCB: the crack grows from %s mm^2 at load step 10 to %s mm^2, in %d "
+    "rows (path-following increments)" % (dict(zip(
+        dcb1[0], middle))["delaminated_area_mm2"], end["delaminated_area_mm2"],
+                                        len(dcb1[1])))
+run(1, "--steps", "11",
+    write_dcb("dcb_ck.prm", "dcb_ck", "set Checkpoint interval = 10"))
+shutil.copytree(os.path.join(WORK, "dcb_ck"), os.path.join(WORK, "dcb_ck2"))
+p = run(1, "--resume", "dcb_ck")
+check("Resumed from the checkpoint of load step 10" in p.stdout,
+      "DCB: resumed from load step 10")
+check(rows("dcb_ck") == dcb1,
+      "DCB 1 -> 1: every row as in the uninterrupted run (every increment, "
+      "Newton iterations and residual-level columns alike; %d rows)" %
+      len(dcb1[1]))
+run(2, "--resume", "dcb_ck2")
+worst, where = largest_difference(dcb2, rows("dcb_ck2"))
+# On other ranks the sums round otherwise, and the snap-back path
+# amplifies that: the two uninterrupted runs differ by this much.
+ranks, ranks_where = largest_difference(dcb1, dcb2)
+check(worst <= ranks and worst < 1e-4,
+      "DCB 1 -> 2: every column within %.1e of its scale, the difference of "
+      "the uninterrupted runs on 1 and 2 ranks (largest %.1e %s)" %
+      (ranks, worst, where))
+
+# 7. Refusals.
 os.makedirs(os.path.join(WORK, "empty"), exist_ok=True)
 p = run(1, "--resume", "empty", expect=1)
 lines = [l for l in p.stderr.splitlines() if l.strip()]
 check(len(lines) == 1 and "no complete checkpoint" in lines[0],
       "--resume of a folder without a checkpoint: exit 1, one line: " +
       (lines[0] if lines else ""))
-with open(os.path.join(WORK, "static.prm"), "w") as f:
-    f.write("subsection Output\n  set Directory = static\n"
-            "  set Checkpoint interval = 10\nend\n")
-p = run(1, "static.prm", expect=1)
+shutil.copytree(os.path.join(WORK, "dcb_full"), os.path.join(WORK, "mixed"))
+shutil.copytree(os.path.join(WORK, "restart_1to1", "checkpoint"),
+                os.path.join(WORK, "mixed", "checkpoint"))
+with open(os.path.join(WORK, "mixed", "checkpoint", "input.prm"), "w") as f:
+    f.write(DCB.replace("DIRECTORY", "mixed").replace("CHECKPOINT", ""))
+p = run(1, "--resume", "mixed", expect=None)
 lines = [l for l in p.stderr.splitlines() if l.strip()]
-check(len(lines) == 1 and "Checkpoint interval" in lines[0],
-      "a static run with Checkpoint interval: exit 1, one line: " +
-      (lines[0] if lines else ""))
+check(p.returncode != 0 and len(lines) == 1,
+      "--resume of a checkpoint whose input is another model: exit %d, one "
+      "line: %s" % (p.returncode, lines[0] if lines else ""))
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -86,6 +86,7 @@ namespace plyfrac
           record.crack           = same_ply;
           bool       found_any   = false;
           bool       found_crack = false;
+          bool       found_open  = false;
           const bool precracked =
             !same_ply && interlaminar_parameters.in_initial_crack(
                            cell->face(f_no)->center());
@@ -99,6 +100,7 @@ namespace plyfrac
                                                  radius);
               found_any       = found_any || old;
               found_crack     = found_crack || (old && old->crack);
+              found_open      = found_open || (old && old->open);
               record.committed.push_back(
                 old          ? old->state
                 : same_ply   ? registry.crack_law()->failed_state()
@@ -111,6 +113,8 @@ namespace plyfrac
           if ((same_ply && !found_crack) || !found_any)
             return;
           record.fill(s0, thickness_scale);
+          // Open as it was (the flag follows the states at the next commit).
+          record.open = found_open;
           registry[{cell->active_cell_index(), f_no}] = std::move(record);
         });
     }
@@ -161,6 +165,7 @@ namespace plyfrac
           points[face.first.first].push_back({face.second.location[q],
                                               face.second.normal[q],
                                               face.second.crack,
+                                              face.second.open,
                                               face.second.committed[q]});
       return points;
     }
@@ -204,7 +209,6 @@ namespace plyfrac
       transfer = std::make_unique<FaceHistoryTransfer<dim>>();
       transfer->deserialize(triangulation);
       rebuild_records(*transfer);
-      registry.update_open_flags();
       transfer.reset();
       setup_faces();
     }
@@ -220,9 +224,6 @@ namespace plyfrac
         {
           transfer->unpack(triangulation);
           rebuild_records(*transfer);
-          // The opened faces stay open (the contact search takes them
-          // at once, not after the next commit).
-          registry.update_open_flags();
           transfer.reset();
         }
       setup_faces();

@@ -57,8 +57,9 @@ namespace plyfrac
                     p[d]       = cell_points[k].location[d];
                     p[dim + d] = cell_points[k].normal[d];
                   }
-                p[2 * dim] = cell_points[k].crack ? 1. : 0.;
-                cell_points[k].state.pack(p + 2 * dim + 1);
+                p[2 * dim]     = cell_points[k].crack ? 1. : 0.;
+                p[2 * dim + 1] = cell_points[k].open ? 1. : 0.;
+                cell_points[k].state.pack(p + 2 * dim + 2);
               }
           }
       // Every child carries all points of its parent; a parent those of
@@ -130,7 +131,8 @@ namespace plyfrac
                 point.normal[d]   = p[dim + d];
               }
             point.crack = p[2 * dim] > 0.5;
-            point.state.unpack(p + 2 * dim + 1);
+            point.open  = p[2 * dim + 1] > 0.5;
+            point.state.unpack(p + 2 * dim + 2);
             received[c].push_back(point);
           }
     }

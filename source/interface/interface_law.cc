@@ -194,6 +194,8 @@ namespace plyfrac
       for (unsigned int i = 0; i < 3; ++i)
         data[k++] = traction[i];
       data[k++] = static_cast<double>(static_cast<unsigned int>(contact));
+      data[k++] = static_cast<double>(static_cast<unsigned int>(branch));
+      data[k++] = onset_pending ? 1. : 0.;
     }
 
 
@@ -226,6 +228,9 @@ namespace plyfrac
         traction[i] = data[k++];
       contact =
         static_cast<ContactStatus>(std::lround(std::max(0., data[k++])));
+      branch =
+        static_cast<SofteningBranch>(std::lround(std::max(0., data[k++])));
+      onset_pending = data[k++] > 0.5;
     }
 
 

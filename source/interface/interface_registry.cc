@@ -100,16 +100,6 @@ namespace plyfrac
 
     template <int dim>
     void
-    InterfaceRegistry<dim>::update_open_flags()
-    {
-      for (auto &record : records)
-        record.second.update_open();
-    }
-
-
-
-    template <int dim>
-    void
     InterfaceRegistry<dim>::reset()
     {
       for (auto &[key, record] : records)

@@ -594,33 +594,23 @@ namespace plyfrac
 
         const bool explicit_run =
           parameters.solver.type == solver::SolverType::explicit_dynamics;
-        if (!explicit_run && (run.output.checkpoint_interval > 0 ||
-                              run.output.checkpoint_minutes > 0.))
-          throw InputError("Output",
-                           run.output.checkpoint_interval > 0
-                             ? "Checkpoint interval"
-                             : "Checkpoint minutes",
-                           "static runs cannot write checkpoints yet (issue "
-                           "22): set it to 0");
         solver::SolidModel<dim> model(parameters, comm);
         solver::RestartData     restart;
         const bool              resuming = !run.output.resume_from.empty();
         if (resuming)
           {
-            if (!explicit_run)
-              throw RunError("static runs cannot resume from a checkpoint "
-                             "yet (issue 22)");
             const std::string folder = run.output.resume_from;
             std::ifstream     in(folder + "/state.txt");
             restart.state.read(in, folder + "/state.txt");
-            restart.vectors.resize(solver::n_explicit_checkpoint_vectors);
+            restart.vectors.resize(explicit_run ?
+                                     solver::n_explicit_checkpoint_vectors :
+                                     solver::n_static_checkpoint_vectors);
             model.setup_from_checkpoint(folder + "/model", restart.vectors);
           }
         else
           model.setup();
-        // A stop signal writes a checkpoint of an explicit run (issue 22).
-        if (explicit_run)
-          install_stop_signal_handlers();
+        // A stop signal writes a checkpoint (issue 22).
+        install_stop_signal_handlers();
         const ProbeFields<dim> probe_selection =
           select_probe_fields(run.output.probe_fields, model);
         // Explicit load-point control needs loads that change with t:

@@ -142,9 +142,10 @@ namespace plyfrac
           "0",
           Patterns::Integer(0),
           "Write a checkpoint into Directory/checkpoint every this many "
-          "steps (0: none); explicit runs only. Resume with 'plyfrac "
-          "--resume Directory', on any number of MPI ranks. A checkpoint is "
-          "also written on SIGTERM or SIGINT (Ctrl-C), after which the run "
+          "steps (explicit: time steps; static: load steps, at their end; "
+          "0: none). Resume with 'plyfrac --resume Directory', on any "
+          "number of MPI ranks. A checkpoint is also written on SIGTERM or "
+          "SIGINT (Ctrl-C), at the end of the step, after which the run "
           "stops.");
         prm.declare_entry(
           "Checkpoint minutes",

@@ -1,4 +1,3 @@
-#include <plyfrac/base/input_error.h>
 #include <plyfrac/solver/run.h>
 
 namespace plyfrac
@@ -19,10 +18,7 @@ namespace plyfrac
             summary.explicit_run = run_explicit(model, observer, restart);
             break;
           case SolverType::static_implicit:
-            if (restart)
-              throw RunError("static runs cannot resume from a checkpoint "
-                             "yet (issue 22): only explicit runs write them");
-            summary.static_run = run_static(model, observer);
+            summary.static_run = run_static(model, observer, restart);
             break;
         }
       return summary;

@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -82,7 +84,9 @@ namespace plyfrac
       for (unsigned int i = 0; i < vectors.size(); ++i)
         {
           initialize_vector(ghosted[i]);
-          ghosted[i] = *vectors[i];
+          // A vector never set up (size 0) is saved as zero.
+          if (vectors[i]->size() == ghosted[i].size())
+            ghosted[i] = *vectors[i];
           ghosted[i].update_ghost_values();
           in.push_back(&ghosted[i]);
         }
@@ -116,6 +120,27 @@ namespace plyfrac
         cell_transfer(triangulation, true);
       cell_transfer.prepare_for_serialization(states);
       triangulation.save(file);
+      // What the coarse mesh must be for load() (checked before it).
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        std::ofstream(file + ".coarse")
+          << std::setprecision(17) << coarse_mesh_signature() << '\n';
+    }
+
+
+
+    template <int dim>
+    std::string
+    SolidModel<dim>::coarse_mesh_signature() const
+    {
+      double moment = 0.;
+      for (const auto &cell : triangulation.cell_iterators_on_level(0))
+        for (const unsigned int v : cell->vertex_indices())
+          for (unsigned int d = 0; d < dim; ++d)
+            moment += (d + 1.) * (v + 1.) * cell->vertex(v)[d];
+      std::ostringstream s;
+      s << std::setprecision(12) << dim << "-D, " << triangulation.n_cells(0)
+        << " coarse cells, vertex moment " << moment << " mm";
+      return s.str();
     }
 
 
@@ -181,7 +206,18 @@ namespace plyfrac
     {
       geometry::create_mesh(parameters.geometry, triangulation);
       if (!checkpoint.empty())
-        triangulation.load(checkpoint);
+        {
+          std::string   saved;
+          std::ifstream in(checkpoint + ".coarse");
+          std::getline(in, saved);
+          if (saved != coarse_mesh_signature())
+            throw RunError("the checkpoint " + checkpoint +
+                           " holds another mesh (" + saved +
+                           ") than its input builds (" +
+                           coarse_mesh_signature() +
+                           "): it cannot be resumed with this input");
+          triangulation.load(checkpoint);
+        }
       else
         triangulation.refine_global(parameters.global_refinements);
       if (checkpoint.empty() && !parameters.refined_plies.empty())

@@ -17,7 +17,9 @@ namespace plyfrac
 
     template <int dim>
     StaticSummary
-    run_static(SolidModel<dim> &model, StepObserver<dim> &observer)
+    run_static(SolidModel<dim>   &model,
+               StepObserver<dim> &observer,
+               RestartData       *restart)
     {
       const SolverParameters &prm = model.parameters.solver;
       StaticSummary           summary;
@@ -117,14 +119,60 @@ namespace plyfrac
         f_int_old = newton.f_int;
       };
 
+      // The vectors and scalars of a checkpoint, in this order.
+      std::vector<VectorType *> saved = {&u, &f_ext_old, &f_int_old};
+      for (VectorType *x : path.state_vectors())
+        saved.push_back(x);
+      const auto record_state = [&](StateRecord &r, const unsigned int step) {
+        r.set_text("solver", "static");
+        r.set("step", step);
+        r.set("t", t_done);
+        r.set("work", {W_ext, W_int});
+        r.set("increments", increments.state());
+        r.set("path", path.state());
+        r.set("summary",
+              {double(summary.newton_iterations),
+               double(summary.linear_iterations),
+               double(summary.increments),
+               double(summary.refinements),
+               summary.max_stabilisation_ratio});
+      };
+      unsigned int first_step = 1;
+      if (restart)
+        {
+          const StateRecord &r = restart->state;
+          if (r.get_text("solver") != "static")
+            throw RunError("the checkpoint was written by an explicit run; "
+                           "it cannot resume a static one");
+          for (unsigned int i = 0; i < saved.size(); ++i)
+            if (saved[i]->size() == restart->vectors.at(i).size())
+              *saved[i] = restart->vectors.at(i);
+          u.zero_out_ghost_values();
+          first_step                     = r.get_unsigned("step") + 1;
+          t_done                         = r.get("t");
+          W_ext                          = r.get_vector("work").at(0);
+          W_int                          = r.get_vector("work").at(1);
+          increments.restore(r.get_vector("increments"));
+          path.restore(r.get_vector("path"));
+          const std::vector<double> s    = r.get_vector("summary");
+          summary.newton_iterations       = s.at(0);
+          summary.linear_iterations       = s.at(1);
+          summary.increments              = s.at(2);
+          summary.refinements             = s.at(3);
+          summary.max_stabilisation_ratio = s.at(4);
+          summary.steps                   = first_step - 1;
+          observer.message("Resumed from the checkpoint of load step " +
+                           std::to_string(first_step - 1) + " (t = " +
+                           Utilities::to_string(t_done) + ")");
+        }
       // The initial state (after the input checks above).
-      if (observer.wants_report(0, 0., false))
+      else if (observer.wants_report(0, 0., false))
         {
           newton.evaluate_residual(0.);
           full_report(0, 0., false, NewtonCounters());
         }
 
-      for (unsigned int step = 1; step <= prm.load_steps; ++step)
+      for (unsigned int step = first_step; step <= prm.load_steps; ++step)
         {
           const double   t_step = prm.end_time * step / prm.load_steps;
           double         t      = t_done;
@@ -271,6 +319,18 @@ namespace plyfrac
                 std::to_string(model.triangulation.n_global_active_cells()) +
                 " cells");
             }
+          // A checkpoint of the state at the end of this load step.
+          if (!last && observer.checkpoint_due(step, t_done))
+            {
+              const std::string file = observer.begin_checkpoint();
+              model.save_checkpoint(
+                file,
+                std::vector<const VectorType *>(saved.begin(), saved.end()));
+              StateRecord state;
+              record_state(state, step);
+              if (observer.finish_checkpoint(state))
+                throw RunStopped();
+            }
         }
       summary.cutbacks              = increments.n_cutbacks();
       summary.wall_seconds_assembly = newton.assembly_seconds();
@@ -282,8 +342,8 @@ namespace plyfrac
 
 
     template StaticSummary
-    run_static<2>(SolidModel<2> &, StepObserver<2> &);
+    run_static<2>(SolidModel<2> &, StepObserver<2> &, RestartData *);
     template StaticSummary
-    run_static<3>(SolidModel<3> &, StepObserver<3> &);
+    run_static<3>(SolidModel<3> &, StepObserver<3> &, RestartData *);
   } // namespace solver
 } // namespace plyfrac

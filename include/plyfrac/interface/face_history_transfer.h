@@ -39,6 +39,8 @@ namespace plyfrac
         dealii::Point<dim>        location;
         dealii::Tensor<1, dim>    normal;
         bool                      crack = false;
+        /// The record's open flag (FaceRecord::open).
+        bool                      open = false;
         interface::InterfaceState state;
       };
 
@@ -96,7 +98,7 @@ namespace plyfrac
         CellData                                                &data);
 
       static constexpr unsigned int n_doubles =
-        2 * dim + 1 + interface::InterfaceState::n_doubles;
+        2 * dim + 2 + interface::InterfaceState::n_doubles;
 
       CellData                            packed;
       std::vector<std::vector<FacePoint>> received;

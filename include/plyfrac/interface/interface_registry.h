@@ -211,11 +211,6 @@ namespace plyfrac
       void
       commit();
 
-      /// Every record's open flag from its committed states (records
-      /// rebuilt on a new mesh or from a checkpoint).
-      void
-      update_open_flags();
-
       /// Go back to the committed states.
       void
       reset();

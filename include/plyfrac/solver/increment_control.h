@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace plyfrac
 {
@@ -93,6 +94,22 @@ namespace plyfrac
       n_cutbacks() const
       {
         return total;
+      }
+
+      /// The increment size and the counts, for a checkpoint.
+      std::vector<double>
+      state() const
+      {
+        return {current, double(total), double(refinements)};
+      }
+
+      /// A restart: what state() gave.
+      void
+      restore(const std::vector<double> &state)
+      {
+        current     = state.at(0);
+        total       = state.at(1);
+        refinements = state.at(2);
       }
 
     private:

@@ -117,6 +117,38 @@ namespace plyfrac
       void
       accept(const VectorType &u);
 
+      /// The vectors a checkpoint keeps: the last accepted state and the
+      /// last increment (mm).
+      std::vector<VectorType *>
+      state_vectors()
+      {
+        return {&last_accepted, &last_increment};
+      }
+
+      /// The scalars a checkpoint keeps: the zone's opening increment, the
+      /// control done, the overshoots, whether a state was accepted and
+      /// whether the structure collapsed.
+      std::vector<double>
+      state() const
+      {
+        return {opening_per_step,
+                control_done,
+                double(overshoots),
+                have_last_accepted ? 1. : 0.,
+                collapsed ? 1. : 0.};
+      }
+
+      /// A restart: what state() gave.
+      void
+      restore(const std::vector<double> &state)
+      {
+        opening_per_step   = state.at(0);
+        control_done       = state.at(1);
+        overshoots         = state.at(2);
+        have_last_accepted = state.at(3) != 0.;
+        collapsed          = state.at(4) != 0.;
+      }
+
     private:
       /// The first zone increment's opening (mm): the zone's opening per
       /// load point move along the last increment times one nominal step,

@@ -21,8 +21,7 @@ namespace plyfrac
      * Solver/Type, explicit dynamics (run_explicit()) or quasi-static load
      * stepping (run_static()), reporting every step to @p observer. A new
      * solver is one driver file and one case here (doc/architecture.md).
-     * With @p restart the run continues from a checkpoint (explicit runs
-     * only; a static one throws RunError).
+     * With @p restart the run continues from a checkpoint.
      */
     template <int dim>
     RunSummary

@@ -617,6 +617,11 @@ namespace plyfrac
     private:
       using CellStates = std::vector<std::vector<double>>;
 
+      /// The dimension, the coarse cells and a moment of their vertices:
+      /// a checkpoint's mesh loads only onto the same coarse mesh.
+      std::string
+      coarse_mesh_signature() const;
+
       /// setup() or setup_from_checkpoint() (@p checkpoint not empty).
       void
       setup_model(const std::string       &checkpoint,

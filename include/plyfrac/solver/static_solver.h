@@ -38,6 +38,8 @@ namespace plyfrac
      * K_t du = f_ext - f_int(u) until the residual falls below the
      * tolerance. K_t is the consistent tangent (D_ct of the ply material at
      * the current iterate, from the converged history of the last step), so
+     * Checkpoints (issue 22) are written at the end of the load steps the
+     * observer asks for; with @p restart the run continues from one.
      * Newton converges quadratically; the Krylov solve is CG, or
      * right-preconditioned GMRES when the tangent may be unsymmetric, with
      * Trilinos ML AMG whose near null space is the rigid-body modes. The
@@ -47,7 +49,14 @@ namespace plyfrac
      */
     template <int dim>
     StaticSummary
-    run_static(SolidModel<dim> &model, StepObserver<dim> &observer);
+    run_static(SolidModel<dim>   &model,
+               StepObserver<dim> &observer,
+               RestartData       *restart = nullptr);
+
+    /// The vectors of a static checkpoint: u, the loads and internal forces
+    /// of the last increment, and path following's last accepted state and
+    /// increment.
+    constexpr unsigned int n_static_checkpoint_vectors = 5;
   } // namespace solver
 } // namespace plyfrac
 
