@@ -20,6 +20,8 @@ Checks, each against the uninterrupted run:
     largest magnitude in the run, and the step-120 energies within 1e-12
     relative (round-off of the sums on other partitions);
  3. the .pvd of the resumed run lists the same files at the same times;
+    and a run refined ahead of cracks (Solver/Refinement), checkpointed
+    after a refinement: within 1e-9 of each column's scale;
  4. SIGTERM during the run: exit 0, "Received SIGTERM", a complete
     checkpoint; resuming it gives the uninterrupted rows (1e-9 as in 2:
     the stop step is not known in advance, which changes nothing);
@@ -258,6 +260,34 @@ for label, before, after, reference in (("1to2", 1, 2, full2),
     check(rel < 1e-12,
           "%s: the energies at step 120 within 1e-12 relative (%.1e)" %
           (label, rel))
+
+# 3b. The mesh refined ahead of cracks during the run (Solver/Refinement
+# every 10 steps, 4e-6 s): checkpoint at step 60, right after a refinement
+# that opened faces. The loaded mesh numbers its vertices and DoFs
+# otherwise than the mesh refined in place, so the sums round otherwise:
+# within 1e-9 of each column's scale.
+refined_case = PLATE.replace(
+    "  set End time = 6e-6\n", "  set End time = 4e-6\n"
+    "  subsection Refinement\n    set Failure index threshold = 0.5\n"
+    "    set Interval = 10\n    set Levels = 1\n  end\n")
+for name, directory, checkpoint in (("refined_full.prm", "refined_full", ""),
+                                    ("refined_ck.prm", "refined_ck",
+                                     "set Checkpoint interval = 60")):
+    with open(os.path.join(WORK, name), "w") as f:
+        f.write(
+            refined_case.replace("DIRECTORY",
+                                 directory).replace("CHECKPOINT", checkpoint))
+run(1, "refined_full.prm")
+run(1, "--steps", "61", "refined_ck.prm")
+p = run(1, "--resume", "refined_ck")
+refined = rows("refined_full")
+check(
+    float(refined[1][-1][refined[0].index("opened_crack_area_mm2")]) > 0.,
+    "refined: cracks open in the refined run (%s mm^2)" %
+    refined[1][-1][refined[0].index("opened_crack_area_mm2")])
+worst, where = largest_difference(refined, rows("refined_ck"))
+check(worst < 1e-9, "refined, 1 -> 1: every column within 1e-9 of its scale "
+      "(largest %.1e %s)" % (worst, where))
 
 # 4. SIGTERM.
 write_case("term.prm", "term")

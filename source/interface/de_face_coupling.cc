@@ -114,7 +114,7 @@ namespace plyfrac
             return;
           record.fill(s0, thickness_scale);
           // Open as it was (the flag follows the states at the next commit).
-          record.open = found_open;
+          record.open                                 = found_open;
           registry[{cell->active_cell_index(), f_no}] = std::move(record);
         });
     }

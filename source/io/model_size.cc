@@ -18,29 +18,109 @@ namespace plyfrac
   {
     using namespace dealii;
 
+    namespace
+    {
+      /**
+       * The quadrilaterals (2-D) or hexahedra (3-D), first or second
+       * order, of the ASCII Gmsh file @p file (formats 2.2 and 4.x), read
+       * from its $Elements section without building anything; -1 if the
+       * file cannot tell (binary, damaged: the mesh reader then says why).
+       */
+      double
+      count_gmsh_cells(const std::string &file, const unsigned int dim)
+      {
+        std::ifstream in(file);
+        std::string   line;
+        double        version = 0.;
+        bool          binary  = false;
+        while (std::getline(in, line))
+          if (line.rfind("$MeshFormat", 0) == 0)
+            {
+              int type = 0;
+              in >> version >> type;
+              binary = type != 0;
+            }
+          else if (line.rfind("$Elements", 0) == 0)
+            break;
+        if (!in || binary || version == 0.)
+          return -1.;
+        // Gmsh element types: 3 quad4, 10 quad9, 16 quad8; 5 hex8,
+        // 12 hex27, 17 hex20.
+        const auto is_cell = [dim](const int type) {
+          return dim == 2 ? (type == 3 || type == 10 || type == 16)
+                          : (type == 5 || type == 12 || type == 17);
+        };
+        double cells = 0.;
+        if (version < 4.)
+          {
+            long n = 0;
+            in >> n;
+            std::getline(in, line);
+            for (long k = 0; k < n && std::getline(in, line); ++k)
+              {
+                std::istringstream words(line);
+                long               id   = 0;
+                int                type = 0;
+                words >> id >> type;
+                cells += is_cell(type) ? 1. : 0.;
+              }
+            return in ? cells : -1.;
+          }
+        long blocks = 0, n = 0, lowest = 0, highest = 0;
+        in >> blocks >> n >> lowest >> highest;
+        std::getline(in, line);
+        for (long b = 0; b < blocks; ++b)
+          {
+            int  entity_dim = 0, entity = 0, type = 0;
+            long count = 0;
+            in >> entity_dim >> entity >> type >> count;
+            std::getline(in, line);
+            if (!in)
+              return -1.;
+            if (is_cell(type))
+              cells += count;
+            for (long k = 0; k < count && std::getline(in, line); ++k)
+              {}
+          }
+        return in ? cells : -1.;
+      }
+    } // namespace
+
+
+
     template <int dim>
     ModelSizeEstimate
     estimate_model_size(const solver::ModelParameters<dim> &parameters)
     {
       ModelSizeEstimate estimate;
       const auto       &geometry = parameters.geometry;
-      if (geometry.type == geometry::GeometryType::gmsh)
-        return estimate;
-      const double along   = geometry.type == geometry::GeometryType::bend
-                               ? geometry.cells_along_arc
-                               : geometry.cells_along_length;
-      const double across  = dim == 3 ? geometry.cells_along_width : 1.;
       const double refined = std::pow(2., dim * parameters.global_refinements);
-      double       through = 0.;
-      for (unsigned int k = 0; k < geometry.laminate.plies.size(); ++k)
+      if (geometry.type == geometry::GeometryType::gmsh)
         {
-          const bool twice = std::find(parameters.refined_plies.begin(),
-                                       parameters.refined_plies.end(),
-                                       k) != parameters.refined_plies.end();
-          through += geometry.laminate.plies[k].cells * (twice ? 1 << dim : 1);
+          // The file's cells (Refined plies left out: a lower bound).
+          const double cells = count_gmsh_cells(geometry.mesh_file, dim);
+          if (cells < 0.)
+            return estimate;
+          estimate.cells = cells * refined;
+        }
+      else
+        {
+          const double along   = geometry.type == geometry::GeometryType::bend
+                                   ? geometry.cells_along_arc
+                                   : geometry.cells_along_length;
+          const double across  = dim == 3 ? geometry.cells_along_width : 1.;
+          double       through = 0.;
+          for (unsigned int k = 0; k < geometry.laminate.plies.size(); ++k)
+            {
+              const bool twice = std::find(parameters.refined_plies.begin(),
+                                           parameters.refined_plies.end(),
+                                           k) != parameters.refined_plies.end();
+              through +=
+                geometry.laminate.plies[k].cells * (twice ? 1 << dim : 1);
+            }
+          estimate.cells = along * across * through * refined;
         }
       estimate.known = true;
-      estimate.cells = along * across * through * refined;
 
       // Per cell (8-byte numbers): the kernel's shape gradients and JxW at
       // each point and the DoF indices (BulkPlies::setup_kernel_data), the

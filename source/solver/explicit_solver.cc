@@ -431,6 +431,10 @@ namespace plyfrac
         r.set("load_factor", control.load_factor());
         r.set("undeformed_critical", undeformed_critical);
         r.set("stretch_adapted", stretch_adapted);
+        // Set by the forces computed again after a refinement, for the
+        // next step.
+        r.set("stretch_critical", stretch_critical);
+        r.set("opened_faces_changed", opened_faces_changed);
         r.set("eroded_cells", eroded_cells);
         r.set("eroded_energy", eroded_energy);
         r.set("plastic_points", plastic_points);
@@ -471,18 +475,20 @@ namespace plyfrac
           peak_factor          = r.get("peak_factor");
           filtered_load        = r.get("filtered_load");
           control.restore_load_factor(r.get("load_factor"));
-          undeformed_critical               = r.get("undeformed_critical");
-          stretch_adapted                   = r.get_bool("stretch_adapted");
-          eroded_cells                      = r.get_unsigned("eroded_cells");
-          eroded_energy                     = r.get("eroded_energy");
-          plastic_points                    = r.get_unsigned("plastic_points");
-          const std::vector<double> s       = r.get_vector("summary");
-          summary.time_step                 = s.at(0);
-          summary.first_time_step           = s.at(1);
-          summary.time_step_changes         = s.at(2);
-          summary.max_relative_energy_error = s.at(3);
-          summary.refinements               = s.at(4);
-          summary.peak_load                 = s.at(5);
+          undeformed_critical         = r.get("undeformed_critical");
+          stretch_adapted             = r.get_bool("stretch_adapted");
+          stretch_critical            = r.get("stretch_critical");
+          opened_faces_changed        = r.get_bool("opened_faces_changed");
+          eroded_cells                = r.get_unsigned("eroded_cells");
+          eroded_energy               = r.get("eroded_energy");
+          plastic_points              = r.get_unsigned("plastic_points");
+          const std::vector<double> s = r.get_vector("summary");
+          summary.time_step           = s.at(0);
+          summary.first_time_step     = s.at(1);
+          summary.time_step_changes   = s.at(2);
+          summary.max_relative_energy_error    = s.at(3);
+          summary.refinements                  = s.at(4);
+          summary.peak_load                    = s.at(5);
           summary.peak_load_point_displacement = s.at(6);
           summary.kinetic_ratio_at_peak        = s.at(7);
           observer.message("Resumed from the checkpoint of step " +

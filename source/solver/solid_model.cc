@@ -211,11 +211,10 @@ namespace plyfrac
           std::ifstream in(checkpoint + ".coarse");
           std::getline(in, saved);
           if (saved != coarse_mesh_signature())
-            throw RunError("the checkpoint " + checkpoint +
-                           " holds another mesh (" + saved +
-                           ") than its input builds (" +
-                           coarse_mesh_signature() +
-                           "): it cannot be resumed with this input");
+            throw RunError(
+              "the checkpoint " + checkpoint + " holds another mesh (" + saved +
+              ") than its input builds (" + coarse_mesh_signature() +
+              "): it cannot be resumed with this input");
           triangulation.load(checkpoint);
         }
       else

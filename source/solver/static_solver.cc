@@ -148,13 +148,13 @@ namespace plyfrac
             if (saved[i]->size() == restart->vectors.at(i).size())
               *saved[i] = restart->vectors.at(i);
           u.zero_out_ghost_values();
-          first_step                     = r.get_unsigned("step") + 1;
-          t_done                         = r.get("t");
-          W_ext                          = r.get_vector("work").at(0);
-          W_int                          = r.get_vector("work").at(1);
+          first_step = r.get_unsigned("step") + 1;
+          t_done     = r.get("t");
+          W_ext      = r.get_vector("work").at(0);
+          W_int      = r.get_vector("work").at(1);
           increments.restore(r.get_vector("increments"));
           path.restore(r.get_vector("path"));
-          const std::vector<double> s    = r.get_vector("summary");
+          const std::vector<double> s     = r.get_vector("summary");
           summary.newton_iterations       = s.at(0);
           summary.linear_iterations       = s.at(1);
           summary.increments              = s.at(2);
@@ -162,8 +162,8 @@ namespace plyfrac
           summary.max_stabilisation_ratio = s.at(4);
           summary.steps                   = first_step - 1;
           observer.message("Resumed from the checkpoint of load step " +
-                           std::to_string(first_step - 1) + " (t = " +
-                           Utilities::to_string(t_done) + ")");
+                           std::to_string(first_step - 1) +
+                           " (t = " + Utilities::to_string(t_done) + ")");
         }
       // The initial state (after the input checks above).
       else if (observer.wants_report(0, 0., false))

@@ -145,6 +145,27 @@ main(int argc, char **argv)
                          "triangles.msh\n    set Ply physical groups = 1\n"
                          "  end"),
                  "triangles");
+    // Issue 22: the size of a Gmsh mesh is estimated from its file too
+    // (1000 quadrilaterals refined 8 times: 6.6e7 cells, more than 100 GB).
+    {
+      std::ofstream msh("many_quads.msh");
+      msh << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n"
+             "2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n$Elements\n1000\n";
+      for (unsigned int k = 1; k <= 1000; ++k)
+        msh << k << " 3 2 1 1 1 2 3 4\n";
+      msh << "$EndElements\n";
+    }
+    expect_error("a Gmsh mesh of 1000 quadrilaterals refined 8 times",
+                 replace(good,
+                         "set Stacking sequence = 0/90/0",
+                         "set Type = gmsh\n  set Stacking sequence = 0\n"
+                         "  subsection Gmsh\n    set Mesh file = "
+                         "many_quads.msh\n    set Ply physical groups = 1\n"
+                         "  end") +
+                   "subsection Finite elements\n"
+                   "  set Global refinements = 8\nend\n",
+                 "Global refinements",
+                 "needs at least");
     std::ofstream("self_include.prm") << "include self_include.prm\n";
     expect_error("a parameter file that includes itself",
                  good + "include self_include.prm\n",

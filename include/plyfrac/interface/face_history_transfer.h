@@ -36,9 +36,9 @@ namespace plyfrac
       /// side, whether it belongs to an opened crack face, state.
       struct FacePoint
       {
-        dealii::Point<dim>        location;
-        dealii::Tensor<1, dim>    normal;
-        bool                      crack = false;
+        dealii::Point<dim>     location;
+        dealii::Tensor<1, dim> normal;
+        bool                   crack = false;
         /// The record's open flag (FaceRecord::open).
         bool                      open = false;
         interface::InterfaceState state;

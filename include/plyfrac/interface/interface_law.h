@@ -270,9 +270,9 @@ namespace plyfrac
       SofteningBranch branch = SofteningBranch::automatic;
 
       /// Number of doubles written by pack().
-      static constexpr unsigned int n_doubles =
-        1 + 1 + 1 + 1 + 1 + 1 + 1 + 3 + 3 + 2 + 1 + 1 + 1 + 1 + 3 + 3 + 1 + 1 +
-        1;
+      static constexpr unsigned int n_doubles = 1 + 1 + 1 + 1 + 1 + 1 + 1 + 3 +
+                                                3 + 2 + 1 + 1 + 1 + 1 + 3 + 3 +
+                                                1 + 1 + 1;
 
       /// Write the state into data[0 .. n_doubles).
       void
