@@ -289,21 +289,28 @@ worst, where = largest_difference(refined, rows("refined_ck"))
 check(worst < 1e-9, "refined, 1 -> 1: every column within 1e-9 of its scale "
       "(largest %.1e %s)" % (worst, where))
 
+def start_and_wait(name, n_rows, stdout, poll):
+    """Start plyfrac on NAME.prm (1 rank) and return once its
+    statistics.csv has more than n_rows lines (or after 120 s)."""
+    process = subprocess.Popen([PLYFRAC, name + ".prm"],
+                               cwd=WORK,
+                               stdout=stdout,
+                               stderr=subprocess.STDOUT,
+                               text=True)
+    statistics = os.path.join(WORK, name, "statistics.csv")
+    deadline = time.time() + 120
+    while time.time() < deadline and process.poll() is None:
+        if os.path.exists(statistics):
+            with open(statistics) as f:
+                if sum(1 for _ in f) > n_rows:
+                    break
+        time.sleep(poll)
+    return process
+
+
 # 4. SIGTERM.
 write_case("term.prm", "term")
-process = subprocess.Popen([PLYFRAC, "term.prm"],
-                           cwd=WORK,
-                           stdout=subprocess.PIPE,
-                           stderr=subprocess.STDOUT,
-                           text=True)
-statistics = os.path.join(WORK, "term", "statistics.csv")
-deadline = time.time() + 120
-while time.time() < deadline and process.poll() is None:
-    if os.path.exists(statistics):
-        with open(statistics) as f:
-            if sum(1 for _ in f) > 40:
-                break
-    time.sleep(0.01)
+process = start_and_wait("term", 40, subprocess.PIPE, 0.01)
 process.send_signal(signal.SIGTERM)
 output = process.communicate()[0]
 check(process.returncode == 0, "SIGTERM: exit 0 (%s)" % process.returncode)
@@ -319,18 +326,7 @@ check(worst < 1e-9, "SIGTERM then resume: the uninterrupted rows "
 
 # 5. SIGKILL with a checkpoint every step (a kill likely in mid-write).
 write_case("kill.prm", "kill", "set Checkpoint interval = 1")
-process = subprocess.Popen([PLYFRAC, "kill.prm"],
-                           cwd=WORK,
-                           stdout=subprocess.DEVNULL,
-                           stderr=subprocess.DEVNULL)
-statistics = os.path.join(WORK, "kill", "statistics.csv")
-deadline = time.time() + 120
-while time.time() < deadline and process.poll() is None:
-    if os.path.exists(statistics):
-        with open(statistics) as f:
-            if sum(1 for _ in f) > 60:
-                break
-    time.sleep(0.003)
+process = start_and_wait("kill", 60, subprocess.DEVNULL, 0.003)
 process.kill()
 process.wait()
 left = sorted(d for d in os.listdir(os.path.join(WORK, "kill"))

@@ -7,7 +7,10 @@
 #     DIR/.plyfrac.lock, as a running plyfrac does) exits non-zero with one
 #     line naming Output/Directory and "in use", and writes nothing there;
 #     the same on 2 MPI ranks (no hang: the test's time limit);
-#  3. once the lock is free the run goes ahead.
+#  3. once the lock is free the run goes ahead;
+#  4. on 2 ranks, an output directory that cannot be made (/proc/...) or is
+#     a file, and a 3-D model of 2e10 cells: a non-zero exit within 120 s
+#     and one plyfrac line naming the entry (no rank waits for another).
 # Arguments: -DPLYFRAC=<binary> -DPRM=<prm/default.prm> -DWORK=<folder>
 #            -DMPIEXEC=<mpiexec>.
 file(REMOVE_RECURSE ${WORK})
@@ -19,8 +22,11 @@ file(WRITE ${WORK}/case.prm "${_text}")
 
 function(run_case _label _expect_ok)
   execute_process(COMMAND ${ARGN}
-    WORKING_DIRECTORY ${WORK}
+    WORKING_DIRECTORY ${WORK} TIMEOUT 120
     RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+  if(NOT _rc MATCHES "^-?[0-9]+$")
+    message(FATAL_ERROR "${_label}: ${_rc} (a hang?):\n${_out}\n${_err}")
+  endif()
   set(_rc ${_rc} PARENT_SCOPE)
   set(_err ${_err} PARENT_SCOPE)
   if(_expect_ok AND NOT _rc EQUAL 0)
@@ -85,3 +91,27 @@ endforeach()
 
 # 3. Free again.
 run_case("after the lock is released" TRUE ${PLYFRAC} --steps 2 case.prm)
+
+# 4. The hangs of the issue, on 2 ranks (each within the 120 s limit of
+# run_case): an output directory that cannot be made, one that is a file,
+# and a 3-D model of the default geometry refined 8 times (2e10 cells) (refused by the size estimate before its
+# mesh is built); each exits non-zero with one plyfrac line naming its entry.
+file(WRITE ${WORK}/a_file "not a directory\n")
+file(READ ${WORK}/case.prm _case)
+string(REPLACE "set Directory = out" "set Directory = /proc/plyfrac_test" _proc "${_case}")
+file(WRITE ${WORK}/proc.prm "${_proc}")
+string(REPLACE "set Directory = out" "set Directory = a_file" _file "${_case}")
+file(WRITE ${WORK}/file.prm "${_file}")
+file(WRITE ${WORK}/huge.prm "set Dimension = 3\nsubsection Finite elements\n  set Global refinements = 8\nend\nsubsection Output\n  set Directory = huge_out\nend\n")
+foreach(_pair "proc.prm;Output/Directory" "file.prm;Output/Directory"
+              "huge.prm;Finite elements/Global refinements")
+  list(GET _pair 0 _prm)
+  list(GET _pair 1 _entry)
+  run_case("${_prm} on 2 ranks" FALSE ${MPIEXEC} -np 2 ${PLYFRAC} ${_prm})
+  string(REGEX MATCHALL "plyfrac: [^\n]*" _lines "${_err}")
+  list(LENGTH _lines _n)
+  if(NOT _n EQUAL 1 OR NOT _err MATCHES "entry '${_entry}'")
+    message(FATAL_ERROR "${_prm} on 2 ranks: expected one plyfrac line naming '${_entry}', got ${_n}:\n${_err}")
+  endif()
+  message(STATUS "${_prm} on 2 ranks: ${_lines}")
+endforeach()
