@@ -22,6 +22,8 @@ Checks, each against the uninterrupted run:
  3. the .pvd of the resumed run lists the same files at the same times;
     and a run refined ahead of cracks (Solver/Refinement), checkpointed
     after a refinement: within 1e-9 of each column's scale;
+ 3c. Checkpoint minutes = 1e-6 (shorter than a step): the last checkpoint
+    is of the step before the last (none is written after the last);
  4. SIGTERM during the run: exit 0, "Received SIGTERM", a complete
     checkpoint; resuming it gives the uninterrupted rows (1e-9 as in 2:
     the stop step is not known in advance, which changes nothing);
@@ -307,6 +309,14 @@ def start_and_wait(name, n_rows, stdout, poll):
         time.sleep(poll)
     return process
 
+
+# 3c. Checkpoint minutes: a wall-clock interval shorter than any step
+# (1e-6 min) saves after every step but the last.
+run(1, write_case("minutes.prm", "minutes", "set Checkpoint minutes = 1e-6"))
+saved_step = int(float.fromhex(state("minutes/checkpoint")["step"]))
+check(saved_step == steps - 1,
+      "Checkpoint minutes = 1e-6: the last checkpoint is of step %d, the "
+      "step before the last (%d)" % (saved_step, steps))
 
 # 4. SIGTERM.
 write_case("term.prm", "term")

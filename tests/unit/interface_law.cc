@@ -241,15 +241,19 @@ main(int argc, char **argv)
     s.friction_work  = 9.;
     s.traction       = Vec3(10, 11, 12);
     s.contact        = ContactStatus::slip;
+    s.branch         = SofteningBranch::failure;
+    s.onset_pending  = true;
     double a[InterfaceState::n_doubles], b[InterfaceState::n_doubles];
     s.pack(a);
     InterfaceState u;
     u.unpack(a);
     u.pack(b);
-    bool same = u.status == s.status && u.contact == s.contact;
+    bool same = u.status == s.status && u.contact == s.contact &&
+                u.branch == s.branch && u.onset_pending == s.onset_pending;
     for (unsigned int i = 0; i < InterfaceState::n_doubles; ++i)
       same = same && a[i] == b[i];
-    check("pack/unpack round trip (" +
+    check("pack/unpack round trip, the softening branch and a pending onset "
+          "too (" +
             std::to_string(InterfaceState::n_doubles) + " doubles)",
           same);
     bool threw = false;
