@@ -602,9 +602,9 @@ namespace plyfrac
             const std::string folder = run.output.resume_from;
             std::ifstream     in(folder + "/state.txt");
             restart.state.read(in, folder + "/state.txt");
-            restart.vectors.resize(explicit_run ?
-                                     solver::n_explicit_checkpoint_vectors :
-                                     solver::n_static_checkpoint_vectors);
+            restart.vectors.resize(explicit_run
+                                     ? solver::n_explicit_checkpoint_vectors
+                                     : solver::n_static_checkpoint_vectors);
             model.setup_from_checkpoint(folder + "/model", restart.vectors);
           }
         else
