@@ -73,23 +73,35 @@ namespace plyfrac
 
 
     template <int dim>
+    std::vector<VectorType>
+    SolidModel<dim>::ghosted_copies(
+      const std::vector<const VectorType *> &vectors) const
+    {
+      std::vector<VectorType> ghosted(vectors.size());
+      for (unsigned int i = 0; i < vectors.size(); ++i)
+        {
+          initialize_vector(ghosted[i]);
+          // A vector never set up (size 0) is taken as zero.
+          if (vectors[i]->size() == ghosted[i].size())
+            ghosted[i] = *vectors[i];
+          ghosted[i].update_ghost_values();
+        }
+      return ghosted;
+    }
+
+
+
+    template <int dim>
     void
     SolidModel<dim>::save_checkpoint(
       const std::string                     &file,
       const std::vector<const VectorType *> &vectors)
     {
       // The order of attachment is the order of setup_model()'s reading.
-      std::vector<VectorType>         ghosted(vectors.size());
+      const std::vector<VectorType>   ghosted = ghosted_copies(vectors);
       std::vector<const VectorType *> in;
-      for (unsigned int i = 0; i < vectors.size(); ++i)
-        {
-          initialize_vector(ghosted[i]);
-          // A vector never set up (size 0) is saved as zero.
-          if (vectors[i]->size() == ghosted[i].size())
-            ghosted[i] = *vectors[i];
-          ghosted[i].update_ghost_values();
-          in.push_back(&ghosted[i]);
-        }
+      for (const VectorType &v : ghosted)
+        in.push_back(&v);
       parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
         space->dof_handler);
       transfer.prepare_for_serialization(in);
@@ -1059,16 +1071,12 @@ namespace plyfrac
     SolidModel<dim>::refine_and_transfer(
       const std::vector<VectorType *> &vectors)
     {
-      std::vector<VectorType *>       out(vectors);
-      std::vector<VectorType>         ghosted(vectors.size());
+      std::vector<VectorType *>     out(vectors);
+      const std::vector<VectorType> ghosted =
+        ghosted_copies({vectors.begin(), vectors.end()});
       std::vector<const VectorType *> in;
-      for (unsigned int i = 0; i < vectors.size(); ++i)
-        {
-          initialize_vector(ghosted[i]);
-          ghosted[i] = *vectors[i];
-          ghosted[i].update_ghost_values();
-          in.push_back(&ghosted[i]);
-        }
+      for (const VectorType &v : ghosted)
+        in.push_back(&v);
       parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
         space->dof_handler);
       triangulation.prepare_coarsening_and_refinement();

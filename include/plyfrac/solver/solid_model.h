@@ -622,6 +622,11 @@ namespace plyfrac
       std::string
       coarse_mesh_signature() const;
 
+      /// Copies of @p vectors with the ghost values, as the mesh transfers
+      /// (refinement, checkpoint) read them.
+      std::vector<VectorType>
+      ghosted_copies(const std::vector<const VectorType *> &vectors) const;
+
       /// setup() or setup_from_checkpoint() (@p checkpoint not empty).
       void
       setup_model(const std::string       &checkpoint,
