@@ -50,6 +50,8 @@ namespace plyfrac
         std::vector<types::global_dof_index> dofs;
         std::vector<Tensor<1, dim>>          values;
         std::vector<SymmetricTensor<2, dim>> strains;
+        std::vector<unsigned char>           components;
+        std::vector<Tensor<1, dim>>          gradients;
         SymmetricTensor<4, dim>              stiffness;
         double                               width    = 0.;
         unsigned int                         ply      = 0;
@@ -59,7 +61,8 @@ namespace plyfrac
         void
         serialize(Archive &ar, const unsigned int)
         {
-          ar &point &dofs &values &strains &stiffness &width &ply &discrete;
+          ar &point &dofs &values &strains &components &gradients &stiffness
+            &width &ply &discrete;
         }
       };
 
@@ -285,6 +288,11 @@ namespace plyfrac
                   point.values.push_back(side[displacement].value(i, q));
                   point.strains.push_back(
                     side[displacement].symmetric_gradient(i, q));
+                  const unsigned int c =
+                    space.fe[fe_index].system_to_component_index(i).first;
+                  point.components.push_back(c);
+                  point.gradients.push_back(
+                    side[displacement].gradient(i, q)[c]);
                 }
               point.h      = interface::width_across(tied.cell, tied.face_no);
               point.normal = side.normal_vector(q);
@@ -357,6 +365,11 @@ namespace plyfrac
                   answer.values.push_back(values[displacement].value(i, 0));
                   answer.strains.push_back(
                     values[displacement].symmetric_gradient(i, 0));
+                  const unsigned int c =
+                    cell->get_fe().system_to_component_index(i).first;
+                  answer.components.push_back(c);
+                  answer.gradients.push_back(
+                    values[displacement].gradient(i, 0)[c]);
                 }
               answer.stiffness = coupling.stiffness[cell->active_cell_index()];
               answer.width     = interface::width_across(cell, f);
@@ -403,6 +416,12 @@ namespace plyfrac
               point.strains.insert(point.strains.end(),
                                    answer.strains.begin(),
                                    answer.strains.end());
+              point.components.insert(point.components.end(),
+                                      answer.components.begin(),
+                                      answer.components.end());
+              point.gradients.insert(point.gradients.end(),
+                                     answer.gradients.begin(),
+                                     answer.gradients.end());
               point.partner_stiffness = answer.stiffness;
               point.partner_ply       = answer.ply;
               point.h                 = std::min(point.h, answer.width);
@@ -555,7 +574,11 @@ namespace plyfrac
       const double                eta         = discrete.penalty_factor(degree);
       Vector<double>              local_u, local_du, local_f;
       FullMatrix<double>          local_K;
-      std::vector<Tensor<1, dim>> jumps, mean_traction;
+      std::vector<Tensor<1, dim>> jumps, mean_traction, consistency_traction;
+      // Finite kinematics, except the elastic operator (linear in u).
+      const bool finite =
+        finite_kinematics &&
+        evaluation.mode != discretization::Evaluation::Mode::elastic_operator;
       for (const TiedFace &tied : tied_faces)
         {
           const unsigned int cell_index = tied.cell->active_cell_index();
@@ -586,18 +609,40 @@ namespace plyfrac
                   jump_u += local_u(i) * jumps[i];
                   traction_u += local_u(i) * mean_traction[i];
                 }
+              // Finite kinematics: the flux {P} N of the two cells' elastic
+              // S = C E (the tie's flux is elastic, as in small strain).
+              Tensor<2, dim> mean_deformation;
+              if (finite)
+                {
+                  const SymmetricTensor<4, dim>              *C[2] = {&C0, &C1};
+                  const std::vector<SymmetricTensor<2, dim>> *no_correction[2] =
+                    {nullptr, nullptr};
+                  consistency_traction.resize(n);
+                  interface::finite_consistency_flux<dim>(local_u,
+                                                          tie.n_side0,
+                                                          tie.components.data(),
+                                                          tie.gradients.data(),
+                                                          C,
+                                                          {},
+                                                          no_correction,
+                                                          unit,
+                                                          traction_u,
+                                                          consistency_traction,
+                                                          mean_deformation);
+                }
               interface::FacePoint<dim> point;
-              point.n                    = n;
-              point.jumps                = &jumps;
-              point.mean_traction        = &mean_traction;
-              point.consistency_traction = &mean_traction;
-              point.normal               = unit;
-              point.jump_u               = jump_u;
-              point.traction_u           = traction_u;
-              point.A       = 0.5 * (interface::acoustic_tensor(C0, unit) +
+              point.n             = n;
+              point.jumps         = &jumps;
+              point.mean_traction = &mean_traction;
+              point.consistency_traction =
+                finite ? &consistency_traction : &mean_traction;
+              point.normal     = unit;
+              point.jump_u     = jump_u;
+              point.traction_u = traction_u;
+              point.A          = 0.5 * (interface::acoustic_tensor(C0, unit) +
                                interface::acoustic_tensor(C1, unit));
-              point.penalty = eta / tie.h;
-              point.JxW     = tie.JxW;
+              point.penalty    = eta / tie.h;
+              point.JxW        = tie.JxW;
               // Next to inelastic plies: as on DE faces (the tie's flux
               // is the elastic one of both cells).
               const bool inelastic_face =
@@ -615,6 +660,13 @@ namespace plyfrac
                   secant_known ? coupling.symmetry_weight[cell_index] : -1.);
               point.symmetry_weight    = weights.symmetry;
               point.consistency_weight = weights.consistency;
+              if (finite)
+                {
+                  point.mean_deformation = &mean_deformation;
+                  point.components       = tie.components.data();
+                  point.gradients        = tie.gradients.data();
+                  point.objective = evaluation.formulation.objective_face_terms;
+                }
               if (f)
                 local_f.reinit(n);
               if (want_matrix)
@@ -650,12 +702,18 @@ namespace plyfrac
 
     template <int dim>
     void
-    TiedSurfaces<dim>::add_process_zone_opening(VectorType &c,
-                                                double     &area,
-                                                double     &range) const
+    TiedSurfaces<dim>::add_process_zone_opening(const VectorType &u,
+                                                VectorType       &c,
+                                                double           &area,
+                                                double           &range) const
     {
       if (!partitioner)
         return;
+      if (finite_kinematics)
+        {
+          tie_u.copy_locally_owned_data_from(u);
+          tie_u.update_ghost_values();
+        }
       tie_f = 0.;
       Vector<double> local_c;
       for (const TiedFace &tied : tied_faces)
@@ -669,11 +727,20 @@ namespace plyfrac
               const interface::InterfaceState &state = record.committed[q];
               if (state.status != interface::InterfaceStatus::softening)
                 continue;
-              const TiePoint      &tie = tied.points[q];
+              const TiePoint &tie = tied.points[q];
+              // Finite kinematics: the mean deformation of the two cells.
+              Tensor<2, dim> mean_deformation = unit_symmetric_tensor<dim>();
+              for (unsigned int i = 0; finite_kinematics && i < tie.dofs.size();
+                   ++i)
+                mean_deformation[tie.components[i]] +=
+                  0.5 * tie_u(tie.dofs[i]) * tie.gradients[i];
               const Tensor<1, dim> m =
                 interface::opening_direction(record.normal[q],
                                              state,
-                                             *registry.interlaminar_law());
+                                             *registry.interlaminar_law(),
+                                             finite_kinematics
+                                               ? &mean_deformation
+                                               : nullptr);
               const double weight = record.area[q];
               area += weight;
               range += weight * (state.final_opening - state.onset_opening);

@@ -344,68 +344,6 @@ namespace plyfrac
 
 
 
-    namespace
-    {
-      /**
-       * Finite kinematics (doc/theory/kinematics.md): the consistency flux
-       * {P} N = 1/2 (F_0 S_0 + F_1 S_1) N (MPa) at a face point from the
-       * joint DoF values @p u (side 0: the first @p n0), S_s = C_s E_s -
-       * correction_s, into @p traction; into @p derivative[j] its
-       * derivative along joint shape function j (MPa/mm), d(F S N) = e_c
-       * (g . S N) + F dS N with dS = C sym(F^T e_c (x) g) less the cell's
-       * tangent correction. The sides' mean deformation gradient
-       * 1/2 (F_0 + F_1) goes into @p mean_deformation.
-       */
-      template <int dim>
-      void
-      finite_consistency_flux(
-        const Vector<double>                             &u,
-        const unsigned int                                n0,
-        const unsigned char                              *component,
-        const Tensor<1, dim>                             *gradient,
-        const SymmetricTensor<4, dim> *const              C[2],
-        const std::array<SymmetricTensor<2, dim>, 2>     &correction,
-        const std::vector<SymmetricTensor<2, dim>> *const tangent_correction[2],
-        const Tensor<1, dim>                             &normal,
-        Tensor<1, dim>                                   &traction,
-        std::vector<Tensor<1, dim>>                      &derivative,
-        Tensor<2, dim>                                   &mean_deformation)
-      {
-        const unsigned int n    = u.size();
-        Tensor<2, dim>     F[2] = {unit_symmetric_tensor<dim>(),
-                                   unit_symmetric_tensor<dim>()};
-        for (unsigned int i = 0; i < n; ++i)
-          F[i < n0 ? 0 : 1][component[i]] += u(i) * gradient[i];
-        mean_deformation = 0.5 * (F[0] + F[1]);
-        SymmetricTensor<2, dim> S[2];
-        Tensor<1, dim>          SN[2];
-        traction = Tensor<1, dim>();
-        for (unsigned int s = 0; s < 2; ++s)
-          {
-            const Tensor<2, dim> H = F[s] - unit_symmetric_tensor<dim>();
-            const SymmetricTensor<2, dim> E =
-              symmetrize(H) + 0.5 * symmetrize(transpose(H) * H);
-            S[s]  = (*C[s]) * E - correction[s];
-            SN[s] = S[s] * normal;
-            traction += 0.5 * (F[s] * SN[s]);
-          }
-        for (unsigned int j = 0; j < n; ++j)
-          {
-            const unsigned int      s = (j < n0 ? 0 : 1);
-            const unsigned int      c = component[j];
-            SymmetricTensor<2, dim> dS =
-              (*C[s]) * symmetrize(outer_product(F[s][c], gradient[j]));
-            if (tangent_correction[s])
-              dS -= (*tangent_correction[s])[s == 0 ? j : j - n0];
-            Tensor<1, dim> d = F[s] * (dS * normal);
-            d[c] += gradient[j] * SN[s];
-            derivative[j] = 0.5 * d;
-          }
-      }
-    } // namespace
-
-
-
     template <int dim>
     std::array<SymmetricTensor<2, dim>, 2>
     DEFaceCoupling<dim>::side_stress_correction(
@@ -690,13 +628,28 @@ namespace plyfrac
 
     template <int dim>
     void
-    DEFaceCoupling<dim>::add_process_zone_opening(VectorType &c,
-                                                  double     &area,
-                                                  double     &range) const
+    DEFaceCoupling<dim>::add_process_zone_opening(const VectorType &u,
+                                                  VectorType       &c,
+                                                  double           &area,
+                                                  double           &range) const
     {
       discretization::InterfaceValues<dim> face(
-        space, update_values | update_JxW_values | update_normal_vectors);
+        space,
+        update_values | update_JxW_values | update_normal_vectors |
+          (finite_kinematics ? update_gradients : update_default));
       Vector<double> local_c;
+      // Finite kinematics: the sides' deformation gradients at the points.
+      VectorType ghosted;
+      if (finite_kinematics)
+        {
+          ghosted.reinit(space.locally_owned_dofs,
+                         space.locally_relevant_dofs,
+                         u.get_mpi_communicator());
+          ghosted.copy_locally_owned_data_from(u);
+          ghosted.update_ghost_values();
+        }
+      const FEValuesExtractors::Vector displacement(0);
+      std::vector<Tensor<2, dim>>      grad_u[2];
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int f_no : cell->face_indices())
@@ -721,15 +674,29 @@ namespace plyfrac
               const auto        &s0 = face.side(0);
               const unsigned int n  = face.n_joint_dofs();
               local_c.reinit(n);
+              if (finite_kinematics)
+                for (unsigned int s = 0; s < 2; ++s)
+                  {
+                    grad_u[s].resize(s0.n_quadrature_points);
+                    face.side(s)[displacement].get_function_gradients(
+                      ghosted, grad_u[s]);
+                  }
               for (unsigned int q = 0; q < s0.n_quadrature_points; ++q)
                 {
                   const InterfaceState &state = history.committed[q];
                   if (state.status != InterfaceStatus::softening)
                     continue;
+                  Tensor<2, dim> mean_deformation;
+                  if (finite_kinematics)
+                    mean_deformation =
+                      Tensor<2, dim>(unit_symmetric_tensor<dim>()) +
+                      0.5 * (grad_u[0][q] + grad_u[1][q]);
                   const Tensor<1, dim> m =
                     opening_direction(s0.normal_vector(q),
                                       state,
-                                      *registry.interlaminar_law());
+                                      *registry.interlaminar_law(),
+                                      finite_kinematics ? &mean_deformation
+                                                        : nullptr);
                   const double weight = history.area[q];
                   area += weight;
                   range += weight * (state.final_opening - state.onset_opening);

@@ -74,6 +74,56 @@ namespace plyfrac
 
 
 
+    // (Declared and described in face_point_kernel.h.)
+    template <int dim>
+    void
+    finite_consistency_flux(
+      const Vector<double>                             &u,
+      const unsigned int                                n0,
+      const unsigned char                              *component,
+      const Tensor<1, dim>                             *gradient,
+      const SymmetricTensor<4, dim> *const              C[2],
+      const std::array<SymmetricTensor<2, dim>, 2>     &correction,
+      const std::vector<SymmetricTensor<2, dim>> *const tangent_correction[2],
+      const Tensor<1, dim>                             &normal,
+      Tensor<1, dim>                                   &traction,
+      std::vector<Tensor<1, dim>>                      &derivative,
+      Tensor<2, dim>                                   &mean_deformation)
+    {
+      const unsigned int n    = u.size();
+      Tensor<2, dim>     F[2] = {unit_symmetric_tensor<dim>(),
+                                 unit_symmetric_tensor<dim>()};
+      for (unsigned int i = 0; i < n; ++i)
+        F[i < n0 ? 0 : 1][component[i]] += u(i) * gradient[i];
+      mean_deformation = 0.5 * (F[0] + F[1]);
+      SymmetricTensor<2, dim> S[2];
+      Tensor<1, dim>          SN[2];
+      traction = Tensor<1, dim>();
+      for (unsigned int s = 0; s < 2; ++s)
+        {
+          const Tensor<2, dim>          H = F[s] - unit_symmetric_tensor<dim>();
+          const SymmetricTensor<2, dim> E =
+            symmetrize(H) + 0.5 * symmetrize(transpose(H) * H);
+          S[s]  = (*C[s]) * E - correction[s];
+          SN[s] = S[s] * normal;
+          traction += 0.5 * (F[s] * SN[s]);
+        }
+      for (unsigned int j = 0; j < n; ++j)
+        {
+          const unsigned int      s = (j < n0 ? 0 : 1);
+          const unsigned int      c = component[j];
+          SymmetricTensor<2, dim> dS =
+            (*C[s]) * symmetrize(outer_product(F[s][c], gradient[j]));
+          if (tangent_correction[s])
+            dS -= (*tangent_correction[s])[s == 0 ? j : j - n0];
+          Tensor<1, dim> d = F[s] * (dS * normal);
+          d[c] += gradient[j] * SN[s];
+          derivative[j] = 0.5 * d;
+        }
+    }
+
+
+
     template <int dim>
     void
     add_face_point(const FacePoint<dim>         &p,
@@ -223,5 +273,32 @@ namespace plyfrac
                       const bool,
                       Vector<double> *,
                       FullMatrix<double> *);
+
+    template void
+    finite_consistency_flux<2>(
+      const Vector<double> &,
+      const unsigned int,
+      const unsigned char *,
+      const Tensor<1, 2> *,
+      const SymmetricTensor<4, 2> *const[2],
+      const std::array<SymmetricTensor<2, 2>, 2> &,
+      const std::vector<SymmetricTensor<2, 2>> *const[2],
+      const Tensor<1, 2> &,
+      Tensor<1, 2> &,
+      std::vector<Tensor<1, 2>> &,
+      Tensor<2, 2> &);
+    template void
+    finite_consistency_flux<3>(
+      const Vector<double> &,
+      const unsigned int,
+      const unsigned char *,
+      const Tensor<1, 3> *,
+      const SymmetricTensor<4, 3> *const[2],
+      const std::array<SymmetricTensor<2, 3>, 2> &,
+      const std::vector<SymmetricTensor<2, 3>> *const[2],
+      const Tensor<1, 3> &,
+      Tensor<1, 3> &,
+      std::vector<Tensor<1, 3>> &,
+      Tensor<2, 3> &);
   } // namespace interface
 } // namespace plyfrac

@@ -46,8 +46,8 @@ namespace plyfrac
           "Green-Lagrange strain, second Piola-Kirchhoff stress in the "
           "reference fibre frame, the geometric tangent; rigid rotations "
           "carry no stress; the interlaminar and crack laws act in the "
-          "co-rotated interface frame; doc/theory/kinematics.md). In this "
-          "version finite kinematics do not take Contact/Tied surfaces.");
+          "co-rotated interface frame, also on Contact/Tied surfaces; "
+          "doc/theory/kinematics.md).");
         prm.declare_entry("Minimum Jacobian",
                           "0.01",
                           Patterns::Double(0., 1.),
@@ -262,8 +262,6 @@ namespace plyfrac
 
 
 
-      /// Kinematics = finite does not cover tied surfaces in this version
-      /// (doc/theory/kinematics.md): refuse what is still small-strain.
       /// Inverted cells = erode needs an explicit run with finite
       /// kinematics and no refinement (the erosion flags are per cell).
       template <int dim>
@@ -289,24 +287,6 @@ namespace plyfrac
                            "erode cannot be combined with refinement "
                            "(Solver/Refinement/Failure index threshold > 0) "
                            "yet");
-      }
-
-
-
-      template <int dim>
-      void
-      check_finite_kinematics(const solver::ModelParameters<dim> &model)
-      {
-        if (!model.finite_kinematics())
-          return;
-        const std::string why =
-          " is small-strain only in this version (its face terms use "
-          "sigma = C eps); Kinematics = finite needs ";
-        if (!model.contact.tied.empty())
-          throw InputError("",
-                           "Kinematics",
-                           "a tied surface (Contact/Tied surfaces)" + why +
-                             "one mesh without Tied surfaces");
       }
 
 
@@ -376,7 +356,6 @@ namespace plyfrac
                                         dim,
                                         model.geometry.laminate.plies.size());
         model.interlaminar.parse_parameters(prm, dim);
-        check_finite_kinematics(model);
         check_erosion(model);
         for (const unsigned int ply : model.refined_plies)
           if (ply >= model.geometry.laminate.plies.size())

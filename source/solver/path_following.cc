@@ -121,7 +121,7 @@ namespace plyfrac
           // The process zone: softening interface points, else crack bands
           // (scale: their mean strain along the plastic flow).
           double scale = 0.;
-          zone         = model.process_zone_opening(opening, &scale) > 0.;
+          zone         = model.process_zone_opening(u, opening, &scale) > 0.;
           if (!zone && model.process_zone_strain(opening) > 0.)
             {
               zone  = true;
@@ -141,7 +141,7 @@ namespace plyfrac
       double softening_range = 0.;
       if (prm.path_following && step >= 1 && step <= first_loading.size() &&
           first_loading[step - 1] &&
-          model.process_zone_opening(opening, &softening_range) > 0.)
+          model.process_zone_opening(u, opening, &softening_range) > 0.)
         {
           if (!(opening_per_step > 0.))
             opening_per_step = softening_range / 20.;

@@ -338,6 +338,7 @@ namespace plyfrac
                                                      coupling,
                                                      registry,
                                                      dirichlet_dofs);
+      ties->use_finite_kinematics(parameters.finite_kinematics());
       ties->setup();
       // The force terms in their order of evaluation.
       force_terms.clear();
@@ -1349,8 +1350,9 @@ namespace plyfrac
 
     template <int dim>
     double
-    SolidModel<dim>::process_zone_opening(VectorType &c,
-                                          double     *softening_range) const
+    SolidModel<dim>::process_zone_opening(const VectorType &u,
+                                          VectorType       &c,
+                                          double *softening_range) const
     {
       c           = 0.;
       double area = 0., range = 0.;
@@ -1359,9 +1361,9 @@ namespace plyfrac
       if (!has_discrete_region() || !registry.interlaminar_law())
         return 0.;
       if (de_faces)
-        de_faces->add_process_zone_opening(c, area, range);
+        de_faces->add_process_zone_opening(u, c, area, range);
       if (ties)
-        ties->add_process_zone_opening(c, area, range);
+        ties->add_process_zone_opening(u, c, area, range);
       c.compress(VectorOperation::add);
       area  = Utilities::MPI::sum(area, comm);
       range = Utilities::MPI::sum(range, comm);

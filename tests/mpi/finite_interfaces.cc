@@ -13,7 +13,11 @@
 //    be Kn delta A along Q N (pure mode I) or Ks delta A along Q T1 (pure
 //    mode II), magnitude and direction within 1e-9. Small strain splits
 //    the jump with the reference normal instead: the angle its force makes
-//    with the rotated direction is printed for contrast.
+//    with the rotated direction is printed for contrast. Opened by 5e-4 mm
+//    along Q N past onset (committed, softening), the process-zone
+//    functional of crack-opening path following gives c . u = 5e-4 mm
+//    within 1e-9 (the local jump turned back with the reference frame
+//    instead of the current one would give cos 60 degrees of it).
 // 2. The tangent action K(u) du against the central difference of the
 //    internal force (h = 3e-8 of the field; its truncation error falls as
 //    h^2: 1.2e-5, 1.3e-6, 1.2e-7 at 3e-7, 1e-7, 3e-8), relative difference
@@ -32,11 +36,29 @@
 //    round-off floor), the median Newton order is >= 1.8 and the lowest
 //    is within 0.2 of the small-strain run's lowest (Newton's steps far
 //    from the solution show lower orders in both).
+// 4. Tied surfaces (Contact/Tied surfaces, two meshes that share no nodes,
+//    2-D plane strain, Q1): the same pair as two blocks tied along
+//    y = 1 mm, the lower one of 4 cells and the upper one of 3 (their
+//    vertices meet only at the ends), all DE with the penalty-bond law on
+//    the tie: turned rigidly by 60 degrees, every internal force below
+//    1e-8 E11 mm^2; opened along Q N or slid along Q T1 by delta, the
+//    resultant on the upper ply Kn delta A or Ks delta A within 1e-9
+//    (small strain: the angle to it printed), and the process-zone
+//    opening as in check 1. The patch test across a tie
+//    with nested meshes (4 and 2 cells; FE, and all DE with intact faces):
+//    a homogeneous F = Q U (60 degrees, a stretch U of order 1e-2) leaves
+//    no force at any DoF off the outer boundary, tied DoFs included,
+//    within 1e-10 of the largest force (the tie's flux is {P} N; the
+//    small-strain flux C eps n would leave the difference to the bulk's
+//    P N). The tangent action
+//    against the central difference within 1e-6 for the FE tie (turned,
+//    strained, with a jump) and the bonded tie opened past onset.
 #include <deal.II/base/tensor.h>
 #include <deal.II/fe/mapping.h>
 
 #include <cmath>
 
+#include "../contact_blocks.h"
 #include "../finite_kinematics.h"
 #include "../tests.h"
 
@@ -151,6 +173,49 @@ namespace
     return rotation<dim>(M_PI / 3., axis);
   }
 
+  /// Check 1, path following: the pair of @p model turned by @p Q and
+  /// opened by delta = 5e-4 mm along Q N (past onset, committed twice so
+  /// every point is softening): with finite kinematics the process-zone
+  /// functional of crack-opening path following measures c . u = delta
+  /// (the opening along its current direction) within 1e-9. (The law's
+  /// local jump turned back with the reference frame would point along
+  /// N, giving delta cos 60 degrees.)
+  template <int dim>
+  void
+  check_zone_opening(solver::SolidModel<dim>      &model,
+                     const dealii::Tensor<2, dim> &Q,
+                     const dealii::Tensor<1, dim> &N,
+                     const double                  area,
+                     const bool                    finite,
+                     const std::string            &name)
+  {
+    const double       delta = 5e-4;
+    solver::VectorType u, f, c;
+    model.initialize_vector(u);
+    model.initialize_vector(f);
+    model.initialize_vector(c);
+    for (const double fraction : {0.9, 1.})
+      {
+        set_moved_pair<dim>(model, Q, fraction * delta * N, u);
+        model.internal_force(u, f);
+        model.commit_material_state();
+      }
+    const double zone    = model.process_zone_opening(u, c);
+    const double opening = c * u;
+    if (!finite)
+      return;
+    check_relative(name + "opened by delta along Q N past onset: softening "
+                          "area (mm^2)",
+                   zone,
+                   area,
+                   1e-9);
+    check_relative(name + "opened by delta along Q N past onset: "
+                          "process-zone opening c . u (mm) = delta",
+                   opening,
+                   delta,
+                   1e-9);
+  }
+
   /// Check 1 (see the top of the file).
   template <int dim>
   void
@@ -211,6 +276,7 @@ namespace
             check(name + what + ": no force across that direction (1e-9)",
                   across < 1e-9 * K * delta * area);
           }
+        check_zone_opening<dim>(model, Q, N, area, finite, name);
       }
   }
 
@@ -345,6 +411,207 @@ namespace
           "(the same pre-asymptotic steps)",
           lowest(orders[1]) >= lowest(orders[0]) - 0.2);
   }
+  /// The pair of check 1 as two tied meshes (check 4): a lower block of
+  /// @p n_lower cells and an upper one of @p n_upper along x, tied along
+  /// y = 1 mm; @p region "all" (with @p law on the tie) or "none".
+  std::string
+  tied_pair_text(const std::string &kinematics,
+                 const std::string &region,
+                 const std::string &law,
+                 const unsigned int n_lower,
+                 const unsigned int n_upper)
+  {
+    const std::string file = "finite_ties_" + std::to_string(n_lower) + "_" +
+                             std::to_string(n_upper) + ".msh";
+    write_blocks_mesh(file,
+                      {{0., 0., 4., 1., n_lower, 1, 1, 0, 0, 0, 21},
+                       {0., 1., 4., 1., n_upper, 1, 2, 0, 0, 22, 0}});
+    return "set Dimension = 2\nset Kinematics = " + kinematics +
+           "\nset Plane assumption = plane strain\n"
+           "subsection Geometry\n  set Type = gmsh\n"
+           "  set Stacking sequence = 0/0\n  set Ply thicknesses = 1\n"
+           "  set Width = 2\n  subsection Gmsh\n    set Mesh file = " +
+           file +
+           "\n    set Ply physical groups = 1, 2\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = 1\nend\n"
+           "subsection Discrete elements\n  set Region = " +
+           region + "\n  subsection Interlaminar\n    set Law = " + law +
+           "\n  end\nend\n"
+           "subsection Contact\n  set Tied surfaces = 21:22\nend\n";
+  }
+
+  /// Check 4, rigid motions of the bonded tie.
+  void
+  rotated_tied_pair()
+  {
+    const dealii::Tensor<2, 2> Q    = pair_rotation<2>();
+    const double               area = 4. * 2., delta = 1e-4;
+    const std::string          name =
+      "2-D tied [0/0] pair (4 | 3 cells, penalty bond) turned by 60 degrees: ";
+    const dealii::Tensor<1, 2> N({0., 1.}), T1({1., 0.});
+    for (const std::string kinematics : {"finite", "small strain"})
+      {
+        const bool            finite = kinematics == std::string("finite");
+        solver::SolidModel<2> model(model_from_text<2>(tied_pair_text(
+                                      kinematics, "all", "penalty bond", 4, 3)),
+                                    MPI_COMM_WORLD);
+        model.setup();
+        solver::VectorType u, f;
+        model.initialize_vector(u);
+        model.initialize_vector(f);
+        if (finite)
+          {
+            check(name + "every Gauss point of the lower top tied (4 x 2)",
+                  model.n_tied_points() == 8);
+            set_moved_pair<2>(model, Q, dealii::Tensor<1, 2>(), u);
+            model.internal_force(u, f);
+            check(name + "rigid: every internal force below 1e-8 E11 mm^2",
+                  f.linfty_norm() / E11 < 1e-8);
+          }
+        for (const bool opening : {true, false})
+          {
+            const dealii::Tensor<1, 2> d0 = opening ? N : T1;
+            const double               K  = opening ? 2e5 : 1.54e5;
+            set_moved_pair<2>(model, Q, delta * d0, u);
+            model.internal_force(u, f);
+            const dealii::Tensor<1, 2> r     = upper_ply_resultant(model, f);
+            const dealii::Tensor<1, 2> d     = Q * d0;
+            const double               along = std::abs(r * d),
+                         across              = (r - (r * d) * d).norm();
+            const std::string what =
+              opening ? "opened along Q N" : "slid along Q T1";
+            if (!finite)
+              {
+                if (root())
+                  std::cout << name << what << ", small strain: force at "
+                            << std::fixed << std::setprecision(1)
+                            << std::atan2(across, along) * 180. / M_PI
+                            << " degrees to it" << std::defaultfloat
+                            << std::endl;
+                continue;
+              }
+            check_relative(name + what + ": interface force (N) = " +
+                             (opening ? "Kn" : "Ks") + " delta A",
+                           along,
+                           K * delta * area,
+                           1e-9);
+            check(name + what + ": no force across that direction (1e-9)",
+                  across < 1e-9 * K * delta * area);
+          }
+        check_zone_opening<2>(model, Q, N, area, finite, name);
+      }
+  }
+
+  /// The largest internal force at a DoF off the outer boundary of the
+  /// pair (x = 0, 4 and y = 0, 2 mm) over the largest force, all ranks.
+  double
+  interior_force_ratio(const solver::SolidModel<2> &model,
+                       const solver::VectorType    &f)
+  {
+    double interior = 0.;
+    for_each_owned_dof(model,
+                       [&](const dealii::types::global_dof_index dof,
+                           const dealii::Point<2>               &X,
+                           const unsigned int,
+                           const auto &) {
+                         const bool outer = std::abs(X[0]) < 1e-9 ||
+                                            std::abs(X[0] - 4.) < 1e-9 ||
+                                            std::abs(X[1]) < 1e-9 ||
+                                            std::abs(X[1] - 2.) < 1e-9;
+                         if (!outer)
+                           interior = std::max(interior, std::abs(f(dof)));
+                       });
+    return dealii::Utilities::MPI::max(interior, MPI_COMM_WORLD) /
+           f.linfty_norm();
+  }
+
+  /// Check 4, the patch test across a tie with nested meshes.
+  void
+  tied_patch_test()
+  {
+    dealii::Tensor<2, 2> U = dealii::unit_symmetric_tensor<2>();
+    U[0][0] += 0.01;
+    U[1][1] -= 0.004;
+    U[0][1] = U[1][0]            = 0.003;
+    const dealii::Tensor<2, 2> F = pair_rotation<2>() * U;
+    for (const std::string region : {"none", "all"})
+      {
+        solver::SolidModel<2> model(
+          model_from_text<2>(tied_pair_text("finite", region, "intact", 4, 2)),
+          MPI_COMM_WORLD);
+        model.setup();
+        solver::VectorType u, f;
+        model.initialize_vector(u);
+        model.initialize_vector(f);
+        u.zero_out_ghost_values();
+        for_each_owned_dof(model,
+                           [&](const dealii::types::global_dof_index dof,
+                               const dealii::Point<2>               &X,
+                               const unsigned int                    c,
+                               const auto &) { u(dof) = (F * X)[c] - X[c]; });
+        u.update_ghost_values();
+        model.internal_force(u, f);
+        const double      ratio = interior_force_ratio(model, f);
+        const std::string name =
+          std::string("2-D tied pair (4 | 2 cells, ") +
+          (region == std::string("all") ? "all DE, intact faces" : "FE") +
+          "), homogeneous F = Q U, finite";
+        check(name + ": no force off the outer boundary (1e-10 of the "
+                     "largest)",
+              ratio < 1e-10);
+      }
+  }
+
+  /// Check 4, the tangent of the finite tie: the pair turned, strained by
+  /// a smooth field and displaced by @p offset, after a committed state at
+  /// 90 % of it.
+  void
+  tied_pair_tangent(const std::string          &region,
+                    const std::string          &law,
+                    const dealii::Tensor<1, 2> &offset,
+                    const std::string          &what)
+  {
+    solver::SolidModel<2> model(model_from_text<2>(
+                                  tied_pair_text("finite", region, law, 4, 3)),
+                                MPI_COMM_WORLD);
+    model.setup();
+    solver::VectorType u, f;
+    model.initialize_vector(u);
+    model.initialize_vector(f);
+    set_moved_pair<2>(model, pair_rotation<2>(), 0.9 * offset, u);
+    model.internal_force(u, f);
+    model.commit_material_state();
+    set_moved_pair<2>(model, pair_rotation<2>(), offset, u);
+    solver::VectorType strained(u);
+    strained.zero_out_ghost_values();
+    for_each_owned_dof(model,
+                       [&](const dealii::types::global_dof_index dof,
+                           const dealii::Point<2>               &X,
+                           const unsigned int                    c,
+                           const auto &) {
+                         strained(dof) += 1e-3 *
+                                          std::sin(0.7 * X[0] + 0.3 * c) *
+                                          (1. + 0.2 * X[1]);
+                       });
+    strained.update_ghost_values();
+    const double error = tangent_error(model, strained, 3e-8);
+    check("2-D turned tied pair (4 | 3 cells), " + what +
+            ": the tangent action against the central difference within 1e-6",
+          error < 1e-6);
+  }
+
+  void
+  tied_pairs()
+  {
+    rotated_tied_pair();
+    tied_patch_test();
+    const dealii::Tensor<1, 2> open({2e-4, 5e-4});
+    tied_pair_tangent("none", "intact", open, "FE tie with a jump");
+    tied_pair_tangent("all",
+                      "penalty bond",
+                      open,
+                      "penalty bond opened past onset (softening)");
+  }
 } // namespace
 
 
@@ -357,6 +624,7 @@ main(int argc, char **argv)
   rotated_pair<3>();
   pair_tangents<2>();
   pair_tangents<3>();
+  tied_pairs();
   coarse_bend();
   return failures();
 }

@@ -34,12 +34,14 @@
 //    and 2-D with every cell a discrete element (intact DE faces).
 // 5. A free spinning fragment (explicit): a 10 x 10 mm plate (2-D plane
 //    strain, and 3-D 1 mm thick; and in 2-D two 5 mm DE plies bonded by the
-//    penalty-bond law, with the objective face terms of explicit runs) set
-//    spinning at 7850 rad/s about its
-//    centre for two revolutions: the energy balance error and the change
-//    of angular momentum about the z axis stay below 1e-4 of their initial
-//    values (central differences conserve both for an objective internal
-//    force), and the plate turns by the angle omega t within 1 %.
+//    penalty-bond law, with the objective face terms of explicit runs; and
+//    in 2-D two plies meshed apart, 4 x 2 and 3 x 2 cells, tied along
+//    y = 5 mm, FE or DE with the penalty-bond law on the tie) set
+//    spinning at 7850 rad/s about its centre for two revolutions: the energy
+//    balance error and the change of angular momentum about the z axis stay
+//    below 1e-4 of their initial values (central differences conserve both for
+//    an objective internal force), and the plate turns by the angle omega t
+//    within 1 %.
 // 6. The one-cell Hoffman bar of prm/bar_hoffman.prm (smeared crack) in
 //    finite kinematics: peak Yt A within 2 %, dissipated G_Ic A within
 //    1 %, and on the softening branch the tangent action against the
@@ -64,6 +66,7 @@
 #include <set>
 #include <sstream>
 
+#include "../contact_blocks.h"
 #include "../tests.h"
 
 using namespace plyfrac_tests;
@@ -387,30 +390,68 @@ namespace
            time = 0.;
   };
 
+  /// The 10 x 10 mm plate of spinning_fragment() as two 10 x 5 mm iso
+  /// plies meshed independently (4 x 2 and 3 x 2 cells) and tied along
+  /// y = 5 mm (Contact/Tied surfaces), FE or (@p bonded) all DE with the
+  /// penalty-bond law on the tie; 2-D.
+  std::string
+  tied_plate_geometry(const bool bonded)
+  {
+    write_blocks_mesh("spinning_tied.msh",
+                      {{0., 0., 10., 5., 4, 2, 1, 0, 0, 0, 21},
+                       {0., 5., 10., 5., 3, 2, 2, 0, 0, 22, 0}});
+    return "subsection Geometry\n  set Type = gmsh\n"
+           "  set Stacking sequence = 0/0\n  set Ply thicknesses = 5\n"
+           "  set Ply materials = iso, iso\n  set Width = 1\n"
+           "  subsection Gmsh\n    set Mesh file = spinning_tied.msh\n"
+           "    set Ply physical groups = 1, 2\n  end\nend\n"
+           "subsection Contact\n  set Tied surfaces = 21:22\nend\n" +
+           std::string(bonded ? "subsection Discrete elements\n"
+                                "  set Region = all\n"
+                                "  subsection Interlaminar\n"
+                                "    set Law = penalty bond\n  end\nend\n"
+                              : "");
+  }
+
+  /// Variants of the spinning plate.
+  enum class Spinning
+  {
+    plate,
+    bonded_pair,
+    tied_plies,
+    tied_bonded_plies
+  };
+
   template <int dim>
   void
-  spinning_fragment(const bool bonded_pair = false)
+  spinning_fragment(const Spinning variant = Spinning::plate)
   {
+    const bool bonded_pair = variant == Spinning::bonded_pair;
+    const bool tied =
+      variant == Spinning::tied_plies || variant == Spinning::tied_bonded_plies;
     const double      omega = 7850., end_time = 4. * M_PI / omega;
     const std::string w = number(omega);
+    const std::string geometry =
+      tied ? tied_plate_geometry(variant == Spinning::tied_bonded_plies)
+           : "subsection Geometry\n  set Stacking sequence = " +
+               std::string(bonded_pair ? "0/0" : "0") +
+               "\n  set Ply thicknesses = " +
+               (bonded_pair ? "5"
+                : dim == 2  ? "10"
+                            : "2") +
+               "\n  set Ply materials = " + (bonded_pair ? "iso, iso" : "iso") +
+               "\n  set Cells per ply = " +
+               (bonded_pair ? "2"
+                : dim == 2  ? "4"
+                            : "1") +
+               "\n  set Width = " + (dim == 2 ? "1" : "10") +
+               "\n  set Cells along width = 4\n"
+               "  subsection Laminate\n    set Length = 10\n"
+               "    set Cells along length = 4\n  end\nend\n";
     const std::string text =
       "set Dimension = " + std::to_string(dim) +
-      "\nset Kinematics = finite\nset Plane assumption = plane strain\n"
-      "subsection Geometry\n  set Stacking sequence = " +
-      (bonded_pair ? "0/0" : "0") + "\n  set Ply thicknesses = " +
-      (bonded_pair ? "5"
-       : dim == 2  ? "10"
-                   : "2") +
-      "\n  set Ply materials = " + (bonded_pair ? "iso, iso" : "iso") +
-      "\n  set Cells per ply = " +
-      (bonded_pair ? "2"
-       : dim == 2  ? "4"
-                   : "1") +
-      "\n  set Width = " + (dim == 2 ? "1" : "10") +
-      "\n  set Cells along width = 4\n"
-      "  subsection Laminate\n    set Length = 10\n"
-      "    set Cells along length = 4\n  end\nend\n" +
-      iso_material(1e5, 0.3, 1e-9) +
+      "\nset Kinematics = finite\nset Plane assumption = plane strain\n" +
+      geometry + iso_material(1e5, 0.3, 1e-9) +
       "subsection Finite elements\n  set Degree = 1\nend\n" +
       (bonded_pair ? "subsection Discrete elements\n  set Region = all\n"
                      "  subsection Interlaminar\n"
@@ -431,6 +472,12 @@ namespace
     const std::string name =
       std::to_string(dim) + "-D plate" +
       (bonded_pair ? " of two DE plies bonded by the penalty-bond law" : "") +
+      (variant == Spinning::tied_plies
+         ? " of two FE plies meshed apart and tied"
+         : "") +
+      (variant == Spinning::tied_bonded_plies
+         ? " of two DE plies meshed apart, tied by the penalty-bond law"
+         : "") +
       " spinning at 7850 rad/s, two revolutions: ";
     check(name + "energy balance error below 1e-4 of the initial energy",
           recorder.energy_error < 1e-4);
@@ -683,7 +730,9 @@ main(int argc, char **argv)
   cantilever_elastica<2>(true);
   spinning_fragment<2>();
   spinning_fragment<3>();
-  spinning_fragment<2>(true);
+  spinning_fragment<2>(Spinning::bonded_pair);
+  spinning_fragment<2>(Spinning::tied_plies);
+  spinning_fragment<2>(Spinning::tied_bonded_plies);
   hoffman_bar();
   explicit_stops();
   return failures();

@@ -442,11 +442,7 @@ main(int argc, char **argv)
                       "  subsection Explicit\n    set Safety factor = 0\n"
                       "  end\nend\n",
                "Safety factor");
-  // Issue 21: finite kinematics with what is still small-strain only.
-  expect_error("Kinematics = finite with tied surfaces",
-               "set Kinematics = finite\n" + good +
-                 "subsection Contact\n  set Tied surfaces = 2:3\nend\n",
-               "Kinematics");
+  // Issue 21: what finite kinematics cannot be combined with.
   expect_error("Inverted cells = erode in small strain",
                "set Inverted cells = erode\n" + good,
                "Inverted cells");

@@ -70,6 +70,15 @@ namespace plyfrac
       void
       setup();
 
+      /// Kinematics = finite: the tie's consistency flux is {P} N and the
+      /// law's frame follows the mean deformation of the two cells, as on
+      /// DE faces (doc/theory/kinematics.md, "Tied surfaces").
+      void
+      use_finite_kinematics(const bool finite)
+      {
+        finite_kinematics = finite;
+      }
+
       /// True if some point is tied (on any rank).
       bool
       active() const
@@ -104,11 +113,14 @@ namespace plyfrac
 
       /// The tied points' part of crack-opening path following
       /// (solver::SolidModel::process_zone_opening()): adds to @p c (owned
-      /// entries), @p area (mm^2) and @p range (mm^3).
+      /// entries), @p area (mm^2) and @p range (mm^3); with finite
+      /// kinematics each opening along its direction in the frame of the
+      /// current configuration @p u.
       void
-      add_process_zone_opening(VectorType &c,
-                               double     &area,
-                               double     &range) const;
+      add_process_zone_opening(const VectorType &u,
+                               VectorType       &c,
+                               double           &area,
+                               double           &range) const;
 
       /// Tied Gauss points over all ranks.
       std::uint64_t
@@ -149,6 +161,10 @@ namespace plyfrac
         /// gradient (1/mm) at the point.
         std::vector<dealii::Tensor<1, dim>>          values;
         std::vector<dealii::SymmetricTensor<2, dim>> strains;
+        /// Per DoF: its vector component and the reference gradient of its
+        /// scalar shape function (1/mm), for finite kinematics.
+        std::vector<unsigned char>          components;
+        std::vector<dealii::Tensor<1, dim>> gradients;
         /// Elastic stiffness (MPa) of the side 1 cell and its ply.
         dealii::SymmetricTensor<4, dim> partner_stiffness;
         unsigned int                    partner_ply = 0;
@@ -192,6 +208,7 @@ namespace plyfrac
       /// Tied points over all ranks, and those whose partner cell is on
       /// another rank.
       std::uint64_t n_tied = 0, n_tied_remote = 0;
+      bool          finite_kinematics = false;
 
       /// @p constraints extended by the partner DoFs' lines, on the tie
       /// ghosts.

@@ -149,12 +149,15 @@ namespace plyfrac
        * (solver::SolidModel::process_zone_opening()): adds to @p c (owned
        * entries) the area-weighted opening functional of the softening
        * points, to @p area their area (mm^2) and to @p range their
-       * onset-to-failure opening times area (mm^3).
+       * onset-to-failure opening times area (mm^3). With finite kinematics
+       * each point's opening is measured along its direction in the frame
+       * of the current configuration @p u (opening_direction()).
        */
       void
-      add_process_zone_opening(VectorType &c,
-                               double     &area,
-                               double     &range) const;
+      add_process_zone_opening(const VectorType &u,
+                               VectorType       &c,
+                               double           &area,
+                               double           &range) const;
 
     private:
       /// The interface points in transit through a refinement (between

@@ -10,6 +10,8 @@
 #include <deal.II/lac/vector.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <vector>
 
 namespace plyfrac
@@ -96,29 +98,75 @@ namespace plyfrac
 
     /**
      * Unit direction (global frame) of the committed opening of a
-     * softening interface point with unit normal @p normal: its jump from
-     * the law's origin (at onset K^-1 t0, well defined where the jump is
-     * still at the level of the intact coupling), or the normal if that is
-     * zero. Path following by crack opening measures the opening along it.
+     * softening interface point with unit reference normal @p normal: its
+     * jump from the law's origin (at onset K^-1 t0, well defined where the
+     * jump is still at the level of the intact coupling), or the normal if
+     * that is zero. Path following by crack opening measures the opening
+     * along it. With finite kinematics (@p mean_deformation, the mean
+     * deformation gradient of the two sides at the committed state) the
+     * law's local jump is turned back with the co-rotated frame
+     * current_interface_frame(), so the direction follows the face.
      */
     template <int dim>
     dealii::Tensor<1, dim>
     opening_direction(const dealii::Tensor<1, dim>    &normal,
                       const interface::InterfaceState &state,
-                      const interface::InterfaceLaw   &law)
+                      const interface::InterfaceLaw   &law,
+                      const dealii::Tensor<2, dim> *mean_deformation = nullptr)
     {
       Eigen::Vector3d n3 = Eigen::Vector3d::Zero();
       for (unsigned int d = 0; d < dim; ++d)
         n3[d] = normal[d];
+      Eigen::Matrix3d R = interface::interface_frame(n3, dim);
+      if (mean_deformation)
+        {
+          Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              F(a, b) = (*mean_deformation)[a][b];
+          if (std::isfinite(F.determinant()) && F.determinant() > 0.)
+            R = interface::current_interface_frame(F, n3, dim, nullptr);
+        }
       const Eigen::Vector3d global =
-        interface::interface_frame(n3, dim).transpose() *
-        (state.jump - law.origin(state));
-      dealii::Tensor<1, dim> m = normal;
+        R.transpose() * (state.jump - law.origin(state));
+      dealii::Tensor<1, dim> m;
+      for (unsigned int d = 0; d < dim; ++d)
+        m[d] = R(0, d);
       if (global.norm() > 0.)
         for (unsigned int d = 0; d < dim; ++d)
           m[d] = global[d] / global.norm();
       return m;
     }
+    /**
+     * Finite kinematics (doc/theory/kinematics.md): the consistency flux
+     * {P} N = 1/2 (F_0 S_0 + F_1 S_1) N (MPa) at a face point (a DE face
+     * or a tied point) from the joint DoF values @p u (side 0: the first
+     * @p n0; shape function j has vector component @p component[j] and
+     * reference scalar gradient @p gradient[j], 1/mm), S_s = C_s E_s -
+     * correction_s, into @p traction; into @p derivative[j] its derivative
+     * along joint shape function j (MPa/mm), d(F S N) = e_c (g . S N) + F
+     * dS N with dS = C sym(F^T e_c (x) g) less the cell's tangent
+     * correction (null: none). The sides' mean deformation gradient
+     * 1/2 (F_0 + F_1) goes into @p mean_deformation.
+     */
+    template <int dim>
+    void
+    finite_consistency_flux(
+      const dealii::Vector<double>                         &u,
+      const unsigned int                                    n0,
+      const unsigned char                                  *component,
+      const dealii::Tensor<1, dim>                         *gradient,
+      const dealii::SymmetricTensor<4, dim> *const          C[2],
+      const std::array<dealii::SymmetricTensor<2, dim>, 2> &correction,
+      const std::vector<dealii::SymmetricTensor<2, dim>>
+        *const                             tangent_correction[2],
+      const dealii::Tensor<1, dim>        &normal,
+      dealii::Tensor<1, dim>              &traction,
+      std::vector<dealii::Tensor<1, dim>> &derivative,
+      dealii::Tensor<2, dim>              &mean_deformation);
+
+
+
     /// The terms of one quadrature point of a coupled face (a DE face or
     /// a tied point), side 0 and side 1 shape functions together.
     template <int dim>

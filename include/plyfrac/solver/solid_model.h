@@ -545,11 +545,13 @@ namespace plyfrac
        * area (mm^2, all ranks); 0 and c = 0 if no point is softening. If
        * @p softening_range is given, it receives the zone's mean effective
        * opening from onset to full damage (mm), the scale of the
-       * increments.
+       * increments. With finite kinematics each opening is measured along
+       * its direction in the frame of the current configuration @p u.
        */
       double
-      process_zone_opening(VectorType &c,
-                           double     *softening_range = nullptr) const;
+      process_zone_opening(const VectorType &u,
+                           VectorType       &c,
+                           double           *softening_range = nullptr) const;
 
       /**
        * Path following in the ply material: the linear functional c with
