@@ -11,7 +11,9 @@
 #   doc/cases/finite_kinematics.sh [plyfrac binary] [output folder]
 # Defaults: build/plyfrac, output/finite_kinematics. About 15 min on one
 # core (the two bends take most of it); ALL=1 adds the 96-cell bend (as
-# shipped) with finite kinematics, about 8 min more.
+# shipped) with finite kinematics and the 48-cell bend with the smeared
+# crack (Softening model = smeared crack) in both kinematics, about 20 min
+# more.
 set -euo pipefail
 plyfrac=$(realpath "${1:-build/plyfrac}")
 out=$(realpath -m "${2:-output/finite_kinematics}")
@@ -82,7 +84,12 @@ done
 bends="bend_48_small bend_48_finite"
 if [ -n "${ALL:-}" ]; then
   variant bend_120 bend_96_finite "$finite"
-  bends="$bends bend_96_finite"
+  smeared='s/set Softening model = seed/set Softening model = smeared crack/'
+  variant bend_120 bend_48_smeared_small "" \
+    -e 's/set Cells along arc = 96/set Cells along arc = 48/' -e "$smeared"
+  variant bend_120 bend_48_smeared_finite "$finite" \
+    -e 's/set Cells along arc = 96/set Cells along arc = 48/' -e "$smeared"
+  bends="$bends bend_96_finite bend_48_smeared_small bend_48_smeared_finite"
 fi
 for name in $bends; do
   run $name
