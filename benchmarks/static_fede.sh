@@ -1,5 +1,5 @@
 #!/bin/bash
-# Quasi-static FE/DE solver figures (issue 6, item 6) on the seed's bend
+# Quasi-static FE/DE solver figures (issue 6, item 6; issue 20) on the seed's bend
 # (prm/bend_120.prm: 1152 Q2 DG cells, 20 736 DoFs, whole bend DE):
 # Newton iterations per load step, us per DoF per Krylov (GMRES + ML AMG)
 # iteration or per direct (KLU) solve, and assembly us per cell and Newton
@@ -26,16 +26,47 @@ figures() {
     END { printf "  %d load steps, %.2f Newton iterations per step, %s us per DoF per linear iteration, assembly %.0f us per cell per Newton iteration, wall %s s\n",
                  steps, newton / steps, us, assembly / (newton * cells) * 1e6, wall }' "$1"
 }
-for solver in direct GMRES; do
+# $1: solver (direct, GMRES) or the Amesos package of the direct solver
+# (Amesos_Klu, Amesos_Mumps); prints "Linear solver = ..." or
+# "Direct solver package = ..." lines for sed.
+solver_lines() {
+  case $1 in
+    Amesos_*) echo "Linear solver           = direct\n    set Direct solver package = $1" ;;
+    *) echo "Linear solver           = $1" ;;
+  esac
+}
+for solver in Amesos_Klu Amesos_Mumps GMRES; do
   sed -e "s#output/bend_120#$work/out_$solver#" \
       -e "s#Load steps              = 60#Load steps              = 20#" \
       -e "s#Load point displacement = 1.2#Load point displacement = 0.4#" \
-      -e "s#Linear solver           = direct#Linear solver           = $solver#" \
+      -e "s#Linear solver           = direct#$(solver_lines $solver)#" \
       "$prm" > elastic_$solver.prm
   echo "== bend, elastic part (0.4 mm, 20 steps), linear solver $solver"
   "$build/plyfrac" elastic_$solver.prm > log_$solver.txt
-  grep -E "^Static|^Linear" log_$solver.txt | sed 's/^/  /'
+  grep -E "^Static|^Linear|^Direct" log_$solver.txt | sed 's/^/  /'
   figures log_$solver.txt
+done
+# The direct solvers on two more tangents: the 3-D bend (prm/bend_120_3d.prm,
+# 144 Q2 DG cells, 11 664 DoFs) to 0.2 mm in 10 steps, and the first 18
+# (elastic) load steps of prm/dcb_im7_8552.prm (3 840 Q2 cells, 53 780
+# DoFs): one symbolic factorisation each, then one numeric per step.
+for package in Amesos_Klu Amesos_Mumps; do
+  sed -e "s#output/bend_120_3d#$work/out3d_$package#" \
+      -e "s#Load steps              = 60#Load steps              = 10#" \
+      -e "s#Load point displacement = 1.2#Load point displacement = 0.2#" \
+      -e "s#Linear solver           = direct#$(solver_lines $package)#" \
+      "$here/../prm/bend_120_3d.prm" > bend3d_$package.prm
+  echo "== 3-D bend, elastic part (0.2 mm, 10 steps), $package"
+  "$build/plyfrac" bend3d_$package.prm > log3d_$package.txt
+  grep -E "DoFs|^Static|^Direct" log3d_$package.txt | sed 's/^/  /'
+  sed -e "s#output/dcb#$work/outdcb_$package#" \
+      -e "s#set Load steps            = 450#set Load steps            = 18#" \
+      -e "s#^  set Type = static#  set Type = static\n  set End time = 0.04#" \
+      -e "s#Linear solver         = direct#Linear solver         = direct\n    set Direct solver package = $package#" \
+      "$here/../prm/dcb_im7_8552.prm" > dcb_$package.prm
+  echo "== DCB (prm/dcb_im7_8552.prm), first 18 load steps, $package"
+  "$build/plyfrac" dcb_$package.prm > logdcb_$package.txt
+  grep -E "DoFs|^Static|^Direct" logdcb_$package.txt | sed 's/^/  /'
 done
 echo "== bend, through the peak (0.5 mm, 25 steps), direct"
 sed -e "s#output/bend_120#$work/out_full#" \

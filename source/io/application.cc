@@ -438,6 +438,16 @@ namespace plyfrac
                   << " iteration (AMG setup included), "
                   << "assembly " << s.wall_seconds_assembly << " s"
                   << std::endl;
+            if (run.output.print_timing && s.numeric_factorisations > 0)
+              out << std::setprecision(4)
+                  << "Direct solver: " << s.symbolic_factorisations
+                  << " symbolic factorisation(s) " << s.wall_seconds_symbolic
+                  << " s, " << s.numeric_factorisations << " numeric "
+                  << s.wall_seconds_numeric << " s ("
+                  << 1e6 * s.wall_seconds_numeric * n_ranks /
+                       (double(n_dofs) * s.numeric_factorisations)
+                  << " us per DoF each), solves "
+                  << s.wall_seconds_direct_solves << " s" << std::endl;
           }
         return summary;
       }

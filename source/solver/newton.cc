@@ -47,6 +47,8 @@ namespace plyfrac
         model.initialize_vector(*x);
       spring_set = false;
       model.make_constraints(0., homogeneous, true);
+      // The factorisation refers to K's matrix: released before it goes.
+      linear.release();
       K.clear();
       linear.setup(model);
     }

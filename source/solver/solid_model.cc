@@ -401,8 +401,12 @@ namespace plyfrac
     {
       std::vector<std::pair<types::global_dof_index, unsigned int>> result;
       std::vector<types::global_dof_index>                          dofs;
+      // Ghost cells too: a DG cell's DoFs on the face belong to it alone,
+      // and the tangent's rows and columns of a ghost cell's Dirichlet DoF
+      // (DE faces at the partition) must be constrained on this rank as on
+      // its owner.
       for (const auto &cell : space->dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
+        if (!cell->is_artificial())
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary() &&
                 cell->face(f)->boundary_id() == id)
@@ -610,7 +614,9 @@ namespace plyfrac
               dirichlet_conflicts.second       = c[condition].second;
               dirichlet_conflicts.second_entry = c[condition].first;
             }
-          ++dirichlet_conflicts.count;
+          // Each conflict once over the ranks: at its owner.
+          if (space->locally_owned_dofs.is_element(dof))
+            ++dirichlet_conflicts.count;
           return;
         }
       dirichlet_dofs[dof]                   = prescribed_index;

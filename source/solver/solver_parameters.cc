@@ -52,7 +52,12 @@ namespace plyfrac
                         Patterns::Selection("Amesos_Klu|Amesos_Mumps"),
                         "Trilinos Amesos package of Linear solver = direct: "
                         "'Amesos_Klu' (serial sparse LU) or 'Amesos_Mumps' "
-                        "(MUMPS, parallel multifrontal LU).");
+                        "(MUMPS, parallel multifrontal LU, minimum degree "
+                        "ordering; it factorised the tangents of the bend "
+                        "and the DCB 1.3 to 1.8 times faster than KLU, "
+                        "benchmarks/static_fede.sh). Either keeps its "
+                        "symbolic factorisation while the sparsity pattern "
+                        "of the tangent stays the same.");
       prm.declare_entry("Max linear iterations",
                         "2000",
                         Patterns::Integer(1),

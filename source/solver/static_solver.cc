@@ -335,6 +335,14 @@ namespace plyfrac
       summary.cutbacks              = increments.n_cutbacks();
       summary.wall_seconds_assembly = newton.assembly_seconds();
       summary.wall_seconds_linear   = newton.linear_seconds();
+      if (const DirectFactorisation *direct = newton.direct_factorisation())
+        {
+          summary.symbolic_factorisations    = direct->n_symbolic();
+          summary.numeric_factorisations     = direct->n_numeric();
+          summary.wall_seconds_symbolic      = direct->symbolic_seconds;
+          summary.wall_seconds_numeric       = direct->numeric_seconds;
+          summary.wall_seconds_direct_solves = direct->solve_seconds;
+        }
       model.set_formulation(discretization::Formulation());
       return summary;
     }

@@ -122,24 +122,17 @@ namespace plyfrac
           // non-finite matrix by an error code) is the same failure as a
           // singular solve, with its cause, and leads to a cut-back like
           // it.
-          direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
-            direct_control,
-            TrilinosWrappers::SolverDirect::AdditionalData(
-              false, parameters.direct_solver_package));
-          try
-            {
-              direct_solver->initialize(K);
-            }
-          catch (const std::exception &)
-            {
-              throw RunError(
-                "the direct solver (" + parameters.direct_solver_package +
-                ") could not factorise the tangent: it is singular or has "
-                "entries that are not finite; if some part of the model (a "
-                "fragment or a ply whose interfaces all failed) has lost all "
-                "its supports, set Solver/Static/Stabilisation (e.g. 1e-10) "
-                "to hold it");
-            }
+          if (!direct_solver)
+            direct_solver = std::make_unique<DirectFactorisation>(
+              parameters.direct_solver_package);
+          if (!direct_solver->factorise(K))
+            throw RunError(
+              "the direct solver (" + parameters.direct_solver_package +
+              ") could not factorise the tangent: it is singular or has "
+              "entries that are not finite; if some part of the model (a "
+              "fragment or a ply whose interfaces all failed) has lost all "
+              "its supports, set Solver/Static/Stabilisation (e.g. 1e-10) "
+              "to hold it");
           return;
         }
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -204,7 +197,14 @@ namespace plyfrac
     {
       if (use_direct)
         {
-          direct_solver->solve(x, b);
+          try
+            {
+              direct_solver->solve(x, b);
+            }
+          catch (const std::runtime_error &e)
+            {
+              throw RunError(e.what());
+            }
           if (refine)
             refine_direct_solution(x, b);
           return 1;

@@ -119,6 +119,13 @@ namespace plyfrac
         return linear_timer.wall_time();
       }
 
+      /// The direct solver's factorisation (counters, times), else null.
+      const DirectFactorisation *
+      direct_factorisation() const
+      {
+        return linear.direct_factorisation();
+      }
+
       /// The linear solver's name (TangentSolver::name()).
       std::string
       linear_solver_name() const
@@ -189,11 +196,12 @@ namespace plyfrac
 
       SolidModel<dim>        &model;
       const SolverParameters &prm;
-      TangentSolver<dim>      linear;
 
       dealii::TrilinosWrappers::SparseMatrix K;
-      VectorType                             du, f_lift, u_base, spring;
-      bool                                   spring_set = false;
+      /// After K: a factorisation (MUMPS) refers to K until it is gone.
+      TangentSolver<dim> linear;
+      VectorType         du, f_lift, u_base, spring;
+      bool               spring_set = false;
 
       /// Force scale of the tolerance (N): the largest force norm so far.
       double reference = 0.;

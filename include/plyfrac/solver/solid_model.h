@@ -676,7 +676,8 @@ namespace plyfrac
       /**
        * DoFs whose support point lies on a face of boundary @p id, with
        * their vector component (FE_Q and FE_DGQ cells alike; DG nodes on
-       * the face carry the trace there).
+       * the face carry the trace there), of the locally owned and the
+       * ghost cells.
        */
       std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>
       boundary_dofs(const dealii::types::boundary_id id) const;

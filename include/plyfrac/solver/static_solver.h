@@ -26,6 +26,12 @@ namespace plyfrac
       std::string linear_solver;
       double      wall_seconds_linear   = 0.;
       double      wall_seconds_assembly = 0.;
+      /// Direct solver: symbolic and numeric factorisations (a symbolic
+      /// one per sparsity pattern) and their wall times (s), and the wall
+      /// time of its solves (s).
+      unsigned int symbolic_factorisations = 0, numeric_factorisations = 0;
+      double       wall_seconds_symbolic = 0., wall_seconds_numeric = 0.,
+             wall_seconds_direct_solves = 0.;
       /// Solver/Static/Stabilisation: the largest norm of the spring
       /// forces at a converged increment over the norm of the external
       /// forces (dimensionless).

@@ -1,6 +1,7 @@
 #ifndef plyfrac_solver_tangent_solver_h
 #define plyfrac_solver_tangent_solver_h
 
+#include <plyfrac/solver/direct_factorisation.h>
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/lac/trilinos_precondition.h>
@@ -50,8 +51,26 @@ namespace plyfrac
       std::string
       name() const;
 
+      /// Direct: the factorisation (its counters and times); else null.
+      const DirectFactorisation *
+      direct_factorisation() const
+      {
+        return direct_solver.get();
+      }
+
+      /// Drop the factorisation or AMG hierarchy (before the matrix it was
+      /// made of is cleared or reinitialised: MUMPS refers to it until it
+      /// is destroyed).
+      void
+      release()
+      {
+        direct_solver.reset();
+        amg.reset();
+        matrix = nullptr;
+      }
+
       /// Factorise @p K, or build its AMG hierarchy; K must outlive the
-      /// solves that follow.
+      /// solves that follow and this factorisation (release()).
       void
       factorise(const dealii::TrilinosWrappers::SparseMatrix &K);
 
@@ -74,15 +93,16 @@ namespace plyfrac
       void
       refine_direct_solution(VectorType &x, const VectorType &b);
 
-      const SolverParameters                                 &parameters;
-      MPI_Comm                                                comm;
-      const bool                                              use_direct;
-      const bool                                              use_gmres;
-      unsigned int                                            degree = 1;
-      std::vector<double>                                     modes;
-      const dealii::TrilinosWrappers::SparseMatrix           *matrix = nullptr;
-      dealii::SolverControl                                   direct_control;
-      std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_solver;
+      const SolverParameters                       &parameters;
+      MPI_Comm                                      comm;
+      const bool                                    use_direct;
+      const bool                                    use_gmres;
+      unsigned int                                  degree = 1;
+      std::vector<double>                           modes;
+      const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
+      /// Direct: kept across tangents, so a tangent of the same sparsity
+      /// pattern reuses the symbolic factorisation.
+      std::unique_ptr<DirectFactorisation>                       direct_solver;
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
     };
   } // namespace solver

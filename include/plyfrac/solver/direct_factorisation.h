@@ -1,0 +1,97 @@
+#ifndef plyfrac_solver_direct_factorisation_h
+#define plyfrac_solver_direct_factorisation_h
+
+#include <deal.II/lac/la_parallel_vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+class Amesos_BaseSolver;
+class Epetra_LinearProblem;
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    /**
+     * A sparse direct factorisation of a Trilinos matrix by an Amesos
+     * package ("Amesos_Klu" or "Amesos_Mumps") that keeps its symbolic
+     * factorisation (ordering and elimination structure) while the
+     * sparsity pattern stays the same: the tangents of successive Newton
+     * iterations and load steps differ only in their values, so each
+     * factorise() after the first redoes only the numeric factorisation.
+     * The pattern is recognised by its size and a hash of every row's
+     * column indices (a pass over the pattern, far cheaper than a
+     * factorisation), not by the matrix object. Errors of Amesos are
+     * returned as false (factorise) or thrown as std::runtime_error
+     * (solve), naming the package and Amesos' code.
+     */
+    class DirectFactorisation
+    {
+    public:
+      explicit DirectFactorisation(const std::string &package);
+      ~DirectFactorisation();
+
+      /// Factorise @p K (which must outlive the solves that follow):
+      /// numeric only if the pattern is that of the last call. False if
+      /// Amesos reports a failure (a singular or non-finite matrix).
+      bool
+      factorise(const dealii::TrilinosWrappers::SparseMatrix &K);
+
+      /// x = K^-1 b with the last factorisation.
+      void
+      solve(dealii::LinearAlgebra::distributed::Vector<double>       &x,
+            const dealii::LinearAlgebra::distributed::Vector<double> &b);
+
+      /// Symbolic factorisations done so far (one per distinct pattern).
+      unsigned int
+      n_symbolic() const
+      {
+        return symbolic_count;
+      }
+
+      /// Numeric factorisations done so far.
+      unsigned int
+      n_numeric() const
+      {
+        return numeric_count;
+      }
+
+      /// Wall time (s) of the symbolic and numeric factorisations and of
+      /// the solves so far.
+      double symbolic_seconds = 0., numeric_seconds = 0., solve_seconds = 0.;
+
+    private:
+      /// Number of rows and nonzeros, and the hash of the column indices,
+      /// over all ranks.
+      struct Pattern
+      {
+        std::int64_t  rows = -1, nonzeros = -1;
+        std::uint64_t hash = 0;
+        bool
+        operator==(const Pattern &other) const
+        {
+          return rows == other.rows && nonzeros == other.nonzeros &&
+                 hash == other.hash;
+        }
+      };
+
+      static Pattern
+      pattern_of(const dealii::TrilinosWrappers::SparseMatrix &K);
+
+      std::string                                   package;
+      std::unique_ptr<Epetra_LinearProblem>         problem;
+      std::unique_ptr<Amesos_BaseSolver>            amesos;
+      const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
+      /// The Epetra matrix behind the last factorisation (a reinit of the
+      /// deal.II matrix replaces it).
+      const void  *epetra_matrix = nullptr;
+      Pattern      pattern;
+      unsigned int symbolic_count = 0, numeric_count = 0;
+    };
+  } // namespace solver
+} // namespace plyfrac
+
+#endif

@@ -1,0 +1,154 @@
+#include <plyfrac/solver/direct_factorisation.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <Amesos.h>
+#include <Amesos_BaseSolver.h>
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_LinearProblem.h>
+#include <Epetra_Map.h>
+#include <Epetra_Vector.h>
+
+#include <Teuchos_ParameterList.hpp>
+#include <chrono>
+#include <stdexcept>
+
+namespace plyfrac
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// Seconds since @p start.
+      double
+      seconds_since(const std::chrono::steady_clock::time_point start)
+      {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                             start)
+          .count();
+      }
+    } // namespace
+
+
+
+    DirectFactorisation::DirectFactorisation(const std::string &package)
+        : package(package)
+        , problem(std::make_unique<Epetra_LinearProblem>())
+    {}
+
+
+
+    DirectFactorisation::~DirectFactorisation() = default;
+
+
+
+    DirectFactorisation::Pattern
+    DirectFactorisation::pattern_of(const TrilinosWrappers::SparseMatrix &K)
+    {
+      const Epetra_CrsMatrix &A = K.trilinos_matrix();
+      // FNV-1a over (row, number of entries, global column indices).
+      std::uint64_t hash = 1469598103934665603ull;
+      const auto    mix  = [&hash](const std::uint64_t x) {
+        hash = (hash ^ x) * 1099511628211ull;
+      };
+      for (int row = 0; row < A.NumMyRows(); ++row)
+        {
+          int  n       = 0;
+          int *columns = nullptr;
+          A.Graph().ExtractMyRowView(row, n, columns);
+          mix(static_cast<std::uint64_t>(A.GRID64(row)));
+          mix(static_cast<std::uint64_t>(n));
+          for (int k = 0; k < n; ++k)
+            mix(static_cast<std::uint64_t>(A.GCID64(columns[k])));
+        }
+      const MPI_Comm comm = K.get_mpi_communicator();
+      Pattern        p;
+      p.rows     = A.NumGlobalRows64();
+      p.nonzeros = A.NumGlobalNonzeros64();
+      // The ranks' hashes combined in rank order.
+      const auto hashes = Utilities::MPI::all_gather(comm, hash);
+      p.hash            = 0;
+      for (const std::uint64_t h : hashes)
+        p.hash = (p.hash ^ h) * 1099511628211ull;
+      return p;
+    }
+
+
+
+    bool
+    DirectFactorisation::factorise(const TrilinosWrappers::SparseMatrix &K)
+    {
+      const Pattern now = pattern_of(K);
+      matrix            = &K;
+      if (!amesos || !(now == pattern) ||
+          epetra_matrix != static_cast<const void *>(&K.trilinos_matrix()))
+        {
+          const auto start = std::chrono::steady_clock::now();
+          problem->SetOperator(
+            const_cast<Epetra_CrsMatrix *>(&K.trilinos_matrix()));
+          Amesos factory;
+          amesos.reset(factory.Create(package.c_str(), *problem));
+          if (!amesos)
+            throw std::runtime_error("the Amesos package " + package +
+                                     " is not available in this Trilinos");
+          // MUMPS: the approximate minimum degree ordering (ICNTL(7) = 0).
+          // On the DG tangents of the bend (2-D and 3-D) and of the DCB it
+          // factorised 1.3 to 1.8 times faster than KLU, and 1.5 to 6 times
+          // faster than MUMPS' own choice (benchmarks/static_fede.sh).
+          Teuchos::ParameterList parameters;
+          if (package == "Amesos_Mumps")
+            parameters.sublist("mumps").set("ICNTL(7)", 0);
+          amesos->SetParameters(parameters);
+          pattern       = Pattern();
+          epetra_matrix = &K.trilinos_matrix();
+          if (amesos->SymbolicFactorization() != 0)
+            {
+              amesos.reset();
+              return false;
+            }
+          pattern = now;
+          ++symbolic_count;
+          symbolic_seconds += seconds_since(start);
+        }
+      const auto start = std::chrono::steady_clock::now();
+      const int  error = amesos->NumericFactorization();
+      numeric_seconds += seconds_since(start);
+      ++numeric_count;
+      if (error != 0)
+        {
+          // The next call starts afresh.
+          amesos.reset();
+          return false;
+        }
+      return true;
+    }
+
+
+
+    void
+    DirectFactorisation::solve(
+      LinearAlgebra::distributed::Vector<double>       &x,
+      const LinearAlgebra::distributed::Vector<double> &b)
+    {
+      if (!amesos)
+        throw std::runtime_error("the direct solver (" + package +
+                                 ") has no factorisation");
+      const auto              start = std::chrono::steady_clock::now();
+      const Epetra_CrsMatrix &A     = matrix->trilinos_matrix();
+      Epetra_Vector           X(View, A.DomainMap(), x.begin());
+      Epetra_Vector B(View, A.RangeMap(), const_cast<double *>(b.begin()));
+      problem->SetLHS(&X);
+      problem->SetRHS(&B);
+      const int error = amesos->Solve();
+      problem->SetLHS(nullptr);
+      problem->SetRHS(nullptr);
+      solve_seconds += seconds_since(start);
+      if (error != 0)
+        throw std::runtime_error("the direct solver (" + package +
+                                 ") failed in its solve, Amesos error " +
+                                 std::to_string(error));
+    }
+  } // namespace solver
+} // namespace plyfrac
