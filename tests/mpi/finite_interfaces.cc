@@ -57,6 +57,7 @@
 #include <deal.II/fe/mapping.h>
 
 #include <cmath>
+#include <functional>
 
 #include "../contact_blocks.h"
 #include "../finite_kinematics.h"
@@ -216,29 +217,34 @@ namespace
                    1e-9);
   }
 
-  /// Check 1 (see the top of the file).
+  /// Checks 1 and 4 (see the top of the file): the pair of @p text (of the
+  /// kinematics) turned; @p tied_points: the tied Gauss points it must
+  /// have (0: none).
   template <int dim>
   void
-  rotated_pair()
+  rotated_pair_checks(
+    const std::function<std::string(const std::string &)> &text,
+    const std::string                                     &name,
+    const unsigned int                                     tied_points)
   {
     const dealii::Tensor<2, dim> Q    = pair_rotation<dim>();
     const double                 area = 4. * 2., delta = 1e-4;
-    const std::string            name =
-      std::to_string(dim) + "-D bonded [0/0] pair turned by 60 degrees: ";
-    dealii::Tensor<1, dim> N, T1;
+    dealii::Tensor<1, dim>       N, T1;
     N[dim - 1] = 1.;
     T1[0]      = 1.;
     for (const std::string kinematics : {"finite", "small strain"})
       {
         const bool              finite = kinematics == std::string("finite");
-        solver::SolidModel<dim> model(
-          model_from_text<dim>(
-            pair_text(dim, kinematics, "penalty bond", false)),
-          MPI_COMM_WORLD);
+        solver::SolidModel<dim> model(model_from_text<dim>(text(kinematics)),
+                                      MPI_COMM_WORLD);
         model.setup();
         solver::VectorType u, f;
         model.initialize_vector(u);
         model.initialize_vector(f);
+        if (finite && tied_points > 0)
+          check(name + "every Gauss point of the lower top tied (" +
+                  std::to_string(tied_points) + ")",
+                model.n_tied_points() == tied_points);
         if (finite)
           {
             set_moved_pair<dim>(model, Q, dealii::Tensor<1, dim>(), u);
@@ -280,6 +286,53 @@ namespace
       }
   }
 
+  /// Check 1.
+  template <int dim>
+  void
+  rotated_pair()
+  {
+    rotated_pair_checks<dim>(
+      [](const std::string &kinematics) {
+        return pair_text(dim, kinematics, "penalty bond", false);
+      },
+      std::to_string(dim) + "-D bonded [0/0] pair turned by 60 degrees: ",
+      0);
+  }
+
+  /// The tangent check of checks 2 and 4: the pair of @p model turned,
+  /// displaced by @p offset after a committed state at 90 % of it (a
+  /// softening point then loads on from softening: the point's mode
+  /// mixity is fixed at its onset, which the law's tangent does not
+  /// differentiate), and strained by a smooth field of about 1e-3 (the
+  /// same on both sides, so the mean deformation is not a rotation): the
+  /// relative difference of the tangent action and the central difference.
+  template <int dim>
+  double
+  strained_pair_tangent_error(solver::SolidModel<dim>      &model,
+                              const dealii::Tensor<1, dim> &offset)
+  {
+    solver::VectorType u, f;
+    model.initialize_vector(u);
+    model.initialize_vector(f);
+    set_moved_pair<dim>(model, pair_rotation<dim>(), 0.9 * offset, u);
+    model.internal_force(u, f);
+    model.commit_material_state();
+    set_moved_pair<dim>(model, pair_rotation<dim>(), offset, u);
+    solver::VectorType strained(u);
+    strained.zero_out_ghost_values();
+    for_each_owned_dof(model,
+                       [&](const dealii::types::global_dof_index dof,
+                           const dealii::Point<dim>             &X,
+                           const unsigned int                    c,
+                           const auto &) {
+                         strained(dof) += 1e-3 *
+                                          std::sin(0.7 * X[0] + 0.3 * c) *
+                                          (1. + 0.2 * X[dim - 1]);
+                       });
+    strained.update_ghost_values();
+    return tangent_error(model, strained, 3e-8);
+  }
+
   /// Check 2 (see the top of the file): the pair turned, strained by a
   /// smooth field and displaced by @p offset (reference frame).
   template <int dim>
@@ -293,31 +346,7 @@ namespace
                                     pair_text(dim, "finite", law, cracked)),
                                   MPI_COMM_WORLD);
     model.setup();
-    solver::VectorType u, f;
-    model.initialize_vector(u);
-    model.initialize_vector(f);
-    // A committed state at 90 % of the offset first: a softening point
-    // then loads on from softening (the point's mode mixity is fixed at
-    // its onset, which the law's tangent does not differentiate).
-    set_moved_pair<dim>(model, pair_rotation<dim>(), 0.9 * offset, u);
-    model.internal_force(u, f);
-    model.commit_material_state();
-    set_moved_pair<dim>(model, pair_rotation<dim>(), offset, u);
-    // A smooth strain of about 1e-3 on top (the same on both sides of the
-    // interface), so the mean deformation is not a rotation.
-    solver::VectorType strained(u);
-    strained.zero_out_ghost_values();
-    for_each_owned_dof(model,
-                       [&](const dealii::types::global_dof_index dof,
-                           const dealii::Point<dim>             &X,
-                           const unsigned int                    c,
-                           const auto &) {
-                         strained(dof) += 1e-3 *
-                                          std::sin(0.7 * X[0] + 0.3 * c) *
-                                          (1. + 0.2 * X[dim - 1]);
-                       });
-    strained.update_ghost_values();
-    const double error = tangent_error(model, strained, 3e-8);
+    const double error = strained_pair_tangent_error<dim>(model, offset);
     check(std::to_string(dim) + "-D turned pair, " + what +
             ": the tangent action against the central difference within 1e-6",
           error < 1e-6);
@@ -444,63 +473,16 @@ namespace
   void
   rotated_tied_pair()
   {
-    const dealii::Tensor<2, 2> Q    = pair_rotation<2>();
-    const double               area = 4. * 2., delta = 1e-4;
-    const std::string          name =
-      "2-D tied [0/0] pair (4 | 3 cells, penalty bond) turned by 60 degrees: ";
-    const dealii::Tensor<1, 2> N({0., 1.}), T1({1., 0.});
-    for (const std::string kinematics : {"finite", "small strain"})
-      {
-        const bool            finite = kinematics == std::string("finite");
-        solver::SolidModel<2> model(model_from_text<2>(tied_pair_text(
-                                      kinematics, "all", "penalty bond", 4, 3)),
-                                    MPI_COMM_WORLD);
-        model.setup();
-        solver::VectorType u, f;
-        model.initialize_vector(u);
-        model.initialize_vector(f);
-        if (finite)
-          {
-            check(name + "every Gauss point of the lower top tied (4 x 2)",
-                  model.n_tied_points() == 8);
-            set_moved_pair<2>(model, Q, dealii::Tensor<1, 2>(), u);
-            model.internal_force(u, f);
-            check(name + "rigid: every internal force below 1e-8 E11 mm^2",
-                  f.linfty_norm() / E11 < 1e-8);
-          }
-        for (const bool opening : {true, false})
-          {
-            const dealii::Tensor<1, 2> d0 = opening ? N : T1;
-            const double               K  = opening ? 2e5 : 1.54e5;
-            set_moved_pair<2>(model, Q, delta * d0, u);
-            model.internal_force(u, f);
-            const dealii::Tensor<1, 2> r     = upper_ply_resultant(model, f);
-            const dealii::Tensor<1, 2> d     = Q * d0;
-            const double               along = std::abs(r * d),
-                         across              = (r - (r * d) * d).norm();
-            const std::string what =
-              opening ? "opened along Q N" : "slid along Q T1";
-            if (!finite)
-              {
-                if (root())
-                  std::cout << name << what << ", small strain: force at "
-                            << std::fixed << std::setprecision(1)
-                            << std::atan2(across, along) * 180. / M_PI
-                            << " degrees to it" << std::defaultfloat
-                            << std::endl;
-                continue;
-              }
-            check_relative(name + what + ": interface force (N) = " +
-                             (opening ? "Kn" : "Ks") + " delta A",
-                           along,
-                           K * delta * area,
-                           1e-9);
-            check(name + what + ": no force across that direction (1e-9)",
-                  across < 1e-9 * K * delta * area);
-          }
-        check_zone_opening<2>(model, Q, N, area, finite, name);
-      }
+    rotated_pair_checks<2>(
+      [](const std::string &kinematics) {
+        return tied_pair_text(kinematics, "all", "penalty bond", 4, 3);
+      },
+      "2-D tied [0/0] pair (4 | 3 cells, penalty bond) turned by 60 "
+      "degrees: ",
+      8);
   }
+
+
 
   /// The largest internal force at a DoF off the outer boundary of the
   /// pair (x = 0, 4 and y = 0, 2 mm) over the largest force, all ranks.
@@ -575,26 +557,7 @@ namespace
                                   tied_pair_text("finite", region, law, 4, 3)),
                                 MPI_COMM_WORLD);
     model.setup();
-    solver::VectorType u, f;
-    model.initialize_vector(u);
-    model.initialize_vector(f);
-    set_moved_pair<2>(model, pair_rotation<2>(), 0.9 * offset, u);
-    model.internal_force(u, f);
-    model.commit_material_state();
-    set_moved_pair<2>(model, pair_rotation<2>(), offset, u);
-    solver::VectorType strained(u);
-    strained.zero_out_ghost_values();
-    for_each_owned_dof(model,
-                       [&](const dealii::types::global_dof_index dof,
-                           const dealii::Point<2>               &X,
-                           const unsigned int                    c,
-                           const auto &) {
-                         strained(dof) += 1e-3 *
-                                          std::sin(0.7 * X[0] + 0.3 * c) *
-                                          (1. + 0.2 * X[1]);
-                       });
-    strained.update_ghost_values();
-    const double error = tangent_error(model, strained, 3e-8);
+    const double error = strained_pair_tangent_error<2>(model, offset);
     check("2-D turned tied pair (4 | 3 cells), " + what +
             ": the tangent action against the central difference within 1e-6",
           error < 1e-6);
