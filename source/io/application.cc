@@ -446,8 +446,10 @@ namespace plyfrac
                   << s.wall_seconds_numeric << " s ("
                   << 1e6 * s.wall_seconds_numeric * n_ranks /
                        (double(n_dofs) * s.numeric_factorisations)
-                  << " us per DoF each), solves "
-                  << s.wall_seconds_direct_solves << " s" << std::endl;
+                  << " us per DoF each), " << s.reused_factorisations
+                  << " tangent(s) unchanged (the factorisation reused), "
+                  << "solves " << s.wall_seconds_direct_solves << " s"
+                  << std::endl;
           }
         return summary;
       }

@@ -78,10 +78,38 @@ namespace plyfrac
 
 
     bool
+    DirectFactorisation::same_values(const TrilinosWrappers::SparseMatrix &K)
+    {
+      const Epetra_CrsMatrix &A     = K.trilinos_matrix();
+      bool                    same  = true;
+      std::size_t             index = 0;
+      std::vector<double>     values;
+      values.reserve(A.NumMyNonzeros());
+      for (int row = 0; row < A.NumMyRows(); ++row)
+        {
+          int     n     = 0;
+          double *entry = nullptr;
+          A.ExtractMyRowView(row, n, entry);
+          for (int k = 0; k < n; ++k, ++index)
+            {
+              same = same && index < factorised_values.size() &&
+                     factorised_values[index] == entry[k];
+              values.push_back(entry[k]);
+            }
+        }
+      same = same && index == factorised_values.size();
+      factorised_values.swap(values);
+      return Utilities::MPI::min(same ? 1 : 0, K.get_mpi_communicator()) == 1;
+    }
+
+
+
+    bool
     DirectFactorisation::factorise(const TrilinosWrappers::SparseMatrix &K)
     {
       const Pattern now = pattern_of(K);
       matrix            = &K;
+      bool fresh        = false;
       if (!amesos || !(now == pattern) ||
           epetra_matrix != static_cast<const void *>(&K.trilinos_matrix()))
         {
@@ -111,6 +139,13 @@ namespace plyfrac
           pattern = now;
           ++symbolic_count;
           symbolic_seconds += seconds_since(start);
+          fresh = true;
+        }
+      // The values of the last factorisation: it serves again.
+      if (same_values(K) && !fresh)
+        {
+          ++reused_count;
+          return true;
         }
       const auto start = std::chrono::steady_clock::now();
       const int  error = amesos->NumericFactorization();
@@ -120,6 +155,7 @@ namespace plyfrac
         {
           // The next call starts afresh.
           amesos.reset();
+          factorised_values.clear();
           return false;
         }
       return true;

@@ -18,9 +18,11 @@
 //    larger): the two factorisations solve the same systems;
 //  - the same peak load within 1e-8;
 //  - one symbolic factorisation for the whole run (the pattern does not
-//    change), and one numeric factorisation per Newton iteration (also in
-//    the increments that path following undoes and redoes, which the
-//    summary's Newton count leaves out), the same number for both.
+//    change), and per Newton iteration (also in the increments that path
+//    following undoes and redoes, which the summary's Newton count leaves
+//    out) a numeric one, or none where the tangent has the values of the
+//    last factorisation to the bit (the elastic steps before the crack
+//    grows: there must be some), the same numbers for both.
 #include <cmath>
 
 #include "../tests.h"
@@ -113,7 +115,9 @@ namespace
                   << h->summary.newton_iterations << " Newton iterations, "
                   << h->summary.symbolic_factorisations << " symbolic and "
                   << h->summary.numeric_factorisations
-                  << " numeric factorisations" << std::endl;
+                  << " numeric factorisations, "
+                  << h->summary.reused_factorisations << " tangents unchanged"
+                  << std::endl;
     check(name + ": MUMPS takes the same increments and Newton iterations "
                  "as KLU",
           same_counts &&
@@ -127,15 +131,21 @@ namespace
                    1e-8);
     for (const auto *h : {&klu, &mumps})
       check(name + (h == &klu ? ", KLU" : ", MUMPS") +
-              ": one symbolic factorisation for the run, and a numeric one "
-              "per Newton iteration (those of undone increments included)",
+              ": one symbolic factorisation for the run; per Newton "
+              "iteration (those of undone increments included) a numeric "
+              "one, or the last one again where the tangent is unchanged "
+              "(the elastic steps before the crack grows)",
             h->summary.symbolic_factorisations == 1 &&
-              h->summary.numeric_factorisations >=
+              h->summary.numeric_factorisations +
+                  h->summary.reused_factorisations >=
                 h->summary.newton_iterations &&
+              h->summary.reused_factorisations > 0 &&
               h->summary.newton_iterations > h->summary.steps);
     check(name + ": as many numeric factorisations with MUMPS as with KLU",
           klu.summary.numeric_factorisations ==
-            mumps.summary.numeric_factorisations);
+              mumps.summary.numeric_factorisations &&
+            klu.summary.reused_factorisations ==
+              mumps.summary.reused_factorisations);
   }
 } // namespace
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 class Amesos_BaseSolver;
 class Epetra_LinearProblem;
@@ -24,7 +25,9 @@ namespace plyfrac
      * factorise() after the first redoes only the numeric factorisation.
      * The pattern is recognised by its size and a hash of every row's
      * column indices (a pass over the pattern, far cheaper than a
-     * factorisation), not by the matrix object. Errors of Amesos are
+     * factorisation), not by the matrix object. A tangent whose values are
+     * those of the last factorisation to the bit (an elastic model between
+     * load steps) is not factorised again at all. Errors of Amesos are
      * returned as false (factorise) or thrown as std::runtime_error
      * (solve), naming the package and Amesos' code.
      */
@@ -59,6 +62,14 @@ namespace plyfrac
         return numeric_count;
       }
 
+      /// Tangents that had the values of the last factorisation, which
+      /// served them again.
+      unsigned int
+      n_reused() const
+      {
+        return reused_count;
+      }
+
       /// Wall time (s) of the symbolic and numeric factorisations and of
       /// the solves so far.
       double symbolic_seconds = 0., numeric_seconds = 0., solve_seconds = 0.;
@@ -81,15 +92,22 @@ namespace plyfrac
       static Pattern
       pattern_of(const dealii::TrilinosWrappers::SparseMatrix &K);
 
+      /// Whether @p K holds the values of the last numeric factorisation
+      /// (all ranks); keeps its values for the next call.
+      bool
+      same_values(const dealii::TrilinosWrappers::SparseMatrix &K);
+
       std::string                                   package;
       std::unique_ptr<Epetra_LinearProblem>         problem;
       std::unique_ptr<Amesos_BaseSolver>            amesos;
       const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
       /// The Epetra matrix behind the last factorisation (a reinit of the
       /// deal.II matrix replaces it).
-      const void  *epetra_matrix = nullptr;
-      Pattern      pattern;
-      unsigned int symbolic_count = 0, numeric_count = 0;
+      const void *epetra_matrix = nullptr;
+      Pattern     pattern;
+      /// The locally owned values of the last factorised matrix.
+      std::vector<double> factorised_values;
+      unsigned int symbolic_count = 0, numeric_count = 0, reused_count = 0;
     };
   } // namespace solver
 } // namespace plyfrac

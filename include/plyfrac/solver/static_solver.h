@@ -30,6 +30,9 @@ namespace plyfrac
       /// one per sparsity pattern) and their wall times (s), and the wall
       /// time of its solves (s).
       unsigned int symbolic_factorisations = 0, numeric_factorisations = 0;
+      /// Direct solver: tangents with the values of the last factorisation
+      /// (not factorised again).
+      unsigned int reused_factorisations = 0;
       double       wall_seconds_symbolic = 0., wall_seconds_numeric = 0.,
              wall_seconds_direct_solves = 0.;
       /// Solver/Static/Stabilisation: the largest norm of the spring
