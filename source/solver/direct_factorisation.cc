@@ -122,9 +122,10 @@ namespace plyfrac
             throw std::runtime_error("the Amesos package " + package +
                                      " is not available in this Trilinos");
           // MUMPS: the approximate minimum degree ordering (ICNTL(7) = 0).
-          // On the DG tangents of the bend (2-D and 3-D) and of the DCB it
-          // factorised 1.3 to 1.8 times faster than KLU, and 1.5 to 6 times
-          // faster than MUMPS' own choice (benchmarks/static_fede.sh).
+          // On the DG tangents of the bend (2-D and 3-D) it factorised 1.5
+          // and 5.8 times faster than with MUMPS' own choice (ICNTL(7) =
+          // 7), measured by hand on 2026-12-25 (issue 20's note);
+          // benchmarks/static_fede.sh times it against KLU.
           Teuchos::ParameterList parameters;
           if (package == "Amesos_Mumps")
             parameters.sublist("mumps").set("ICNTL(7)", 0);

@@ -53,11 +53,12 @@ namespace plyfrac
                         "Trilinos Amesos package of Linear solver = direct: "
                         "'Amesos_Klu' (serial sparse LU) or 'Amesos_Mumps' "
                         "(MUMPS, parallel multifrontal LU, minimum degree "
-                        "ordering; it factorised the tangents of the bend "
-                        "and the DCB 1.3 to 1.8 times faster than KLU, "
-                        "benchmarks/static_fede.sh). Either keeps its "
-                        "symbolic factorisation while the sparsity pattern "
-                        "of the tangent stays the same.");
+                        "ordering; faster than KLU on the tangents of the "
+                        "bend and the DCB, which benchmarks/static_fede.sh "
+                        "times with both). Either keeps its symbolic "
+                        "factorisation while the sparsity pattern of the "
+                        "tangent stays the same, and reuses its numeric "
+                        "one for a tangent that did not change.");
       prm.declare_entry("Max linear iterations",
                         "2000",
                         Patterns::Integer(1),
