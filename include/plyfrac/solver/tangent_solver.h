@@ -5,7 +5,6 @@
 #include <plyfrac/solver/solid_model.h>
 
 #include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 
 #include <memory>
 #include <string>
