@@ -450,6 +450,14 @@ namespace plyfrac
                   << " tangent(s) unchanged (the factorisation reused), "
                   << "solves " << s.wall_seconds_direct_solves << " s"
                   << std::endl;
+            if (run.output.print_timing && s.preconditioned_solves > 0)
+              out << "Factorisation reuse: " << s.preconditioned_solves
+                  << " solve(s) by GMRES on a kept factorisation, "
+                  << s.preconditioned_iterations << " iteration(s) ("
+                  << std::setprecision(3)
+                  << double(s.preconditioned_iterations) /
+                       s.preconditioned_solves
+                  << " per solve)" << std::endl;
           }
         return summary;
       }

@@ -1,6 +1,8 @@
 #include <plyfrac/solver/direct_factorisation.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 
 #include <Amesos.h>
 #include <Amesos_BaseSolver.h>
@@ -21,6 +23,19 @@ namespace plyfrac
 
     namespace
     {
+      /// The factorisation of DirectFactorisation as a preconditioner.
+      struct FactorisationPreconditioner
+      {
+        DirectFactorisation *factorisation;
+
+        void
+        vmult(LinearAlgebra::distributed::Vector<double>       &dst,
+              const LinearAlgebra::distributed::Vector<double> &src) const
+        {
+          factorisation->solve(dst, src);
+        }
+      };
+
       /// Seconds since @p start.
       double
       seconds_since(const std::chrono::steady_clock::time_point start)
@@ -186,6 +201,51 @@ namespace plyfrac
         throw std::runtime_error("the direct solver (" + package +
                                  ") failed in its solve, Amesos error " +
                                  std::to_string(error));
+    }
+
+
+
+    bool
+    DirectFactorisation::holds_pattern_of(
+      const TrilinosWrappers::SparseMatrix &K) const
+    {
+      return amesos &&
+             epetra_matrix == static_cast<const void *>(&K.trilinos_matrix()) &&
+             pattern_of(K) == pattern;
+    }
+
+
+
+    unsigned int
+    DirectFactorisation::solve_preconditioned(
+      const TrilinosWrappers::SparseMatrix             &K,
+      LinearAlgebra::distributed::Vector<double>       &x,
+      const LinearAlgebra::distributed::Vector<double> &b,
+      const double                                      relative_tolerance,
+      const unsigned int                                max_iterations)
+    {
+      using Vector = LinearAlgebra::distributed::Vector<double>;
+      x            = 0.;
+      const double norm = b.l2_norm();
+      if (norm == 0.)
+        return 1;
+      // Right preconditioning: GMRES measures the true residual.
+      SolverControl control(max_iterations, relative_tolerance * norm);
+      control.log_history(false);
+      SolverGMRES<Vector> gmres(
+        control,
+        typename SolverGMRES<Vector>::AdditionalData(max_iterations + 2, true));
+      try
+        {
+          gmres.solve(K, x, b, FactorisationPreconditioner{this});
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          return 0;
+        }
+      ++preconditioned_solves;
+      preconditioned_iterations += std::max(control.last_step(), 1u);
+      return std::max(control.last_step(), 1u);
     }
   } // namespace solver
 } // namespace plyfrac

@@ -59,6 +59,22 @@ namespace plyfrac
                         "factorisation while the sparsity pattern of the "
                         "tangent stays the same, and reuses its numeric "
                         "one for a tangent that did not change.");
+      prm.declare_entry(
+        "Factorisation reuse",
+        "0",
+        Patterns::Integer(0, 100),
+        "Linear solver = direct: 0 factorises every tangent that changed. "
+        "N > 0 keeps the last factorisation as the preconditioner of GMRES "
+        "on the tangents that follow (load steps and Newton iterations, "
+        "while the sparsity pattern stays), to a linear residual of 1e-10 "
+        "of the right-hand side; a new factorisation is made when GMRES "
+        "needs more than N iterations, and for the next tangent when it "
+        "needed more than N/2. Each iteration costs one solve with the "
+        "factorisation and one product with the tangent, far less than a "
+        "factorisation when the tangent changes in a few cells or "
+        "interface points (a delamination front); the Newton iterates "
+        "agree with those of exact solves to round-off. Typical: 8 "
+        "(dimensionless).");
       prm.declare_entry("Max linear iterations",
                         "2000",
                         Patterns::Integer(1),
@@ -329,6 +345,13 @@ namespace plyfrac
       linear_tolerance        = prm.get_double("Linear solver tolerance");
       linear_solver           = prm.get("Linear solver");
       direct_solver_package   = prm.get("Direct solver package");
+      factorisation_reuse_iterations =
+        prm.get_integer("Factorisation reuse");
+      if (factorisation_reuse_iterations > 0 && linear_solver != "direct")
+        throw InputError("Solver/Static",
+                         "Factorisation reuse",
+                         "keeps a factorisation of the direct solver: set "
+                         "Linear solver = direct, or Factorisation reuse = 0");
       newton_log              = prm.get_bool("Newton log");
       max_linear_iterations   = prm.get_integer("Max linear iterations");
       newton_tolerance        = prm.get_double("Newton tolerance");

@@ -113,26 +113,44 @@ namespace plyfrac
 
     template <int dim>
     void
+    TangentSolver<dim>::factorise_direct()
+    {
+      // A factorisation that fails (Amesos reports a singular or
+      // non-finite matrix by an error code) is the same failure as a
+      // singular solve, with its cause, and leads to a cut-back like it.
+      kept_factorisation    = false;
+      refresh_factorisation = false;
+      if (!direct_solver->factorise(*matrix))
+        throw RunError(
+          "the direct solver (" + parameters.direct_solver_package +
+          ") could not factorise the tangent: it is singular or has "
+          "entries that are not finite; if some part of the model (a "
+          "fragment or a ply whose interfaces all failed) has lost all "
+          "its supports, set Solver/Static/Stabilisation (e.g. 1e-10) "
+          "to hold it");
+    }
+
+
+
+    template <int dim>
+    void
     TangentSolver<dim>::factorise(const TrilinosWrappers::SparseMatrix &K)
     {
       matrix = &K;
       if (use_direct)
         {
-          // A factorisation that fails (Amesos reports a singular or
-          // non-finite matrix by an error code) is the same failure as a
-          // singular solve, with its cause, and leads to a cut-back like
-          // it.
           if (!direct_solver)
             direct_solver = std::make_unique<DirectFactorisation>(
               parameters.direct_solver_package);
-          if (!direct_solver->factorise(K))
-            throw RunError(
-              "the direct solver (" + parameters.direct_solver_package +
-              ") could not factorise the tangent: it is singular or has "
-              "entries that are not finite; if some part of the model (a "
-              "fragment or a ply whose interfaces all failed) has lost all "
-              "its supports, set Solver/Static/Stabilisation (e.g. 1e-10) "
-              "to hold it");
+          // Factorisation reuse: the last factorisation serves this
+          // tangent too (through GMRES in solve()) unless it is due.
+          if (parameters.factorisation_reuse_iterations > 0 &&
+              !refresh_factorisation && direct_solver->holds_pattern_of(K))
+            {
+              kept_factorisation = true;
+              return;
+            }
+          factorise_direct();
           return;
         }
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -197,6 +215,24 @@ namespace plyfrac
     {
       if (use_direct)
         {
+          // The linear residual iterative refinement reaches on an exact
+          // factorisation (refine_direct_solution()).
+          constexpr double kept_tolerance = 1e-10;
+          if (kept_factorisation)
+            {
+              const unsigned int allowance =
+                parameters.factorisation_reuse_iterations;
+              const unsigned int n = direct_solver->solve_preconditioned(
+                *matrix, x, b, kept_tolerance, allowance);
+              if (n > 0)
+                {
+                  refresh_factorisation = (2 * n > allowance);
+                  return n;
+                }
+              // The tangent has moved too far: factorise it.
+              x = 0.;
+              factorise_direct();
+            }
           try
             {
               direct_solver->solve(x, b);

@@ -23,6 +23,11 @@
 //    out) a numeric one, or none where the tangent has the values of the
 //    last factorisation to the bit (the elastic steps before the crack
 //    grows: there must be some), the same numbers for both.
+// Factorisation reuse (Solver/Static/Factorisation reuse = 8): MUMPS run
+// again keeping its factorisation as the preconditioner of GMRES on the
+// later tangents. Checked against the MUMPS run that factorises every
+// tangent: the same Newton history (as above) and peak within 1e-8; some
+// solves went through GMRES, with fewer numeric factorisations.
 #include <cmath>
 
 #include "../tests.h"
@@ -58,9 +63,9 @@ namespace
     return history;
   }
 
-  /// The 3-D DCB (see the top of the file) with @p package.
+  /// The 3-D DCB (see the top of the file).
   std::string
-  dcb_3d_text(const std::string &package)
+  dcb_3d_text()
   {
     return "set Dimension = 3\n"
            "subsection Geometry\n  set Stacking sequence = 0/0\n"
@@ -80,8 +85,7 @@ namespace
            "  subsection Static\n    set Load steps = 24\n"
            "    set Max Newton iterations = 30\n"
            "    set Linear solver = direct\n"
-           "    set Direct solver package = " +
-           package + "\n    set Path following = crack opening\n  end\nend\n";
+           "    set Path following = crack opening\n  end\nend\n";
   }
 
   template <int dim>
@@ -147,6 +151,73 @@ namespace
             klu.summary.reused_factorisations ==
               mumps.summary.reused_factorisations);
   }
+
+  /// The MUMPS run @p reused (Factorisation reuse = @p allowance) against
+  /// @p exact, the one that factorises every tangent.
+  template <int dim>
+  void
+  compare_reuse(const std::string  &name,
+                const History<dim> &exact,
+                const History<dim> &reused,
+                const unsigned int  allowance,
+                const double        tolerance)
+  {
+    bool   same_counts = exact.residuals.size() == reused.residuals.size();
+    double worst       = 0.;
+    for (unsigned int k = 0; same_counts && k < exact.residuals.size(); ++k)
+      {
+        same_counts = exact.residuals[k].size() == reused.residuals[k].size();
+        for (unsigned int i = 0; same_counts && i < exact.residuals[k].size();
+             ++i)
+          {
+            const double a = exact.residuals[k][i], b = reused.residuals[k][i];
+            worst = std::max(worst,
+                             std::abs(a - b) /
+                               std::max(tolerance, 1e-6 * std::abs(a)));
+          }
+      }
+    const solver::StaticSummary &s = reused.summary;
+    // The counts of factorisations and GMRES iterations are not printed:
+    // which tangent crosses the allowance first depends on round-off, and
+    // it differs between 1 and 2 ranks (in the 3-D DCB, 397 and 396
+    // solves through GMRES).
+    check(name + ": reusing the factorisation takes the same increments and "
+                 "Newton iterations",
+          same_counts &&
+            exact.summary.newton_iterations == s.newton_iterations &&
+            exact.summary.increments == s.increments);
+    check(name + ": every Newton residual the same within the tolerance "
+                 "with the factorisation reused",
+          same_counts && worst <= 1.);
+    check_relative(name + ": peak reaction (N), factorisation reused "
+                          "against factorised every tangent",
+                   reused.peak,
+                   exact.peak,
+                   1e-8);
+    check(name + ": some solves by GMRES on the kept factorisation, and "
+                 "fewer numeric factorisations",
+          s.preconditioned_solves > 0 &&
+            s.numeric_factorisations < exact.summary.numeric_factorisations);
+  }
+
+  /// @p text with the direct solver package @p package and Factorisation
+  /// reuse = @p reuse.
+  std::string
+  with_solver(std::string        text,
+              const std::string &package,
+              const unsigned int reuse)
+  {
+    const std::string anchor = "    set Linear solver = direct\n";
+    const auto        at     = text.find(anchor);
+    if (at == std::string::npos)
+      throw std::runtime_error("test input without a direct solver");
+    text.replace(at,
+                 anchor.size(),
+                 anchor + "    set Direct solver package = " + package +
+                   "\n    set Factorisation reuse = " +
+                   std::to_string(reuse) + "\n");
+    return text;
+  }
 } // namespace
 
 
@@ -155,25 +226,24 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  constexpr unsigned int allowance = 8;
   {
-    const std::string base = small_dcb_text(0.33, 33);
-    const auto        with = [&base](const std::string &package) {
-      std::string       text   = base;
-      const std::string anchor = "    set Linear solver = direct\n";
-      text.replace(text.find(anchor),
-                   anchor.size(),
-                   anchor + "    set Direct solver package = " + package +
-                     "\n");
-      return text;
-    };
-    const auto klu   = run<2>(with("Amesos_Klu"), 1);
-    const auto mumps = run<2>(with("Amesos_Mumps"), 1);
+    const std::string base   = small_dcb_text(0.33, 33);
+    const auto        klu    = run<2>(with_solver(base, "Amesos_Klu", 0), 1);
+    const auto        mumps  = run<2>(with_solver(base, "Amesos_Mumps", 0), 1);
+    const auto        reused = run<2>(
+      with_solver(base, "Amesos_Mumps", allowance), 1);
     compare<2>("2-D IM7/8552 DCB", klu, mumps, 1e-6);
+    compare_reuse<2>("2-D IM7/8552 DCB", mumps, reused, allowance, 1e-6);
   }
   {
-    const auto klu   = run<3>(dcb_3d_text("Amesos_Klu"), 2);
-    const auto mumps = run<3>(dcb_3d_text("Amesos_Mumps"), 2);
+    const std::string base   = dcb_3d_text();
+    const auto        klu    = run<3>(with_solver(base, "Amesos_Klu", 0), 2);
+    const auto        mumps  = run<3>(with_solver(base, "Amesos_Mumps", 0), 2);
+    const auto        reused = run<3>(
+      with_solver(base, "Amesos_Mumps", allowance), 2);
     compare<3>("3-D T300/1034-C DCB", klu, mumps, 1e-6);
+    compare_reuse<3>("3-D T300/1034-C DCB", mumps, reused, allowance, 1e-6);
   }
   return failures();
 }

@@ -263,6 +263,10 @@ main(int argc, char **argv)
                good + explicit_control +
                  "      set Ramp time = 1e-6\n    end\n  end\nend\n",
                "Ramp time");
+  expect_error("factorisation reuse with an iterative linear solver",
+               good + "subsection Solver\n  subsection Static\n"
+                      "    set Factorisation reuse = 8\n  end\nend\n",
+               "Factorisation reuse");
   expect_error("contact with the static solver",
                good + "subsection Contact\n  set Surfaces = 2, 3\nend\n",
                "Surfaces");

@@ -48,6 +48,31 @@ namespace plyfrac
       solve(dealii::LinearAlgebra::distributed::Vector<double>       &x,
             const dealii::LinearAlgebra::distributed::Vector<double> &b);
 
+      /// Whether a factorisation exists whose sparsity pattern is that of
+      /// @p K (a later tangent it can precondition).
+      bool
+      holds_pattern_of(const dealii::TrilinosWrappers::SparseMatrix &K) const;
+
+      /**
+       * Solve K x = b for a tangent @p K of the pattern of the last
+       * factorisation but other values, by GMRES right-preconditioned
+       * with that factorisation, from x = 0 to the residual |K x - b| <=
+       * @p relative_tolerance |b|. Returns the iterations, or 0 if GMRES
+       * did not get there within @p max_iterations (x is then undefined):
+       * the tangent has moved too far from the factorisation.
+       */
+      unsigned int
+      solve_preconditioned(
+        const dealii::TrilinosWrappers::SparseMatrix             &K,
+        dealii::LinearAlgebra::distributed::Vector<double>       &x,
+        const dealii::LinearAlgebra::distributed::Vector<double> &b,
+        const double                                              relative_tolerance,
+        const unsigned int                                        max_iterations);
+
+      /// Solves by solve_preconditioned() that converged, and their GMRES
+      /// iterations in all.
+      unsigned int preconditioned_solves = 0, preconditioned_iterations = 0;
+
       /// Symbolic factorisations done so far (one per distinct pattern).
       unsigned int
       n_symbolic() const

@@ -50,6 +50,11 @@ namespace plyfrac
       unsigned int max_linear_iterations = 2000;
       /// Trilinos Amesos package of the direct solver.
       std::string direct_solver_package = "Amesos_Klu";
+      /// Direct solver: GMRES iterations within which the last
+      /// factorisation, as a preconditioner, must solve a later tangent
+      /// before a new one is made (Factorisation reuse); 0 = a new
+      /// factorisation for every tangent that changed.
+      unsigned int factorisation_reuse_iterations = 0;
       /// Print every Newton residual, cut-back and branch change.
       bool         newton_log            = false;
       double       newton_tolerance      = 1e-9;

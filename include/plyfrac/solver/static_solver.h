@@ -33,6 +33,9 @@ namespace plyfrac
       /// Direct solver: tangents with the values of the last factorisation
       /// (not factorised again).
       unsigned int reused_factorisations = 0;
+      /// Direct solver with Factorisation reuse: solves by GMRES on a kept
+      /// factorisation, and their iterations in all.
+      unsigned int preconditioned_solves = 0, preconditioned_iterations = 0;
       double       wall_seconds_symbolic = 0., wall_seconds_numeric = 0.,
              wall_seconds_direct_solves = 0.;
       /// Solver/Static/Stabilisation: the largest norm of the spring

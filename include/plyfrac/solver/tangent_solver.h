@@ -92,6 +92,17 @@ namespace plyfrac
       void
       refine_direct_solution(VectorType &x, const VectorType &b);
 
+      /// Direct: a new factorisation of the current tangent, or RunError
+      /// naming why it failed.
+      void
+      factorise_direct();
+
+      /// Direct with Factorisation reuse: whether the factorisation is of
+      /// an earlier tangent (solves then go through GMRES), and whether
+      /// the next tangent gets a new one (GMRES needed over half its
+      /// allowance).
+      bool kept_factorisation = false, refresh_factorisation = false;
+
       const SolverParameters                       &parameters;
       MPI_Comm                                      comm;
       const bool                                    use_direct;
