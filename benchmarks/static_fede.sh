@@ -8,7 +8,7 @@
 #  - through the peak: the prm to 0.5 mm in 25 steps (the peak is at 0.497
 #    mm; the whole prm ends where Newton gives up in the delamination that
 #    follows, and prints no summary), direct solver only.
-# Usage: benchmarks/static_fede.sh [build folder, default build]
+# Usage: [DCB=1] benchmarks/static_fede.sh [build folder, default build]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../build}" && pwd)"
@@ -74,6 +74,33 @@ sed -e "s#output/bend_120#$work/out_full#" \
     -e "s#Load point displacement = 1.2#Load point displacement = 0.5#" \
     "$prm" > full.prm
 "$build/plyfrac" full.prm > log_full.txt
-grep -E "^Static|^Linear|collapse" log_full.txt | sed 's/^/  /'
+grep -E "^Static|^Linear|^Tangent|collapse" log_full.txt | sed 's/^/  /'
 figures log_full.txt
+# The same with MUMPS, factorising every tangent and with Factorisation
+# reuse (the last factorisation preconditions GMRES on the later tangents).
+for reuse in 0 8 20; do
+  sed -e "s#$work/out_full#$work/out_reuse_$reuse#" \
+      -e "s#Linear solver           = direct#Linear solver           = direct\n    set Direct solver package = Amesos_Mumps\n    set Factorisation reuse = $reuse#" \
+      full.prm > reuse_$reuse.prm
+  echo "== bend, through the peak (0.5 mm, 25 steps), MUMPS, Factorisation reuse = $reuse"
+  "$build/plyfrac" reuse_$reuse.prm > log_reuse_$reuse.txt
+  grep -E "^Static|^Direct|^Factorisation|^Tangent" log_reuse_$reuse.txt | sed 's/^/  /'
+  figures log_reuse_$reuse.txt
+done
+# DCB=1: the whole prm/dcb_im7_8552.prm (450 load steps to 4.5 mm) with
+# MUMPS and Factorisation reuse = 12, without and with Target Newton
+# iterations = 4 (about 30 and 20 min on one core).
+if [ "${DCB:-0}" = 1 ]; then
+  for target in 0 4; do
+    sed -e "s#output/dcb#$work/dcb_target_$target#" \
+        -e "s#Linear solver         = direct#Linear solver         = direct\n    set Direct solver package = Amesos_Mumps\n    set Factorisation reuse = 12\n    set Target Newton iterations = $target#" \
+        "$here/../prm/dcb_im7_8552.prm" > dcb_target_$target.prm
+    echo "== DCB (prm/dcb_im7_8552.prm, 450 load steps), MUMPS, Factorisation reuse = 12, Target Newton iterations = $target"
+    "$build/plyfrac" dcb_target_$target.prm > logdcb_target_$target.txt
+    grep -E "^Static|^Direct|^Factorisation|^Tangent|^Peak|^Energy dissipated|^Wall time" logdcb_target_$target.txt | sed 's/^/  /'
+    awk -F, 'NR > 1 { last = $0; if ($30 > peak) { peak = $30; at = 4.5 * $3 } }
+             END { split(last, f, ","); printf "  peak %.4g N at %.4g mm; last %.4g N at %.4g mm; delaminated %.4g mm^2\n", peak, at, f[30], 4.5 * f[3], f[12] }' \
+      "$work/dcb_target_$target/statistics.csv"
+  done
+fi
 rm -rf "$work"

@@ -198,9 +198,21 @@ namespace plyfrac
                 for (unsigned int i = 0; i < p.n; ++i)
                   (*local_f)(i) -= (traction * jumps[i]) * p.JxW;
               if (local_K)
-                for (unsigned int i = 0; i < p.n; ++i)
+                {
+                  // K_ij = jump_i . (D jump_j) JxW, the column vectors
+                  // formed once.
+                  thread_local std::vector<Tensor<1, dim>> D_jump;
+                  D_jump.resize(p.n);
                   for (unsigned int j = 0; j < p.n; ++j)
-                    (*local_K)(i, j) += (jumps[i] * (D * jumps[j])) * p.JxW;
+                    D_jump[j] = (D * jumps[j]) * p.JxW;
+                  for (unsigned int i = 0; i < p.n; ++i)
+                    {
+                      const Tensor<1, dim> &jump_i = jumps[i];
+                      double               *row    = &(*local_K)(i, 0);
+                      for (unsigned int j = 0; j < p.n; ++j)
+                        row[j] += jump_i * D_jump[j];
+                    }
+                }
               if (local_K && finite)
                 add_frame_derivative(p, R, dR_dF, j3, r, *local_K);
               return;
@@ -244,13 +256,30 @@ namespace plyfrac
               p.JxW;
         }
       if (local_K)
-        for (unsigned int i = 0; i < p.n; ++i)
+        {
+          // K_ij = jump_i . X_j + Y_i . jump_j with the column vectors
+          // X_j = (-w_c t_j + (eta/h) A jump_j) JxW (consistency and
+          // penalty) and Y_i = -w_s m_i JxW (symmetry): two dim-vector
+          // products per entry.
+          thread_local std::vector<Tensor<1, dim>> X, Y;
+          X.resize(p.n);
+          Y.resize(p.n);
           for (unsigned int j = 0; j < p.n; ++j)
-            (*local_K)(i, j) +=
-              (-p.consistency_weight * (consistency_traction[j] * jumps[i]) -
-               p.symmetry_weight * (mean_traction[i] * jumps[j]) +
-               p.penalty * ((A * jumps[j]) * jumps[i])) *
-              p.JxW;
+            {
+              X[j] = (-p.consistency_weight * consistency_traction[j] +
+                      p.penalty * (A * jumps[j])) *
+                     p.JxW;
+              Y[j] = (-p.symmetry_weight * p.JxW) * mean_traction[j];
+            }
+          for (unsigned int i = 0; i < p.n; ++i)
+            {
+              const Tensor<1, dim> &jump_i = jumps[i];
+              const Tensor<1, dim> &Y_i    = Y[i];
+              double               *row    = &(*local_K)(i, 0);
+              for (unsigned int j = 0; j < p.n; ++j)
+                row[j] += jump_i * X[j] + Y_i * jumps[j];
+            }
+        }
     }
 
 

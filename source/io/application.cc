@@ -438,6 +438,13 @@ namespace plyfrac
                   << " iteration (AMG setup included), "
                   << "assembly " << s.wall_seconds_assembly << " s"
                   << std::endl;
+            if (run.output.print_timing && s.tangent_assemblies > 0)
+              out << std::setprecision(4)
+                  << "Tangent assembly: " << s.tangent_assemblies
+                  << " assemblies, " << 1e-3 * s.us_per_assembly
+                  << " ms each; bulk " << s.us_per_cell
+                  << " us per cell, DE faces " << s.us_per_face
+                  << " us per face (rank 0)" << std::endl;
             if (run.output.print_timing && s.numeric_factorisations > 0)
               out << std::setprecision(4)
                   << "Direct solver: " << s.symbolic_factorisations

@@ -149,6 +149,10 @@ namespace plyfrac
             opening_per_step = std::clamp(opening_per_step,
                                           softening_range / 200.,
                                           softening_range / 5.);
+          if (prm.newton_log)
+            std::cerr << "crack opening: zone softening range "
+                      << softening_range << " mm, opening per step "
+                      << opening_per_step << " mm" << std::endl;
           return opening_per_step > 0.;
         }
       return false;
@@ -289,6 +293,17 @@ namespace plyfrac
         opening_per_step = std::clamp(d_opening * nominal / (t - t_done),
                                       0.5 * opening_per_step,
                                       2. * opening_per_step);
+      else if (prm.target_newton_iterations > 0)
+        // A snap-back: longer increments while Newton converges fast.
+        opening_per_step *=
+          std::clamp(double(prm.target_newton_iterations) /
+                       std::max(counters.iterations, 1u),
+                     0.5,
+                     2.);
+      if (prm.newton_log)
+        std::cerr << "crack opening: d " << d_opening << " t " << t_done
+                  << " -> " << t << " Newton " << counters.iterations
+                  << " next " << opening_per_step << std::endl;
       return Outcome::converged;
     }
 

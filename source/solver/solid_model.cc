@@ -21,6 +21,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -887,11 +888,39 @@ namespace plyfrac
                    dsp,
                    comm);
         }
-      K = 0.;
-      const auto evaluation =
+      const auto start = std::chrono::steady_clock::now();
+      K                = 0.;
+      discretization::Evaluation evaluation =
         discretization::Evaluation::tangent(u, constraints, K);
-      add_force_terms(evaluation, false);
+      evaluation.formulation = run_formulation;
+      // Each term timed on its own (the summary's assembly per cell and
+      // per DE face).
+      for (discretization::ForceTerm<dim> *term : force_terms)
+        {
+          const auto term_start = std::chrono::steady_clock::now();
+          term->add(evaluation);
+          const double seconds = std::chrono::duration<double>(
+                                   std::chrono::steady_clock::now() - term_start)
+                                   .count();
+          switch (term->phase())
+            {
+              case Profiler::Phase::bulk:
+                assembly_time.bulk_seconds += seconds;
+                break;
+              case Profiler::Phase::faces:
+                assembly_time.face_seconds += seconds;
+                break;
+              default:
+                assembly_time.tie_seconds += seconds;
+            }
+        }
       K.compress(VectorOperation::add);
+      ++assembly_time.assemblies;
+      assembly_time.total_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+      assembly_time.cells = triangulation.n_locally_owned_active_cells();
+      assembly_time.faces = de_faces ? de_faces->n_kernel_faces() : 0;
     }
 
 

@@ -146,6 +146,18 @@ namespace plyfrac
                         "about one step, within 1/200 to 1/20 of the "
                         "zone's scale.");
       prm.declare_entry(
+        "Target Newton iterations",
+        "0",
+        Patterns::Integer(0, 50),
+        "Path following = crack opening: the Newton iterations the "
+        "increments of a snap-back (those along which the load factor "
+        "falls) aim at. 0 keeps the opening of such an increment for the "
+        "next one; N > 0 scales it by N / (the iterations the increment "
+        "took), within 0.5 to 2 and the automatic limits of Opening "
+        "increment, so that a snap-back through which Newton converges in "
+        "one or two iterations is crossed in fewer, longer increments. "
+        "Typical: 4 (dimensionless).");
+      prm.declare_entry(
         "Stabilisation",
         "0",
         Patterns::Double(0., 1.),
@@ -368,6 +380,13 @@ namespace plyfrac
                          "must not be zero with Path following = load point "
                          "(mm)");
       opening_increment = prm.get_double("Opening increment");
+      target_newton_iterations = prm.get_integer("Target Newton iterations");
+      if (target_newton_iterations > 0 && !path_following)
+        throw InputError("Solver/Static",
+                         "Target Newton iterations",
+                         "sizes the increments of Path following = crack "
+                         "opening: set that, or Target Newton iterations = "
+                         "0");
       stabilisation     = prm.get_double("Stabilisation");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");

@@ -335,6 +335,20 @@ namespace plyfrac
       summary.cutbacks              = increments.n_cutbacks();
       summary.wall_seconds_assembly = newton.assembly_seconds();
       summary.wall_seconds_linear   = newton.linear_seconds();
+      {
+        const auto &a              = model.tangent_assembly_time();
+        summary.tangent_assemblies = a.assemblies;
+        if (a.assemblies > 0)
+          {
+            summary.us_per_assembly = 1e6 * a.total_seconds / a.assemblies;
+            if (a.cells > 0)
+              summary.us_per_cell =
+                1e6 * a.bulk_seconds / (double(a.assemblies) * a.cells);
+            if (a.faces > 0)
+              summary.us_per_face =
+                1e6 * a.face_seconds / (double(a.assemblies) * a.faces);
+          }
+      }
       if (const DirectFactorisation *direct = newton.direct_factorisation())
         {
           summary.symbolic_factorisations    = direct->n_symbolic();

@@ -22,17 +22,24 @@
 // states, equals the beam theory's at the same opening (5 %; the load
 // saws by a few per cent as each quadrature point of the 0.25 mm faces
 // lets go).
+// The same checks for the run with the fast settings of the static solver
+// (issue 20): Solver/Static/Target Newton iterations = 4 (the increments
+// of a snap-back grow while Newton converges in fewer iterations) and
+// Factorisation reuse = 8 with MUMPS. It must take fewer increments than
+// the default run.
 #include <cmath>
 
 #include "../tests.h"
 
 using namespace plyfrac_tests;
 
-int
-main(int argc, char **argv)
+namespace
 {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const std::string                        text = small_dcb_text(0.45, 45);
+  /// Run @p text and check it against beam theory; @p name heads the
+  /// output.
+  solver::StaticSummary
+  check_dcb(const std::string &name, const std::string &text)
+  {
   solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
   model.setup();
   Recorder<2> recorder(true);
@@ -72,8 +79,10 @@ main(int argc, char **argv)
   const double advance = std::cbrt(1.5 * EI * C) - chiH - a0;
 
   if (plyfrac_tests::root())
-    std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm: " << summary.steps
-              << " load steps" << std::endl;
+    std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm, " << name << ": "
+              << summary.steps << " load steps in " << summary.increments
+              << " increments, " << summary.newton_iterations
+              << " Newton iterations" << std::endl;
   check("elastic stiffness taken at 0.15-0.2 mm of opening",
         delta_elastic > 0.15);
   // Path following may end a step a little beyond it (t >= t_step).
@@ -101,5 +110,29 @@ main(int argc, char **argv)
                  1.,
                  0.05,
                  2);
+  return summary;
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const std::string text = small_dcb_text(0.45, 45);
+  const auto        plain = check_dcb("default solver settings", text);
+  std::string       fast  = text;
+  const std::string anchor = "    set Linear solver = direct\n";
+  fast.replace(fast.find(anchor),
+               anchor.size(),
+               anchor + "    set Direct solver package = Amesos_Mumps\n"
+                        "    set Factorisation reuse = 8\n"
+                        "    set Target Newton iterations = 4\n");
+  const auto quick = check_dcb("Target Newton iterations = 4, Factorisation "
+                               "reuse = 8",
+                               fast);
+  check("the fast settings take fewer increments",
+        quick.increments < plain.increments);
   return failures();
 }

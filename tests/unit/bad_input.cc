@@ -267,6 +267,11 @@ main(int argc, char **argv)
                good + "subsection Solver\n  subsection Static\n"
                       "    set Factorisation reuse = 8\n  end\nend\n",
                "Factorisation reuse");
+  expect_error("target Newton iterations without crack-opening path "
+               "following",
+               good + "subsection Solver\n  subsection Static\n"
+                      "    set Target Newton iterations = 4\n  end\nend\n",
+               "Target Newton iterations");
   expect_error("contact with the static solver",
                good + "subsection Contact\n  set Surfaces = 2, 3\nend\n",
                "Surfaces");

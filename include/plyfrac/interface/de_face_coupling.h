@@ -130,6 +130,13 @@ namespace plyfrac
       double
       kernel_bytes_per_face() const;
 
+      /// Faces with kernel data (the locally owned DE faces coupled here).
+      unsigned int
+      n_kernel_faces() const
+      {
+        return kernel_faces.size();
+      }
+
       /**
        * After a refinement: the records of the faces with a history, each
        * point with the state of the nearest old point of its face plane

@@ -74,6 +74,10 @@ namespace plyfrac
       /// Mean opening growth of the process zone per increment (mm); 0 =
       /// automatic.
       double opening_increment = 0.;
+      /// Crack-opening path following: the Newton iterations that the
+      /// increments of a snap-back aim at (their opening grows or shrinks
+      /// by target / iterations, within 0.5 to 2); 0 = kept as it is.
+      unsigned int target_newton_iterations = 0;
       /// Spring of this fraction of each free DoF's elastic diagonal
       /// stiffness towards its last converged position (dimensionless);
       /// holds fragments that lost all supports. 0 = none.

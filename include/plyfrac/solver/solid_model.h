@@ -248,6 +248,23 @@ namespace plyfrac
       double
       kernel_bytes_per_face() const;
 
+      /// The wall time of the tangent assemblies so far (assemble_stiffness()),
+      /// in all and per force term, and their number.
+      struct TangentAssemblyTime
+      {
+        unsigned int assemblies = 0;
+        double       total_seconds = 0., bulk_seconds = 0., face_seconds = 0.,
+               tie_seconds = 0.;
+        /// Locally owned cells and DE faces (with their kernel data) of the
+        /// last assembly.
+        unsigned int cells = 0, faces = 0;
+      };
+      const TangentAssemblyTime &
+      tangent_assembly_time() const
+      {
+        return assembly_time;
+      }
+
       /// Committed material state of point @p q of a locally owned cell.
       const material::MaterialState &
       material_state(
@@ -661,6 +678,8 @@ namespace plyfrac
       void
       add_force_terms(const discretization::Evaluation &evaluation,
                       const bool                        timed) const;
+      /// See tangent_assembly_time().
+      mutable TangentAssemblyTime assembly_time;
 
       /// Crack insertion (Discrete elements/Open faces of cracked cells):
       /// opens the DE faces of cracked cells; null without it.

@@ -33,6 +33,10 @@ namespace plyfrac
       /// Direct solver: tangents with the values of the last factorisation
       /// (not factorised again).
       unsigned int reused_factorisations = 0;
+      /// Tangent assemblies and their wall time (s) per assembly: in all,
+      /// per locally owned cell (bulk plies) and per DE face (us).
+      unsigned int tangent_assemblies = 0;
+      double       us_per_assembly = 0., us_per_cell = 0., us_per_face = 0.;
       /// Direct solver with Factorisation reuse: solves by GMRES on a kept
       /// factorisation, and their iterations in all.
       unsigned int preconditioned_solves = 0, preconditioned_iterations = 0;
