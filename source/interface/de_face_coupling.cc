@@ -1,3 +1,4 @@
+#include <plyfrac/discretization/matrix_scatter.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/discretization/interface_values.h>
@@ -620,7 +621,10 @@ namespace plyfrac
                                                            joint_dofs,
                                                            *f);
           if (K)
-            constraints->distribute_local_to_global(local_K, joint_dofs, *K);
+            discretization::add_local_matrix(local_K,
+                                             joint_dofs,
+                                             *constraints,
+                                             *K);
         }
     }
 

@@ -1,3 +1,4 @@
+#include <plyfrac/discretization/matrix_scatter.h>
 #include <plyfrac/base/ghost_exchange.h>
 #include <plyfrac/geometry/mesh_builder.h>
 #include <plyfrac/material/frame_rotation.h>
@@ -1126,7 +1127,7 @@ namespace plyfrac
             add_tangent_correction(p, scratch, D, correction);
         },
         [&](const CellDoFs &dofs) {
-          constraints.distribute_local_to_global(local_K, dofs.global, K);
+          discretization::add_local_matrix(local_K, dofs.global, constraints, K);
           if (track)
             correction.finish(coupling.tangent_correction);
         });

@@ -68,15 +68,22 @@ namespace plyfrac
       const auto    mix  = [&hash](const std::uint64_t x) {
         hash = (hash ^ x) * 1099511628211ull;
       };
+      // The global indices of the row and column maps, read once (a call
+      // of GRID64()/GCID64() per entry cost more than the hash).
+      std::vector<std::uint64_t> row_gids(A.NumMyRows()), column_gids(A.NumMyCols());
+      for (int i = 0; i < A.NumMyRows(); ++i)
+        row_gids[i] = static_cast<std::uint64_t>(A.RowMap().GID64(i));
+      for (int i = 0; i < A.NumMyCols(); ++i)
+        column_gids[i] = static_cast<std::uint64_t>(A.ColMap().GID64(i));
       for (int row = 0; row < A.NumMyRows(); ++row)
         {
           int  n       = 0;
           int *columns = nullptr;
           A.Graph().ExtractMyRowView(row, n, columns);
-          mix(static_cast<std::uint64_t>(A.GRID64(row)));
+          mix(row_gids[row]);
           mix(static_cast<std::uint64_t>(n));
           for (int k = 0; k < n; ++k)
-            mix(static_cast<std::uint64_t>(A.GCID64(columns[k])));
+            mix(column_gids[columns[k]]);
         }
       const MPI_Comm comm = K.get_mpi_communicator();
       Pattern        p;
