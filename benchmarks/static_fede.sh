@@ -62,7 +62,8 @@ for package in Amesos_Klu Amesos_Mumps; do
   sed -e "s#output/dcb#$work/outdcb_$package#" \
       -e "s#set Load steps            = 450#set Load steps            = 18#" \
       -e "s#^  set Type = static#  set Type = static\n  set End time = 0.04#" \
-      -e "s#Linear solver         = direct#Linear solver         = direct\n    set Direct solver package = $package#" \
+      -e "s#set Direct solver package = Amesos_Mumps#set Direct solver package = $package#" \
+      -e "s#set Factorisation reuse   = 12#set Factorisation reuse   = 0#" \
       "$here/../prm/dcb_im7_8552.prm" > dcb_$package.prm
   echo "== DCB (prm/dcb_im7_8552.prm), first 18 load steps, $package"
   "$build/plyfrac" dcb_$package.prm > logdcb_$package.txt
@@ -87,19 +88,21 @@ for reuse in 0 8 20; do
   grep -E "^Static|^Direct|^Factorisation|^Tangent" log_reuse_$reuse.txt | sed 's/^/  /'
   figures log_reuse_$reuse.txt
 done
-# DCB=1: the whole prm/dcb_im7_8552.prm (450 load steps to 4.5 mm) with
-# MUMPS and Factorisation reuse = 12, without and with Target Newton
-# iterations = 4 (about 30 and 20 min on one core).
+# DCB=1: the whole prm/dcb_im7_8552.prm (450 load steps to 4.5 mm; MUMPS
+# with Factorisation reuse = 12, as shipped), without and with Target
+# Newton iterations = 4 (about 32 and 20 min on one core).
 if [ "${DCB:-0}" = 1 ]; then
   for target in 0 4; do
     sed -e "s#output/dcb#$work/dcb_target_$target#" \
-        -e "s#Linear solver         = direct#Linear solver         = direct\n    set Direct solver package = Amesos_Mumps\n    set Factorisation reuse = 12\n    set Target Newton iterations = $target#" \
+        -e "s#Linear solver         = direct#Linear solver         = direct\n    set Target Newton iterations = $target#" \
         "$here/../prm/dcb_im7_8552.prm" > dcb_target_$target.prm
-    echo "== DCB (prm/dcb_im7_8552.prm, 450 load steps), MUMPS, Factorisation reuse = 12, Target Newton iterations = $target"
+    echo "== DCB (prm/dcb_im7_8552.prm, 450 load steps), Target Newton iterations = $target"
     "$build/plyfrac" dcb_target_$target.prm > logdcb_target_$target.txt
     grep -E "^Static|^Direct|^Factorisation|^Tangent|^Peak|^Energy dissipated|^Wall time" logdcb_target_$target.txt | sed 's/^/  /'
-    awk -F, 'NR > 1 { last = $0; if ($30 > peak) { peak = $30; at = 4.5 * $3 } }
-             END { split(last, f, ","); printf "  peak %.4g N at %.4g mm; last %.4g N at %.4g mm; delaminated %.4g mm^2\n", peak, at, f[30], 4.5 * f[3], f[12] }' \
+    # The load: reaction_14_y_N + reaction_16_y_N (columns 26 and 30, the
+    # upper arm's two plies); the opening is 4.5 t mm.
+    awk -F, 'NR > 1 { last = $0; P = $26 + $30; if (P > peak) { peak = P; at = 4.5 * $3 } }
+             END { split(last, f, ","); printf "  peak %.4g N at %.4g mm; last %.4g N at %.4g mm; delaminated %.4g mm^2\n", peak, at, f[26] + f[30], 4.5 * f[3], f[12] }' \
       "$work/dcb_target_$target/statistics.csv"
   done
 fi
