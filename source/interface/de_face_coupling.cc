@@ -1,7 +1,7 @@
-#include <plyfrac/discretization/matrix_scatter.h>
 #include <plyfrac/base/input_error.h>
 #include <plyfrac/discretization/face_topology.h>
 #include <plyfrac/discretization/interface_values.h>
+#include <plyfrac/discretization/matrix_scatter.h>
 #include <plyfrac/interface/de_face_coupling.h>
 #include <plyfrac/interface/face_history_transfer.h>
 #include <plyfrac/interface/face_point_kernel.h>

@@ -1,5 +1,5 @@
-#include <plyfrac/discretization/matrix_scatter.h>
 #include <plyfrac/base/ghost_exchange.h>
+#include <plyfrac/discretization/matrix_scatter.h>
 #include <plyfrac/geometry/mesh_builder.h>
 #include <plyfrac/material/frame_rotation.h>
 #include <plyfrac/material/plane_reduction.h>
@@ -1127,7 +1127,10 @@ namespace plyfrac
             add_tangent_correction(p, scratch, D, correction);
         },
         [&](const CellDoFs &dofs) {
-          discretization::add_local_matrix(local_K, dofs.global, constraints, K);
+          discretization::add_local_matrix(local_K,
+                                           dofs.global,
+                                           constraints,
+                                           K);
           if (track)
             correction.finish(coupling.tangent_correction);
         });

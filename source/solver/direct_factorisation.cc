@@ -70,7 +70,8 @@ namespace plyfrac
       };
       // The global indices of the row and column maps, read once (a call
       // of GRID64()/GCID64() per entry cost more than the hash).
-      std::vector<std::uint64_t> row_gids(A.NumMyRows()), column_gids(A.NumMyCols());
+      std::vector<std::uint64_t> row_gids(A.NumMyRows()),
+        column_gids(A.NumMyCols());
       for (int i = 0; i < A.NumMyRows(); ++i)
         row_gids[i] = static_cast<std::uint64_t>(A.RowMap().GID64(i));
       for (int i = 0; i < A.NumMyCols(); ++i)
@@ -231,8 +232,8 @@ namespace plyfrac
       const double                                      relative_tolerance,
       const unsigned int                                max_iterations)
     {
-      using Vector = LinearAlgebra::distributed::Vector<double>;
-      x            = 0.;
+      using Vector      = LinearAlgebra::distributed::Vector<double>;
+      x                 = 0.;
       const double norm = b.l2_norm();
       if (norm == 0.)
         return 1;

@@ -295,11 +295,10 @@ namespace plyfrac
                                       2. * opening_per_step);
       else if (prm.target_newton_iterations > 0)
         // A snap-back: longer increments while Newton converges fast.
-        opening_per_step *=
-          std::clamp(double(prm.target_newton_iterations) /
-                       std::max(counters.iterations, 1u),
-                     0.5,
-                     2.);
+        opening_per_step *= std::clamp(double(prm.target_newton_iterations) /
+                                         std::max(counters.iterations, 1u),
+                                       0.5,
+                                       2.);
       if (prm.newton_log)
         std::cerr << "crack opening: d " << d_opening << " t " << t_done
                   << " -> " << t << " Newton " << counters.iterations

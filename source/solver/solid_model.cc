@@ -899,9 +899,10 @@ namespace plyfrac
         {
           const auto term_start = std::chrono::steady_clock::now();
           term->add(evaluation);
-          const double seconds = std::chrono::duration<double>(
-                                   std::chrono::steady_clock::now() - term_start)
-                                   .count();
+          const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                          term_start)
+              .count();
           switch (term->phase())
             {
               case Profiler::Phase::bulk:

@@ -353,12 +353,11 @@ namespace plyfrac
       if (!(end_time > 0.))
         throw InputError("Solver", "End time", "must be positive (s)");
       prm.enter_subsection("Static");
-      load_steps              = prm.get_integer("Load steps");
-      linear_tolerance        = prm.get_double("Linear solver tolerance");
-      linear_solver           = prm.get("Linear solver");
-      direct_solver_package   = prm.get("Direct solver package");
-      factorisation_reuse_iterations =
-        prm.get_integer("Factorisation reuse");
+      load_steps            = prm.get_integer("Load steps");
+      linear_tolerance      = prm.get_double("Linear solver tolerance");
+      linear_solver         = prm.get("Linear solver");
+      direct_solver_package = prm.get("Direct solver package");
+      factorisation_reuse_iterations = prm.get_integer("Factorisation reuse");
       if (factorisation_reuse_iterations > 0 && linear_solver != "direct")
         throw InputError("Solver/Static",
                          "Factorisation reuse",
@@ -379,7 +378,7 @@ namespace plyfrac
                          "Load point displacement",
                          "must not be zero with Path following = load point "
                          "(mm)");
-      opening_increment = prm.get_double("Opening increment");
+      opening_increment        = prm.get_double("Opening increment");
       target_newton_iterations = prm.get_integer("Target Newton iterations");
       if (target_newton_iterations > 0 && !path_following)
         throw InputError("Solver/Static",
@@ -387,7 +386,7 @@ namespace plyfrac
                          "sizes the increments of Path following = crack "
                          "opening: set that, or Target Newton iterations = "
                          "0");
-      stabilisation     = prm.get_double("Stabilisation");
+      stabilisation = prm.get_double("Stabilisation");
       prm.leave_subsection();
       prm.enter_subsection("Refinement");
       refinement_threshold = prm.get_double("Failure index threshold");

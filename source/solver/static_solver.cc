@@ -351,13 +351,13 @@ namespace plyfrac
       }
       if (const DirectFactorisation *direct = newton.direct_factorisation())
         {
-          summary.symbolic_factorisations    = direct->n_symbolic();
-          summary.numeric_factorisations     = direct->n_numeric();
-          summary.reused_factorisations      = direct->n_reused();
-          summary.preconditioned_solves      = direct->preconditioned_solves;
+          summary.symbolic_factorisations   = direct->n_symbolic();
+          summary.numeric_factorisations    = direct->n_numeric();
+          summary.reused_factorisations     = direct->n_reused();
+          summary.preconditioned_solves     = direct->preconditioned_solves;
           summary.preconditioned_iterations = direct->preconditioned_iterations;
-          summary.wall_seconds_symbolic      = direct->symbolic_seconds;
-          summary.wall_seconds_numeric       = direct->numeric_seconds;
+          summary.wall_seconds_symbolic     = direct->symbolic_seconds;
+          summary.wall_seconds_numeric      = direct->numeric_seconds;
           summary.wall_seconds_direct_solves = direct->solve_seconds;
         }
       model.set_formulation(discretization::Formulation());

@@ -40,77 +40,77 @@ namespace
   solver::StaticSummary
   check_dcb(const std::string &name, const std::string &text)
   {
-  solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
-  model.setup();
-  Recorder<2> recorder(true);
-  const auto  summary = solver::run_static(model, recorder);
+    solver::SolidModel<2> model(model_from_text<2>(text), MPI_COMM_WORLD);
+    model.setup();
+    Recorder<2> recorder(true);
+    const auto  summary = solver::run_static(model, recorder);
 
-  const double E11 = 171420., H = 1., b = 1., a0 = 12., Gc = 0.277;
-  const double EI = E11 * b * H * H * H / 12., chiH = 2.0216 * H;
-  const double root       = std::sqrt(Gc * b * EI);
-  const auto   opening_of = [](const solver::StepReport<2> &r) {
-    return 2. * r.time; // the two arm ends move by 1 mm each at t = 1 s
-  };
-  const auto load_of = [](const solver::StepReport<2> &r) {
-    return r.reactions.at(12)[1];
-  };
+    const double E11 = 171420., H = 1., b = 1., a0 = 12., Gc = 0.277;
+    const double EI = E11 * b * H * H * H / 12., chiH = 2.0216 * H;
+    const double root       = std::sqrt(Gc * b * EI);
+    const auto   opening_of = [](const solver::StepReport<2> &r) {
+      return 2. * r.time; // the two arm ends move by 1 mm each at t = 1 s
+    };
+    const auto load_of = [](const solver::StepReport<2> &r) {
+      return r.reactions.at(12)[1];
+    };
 
-  double stiffness = 0., peak = 0., ratio_sum = 0., delta_elastic = 0.;
-  int    n_propagation = 0;
-  for (const auto &r : recorder.reports)
-    {
-      const double delta = opening_of(r), P = load_of(r);
-      // The last state at or below 0.2 mm of opening.
-      if (delta <= 0.2 + 1e-9 && delta > delta_elastic)
-        {
-          delta_elastic = delta;
-          stiffness     = P / delta;
-        }
-      peak = std::max(peak, P);
-      if (delta > 0.75)
-        {
-          const double lever = std::sqrt(3. * delta * EI / (2. * root));
-          ratio_sum += P / (root / lever);
-          ++n_propagation;
-        }
-    }
-  const auto  &last    = recorder.reports.back();
-  const double C       = opening_of(last) / load_of(last);
-  const double advance = std::cbrt(1.5 * EI * C) - chiH - a0;
+    double stiffness = 0., peak = 0., ratio_sum = 0., delta_elastic = 0.;
+    int    n_propagation = 0;
+    for (const auto &r : recorder.reports)
+      {
+        const double delta = opening_of(r), P = load_of(r);
+        // The last state at or below 0.2 mm of opening.
+        if (delta <= 0.2 + 1e-9 && delta > delta_elastic)
+          {
+            delta_elastic = delta;
+            stiffness     = P / delta;
+          }
+        peak = std::max(peak, P);
+        if (delta > 0.75)
+          {
+            const double lever = std::sqrt(3. * delta * EI / (2. * root));
+            ratio_sum += P / (root / lever);
+            ++n_propagation;
+          }
+      }
+    const auto  &last    = recorder.reports.back();
+    const double C       = opening_of(last) / load_of(last);
+    const double advance = std::cbrt(1.5 * EI * C) - chiH - a0;
 
-  if (plyfrac_tests::root())
-    std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm, " << name << ": "
-              << summary.steps << " load steps in " << summary.increments
-              << " increments, " << summary.newton_iterations
-              << " Newton iterations" << std::endl;
-  check("elastic stiffness taken at 0.15-0.2 mm of opening",
-        delta_elastic > 0.15);
-  // Path following may end a step a little beyond it (t >= t_step).
-  check("the run reaches 0.9 mm of opening",
-        opening_of(last) >= 0.9 - 1e-9 && opening_of(last) < 0.95);
-  check_relative("elastic stiffness (N/mm)",
-                 stiffness,
-                 3. * EI / (2. * std::pow(a0 + chiH, 3)),
-                 0.02,
-                 4);
-  check_relative("peak load = sqrt(G_c b E11 I) / (a0 + chi H) (N)",
-                 peak,
-                 root / (a0 + chiH),
-                 0.03,
-                 3);
-  check_range("crack advance from the compliance (mm)", advance, 1., 10., 2);
-  check_relative("dissipated energy = G_c b x crack advance (mJ)",
-                 last.dissipated_energy,
-                 Gc * b * advance,
-                 0.02,
-                 3);
-  check("propagation states recorded", n_propagation >= 10);
-  check_relative("mean load / beam theory on the propagation branch",
-                 ratio_sum / std::max(n_propagation, 1),
-                 1.,
-                 0.05,
-                 2);
-  return summary;
+    if (plyfrac_tests::root())
+      std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm, " << name << ": "
+                << summary.steps << " load steps in " << summary.increments
+                << " increments, " << summary.newton_iterations
+                << " Newton iterations" << std::endl;
+    check("elastic stiffness taken at 0.15-0.2 mm of opening",
+          delta_elastic > 0.15);
+    // Path following may end a step a little beyond it (t >= t_step).
+    check("the run reaches 0.9 mm of opening",
+          opening_of(last) >= 0.9 - 1e-9 && opening_of(last) < 0.95);
+    check_relative("elastic stiffness (N/mm)",
+                   stiffness,
+                   3. * EI / (2. * std::pow(a0 + chiH, 3)),
+                   0.02,
+                   4);
+    check_relative("peak load = sqrt(G_c b E11 I) / (a0 + chi H) (N)",
+                   peak,
+                   root / (a0 + chiH),
+                   0.03,
+                   3);
+    check_range("crack advance from the compliance (mm)", advance, 1., 10., 2);
+    check_relative("dissipated energy = G_c b x crack advance (mJ)",
+                   last.dissipated_energy,
+                   Gc * b * advance,
+                   0.02,
+                   3);
+    check("propagation states recorded", n_propagation >= 10);
+    check_relative("mean load / beam theory on the propagation branch",
+                   ratio_sum / std::max(n_propagation, 1),
+                   1.,
+                   0.05,
+                   2);
+    return summary;
   }
 } // namespace
 
@@ -120,9 +120,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const std::string text = small_dcb_text(0.45, 45);
-  const auto        plain = check_dcb("default solver settings", text);
-  std::string       fast  = text;
+  const std::string                        text = small_dcb_text(0.45, 45);
+  const auto        plain  = check_dcb("default solver settings", text);
+  std::string       fast   = text;
   const std::string anchor = "    set Linear solver = direct\n";
   fast.replace(fast.find(anchor),
                anchor.size(),

@@ -214,8 +214,8 @@ namespace
     text.replace(at,
                  anchor.size(),
                  anchor + "    set Direct solver package = " + package +
-                   "\n    set Factorisation reuse = " +
-                   std::to_string(reuse) + "\n");
+                   "\n    set Factorisation reuse = " + std::to_string(reuse) +
+                   "\n");
     return text;
   }
 } // namespace
@@ -226,22 +226,20 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  constexpr unsigned int allowance = 8;
+  constexpr unsigned int                   allowance = 8;
   {
-    const std::string base   = small_dcb_text(0.33, 33);
-    const auto        klu    = run<2>(with_solver(base, "Amesos_Klu", 0), 1);
-    const auto        mumps  = run<2>(with_solver(base, "Amesos_Mumps", 0), 1);
-    const auto        reused = run<2>(
-      with_solver(base, "Amesos_Mumps", allowance), 1);
+    const std::string base  = small_dcb_text(0.33, 33);
+    const auto        klu   = run<2>(with_solver(base, "Amesos_Klu", 0), 1);
+    const auto        mumps = run<2>(with_solver(base, "Amesos_Mumps", 0), 1);
+    const auto reused = run<2>(with_solver(base, "Amesos_Mumps", allowance), 1);
     compare<2>("2-D IM7/8552 DCB", klu, mumps, 1e-6);
     compare_reuse<2>("2-D IM7/8552 DCB", mumps, reused, allowance, 1e-6);
   }
   {
-    const std::string base   = dcb_3d_text();
-    const auto        klu    = run<3>(with_solver(base, "Amesos_Klu", 0), 2);
-    const auto        mumps  = run<3>(with_solver(base, "Amesos_Mumps", 0), 2);
-    const auto        reused = run<3>(
-      with_solver(base, "Amesos_Mumps", allowance), 2);
+    const std::string base  = dcb_3d_text();
+    const auto        klu   = run<3>(with_solver(base, "Amesos_Klu", 0), 2);
+    const auto        mumps = run<3>(with_solver(base, "Amesos_Mumps", 0), 2);
+    const auto reused = run<3>(with_solver(base, "Amesos_Mumps", allowance), 2);
     compare<3>("3-D T300/1034-C DCB", klu, mumps, 1e-6);
     compare_reuse<3>("3-D T300/1034-C DCB", mumps, reused, allowance, 1e-6);
   }

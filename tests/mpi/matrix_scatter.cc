@@ -108,8 +108,7 @@ namespace
           return false;
       return true;
     };
-    const auto                           fill   = [&](const unsigned int n,
-                                  const double       seed) {
+    const auto fill = [&](const unsigned int n, const double seed) {
       local.reinit(n, n);
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = 0; j < n; ++j)
@@ -128,8 +127,7 @@ namespace
           ++blocks;
           direct_blocks += all_free(dofs);
           for (const unsigned int f : cell->face_indices())
-            if (!cell->at_boundary(f) &&
-                cell->neighbor(f)->id() < cell->id())
+            if (!cell->at_boundary(f) && cell->neighbor(f)->id() < cell->id())
               {
                 std::vector<types::global_dof_index> other(dofs.size());
                 cell->neighbor(f)->get_dof_indices(other);

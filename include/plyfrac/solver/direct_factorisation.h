@@ -66,8 +66,8 @@ namespace plyfrac
         const dealii::TrilinosWrappers::SparseMatrix             &K,
         dealii::LinearAlgebra::distributed::Vector<double>       &x,
         const dealii::LinearAlgebra::distributed::Vector<double> &b,
-        const double                                              relative_tolerance,
-        const unsigned int                                        max_iterations);
+        const double       relative_tolerance,
+        const unsigned int max_iterations);
 
       /// Solves by solve_preconditioned() that converged, and their GMRES
       /// iterations in all.

@@ -252,7 +252,7 @@ namespace plyfrac
       /// in all and per force term, and their number.
       struct TangentAssemblyTime
       {
-        unsigned int assemblies = 0;
+        unsigned int assemblies    = 0;
         double       total_seconds = 0., bulk_seconds = 0., face_seconds = 0.,
                tie_seconds = 0.;
         /// Locally owned cells and DE faces (with their kernel data) of the
