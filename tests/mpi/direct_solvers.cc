@@ -88,6 +88,30 @@ namespace
            "    set Path following = crack opening\n  end\nend\n";
   }
 
+  /// Whether @p a and @p b have the same Newton history (reports and
+  /// iterations per report), and the largest residual difference in units
+  /// of max(@p tolerance, 1e-6 |residual|) (<= 1: the same within the
+  /// tolerance).
+  template <int dim>
+  std::pair<bool, double>
+  residual_difference(const History<dim> &a,
+                      const History<dim> &b,
+                      const double        tolerance)
+  {
+    bool   same_counts = a.residuals.size() == b.residuals.size();
+    double worst       = 0.;
+    for (unsigned int k = 0; same_counts && k < a.residuals.size(); ++k)
+      {
+        same_counts = a.residuals[k].size() == b.residuals[k].size();
+        for (unsigned int i = 0; same_counts && i < a.residuals[k].size(); ++i)
+          worst =
+            std::max(worst,
+                     std::abs(a.residuals[k][i] - b.residuals[k][i]) /
+                       std::max(tolerance, 1e-6 * std::abs(a.residuals[k][i])));
+      }
+    return {same_counts, worst};
+  }
+
   template <int dim>
   void
   compare(const std::string  &name,
@@ -95,22 +119,8 @@ namespace
           const History<dim> &mumps,
           const double        tolerance)
   {
-    bool         same_counts = klu.residuals.size() == mumps.residuals.size();
-    double       worst       = 0.;
-    unsigned int iterations  = 0;
-    for (unsigned int k = 0; same_counts && k < klu.residuals.size(); ++k)
-      {
-        same_counts = klu.residuals[k].size() == mumps.residuals[k].size();
-        for (unsigned int i = 0; same_counts && i < klu.residuals[k].size();
-             ++i)
-          {
-            const double a = klu.residuals[k][i], b = mumps.residuals[k][i];
-            worst = std::max(worst,
-                             std::abs(a - b) /
-                               std::max(tolerance, 1e-6 * std::abs(a)));
-            ++iterations;
-          }
-      }
+    const auto [same_counts, worst] =
+      residual_difference<dim>(klu, mumps, tolerance);
     if (root())
       for (const auto *h : {&klu, &mumps})
         std::cout << name << (h == &klu ? ", KLU: " : ", MUMPS: ")
@@ -162,20 +172,8 @@ namespace
                 const unsigned int  allowance,
                 const double        tolerance)
   {
-    bool   same_counts = exact.residuals.size() == reused.residuals.size();
-    double worst       = 0.;
-    for (unsigned int k = 0; same_counts && k < exact.residuals.size(); ++k)
-      {
-        same_counts = exact.residuals[k].size() == reused.residuals[k].size();
-        for (unsigned int i = 0; same_counts && i < exact.residuals[k].size();
-             ++i)
-          {
-            const double a = exact.residuals[k][i], b = reused.residuals[k][i];
-            worst = std::max(worst,
-                             std::abs(a - b) /
-                               std::max(tolerance, 1e-6 * std::abs(a)));
-          }
-      }
+    const auto [same_counts, worst] =
+      residual_difference<dim>(exact, reused, tolerance);
     const solver::StaticSummary &s = reused.summary;
     // The counts of factorisations and GMRES iterations are not printed:
     // which tangent crosses the allowance first depends on round-off, and

@@ -114,33 +114,32 @@ namespace
         for (unsigned int j = 0; j < n; ++j)
           local(i, j) = std::sin(seed + 0.37 * i + 0.11 * j * j) + (i == j);
     };
+    // The block of @p block_dofs with the entries of @p seed, both ways.
+    const auto add_block =
+      [&](const std::vector<types::global_dof_index> &block_dofs,
+          const double                                seed) {
+        fill(block_dofs.size(), seed);
+        plyfrac::discretization::add_local_matrix(local,
+                                                  block_dofs,
+                                                  constraints,
+                                                  direct);
+        constraints.distribute_local_to_global(local, block_dofs, reference);
+        ++blocks;
+        direct_blocks += all_free(block_dofs);
+      };
+    std::vector<types::global_dof_index> other(dofs.size());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           cell->get_dof_indices(dofs);
-          fill(dofs.size(), cell->active_cell_index());
-          plyfrac::discretization::add_local_matrix(local,
-                                                    dofs,
-                                                    constraints,
-                                                    direct);
-          constraints.distribute_local_to_global(local, dofs, reference);
-          ++blocks;
-          direct_blocks += all_free(dofs);
+          add_block(dofs, cell->active_cell_index());
           for (const unsigned int f : cell->face_indices())
             if (!cell->at_boundary(f) && cell->neighbor(f)->id() < cell->id())
               {
-                std::vector<types::global_dof_index> other(dofs.size());
                 cell->neighbor(f)->get_dof_indices(other);
                 joint = dofs;
                 joint.insert(joint.end(), other.begin(), other.end());
-                fill(joint.size(), 1000. + 7. * cell->active_cell_index() + f);
-                plyfrac::discretization::add_local_matrix(local,
-                                                          joint,
-                                                          constraints,
-                                                          direct);
-                constraints.distribute_local_to_global(local, joint, reference);
-                ++blocks;
-                direct_blocks += all_free(joint);
+                add_block(joint, 1000. + 7. * cell->active_cell_index() + f);
               }
         }
     direct.compress(VectorOperation::add);
