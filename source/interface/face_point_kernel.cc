@@ -199,18 +199,19 @@ namespace plyfrac
                   (*local_f)(i) -= (traction * jumps[i]) * p.JxW;
               if (local_K)
                 {
-                  // K_ij = jump_i . (D jump_j) JxW, the column vectors
-                  // formed once.
+                  // K_ij = jump_i . (D jump_j) JxW with D jump_j formed
+                  // once per column (the same operations, hence the same
+                  // round-off, as per entry).
                   thread_local std::vector<Tensor<1, dim>> D_jump;
                   D_jump.resize(p.n);
                   for (unsigned int j = 0; j < p.n; ++j)
-                    D_jump[j] = (D * jumps[j]) * p.JxW;
+                    D_jump[j] = D * jumps[j];
                   for (unsigned int i = 0; i < p.n; ++i)
                     {
                       const Tensor<1, dim> &jump_i = jumps[i];
                       double               *row    = &(*local_K)(i, 0);
                       for (unsigned int j = 0; j < p.n; ++j)
-                        row[j] += jump_i * D_jump[j];
+                        row[j] += (jump_i * D_jump[j]) * p.JxW;
                     }
                 }
               if (local_K && finite)
@@ -257,27 +258,24 @@ namespace plyfrac
         }
       if (local_K)
         {
-          // K_ij = jump_i . X_j + Y_i . jump_j with the column vectors
-          // X_j = (-w_c t_j + (eta/h) A jump_j) JxW (consistency and
-          // penalty) and Y_i = -w_s m_i JxW (symmetry): two dim-vector
-          // products per entry.
-          thread_local std::vector<Tensor<1, dim>> X, Y;
-          X.resize(p.n);
-          Y.resize(p.n);
+          // The penalty's A jump_j formed once per column; each entry is
+          // then evaluated with the same operations, in the same order,
+          // as before (the results do not change by round-off).
+          thread_local std::vector<Tensor<1, dim>> A_jump;
+          A_jump.resize(p.n);
           for (unsigned int j = 0; j < p.n; ++j)
-            {
-              X[j] = (-p.consistency_weight * consistency_traction[j] +
-                      p.penalty * (A * jumps[j])) *
-                     p.JxW;
-              Y[j] = (-p.symmetry_weight * p.JxW) * mean_traction[j];
-            }
+            A_jump[j] = A * jumps[j];
           for (unsigned int i = 0; i < p.n; ++i)
             {
               const Tensor<1, dim> &jump_i = jumps[i];
-              const Tensor<1, dim> &Y_i    = Y[i];
+              const Tensor<1, dim> &mean_i = mean_traction[i];
               double               *row    = &(*local_K)(i, 0);
               for (unsigned int j = 0; j < p.n; ++j)
-                row[j] += jump_i * X[j] + Y_i * jumps[j];
+                row[j] +=
+                  (-p.consistency_weight * (consistency_traction[j] * jump_i) -
+                   p.symmetry_weight * (mean_i * jumps[j]) +
+                   p.penalty * (A_jump[j] * jump_i)) *
+                  p.JxW;
             }
         }
     }
