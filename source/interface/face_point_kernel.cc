@@ -70,6 +70,155 @@ namespace plyfrac
               local_K(i, j) -= (jumps[i] * dT_j) * p.JxW;
           }
       }
+
+      /**
+       * The jump of every shape function of a face point as one vector
+       * component and its value (jump_j = value_j e_c; component dim if the
+       * jump vanishes): true if no jump has two nonzero components, which
+       * holds for the primitive elements of the DE region. A product
+       * jump_i . v then equals value_i v[c_i] to the bit (the other terms
+       * of the dot product are zeros), so the tangent loops below skip
+       * the zeros without changing round-off.
+       */
+      template <int dim>
+      bool
+      single_component_jumps(const std::vector<Tensor<1, dim>> &jumps,
+                             const unsigned int                 n,
+                             std::vector<unsigned char>        &component,
+                             std::vector<double>               &value)
+      {
+        component.resize(n);
+        value.resize(n);
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            unsigned int nonzero = 0, c = dim;
+            for (unsigned int d = 0; d < dim; ++d)
+              if (jumps[j][d] != 0.)
+                {
+                  ++nonzero;
+                  c = d;
+                }
+            if (nonzero > 1)
+              return false;
+            component[j] = c;
+            value[j]     = (c < dim ? jumps[j][c] : 0.);
+          }
+        return true;
+      }
+
+
+
+      /**
+       * Law tangent K_ij += jump_i . (D jump_j) JxW of one face point, with
+       * D jump_j formed once per column and, for single-component jumps,
+       * only the entries whose jumps do not vanish (the same values to the
+       * bit as the full loop).
+       */
+      template <int dim>
+      void
+      add_law_tangent(const FacePoint<dim> &p,
+                      const Tensor<2, dim> &D,
+                      FullMatrix<double>   &local_K)
+      {
+        const auto                              &jumps = *p.jumps;
+        thread_local std::vector<Tensor<1, dim>> D_jump;
+        thread_local std::vector<unsigned char>  component;
+        thread_local std::vector<double>         value;
+        D_jump.resize(p.n);
+        for (unsigned int j = 0; j < p.n; ++j)
+          D_jump[j] = D * jumps[j];
+        if (!single_component_jumps(jumps, p.n, component, value))
+          {
+            for (unsigned int i = 0; i < p.n; ++i)
+              {
+                double *row = &local_K(i, 0);
+                for (unsigned int j = 0; j < p.n; ++j)
+                  row[j] += (jumps[i] * D_jump[j]) * p.JxW;
+              }
+            return;
+          }
+        for (unsigned int i = 0; i < p.n; ++i)
+          {
+            const unsigned int ci = component[i];
+            if (ci == dim)
+              continue;
+            const double v   = value[i];
+            double      *row = &local_K(i, 0);
+            for (unsigned int j = 0; j < p.n; ++j)
+              if (component[j] < dim)
+                row[j] += (v * D_jump[j][ci]) * p.JxW;
+          }
+      }
+
+
+
+      /**
+       * Tangent of the intact coupling at one face point (see
+       * add_face_point()): K_ij += (-w_c T'_j . jump_i - w_s T_i . jump_j
+       * + eta/h (A jump_j) . jump_i) JxW, A jump_j once per column; for
+       * single-component jumps the zero products are skipped (the same
+       * values to the bit as the full loop).
+       */
+      template <int dim>
+      void
+      add_intact_tangent(const FacePoint<dim>              &p,
+                         const Tensor<2, dim>              &A,
+                         const std::vector<Tensor<1, dim>> &mean_traction,
+                         FullMatrix<double>                &local_K)
+      {
+        const auto &jumps                = *p.jumps;
+        const auto &consistency_traction = *p.consistency_traction;
+        thread_local std::vector<Tensor<1, dim>> A_jump;
+        thread_local std::vector<unsigned char>  component;
+        thread_local std::vector<double>         value;
+        A_jump.resize(p.n);
+        for (unsigned int j = 0; j < p.n; ++j)
+          A_jump[j] = A * jumps[j];
+        const double cw = p.consistency_weight, sw = p.symmetry_weight,
+                     eta = p.penalty, JxW = p.JxW;
+        if (!single_component_jumps(jumps, p.n, component, value))
+          {
+            for (unsigned int i = 0; i < p.n; ++i)
+              {
+                const Tensor<1, dim> &jump_i = jumps[i];
+                const Tensor<1, dim> &mean_i = mean_traction[i];
+                double               *row    = &local_K(i, 0);
+                for (unsigned int j = 0; j < p.n; ++j)
+                  row[j] +=
+                    (-cw * (consistency_traction[j] * jump_i) -
+                     sw * (mean_i * jumps[j]) + eta * (A_jump[j] * jump_i)) *
+                    JxW;
+              }
+            return;
+          }
+        for (unsigned int i = 0; i < p.n; ++i)
+          {
+            const unsigned int    ci     = component[i];
+            const Tensor<1, dim> &mean_i = mean_traction[i];
+            double               *row    = &local_K(i, 0);
+            if (ci == dim)
+              {
+                // jump_i = 0: the symmetry term alone, on the columns
+                // whose jump does not vanish.
+                for (unsigned int j = 0; j < p.n; ++j)
+                  if (component[j] < dim)
+                    row[j] -= (sw * (mean_i[component[j]] * value[j])) * JxW;
+                continue;
+              }
+            const double vi = value[i];
+            for (unsigned int j = 0; j < p.n; ++j)
+              {
+                const unsigned int cj = component[j];
+                if (cj == dim)
+                  row[j] += (-cw * (consistency_traction[j][ci] * vi)) * JxW;
+                else
+                  row[j] += (-cw * (consistency_traction[j][ci] * vi) -
+                             sw * (mean_i[cj] * value[j]) +
+                             eta * (A_jump[j][ci] * vi)) *
+                            JxW;
+              }
+          }
+      }
     } // namespace
 
 
@@ -198,22 +347,7 @@ namespace plyfrac
                 for (unsigned int i = 0; i < p.n; ++i)
                   (*local_f)(i) -= (traction * jumps[i]) * p.JxW;
               if (local_K)
-                {
-                  // K_ij = jump_i . (D jump_j) JxW with D jump_j formed
-                  // once per column (the same operations, hence the same
-                  // round-off, as per entry).
-                  thread_local std::vector<Tensor<1, dim>> D_jump;
-                  D_jump.resize(p.n);
-                  for (unsigned int j = 0; j < p.n; ++j)
-                    D_jump[j] = D * jumps[j];
-                  for (unsigned int i = 0; i < p.n; ++i)
-                    {
-                      const Tensor<1, dim> &jump_i = jumps[i];
-                      double               *row    = &(*local_K)(i, 0);
-                      for (unsigned int j = 0; j < p.n; ++j)
-                        row[j] += (jump_i * D_jump[j]) * p.JxW;
-                    }
-                }
+                add_law_tangent(p, D, *local_K);
               if (local_K && finite)
                 add_frame_derivative(p, R, dR_dF, j3, r, *local_K);
               return;
@@ -228,8 +362,7 @@ namespace plyfrac
       const bool  finite_face = p.mean_deformation != nullptr && p.objective;
       const auto &mean_traction =
         finite_face ? *p.consistency_traction : *p.mean_traction;
-      const auto     &consistency_traction = *p.consistency_traction;
-      Tensor<2, dim>  A                    = p.A;
+      Tensor<2, dim>  A = p.A;
       Eigen::Matrix3d F;
       if (finite_face && mean_deformation(p, F))
         {
@@ -257,27 +390,7 @@ namespace plyfrac
               p.JxW;
         }
       if (local_K)
-        {
-          // The penalty's A jump_j formed once per column; each entry is
-          // then evaluated with the same operations, in the same order,
-          // as before (the results do not change by round-off).
-          thread_local std::vector<Tensor<1, dim>> A_jump;
-          A_jump.resize(p.n);
-          for (unsigned int j = 0; j < p.n; ++j)
-            A_jump[j] = A * jumps[j];
-          for (unsigned int i = 0; i < p.n; ++i)
-            {
-              const Tensor<1, dim> &jump_i = jumps[i];
-              const Tensor<1, dim> &mean_i = mean_traction[i];
-              double               *row    = &(*local_K)(i, 0);
-              for (unsigned int j = 0; j < p.n; ++j)
-                row[j] +=
-                  (-p.consistency_weight * (consistency_traction[j] * jump_i) -
-                   p.symmetry_weight * (mean_i * jumps[j]) +
-                   p.penalty * (A_jump[j] * jump_i)) *
-                  p.JxW;
-            }
-        }
+        add_intact_tangent(p, A, mean_traction, *local_K);
     }
 
 
