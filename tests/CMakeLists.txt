@@ -7,6 +7,29 @@ set(TEST_TARGET plyfrac)
 set(TEST_TIME_LIMIT 900)
 set(_plyfrac_test_env
   "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1")
+# Checks that take minutes each (or two cores for minutes) carry the label
+# 'long': the README's test command skips them (ctest -LE long), ctest -L
+# long runs them. Each has a shorter relative in the default run: mmb by
+# enf and load_point, the 2-rank finite-kinematics runs by their 1-rank
+# versions, dcb_hanging by mpi/dcb_refinement.
+set(PLYFRAC_LONG_TESTS
+  application/mmb
+  application/dcb_hanging
+  mpi/finite_dcb.mpirun=2
+  mpi/finite_kinematics.mpirun=2)
+function(plyfrac_label_long_tests)
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(_test ${_tests})
+    foreach(_long ${PLYFRAC_LONG_TESTS})
+      string(FIND "${_test}" "${_long}." _at)
+      if(_at EQUAL 0)
+        get_test_property(${_test} LABELS _labels)
+        set_tests_properties(${_test} PROPERTIES LABELS "${_labels};long")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
 foreach(_category unit application mpi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_category})
     add_subdirectory(${_category})
