@@ -428,6 +428,8 @@ namespace plyfrac
       kernel_cells.clear();
       kernel_dofs.clear();
       kernel_local_dofs.clear();
+      elastic_tangent.clear();
+      elastic_tangent_bytes = 0;
       kernel_gradients.clear();
       kernel_JxW.clear();
       hp::FEValues<dim>                    hp_values(space.mapping,
@@ -1101,6 +1103,11 @@ namespace plyfrac
       material::MaterialState              scratch;
       const bool                           track = begin_tangent_correction();
       TangentCorrectionSum                 correction;
+      elastic_tangent.resize(triangulation.n_active_cells());
+      // The present cell, and whether its local matrix is the kept one
+      // (reused) or is to be kept once formed.
+      unsigned int cell_index = 0;
+      bool         reused = false, keep = false;
       for_each_point(
         u,
         nullptr,
@@ -1111,6 +1118,23 @@ namespace plyfrac
           correction.start(n);
         },
         [&](const PointData &p) {
+          if (p.q == 0)
+            {
+              cell_index         = p.cell->active_cell_index();
+              const bool elastic = !p.finite && !inelastic_material[p.material];
+              const std::size_t bytes =
+                local_K.m() * local_K.n() * sizeof(double);
+              reused = elastic && !elastic_tangent[cell_index].empty();
+              keep   = elastic && !reused &&
+                     elastic_tangent_bytes + bytes <= elastic_tangent_budget;
+            }
+          if (reused)
+            {
+              // No history: the correction is zero (the faces read it).
+              if (track)
+                add_tangent_correction(p, scratch, {}, correction);
+              return;
+            }
           SymmetricTensor<2, dim> stress;
           SymmetricTensor<4, dim> D;
           point_stress(p.cell, p.material, p.q, p.strain, scratch, stress, &D);
@@ -1127,7 +1151,14 @@ namespace plyfrac
             add_tangent_correction(p, scratch, D, correction);
         },
         [&](const CellDoFs &dofs) {
-          discretization::add_local_matrix(local_K,
+          if (keep)
+            {
+              elastic_tangent[cell_index] = local_K;
+              elastic_tangent_bytes +=
+                local_K.m() * local_K.n() * sizeof(double);
+            }
+          discretization::add_local_matrix(reused ? elastic_tangent[cell_index]
+                                                  : local_K,
                                            dofs.global,
                                            constraints,
                                            K);

@@ -597,8 +597,18 @@ namespace plyfrac
       std::vector<double>                          cell_size;
       std::vector<std::string>                     warnings;
       std::vector<dealii::SymmetricTensor<4, dim>> point_stiffness;
-      std::vector<dealii::Tensor<2, 3>>            point_frame;
-      unsigned int                                 n_q_points = 0;
+      /**
+       * Local tangents (N/mm) of the cells whose ply material has no
+       * history, under small strains: they do not change while the mesh
+       * stays, so add_tangent() forms each once after setup and re-adds
+       * it (the same matrix to the bit). Empty for the other cells, and
+       * for the cells beyond elastic_tangent_budget bytes per rank.
+       */
+      mutable std::vector<dealii::FullMatrix<double>> elastic_tangent;
+      mutable std::size_t                             elastic_tangent_bytes = 0;
+      static constexpr std::size_t      elastic_tangent_budget = 512u << 20;
+      std::vector<dealii::Tensor<2, 3>> point_frame;
+      unsigned int                      n_q_points = 0;
       /// Crack index (mark_crack_cell()): per active cell whether it has,
       /// or is a face neighbour of a cell that has, an embedded crack; and
       /// the cells that have one, by active cell index.
