@@ -238,6 +238,8 @@ namespace plyfrac
     {
       create_interlaminar_records();
       kernel_faces.clear();
+      intact_tangent.clear();
+      intact_tangent_bytes = 0;
       face_dofs.clear();
       face_local_dofs.clear();
       face_components.clear();
@@ -501,6 +503,21 @@ namespace plyfrac
               coupling.is_eroded(neighbor->active_cell_index()))
             continue;
 
+          // An intact face between elastic cells under small strains: its
+          // tangent is the one formed at the first assembly of the mesh.
+          const std::size_t face_index    = &k - kernel_faces.data();
+          const bool        constant_face = K && !f && !du && !finite &&
+                                     !reference_kernel && !k.record &&
+                                     !interlaminar && !inelastic_face;
+          if (constant_face && intact_tangent.size() == kernel_faces.size() &&
+              !intact_tangent[face_index].empty())
+            {
+              discretization::add_local_matrix(intact_tangent[face_index],
+                                               joint_dofs,
+                                               *constraints,
+                                               *K);
+              continue;
+            }
           if (f)
             local_f.reinit(n);
           if (want_matrix)
@@ -625,6 +642,14 @@ namespace plyfrac
                                              joint_dofs,
                                              *constraints,
                                              *K);
+          const std::size_t bytes = std::size_t(n) * n * sizeof(double);
+          if (constant_face &&
+              intact_tangent_bytes + bytes <= intact_tangent_budget)
+            {
+              intact_tangent.resize(kernel_faces.size());
+              intact_tangent[face_index] = local_K;
+              intact_tangent_bytes += bytes;
+            }
         }
     }
 

@@ -218,7 +218,17 @@ namespace plyfrac
         /// Mean acoustic tensor of the two sides (MPa).
         dealii::Tensor<2, dim> A;
       };
-      std::vector<KernelFace>                      kernel_faces;
+      std::vector<KernelFace> kernel_faces;
+      /**
+       * Local tangents (N/mm) of the intact faces between cells of plies
+       * without history, under small strains, per kernel face: they do
+       * not change while the mesh stays, so add() forms each once and
+       * re-adds it (the same matrix to the bit). Empty for the other
+       * faces, and beyond intact_tangent_budget bytes per rank.
+       */
+      mutable std::vector<dealii::FullMatrix<double>> intact_tangent;
+      mutable std::size_t                             intact_tangent_bytes = 0;
+      static constexpr std::size_t intact_tangent_budget = 512u << 20;
       std::vector<dealii::types::global_dof_index> face_dofs;
       std::vector<unsigned int>                    face_local_dofs;
       /// Vector component of each joint shape function.
