@@ -17,16 +17,19 @@ set(PLYFRAC_LONG_TESTS
   application/dcb_hanging
   mpi/finite_dcb.mpirun=2
   mpi/finite_kinematics.mpirun=2)
-function(plyfrac_label_long_tests)
+# deal.II 9.4's test macro sets the property LABEL, which ctest -L does not
+# read: each test gets LABELS here, its folder and 'long' if listed.
+function(plyfrac_label_tests)
   get_property(_tests DIRECTORY PROPERTY TESTS)
   foreach(_test ${_tests})
+    string(REGEX REPLACE "/.*" "" _labels "${_test}")
     foreach(_long ${PLYFRAC_LONG_TESTS})
       string(FIND "${_test}" "${_long}." _at)
       if(_at EQUAL 0)
-        get_test_property(${_test} LABELS _labels)
-        set_tests_properties(${_test} PROPERTIES LABELS "${_labels};long")
+        list(APPEND _labels long)
       endif()
     endforeach()
+    set_tests_properties(${_test} PROPERTIES LABELS "${_labels}")
   endforeach()
 endfunction()
 

@@ -45,8 +45,11 @@ namespace plyfrac
                         "'direct' (sparse LU, Trilinos Amesos KLU on one "
                         "process: robust for 2-D models of up to some 1e5 "
                         "DoFs whose slender cells defeat AMG, e.g. a DCB), "
-                        "or 'auto' (GMRES if some ply material has history "
-                        "or an interlaminar law is set, else CG).");
+                        "or 'auto': MUMPS (as direct with Direct solver "
+                        "package = Amesos_Mumps) for models of up to 1e6 "
+                        "DoFs in 2-D and 2e5 in 3-D, larger ones GMRES if "
+                        "some ply material has history or an interlaminar "
+                        "law is set, else CG.");
       prm.declare_entry("Direct solver package",
                         "Amesos_Klu",
                         Patterns::Selection("Amesos_Klu|Amesos_Mumps"),
@@ -358,11 +361,13 @@ namespace plyfrac
       linear_solver         = prm.get("Linear solver");
       direct_solver_package = prm.get("Direct solver package");
       factorisation_reuse_iterations = prm.get_integer("Factorisation reuse");
-      if (factorisation_reuse_iterations > 0 && linear_solver != "direct")
+      if (factorisation_reuse_iterations > 0 && linear_solver != "direct" &&
+          linear_solver != "auto")
         throw InputError("Solver/Static",
                          "Factorisation reuse",
                          "keeps a factorisation of the direct solver: set "
-                         "Linear solver = direct, or Factorisation reuse = 0");
+                         "Linear solver = direct or auto, or Factorisation "
+                         "reuse = 0");
       newton_log              = prm.get_bool("Newton log");
       max_linear_iterations   = prm.get_integer("Max linear iterations");
       newton_tolerance        = prm.get_double("Newton tolerance");

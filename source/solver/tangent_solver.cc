@@ -71,6 +71,18 @@ namespace plyfrac
           }
         return modes;
       }
+
+      /**
+       * Linear solver = auto: the largest model (DoFs) that is solved by
+       * MUMPS (a sparse direct solve of the DG laminates whose slender
+       * cells defeat AMG); larger ones by AMG-preconditioned Krylov
+       * solvers, whose memory grows linearly.
+       */
+      types::global_dof_index
+      auto_direct_limit(const int dim)
+      {
+        return dim == 2 ? 1000000 : 200000;
+      }
     } // namespace
 
 
@@ -81,9 +93,7 @@ namespace plyfrac
                                       MPI_Comm                comm)
         : parameters(parameters)
         , comm(comm)
-        , use_direct(parameters.linear_solver == "direct")
-        , use_gmres(parameters.linear_solver == "GMRES" ||
-                    (parameters.linear_solver == "auto" && unsymmetric))
+        , unsymmetric(unsymmetric)
     {}
 
 
@@ -94,6 +104,15 @@ namespace plyfrac
     {
       degree = model.parameters.degree;
       modes  = rigid_body_modes(model);
+      const bool by_size =
+        parameters.linear_solver == "auto" &&
+        model.space->dof_handler.n_dofs() <= auto_direct_limit(dim);
+      use_direct     = parameters.linear_solver == "direct" || by_size;
+      direct_package = by_size ? std::string("Amesos_Mumps")
+                               : parameters.direct_solver_package;
+      use_gmres =
+        !use_direct && (parameters.linear_solver == "GMRES" ||
+                        (parameters.linear_solver == "auto" && unsymmetric));
     }
 
 
@@ -102,9 +121,8 @@ namespace plyfrac
     std::string
     TangentSolver<dim>::name() const
     {
-      return use_direct  ? (parameters.direct_solver_package == "Amesos_Klu"
-                              ? "direct (KLU)"
-                              : "direct (MUMPS)")
+      return use_direct  ? (direct_package == "Amesos_Klu" ? "direct (KLU)"
+                                                           : "direct (MUMPS)")
              : use_gmres ? "GMRES"
                          : "CG";
     }
@@ -122,7 +140,7 @@ namespace plyfrac
       refresh_factorisation = false;
       if (!direct_solver->factorise(*matrix))
         throw RunError(
-          "the direct solver (" + parameters.direct_solver_package +
+          "the direct solver (" + direct_package +
           ") could not factorise the tangent: it is singular or has "
           "entries that are not finite; if some part of the model (a "
           "fragment or a ply whose interfaces all failed) has lost all "
@@ -140,8 +158,8 @@ namespace plyfrac
       if (use_direct)
         {
           if (!direct_solver)
-            direct_solver = std::make_unique<DirectFactorisation>(
-              parameters.direct_solver_package);
+            direct_solver =
+              std::make_unique<DirectFactorisation>(direct_package);
           // Factorisation reuse: the last factorisation serves this
           // tangent too (through GMRES in solve()) unless it is due.
           if (parameters.factorisation_reuse_iterations > 0 &&

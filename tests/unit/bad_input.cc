@@ -265,6 +265,7 @@ main(int argc, char **argv)
                "Ramp time");
   expect_error("factorisation reuse with an iterative linear solver",
                good + "subsection Solver\n  subsection Static\n"
+                      "    set Linear solver = GMRES\n"
                       "    set Factorisation reuse = 8\n  end\nend\n",
                "Factorisation reuse");
   expect_error("target Newton iterations without crack-opening path "

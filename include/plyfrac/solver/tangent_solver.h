@@ -103,10 +103,15 @@ namespace plyfrac
       /// allowance).
       bool kept_factorisation = false, refresh_factorisation = false;
 
-      const SolverParameters                       &parameters;
-      MPI_Comm                                      comm;
-      const bool                                    use_direct;
-      const bool                                    use_gmres;
+      const SolverParameters &parameters;
+      MPI_Comm                comm;
+      /// Set by setup(): Linear solver = auto chooses by the model's size.
+      bool        use_direct = false;
+      bool        use_gmres  = false;
+      std::string direct_package;
+      /// Whether some ply material or interface law makes the tangent
+      /// unsymmetric (GMRES, else CG).
+      const bool                                    unsymmetric;
       unsigned int                                  degree = 1;
       std::vector<double>                           modes;
       const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
