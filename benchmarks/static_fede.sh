@@ -88,6 +88,31 @@ for reuse in 0 8 20; do
   grep -E "^Static|^Direct|^Factorisation|^Tangent" log_reuse_$reuse.txt | sed 's/^/  /'
   figures log_reuse_$reuse.txt
 done
+# The 3-D bend with its twelve plies one cell each (576 Q2 DG cells, 46 656
+# DoFs; prm/bend_120_3d.prm with [0_4/90_4/0_4] of 0.25 mm), 4 elastic
+# steps to 0.1 mm with Linear solver = auto (MUMPS at this size) and
+# Factorisation reuse = 8: the symbolic and numeric factorisation times.
+sed -e "s#output/bend_120_3d#$work/out3d_plies#" \
+    -e "s#\[0/90/0\]#[0_4/90_4/0_4]#" \
+    -e "s#Ply thicknesses   = 1 #Ply thicknesses   = 0.25 #" \
+    -e "s#Load steps              = 60#Load steps              = 4#" \
+    -e "s#Load point displacement = 1.2#Load point displacement = 0.1#" \
+    -e "s#Linear solver           = direct#Linear solver           = auto\n    set Factorisation reuse = 8#" \
+    "$here/../prm/bend_120_3d.prm" > bend3d_plies.prm
+echo "== 3-D bend, twelve plies of one cell (0.1 mm, 4 steps), auto"
+"$build/plyfrac" bend3d_plies.prm > log3d_plies.txt
+grep -E "DoFs|^Static|^Direct|^Factorisation" log3d_plies.txt | sed 's/^/  /'
+# Linear solver = auto's 3-D limit: the FE plate of benchmarks/run.sh
+# (85 731 Q1 DoFs, 16 cells through 2 mm) by CG with AMG and by MUMPS.
+for solver in CG Amesos_Mumps; do
+  sed -e "s#output/benchmark_static#$work/plate_$solver#" \
+      "$here/plate_static.prm" > plate_$solver.prm
+  printf 'subsection Solver\n  subsection Static\n    set %b\n  end\nend\n' \
+    "$(solver_lines $solver)" >> plate_$solver.prm
+  echo "== 3-D FE plate (benchmarks/plate_static.prm), $solver"
+  "$build/plyfrac" plate_$solver.prm > logplate_$solver.txt
+  grep -E "DoFs|^Static|^Direct|^Wall time [0-9]" logplate_$solver.txt | sed 's/^/  /'
+done
 # DCB=1: the whole prm/dcb_im7_8552.prm (450 load steps to 4.5 mm; MUMPS
 # with Factorisation reuse = 12, as shipped), without and with Target
 # Newton iterations = 4 (about 32 and 20 min on one core).

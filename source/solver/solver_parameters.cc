@@ -47,7 +47,7 @@ namespace plyfrac
                         "DoFs whose slender cells defeat AMG, e.g. a DCB), "
                         "or 'auto': MUMPS (as direct with Direct solver "
                         "package = Amesos_Mumps) for models of up to 1e6 "
-                        "DoFs in 2-D and 2e5 in 3-D, larger ones GMRES if "
+                        "DoFs in 2-D and 6e4 in 3-D, larger ones GMRES if "
                         "some ply material has history or an interlaminar "
                         "law is set, else CG.");
       prm.declare_entry("Direct solver package",

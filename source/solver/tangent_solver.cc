@@ -81,7 +81,7 @@ namespace plyfrac
       types::global_dof_index
       auto_direct_limit(const int dim)
       {
-        return dim == 2 ? 1000000 : 200000;
+        return dim == 2 ? 1000000 : 60000;
       }
     } // namespace
 
