@@ -29,6 +29,7 @@
 // the default run.
 #include <cmath>
 
+#include "../dcb_beam_theory.h"
 #include "../tests.h"
 
 using namespace plyfrac_tests;
@@ -45,38 +46,13 @@ namespace
     Recorder<2> recorder(true);
     const auto  summary = solver::run_static(model, recorder);
 
-    const double E11 = 171420., H = 1., b = 1., a0 = 12., Gc = 0.277;
-    const double EI = E11 * b * H * H * H / 12., chiH = 2.0216 * H;
-    const double root       = std::sqrt(Gc * b * EI);
-    const auto   opening_of = [](const solver::StepReport<2> &r) {
-      return 2. * r.time; // the two arm ends move by 1 mm each at t = 1 s
-    };
-    const auto load_of = [](const solver::StepReport<2> &r) {
-      return r.reactions.at(12)[1];
-    };
-
-    double stiffness = 0., peak = 0., ratio_sum = 0., delta_elastic = 0.;
-    int    n_propagation = 0;
-    for (const auto &r : recorder.reports)
-      {
-        const double delta = opening_of(r), P = load_of(r);
-        // The last state at or below 0.2 mm of opening.
-        if (delta <= 0.2 + 1e-9 && delta > delta_elastic)
-          {
-            delta_elastic = delta;
-            stiffness     = P / delta;
-          }
-        peak = std::max(peak, P);
-        if (delta > 0.75)
-          {
-            const double lever = std::sqrt(3. * delta * EI / (2. * root));
-            ratio_sum += P / (root / lever);
-            ++n_propagation;
-          }
-      }
-    const auto  &last    = recorder.reports.back();
-    const double C       = opening_of(last) / load_of(last);
-    const double advance = std::cbrt(1.5 * EI * C) - chiH - a0;
+    using namespace dcb_beam_theory;
+    const auto c = reduce<2>(
+      recorder.reports,
+      // The two arm ends move by 1 mm each at t = 1 s.
+      [](const solver::StepReport<2> &r) { return 2. * r.time; },
+      [](const solver::StepReport<2> &r) { return r.reactions.at(12)[1]; });
+    const auto &last = recorder.reports.back();
 
     if (plyfrac_tests::root())
       std::cout << "# DCB, IM7/8552, 1 mm arms, a0 = 12 mm, " << name << ": "
@@ -84,29 +60,27 @@ namespace
                 << " increments, " << summary.newton_iterations
                 << " Newton iterations" << std::endl;
     check("elastic stiffness taken at 0.15-0.2 mm of opening",
-          delta_elastic > 0.15);
+          c.delta_elastic > 0.15);
     // Path following may end a step a little beyond it (t >= t_step).
     check("the run reaches 0.9 mm of opening",
-          opening_of(last) >= 0.9 - 1e-9 && opening_of(last) < 0.95);
-    check_relative("elastic stiffness (N/mm)",
-                   stiffness,
-                   3. * EI / (2. * std::pow(a0 + chiH, 3)),
-                   0.02,
-                   4);
+          c.last_opening >= 0.9 - 1e-9 && c.last_opening < 0.95);
+    check_relative(
+      "elastic stiffness (N/mm)", c.stiffness, elastic_stiffness(), 0.02, 4);
     check_relative("peak load = sqrt(G_c b E11 I) / (a0 + chi H) (N)",
-                   peak,
-                   root / (a0 + chiH),
+                   c.peak,
+                   peak_load(),
                    0.03,
                    3);
-    check_range("crack advance from the compliance (mm)", advance, 1., 10., 2);
+    check_range(
+      "crack advance from the compliance (mm)", c.advance, 1., 10., 2);
     check_relative("dissipated energy = G_c b x crack advance (mJ)",
                    last.dissipated_energy,
-                   Gc * b * advance,
+                   Gc * b * c.advance,
                    0.02,
                    3);
-    check("propagation states recorded", n_propagation >= 10);
+    check("propagation states recorded", c.n_propagation >= 10);
     check_relative("mean load / beam theory on the propagation branch",
-                   ratio_sum / std::max(n_propagation, 1),
+                   c.mean_ratio,
                    1.,
                    0.05,
                    2);
