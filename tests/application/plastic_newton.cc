@@ -2,7 +2,8 @@
 // Hoffman material (issue 3, items 3 and 6): quadratic convergence in the
 // asymptotic range on a single 3-D element and on a 3-D plate, both loaded
 // beyond first yield into softening, solved with AMG-preconditioned GMRES
-// (the tangent is unsymmetric while softening).
+// (the tangent is unsymmetric while softening; set explicitly: Linear
+// solver = auto picks MUMPS at these sizes, GMRES for large models).
 //
 // Convergence order: with e_k the free residual of Newton iteration k over
 // that of iteration 0, p_k = log(e_{k+1}/e_k) / log(e_k/e_{k-1}) is 1 for
@@ -98,6 +99,7 @@ namespace
            "subsection Solver\n  set Type = static\n"
            "  subsection Static\n    set Load steps = 8\n"
            "    set Newton tolerance = 1e-14\n"
+           "    set Linear solver = GMRES\n"
            "    set Linear solver tolerance = 1e-14\n"
            "    set Max Newton iterations = 30\n  end\nend\n";
   }
@@ -122,6 +124,7 @@ namespace
            "subsection Solver\n  set Type = static\n"
            "  subsection Static\n    set Load steps = 4\n"
            "    set Newton tolerance = 1e-12\n"
+           "    set Linear solver = GMRES\n"
            "    set Linear solver tolerance = 1e-11\n"
            "    set Max Newton iterations = 30\n  end\nend\n";
   }
