@@ -11,6 +11,8 @@
 #include <functional>
 #include <vector>
 
+#include "tests.h"
+
 namespace plyfrac_tests
 {
   namespace dcb_beam_theory
@@ -84,6 +86,49 @@ namespace plyfrac_tests
     peak_load()
     {
       return root / (a0 + chiH);
+    }
+
+    /**
+     * The checks against beam theory: the elastic stiffness (within
+     * @p stiffness_tolerance, printed to @p stiffness_digits), the peak
+     * (3 %), the crack advance, the dissipated energy @p dissipated (mJ)
+     * against G_c b x advance (2 %), and the mean load on the propagation
+     * branch (5 %).
+     */
+    inline void
+    check_curve(const Curve       &c,
+                const double       dissipated,
+                const double       stiffness_tolerance,
+                const unsigned int stiffness_digits)
+    {
+      check("elastic stiffness taken at 0.15-0.2 mm of opening",
+            c.delta_elastic > 0.15);
+      // Path following may end a step a little beyond it (t >= t_step).
+      check("the run reaches 0.9 mm of opening",
+            c.last_opening >= 0.9 - 1e-9 && c.last_opening < 0.95);
+      check_relative("elastic stiffness (N/mm)",
+                     c.stiffness,
+                     elastic_stiffness(),
+                     stiffness_tolerance,
+                     stiffness_digits);
+      check_relative("peak load = sqrt(G_c b E11 I) / (a0 + chi H) (N)",
+                     c.peak,
+                     peak_load(),
+                     0.03,
+                     3);
+      check_range(
+        "crack advance from the compliance (mm)", c.advance, 1., 10., 2);
+      check_relative("dissipated energy = G_c b x crack advance (mJ)",
+                     dissipated,
+                     Gc * b * c.advance,
+                     0.02,
+                     3);
+      check("propagation states recorded", c.n_propagation >= 10);
+      check_relative("mean load / beam theory on the propagation branch",
+                     c.mean_ratio,
+                     1.,
+                     0.05,
+                     2);
     }
   } // namespace dcb_beam_theory
 } // namespace plyfrac_tests

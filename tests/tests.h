@@ -264,6 +264,18 @@ namespace plyfrac_tests
     return bend_text("[0/90/0]", "1", 24, solver);
   }
 
+  /// The IM7/8552 ply material (MPa, t/mm^3) of the small DCB tests, as a
+  /// Materials subsection.
+  inline std::string
+  im7_8552_text()
+  {
+    return "subsection Materials\n  set Names = IM7-8552\n"
+           "  subsection IM7-8552\n    set E11 = 171420\n    set E22 = 9080\n"
+           "    set E33 = 9080\n    set G12 = 5290\n    set G13 = 5290\n"
+           "    set G23 = 2977\n    set nu12 = 0.32\n    set nu13 = 0.32\n"
+           "    set nu23 = 0.525\n    set Density = 1.57e-9\n  end\nend\n";
+  }
+
   /**
    * The small IM7/8552 DCB of mpi/dcb and application/dcb_hanging: two 1
    * mm arms (plane strain, width 1 mm), 30 mm long, starter crack a0 = 12
@@ -288,11 +300,7 @@ namespace plyfrac_tests
                   "  subsection Laminate\n    set Length = 30\n"
                   "    set Cells along length = 120\n  end\nend\n")
               : geometry) +
-           "subsection Materials\n  set Names = IM7-8552\n"
-           "  subsection IM7-8552\n    set E11 = 171420\n    set E22 = 9080\n"
-           "    set E33 = 9080\n    set G12 = 5290\n    set G13 = 5290\n"
-           "    set G23 = 2977\n    set nu12 = 0.32\n    set nu13 = 0.32\n"
-           "    set nu23 = 0.525\n    set Density = 1.57e-9\n  end\nend\n"
+           im7_8552_text() +
            "subsection Finite elements\n  set Degree = 2\n"
            "  set Refined plies = " +
            refined_plies +

@@ -437,9 +437,6 @@ namespace plyfrac
             for (unsigned int i = n0; i < n; ++i)
               local(i) = side_u(i - n0);
           };
-          gather(u, local_u);
-          if (du)
-            gather(*du, local_du);
 
           const SymmetricTensor<4, dim> *C[2] = {
             &coupling.stiffness[cell->active_cell_index()],
@@ -518,6 +515,9 @@ namespace plyfrac
                                                *K);
               continue;
             }
+          gather(u, local_u);
+          if (du)
+            gather(*du, local_du);
           if (f)
             local_f.reinit(n);
           if (want_matrix)

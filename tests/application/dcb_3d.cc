@@ -41,12 +41,8 @@ namespace
     "  set Cells per ply = 1\n  set Width = 1\n  set Cells along width = 1\n"
     "  set End faces by ply = true\n"
     "  subsection Laminate\n    set Length = 30\n"
-    "    set Cells along length = 120\n  end\nend\n"
-    "subsection Materials\n  set Names = IM7-8552\n"
-    "  subsection IM7-8552\n    set E11 = 171420\n    set E22 = 9080\n"
-    "    set E33 = 9080\n    set G12 = 5290\n    set G13 = 5290\n"
-    "    set G23 = 2977\n    set nu12 = 0.32\n    set nu13 = 0.32\n"
-    "    set nu23 = 0.525\n    set Density = 1.57e-9\n  end\nend\n"
+    "    set Cells along length = 120\n  end\nend\n" +
+    im7_8552_text() +
     "subsection Finite elements\n  set Degree = 2\nend\n"
     "subsection Discrete elements\n  set Region = all\n"
     "  subsection Interlaminar\n    set Law = bilinear\n"
@@ -87,34 +83,12 @@ main(int argc, char **argv)
   if (plyfrac_tests::root())
     std::cout << "# 3-D DCB, IM7/8552, 1 mm arms, a0 = 12 mm: " << summary.steps
               << " load steps" << std::endl;
-  check("elastic stiffness taken at 0.15-0.2 mm of opening",
-        c.delta_elastic > 0.15);
-  check("the run reaches 0.9 mm of opening",
-        c.last_opening >= 0.9 - 1e-9 && c.last_opening < 0.95);
-  check_relative(
-    "elastic stiffness (N/mm)", c.stiffness, elastic_stiffness(), 0.04, 3);
-  check_relative("peak load = sqrt(G_c b E11 I) / (a0 + chi H) (N)",
-                 c.peak,
-                 peak_load(),
-                 0.03,
-                 3);
-  check_range("crack advance from the compliance (mm)", c.advance, 1., 10., 2);
-  check_relative("dissipated energy = G_c b x crack advance (mJ)",
-                 last.dissipated_energy,
-                 Gc * b * c.advance,
-                 0.02,
-                 3);
+  check_curve(c, last.dissipated_energy, 0.04, 3);
   check_range("failed area beyond the starter crack less advance x width "
               "(mm^2)",
               last.delaminated_area - a0 * b - c.advance * b,
               -1.5,
               1.5,
               2);
-  check("propagation states recorded", c.n_propagation >= 10);
-  check_relative("mean load / beam theory on the propagation branch",
-                 c.mean_ratio,
-                 1.,
-                 0.05,
-                 2);
   return failures();
 }

@@ -68,12 +68,8 @@ namespace
            "  set Ply materials = IM7-8552\n  set Cells per ply = 1\n"
            "  set Width = 1\n  set End faces by ply = true\n"
            "  subsection Laminate\n    set Length = 30\n"
-           "    set Cells along length = 60\n  end\nend\n"
-           "subsection Materials\n  set Names = IM7-8552\n"
-           "  subsection IM7-8552\n    set E11 = 171420\n    set E22 = 9080\n"
-           "    set E33 = 9080\n    set G12 = 5290\n    set G13 = 5290\n"
-           "    set G23 = 2977\n    set nu12 = 0.32\n    set nu13 = 0.32\n"
-           "    set nu23 = 0.525\n    set Density = 1.57e-9\n  end\nend\n"
+           "    set Cells along length = 60\n  end\nend\n" +
+           im7_8552_text() +
            "subsection Finite elements\n  set Degree = 2\nend\n"
            "subsection Discrete elements\n  set Region = all\n"
            "  subsection Interlaminar\n    set Law = bilinear\n"

@@ -59,31 +59,7 @@ namespace
                 << summary.steps << " load steps in " << summary.increments
                 << " increments, " << summary.newton_iterations
                 << " Newton iterations" << std::endl;
-    check("elastic stiffness taken at 0.15-0.2 mm of opening",
-          c.delta_elastic > 0.15);
-    // Path following may end a step a little beyond it (t >= t_step).
-    check("the run reaches 0.9 mm of opening",
-          c.last_opening >= 0.9 - 1e-9 && c.last_opening < 0.95);
-    check_relative(
-      "elastic stiffness (N/mm)", c.stiffness, elastic_stiffness(), 0.02, 4);
-    check_relative("peak load = sqrt(G_c b E11 I) / (a0 + chi H) (N)",
-                   c.peak,
-                   peak_load(),
-                   0.03,
-                   3);
-    check_range(
-      "crack advance from the compliance (mm)", c.advance, 1., 10., 2);
-    check_relative("dissipated energy = G_c b x crack advance (mJ)",
-                   last.dissipated_energy,
-                   Gc * b * c.advance,
-                   0.02,
-                   3);
-    check("propagation states recorded", c.n_propagation >= 10);
-    check_relative("mean load / beam theory on the propagation branch",
-                   c.mean_ratio,
-                   1.,
-                   0.05,
-                   2);
+    check_curve(c, last.dissipated_energy, 0.02, 4);
     return summary;
   }
 } // namespace
