@@ -50,6 +50,19 @@ namespace plyfrac
                         "DoFs in 2-D and 6e4 in 3-D, larger ones GMRES if "
                         "some ply material has history or an interlaminar "
                         "law is set, else CG.");
+      prm.declare_entry(
+        "Preconditioner",
+        "AMG",
+        Patterns::Selection("AMG|two-level"),
+        "Preconditioner of the Krylov solvers (Linear solver = CG, GMRES, "
+        "or auto above its direct limit): 'AMG' (ML smoothed aggregation "
+        "on the tangent, near null space the rigid-body modes), or "
+        "'two-level' (auxiliary space: the continuous Q1 space of the same "
+        "mesh as the coarse level, its Galerkin operator P^T K P solved by "
+        "ML AMG, and Chebyshev smoothing with the exact inverses of the "
+        "tangent's cell blocks; meant for the DG laminates of thin, stiff "
+        "plies whose cells defeat plain AMG). benchmarks/static_fede.sh "
+        "prints the iterations of both.");
       prm.declare_entry("Direct solver package",
                         "Amesos_Klu",
                         Patterns::Selection("Amesos_Klu|Amesos_Mumps"),
@@ -360,6 +373,7 @@ namespace plyfrac
       linear_tolerance      = prm.get_double("Linear solver tolerance");
       linear_solver         = prm.get("Linear solver");
       direct_solver_package = prm.get("Direct solver package");
+      preconditioner        = prm.get("Preconditioner");
       factorisation_reuse_iterations = prm.get_integer("Factorisation reuse");
       if (factorisation_reuse_iterations > 0 && linear_solver != "direct" &&
           linear_solver != "auto")

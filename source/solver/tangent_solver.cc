@@ -19,60 +19,6 @@ namespace plyfrac
     namespace
     {
       /**
-       * Rigid-body modes (dim translations, 1 or 3 rotations) at the support
-       * points of the locally owned DoFs, stored mode after mode as ML's
-       * "null space: vectors" expects.
-       */
-      template <int dim>
-      std::vector<double>
-      rigid_body_modes(const SolidModel<dim> &model)
-      {
-        const auto                                   &space = *model.space;
-        std::map<types::global_dof_index, Point<dim>> support_points;
-        DoFTools::map_dofs_to_support_points(space.mapping,
-                                             space.dof_handler,
-                                             support_points);
-        const unsigned int  n_modes = (dim == 2 ? 3 : 6);
-        const unsigned int  n_local = space.locally_owned_dofs.n_elements();
-        std::vector<double> modes(n_modes * n_local, 0.);
-        // Component of each owned DoF (by local index), from the cells.
-        std::vector<unsigned int>            component(n_local, 0);
-        std::vector<types::global_dof_index> dofs;
-        for (const auto &cell : space.dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned() || cell->is_ghost())
-            {
-              dofs.resize(cell->get_fe().n_dofs_per_cell());
-              cell->get_dof_indices(dofs);
-              for (unsigned int i = 0; i < dofs.size(); ++i)
-                if (space.locally_owned_dofs.is_element(dofs[i]))
-                  component[space.locally_owned_dofs.index_within_set(
-                    dofs[i])] =
-                    cell->get_fe().system_to_component_index(i).first;
-            }
-        unsigned int local = 0;
-        for (const auto i : space.locally_owned_dofs)
-          {
-            const Point<dim>  &x       = support_points[i];
-            const unsigned int c       = component[local];
-            modes[c * n_local + local] = 1.;
-            if (dim == 2)
-              modes[2 * n_local + local] = (c == 0 ? -x[1] : x[0]);
-            else
-              {
-                // Rotations about z, x, y.
-                const double rz[3]         = {-x[1], x[0], 0.};
-                const double rx[3]         = {0., -x[2], x[1]};
-                const double ry[3]         = {x[2], 0., -x[0]};
-                modes[3 * n_local + local] = rz[c];
-                modes[4 * n_local + local] = rx[c];
-                modes[5 * n_local + local] = ry[c];
-              }
-            ++local;
-          }
-        return modes;
-      }
-
-      /**
        * Linear solver = auto: the largest model (DoFs) that is solved by
        * MUMPS (a sparse direct solve of the DG laminates whose slender
        * cells defeat AMG); larger ones by AMG-preconditioned Krylov
@@ -103,7 +49,7 @@ namespace plyfrac
     TangentSolver<dim>::setup(const SolidModel<dim> &model)
     {
       degree = model.parameters.degree;
-      modes  = rigid_body_modes(model);
+      modes  = rigid_body_modes(model.space->mapping, model.space->dof_handler);
       const bool by_size =
         parameters.linear_solver == "auto" &&
         model.space->dof_handler.n_dofs() <= auto_direct_limit(dim);
@@ -113,6 +59,10 @@ namespace plyfrac
       use_gmres =
         !use_direct && (parameters.linear_solver == "GMRES" ||
                         (parameters.linear_solver == "auto" && unsymmetric));
+      two_level.reset();
+      if (!use_direct && parameters.preconditioner == "two-level")
+        two_level =
+          std::make_unique<TwoLevelPreconditioner<dim>>(*model.space, comm);
     }
 
 
@@ -121,10 +71,11 @@ namespace plyfrac
     std::string
     TangentSolver<dim>::name() const
     {
-      return use_direct  ? (direct_package == "Amesos_Klu" ? "direct (KLU)"
-                                                           : "direct (MUMPS)")
-             : use_gmres ? "GMRES"
-                         : "CG";
+      if (use_direct)
+        return direct_package == "Amesos_Klu" ? "direct (KLU)"
+                                              : "direct (MUMPS)";
+      return std::string(use_gmres ? "GMRES" : "CG") +
+             (two_level ? " (two-level)" : "");
     }
 
 
@@ -169,6 +120,11 @@ namespace plyfrac
               return;
             }
           factorise_direct();
+          return;
+        }
+      if (two_level)
+        {
+          two_level->initialize(K);
           return;
         }
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -273,12 +229,18 @@ namespace plyfrac
               SolverGMRES<VectorType> gmres(
                 control,
                 typename SolverGMRES<VectorType>::AdditionalData(100, true));
-              gmres.solve(*matrix, x, b, *amg);
+              if (two_level)
+                gmres.solve(*matrix, x, b, *two_level);
+              else
+                gmres.solve(*matrix, x, b, *amg);
             }
           else
             {
               SolverCG<VectorType> cg(control);
-              cg.solve(*matrix, x, b, *amg);
+              if (two_level)
+                cg.solve(*matrix, x, b, *two_level);
+              else
+                cg.solve(*matrix, x, b, *amg);
             }
         }
       catch (const SolverControl::NoConvergence &e)

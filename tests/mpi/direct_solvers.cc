@@ -63,31 +63,6 @@ namespace
     return history;
   }
 
-  /// The 3-D DCB (see the top of the file).
-  std::string
-  dcb_3d_text()
-  {
-    return "set Dimension = 3\n"
-           "subsection Geometry\n  set Stacking sequence = 0/0\n"
-           "  set Ply thicknesses = 1\n  set Cells per ply = 1\n"
-           "  set Width = 2\n  set Cells along width = 2\n"
-           "  set End faces by ply = true\n"
-           "  subsection Laminate\n    set Length = 20\n"
-           "    set Cells along length = 40\n  end\nend\n"
-           "subsection Finite elements\n  set Degree = 1\nend\n"
-           "subsection Discrete elements\n  set Region = all\n"
-           "  subsection Interlaminar\n    set Law = bilinear\n"
-           "    set Initial crack min = -1, -1, 0.9\n"
-           "    set Initial crack max = 8, 3, 1.1\n  end\nend\n"
-           "subsection Boundary conditions\n  set Symmetry = 11:x, 13:x, 2:y\n"
-           "  set Prescribed displacement = 10:z:-1:t; 12:z:1:t\nend\n"
-           "subsection Solver\n  set Type = static\n  set End time = 0.6\n"
-           "  subsection Static\n    set Load steps = 24\n"
-           "    set Max Newton iterations = 30\n"
-           "    set Linear solver = direct\n"
-           "    set Path following = crack opening\n  end\nend\n";
-  }
-
   /// Whether @p a and @p b have the same Newton history (reports and
   /// iterations per report), and the largest residual difference in units
   /// of max(@p tolerance, 1e-6 |residual|) (<= 1: the same within the
@@ -234,7 +209,7 @@ main(int argc, char **argv)
     compare_reuse<2>("2-D IM7/8552 DCB", mumps, reused, allowance, 1e-6);
   }
   {
-    const std::string base  = dcb_3d_text();
+    const std::string base  = t300_dcb_3d_text();
     const auto        klu   = run<3>(with_solver(base, "Amesos_Klu", 0), 2);
     const auto        mumps = run<3>(with_solver(base, "Amesos_Mumps", 0), 2);
     const auto reused = run<3>(with_solver(base, "Amesos_Mumps", allowance), 2);

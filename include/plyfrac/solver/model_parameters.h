@@ -46,7 +46,9 @@ namespace plyfrac
       unsigned int load_steps       = 1;
       double       linear_tolerance = 1e-12;
       /// "auto", "CG" or "GMRES".
-      std::string  linear_solver         = "auto";
+      std::string linear_solver = "auto";
+      /// Krylov solvers: "AMG" or "two-level".
+      std::string  preconditioner        = "AMG";
       unsigned int max_linear_iterations = 2000;
       /// Trilinos Amesos package of the direct solver.
       std::string direct_solver_package = "Amesos_Klu";

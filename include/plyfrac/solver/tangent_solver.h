@@ -3,6 +3,7 @@
 
 #include <plyfrac/solver/direct_factorisation.h>
 #include <plyfrac/solver/solid_model.h>
+#include <plyfrac/solver/two_level_preconditioner.h>
 
 #include <deal.II/lac/trilinos_precondition.h>
 
@@ -39,6 +40,13 @@ namespace plyfrac
       void
       setup(const SolidModel<dim> &model);
 
+      /// Two-level preconditioner: the DoFs of its coarse space, else 0.
+      dealii::types::global_dof_index
+      n_coarse_dofs() const
+      {
+        return two_level ? two_level->n_coarse_dofs() : 0;
+      }
+
       /// True for the direct solver.
       bool
       direct() const
@@ -46,7 +54,8 @@ namespace plyfrac
         return use_direct;
       }
 
-      /// "direct (KLU)", "direct (MUMPS)", "GMRES" or "CG".
+      /// "direct (KLU)", "direct (MUMPS)", "GMRES" or "CG", the latter two
+      /// followed by " (two-level)" with that preconditioner.
       std::string
       name() const;
 
@@ -65,6 +74,8 @@ namespace plyfrac
       {
         direct_solver.reset();
         amg.reset();
+        if (two_level)
+          two_level->release();
         matrix = nullptr;
       }
 
@@ -119,6 +130,8 @@ namespace plyfrac
       /// pattern reuses the symbolic factorisation.
       std::unique_ptr<DirectFactorisation>                       direct_solver;
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
+      /// Preconditioner = two-level: made per mesh by setup().
+      std::unique_ptr<TwoLevelPreconditioner<dim>> two_level;
     };
   } // namespace solver
 } // namespace plyfrac

@@ -1,0 +1,165 @@
+// The two-level preconditioner of Solver/Static/Preconditioner = two-level
+// (issue 20, item 3): the continuous Q1 space of the mesh as the coarse
+// level (its Galerkin operator solved by MUMPS at these sizes), Chebyshev
+// smoothing with the tangent's blocks on the columns of cells across the
+// plies.
+//
+// Runs, on 1 and 2 ranks:
+//  - a 3-D cantilever of four 0.25 mm [0/90/0/90] T300/1034-C plies, one
+//    Q2 DG cell per ply (aspect ratio 10: 2.5 mm cells), 16 x 2 cells,
+//    bilinear interlaminar law (intact), clamped at x = 0 and loaded by 1 N
+//    across the plies at x = 40 mm, one load step; solved by GMRES with
+//    the two-level preconditioner and by KLU. Checked: the strain energy
+//    (mJ) of both within 1e-8, and the GMRES iterations at most 30 (22
+//    when written, to the default tolerance 1e-12; plain AMG needs 312 to
+//    1e-8 on this tangent, see benchmarks/laminate_solvers.sh);
+//  - the 3-D DCB of tests.h (Q1 DG, crack-opening path following past the
+//    peak) by GMRES with the two-level preconditioner against KLU: the same
+//    increments and Newton iterations, every Newton residual the same
+//    within the Newton tolerance (or 1e-6 of itself), the peak within
+//    1e-8, and at most 60 GMRES iterations per Newton iteration on average
+//    (its cells are not thin: single-cell blocks; the coarse space is
+//    continuous across the opened crack).
+#include <cmath>
+
+#include "../tests.h"
+
+using namespace plyfrac_tests;
+
+namespace
+{
+  struct History
+  {
+    std::vector<std::vector<double>> residuals;
+    double                           peak = 0., energy = 0.;
+    solver::StaticSummary            summary;
+  };
+
+  History
+  run(const std::string &text, const unsigned int load_component)
+  {
+    solver::SolidModel<3> model(model_from_text<3>(text), MPI_COMM_WORLD);
+    model.setup();
+    Recorder<3> recorder(true);
+    History     history;
+    history.summary = solver::run_static(model, recorder);
+    for (const auto &r : recorder.reports)
+      {
+        history.residuals.push_back(r.newton_residuals);
+        history.energy = r.internal_energy;
+        for (const auto &[id, force] : r.reactions)
+          history.peak =
+            std::max(history.peak, std::abs(force[load_component]));
+      }
+    return history;
+  }
+
+  /// The cantilever of the top of the file, solved by @p solver.
+  std::string
+  cantilever_text(const std::string &solver)
+  {
+    return "set Dimension = 3\n"
+           "subsection Geometry\n  set Stacking sequence = 0/90/0/90\n"
+           "  set Ply thicknesses = 0.25\n  set Cells per ply = 1\n"
+           "  set Width = 5\n  set Cells along width = 2\n"
+           "  subsection Laminate\n    set Length = 40\n"
+           "    set Cells along length = 16\n  end\nend\n"
+           "subsection Finite elements\n  set Degree = 2\nend\n"
+           "subsection Discrete elements\n  set Region = all\n"
+           "  subsection Interlaminar\n    set Law = bilinear\n  end\nend\n"
+           "subsection Boundary conditions\n  set Clamped = 0\nend\n"
+           "subsection Loads\n  subsection Patch load\n"
+           "    set Boundary id = 1\n    set Total force = 0, 0, -1\n"
+           "  end\nend\n"
+           "subsection Solver\n  set Type = static\n"
+           "  subsection Static\n    set Load steps = 1\n" +
+           solver + "  end\nend\n";
+  }
+
+  const std::string two_level = "    set Linear solver = GMRES\n"
+                                "    set Preconditioner = two-level\n";
+
+  /// @p text with the direct solver replaced by GMRES, two-level.
+  std::string
+  with_two_level(std::string text)
+  {
+    const std::string anchor = "    set Linear solver = direct\n";
+    const auto        at     = text.find(anchor);
+    if (at == std::string::npos)
+      throw std::runtime_error("test input without a direct solver");
+    return text.replace(at, anchor.size(), two_level);
+  }
+
+  /// Whether @p a and @p b have the same Newton history, and the largest
+  /// residual difference in units of max(@p tolerance, 1e-6 |residual|).
+  std::pair<bool, double>
+  residual_difference(const History &a,
+                      const History &b,
+                      const double   tolerance)
+  {
+    bool   same_counts = a.residuals.size() == b.residuals.size();
+    double worst       = 0.;
+    for (unsigned int k = 0; same_counts && k < a.residuals.size(); ++k)
+      {
+        same_counts = a.residuals[k].size() == b.residuals[k].size();
+        for (unsigned int i = 0; same_counts && i < a.residuals[k].size(); ++i)
+          worst =
+            std::max(worst,
+                     std::abs(a.residuals[k][i] - b.residuals[k][i]) /
+                       std::max(tolerance, 1e-6 * std::abs(a.residuals[k][i])));
+      }
+    return {same_counts, worst};
+  }
+} // namespace
+
+
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  {
+    const auto direct =
+      run(cantilever_text("    set Linear solver = direct\n"), 2);
+    const auto iterative = run(cantilever_text(two_level), 2);
+    if (root())
+      std::cout << "cantilever: " << iterative.summary.n_dofs << " DoFs, "
+                << iterative.summary.linear_solver << std::endl;
+    check_relative("cantilever: strain energy (mJ), two-level GMRES "
+                   "against KLU",
+                   iterative.energy,
+                   direct.energy,
+                   1e-8);
+    // The count itself is not printed: round-off may move it by one.
+    check("cantilever: at most 30 GMRES iterations (22 when written)",
+          iterative.summary.linear_iterations <= 30);
+  }
+  {
+    const std::string base      = t300_dcb_3d_text();
+    const auto        direct    = run(base, 2);
+    const auto        iterative = run(with_two_level(base), 2);
+    const auto [same_counts, worst] =
+      residual_difference(direct, iterative, 1e-6);
+    if (root())
+      std::cout << "3-D DCB: " << iterative.summary.increments
+                << " increments, " << iterative.summary.newton_iterations
+                << " Newton iterations" << std::endl;
+    check("3-D DCB: two-level GMRES takes the same increments and Newton "
+          "iterations as KLU",
+          same_counts &&
+            direct.summary.newton_iterations ==
+              iterative.summary.newton_iterations &&
+            direct.summary.increments == iterative.summary.increments);
+    check("3-D DCB: every Newton residual the same within the tolerance",
+          same_counts && worst <= 1.);
+    check_relative("3-D DCB: peak reaction (N), two-level GMRES against KLU",
+                   iterative.peak,
+                   direct.peak,
+                   1e-8);
+    check("3-D DCB: at most 60 GMRES iterations per Newton iteration on "
+          "average (45 on one rank and 48 on two when written)",
+          iterative.summary.linear_iterations <=
+            60 * iterative.summary.newton_iterations);
+  }
+  return failures();
+}
