@@ -30,6 +30,7 @@
 // solves went through GMRES, with fewer numeric factorisations.
 #include <cmath>
 
+#include "../t300_dcb_3d.h"
 #include "../tests.h"
 
 using namespace plyfrac_tests;

@@ -22,6 +22,7 @@
 //    continuous across the opened crack).
 #include <cmath>
 
+#include "../t300_dcb_3d.h"
 #include "../tests.h"
 
 using namespace plyfrac_tests;
