@@ -8,7 +8,8 @@
 # clamped at x = 0, 1 N across the plies at the free end, one load step,
 # linear tolerance 1e-8 of the residual. "-" marks a solve that did not
 # converge in Max linear iterations (2000). One core.
-# Usage: benchmarks/laminate_solvers.sh [build folder, default build]
+# Usage: [AMG=0] benchmarks/laminate_solvers.sh [build folder, default build]
+# (AMG=0 leaves out the AMG runs, which take some minutes.)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="$(cd "${1:-$here/../build}" && pwd)"
@@ -78,7 +79,10 @@ echo "GMRES iterations (linear-solve seconds, setup included) to 1e-8"
 printf "%-10s %-7s %-18s %-18s %s\n" plies aspect AMG two-level DoFs
 for plies in 4 8 16; do
   for aspect in 5 10 20; do
-    read -r amg_its amg_s < <(run $plies $aspect AMG)
+    amg_its=skipped amg_s=-
+    if [ "${AMG:-1}" != 0 ]; then
+      read -r amg_its amg_s < <(run $plies $aspect AMG)
+    fi
     read -r tl_its tl_s < <(run $plies $aspect two-level)
     dofs=$(awk '/DoFs/ { for (i = 1; i <= NF; ++i) if ($(i+1) ~ /^DoFs/) print $i; exit }' log_${plies}_${aspect}_two-level.txt)
     printf "%-10s %-7s %-18s %-18s %s\n" $plies $aspect "$amg_its ($amg_s s)" "$tl_its ($tl_s s)" "$dofs"
