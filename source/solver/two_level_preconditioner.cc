@@ -93,14 +93,12 @@ namespace plyfrac
        * its owned neighbours of the same level across its large faces
        * (over half its largest), so a laminate of thin plies falls into
        * stacks of cells across the plies. Each stack is sorted along the
-       * normal of its first cell's largest face and cut into pieces of at
-       * most @p max_cells cells of about equal size. A cell that is not
-       * thin stands alone.
+       * normal of its first cell's largest face. A cell that is not thin
+       * stands alone.
        */
       template <int dim>
       std::vector<std::vector<CellIterator<dim>>>
-      cell_columns(const DoFHandler<dim> &dof_handler,
-                   const unsigned int     max_cells)
+      cell_columns(const DoFHandler<dim> &dof_handler)
       {
         std::vector<CellIterator<dim>>              cells;
         std::map<std::pair<int, int>, unsigned int> index_of;
@@ -155,18 +153,9 @@ namespace plyfrac
                       [&](const unsigned int a, const unsigned int b) {
                         return cells[a]->center() * n < cells[b]->center() * n;
                       });
-            const unsigned int n_pieces =
-              (members.size() + max_cells - 1) / max_cells;
-            const unsigned int size =
-              (members.size() + n_pieces - 1) / n_pieces;
-            for (unsigned int k = 0; k < members.size(); k += size)
-              {
-                columns.emplace_back();
-                for (unsigned int m = k;
-                     m < std::min<unsigned int>(k + size, members.size());
-                     ++m)
-                  columns.back().push_back(cells[members[m]]);
-              }
+            columns.emplace_back();
+            for (const unsigned int m : members)
+              columns.back().push_back(cells[m]);
           }
         return columns;
       }
@@ -174,103 +163,196 @@ namespace plyfrac
 
 
 
+    namespace
+    {
+      /// @p m (rows x columns) into @p out, row after row.
+      void
+      store(const FullMatrix<double> &m, double *out)
+      {
+        for (unsigned int i = 0; i < m.m(); ++i)
+          for (unsigned int j = 0; j < m.n(); ++j)
+            out[i * m.n() + j] = m(i, j);
+      }
+
+      /// y -= M x, M (n x k) row after row.
+      void
+      subtract_product(const double      *M,
+                       const unsigned int n,
+                       const unsigned int k,
+                       const double      *x,
+                       double            *y)
+      {
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            double s = 0.;
+            for (unsigned int j = 0; j < k; ++j)
+              s += M[i * k + j] * x[j];
+            y[i] -= s;
+          }
+      }
+
+      /// y = M x, M (n x n) row after row.
+      void
+      product(const double *M, const unsigned int n, const double *x, double *y)
+      {
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            double s = 0.;
+            for (unsigned int j = 0; j < n; ++j)
+              s += M[i * n + j] * x[j];
+            y[i] = s;
+          }
+      }
+    } // namespace
+
+
+
     /**
-     * dst = D^-1 src with D the blocks of K on the cell columns (exact
-     * inverses, LAPACK). Each locally owned DoF belongs to one block: the
-     * DoFs of a column's DG cells, and its owned continuous DoFs not taken
-     * by an earlier column. Off-process couplings are not in D (the blocks
-     * are local).
+     * dst = D^-1 src with D the blocks of K on the cell columns, solved
+     * exactly. A column's DoFs fall into one segment per cell (the DoFs of
+     * a DG cell; the owned continuous DoFs of a cell not taken by an
+     * earlier cell), ordered across the plies, so that its block is block
+     * tridiagonal (a cell couples with the cells above and below it) and
+     * is factorised by block Gaussian elimination: S_0 = D_0, G_k = L_k
+     * S_(k-1)^-1, S_k = D_k - G_k U_(k-1), with the LAPACK inverses of the
+     * S_k kept. Its memory and work grow with the cells of the column, not
+     * with their square. A column with couplings beyond neighbouring cells
+     * (not met in the laminate and bend meshes) is split into its cells.
+     * Off-process couplings are not in D (the blocks are local).
      */
     template <int dim>
     class TwoLevelPreconditioner<dim>::BlockJacobi
     {
     public:
-      /// The blocks of the current mesh.
+      /// The columns and segments of the current mesh.
       explicit BlockJacobi(const discretization::FESpace<dim> &space)
           : owned(space.locally_owned_dofs)
       {
-        make_blocks(space);
+        make_segments(space);
       }
 
-      /// The inverses of the blocks of @p K.
+      /// The factors of the column blocks of @p K.
       void
       initialize(const TrilinosWrappers::SparseMatrix &K)
       {
-        invert_blocks(K);
+        extract_blocks(K);
+        factorise();
       }
 
       void
       vmult(VectorType &dst, const VectorType &src) const
       {
-        std::vector<double> r;
-        for (unsigned int b = 0; b + 1 < block_start.size(); ++b)
+        std::vector<double> z, y;
+        for (unsigned int c = 0; c + 1 < column_start.size(); ++c)
           {
-            const unsigned int  n   = block_start[b + 1] - block_start[b];
-            const unsigned int *idx = local_dofs.data() + block_start[b];
-            const double       *inv = inverses.data() + inverse_start[b];
-            r.resize(n);
-            for (unsigned int i = 0; i < n; ++i)
-              r[i] = src.local_element(idx[i]);
-            for (unsigned int i = 0; i < n; ++i)
+            const unsigned int first = column_start[c],
+                               last  = column_start[c + 1];
+            const unsigned int begin = segment_start[first],
+                               end   = segment_start[last];
+            z.resize(end - begin);
+            y.resize(end - begin);
+            for (unsigned int k = begin; k < end; ++k)
+              z[k - begin] = src.local_element(local_dofs[k]);
+            // Forward: z_k -= G_k z_(k-1).
+            for (unsigned int s = first + 1; s < last; ++s)
+              subtract_product(factors.data() + coupling_below[s],
+                               size(s),
+                               size(s - 1),
+                               z.data() + segment_start[s - 1] - begin,
+                               z.data() + segment_start[s] - begin);
+            // Backward: y_k = S_k^-1 (z_k - U_k y_(k+1)).
+            for (unsigned int s = last; s-- > first;)
               {
-                double s = 0.;
-                for (unsigned int j = 0; j < n; ++j)
-                  s += inv[i * n + j] * r[j];
-                dst.local_element(idx[i]) = s;
+                double *zs = z.data() + segment_start[s] - begin;
+                if (s + 1 < last)
+                  subtract_product(factors.data() + coupling_above[s],
+                                   size(s),
+                                   size(s + 1),
+                                   y.data() + segment_start[s + 1] - begin,
+                                   zs);
+                product(factors.data() + inverse[s],
+                        size(s),
+                        zs,
+                        y.data() + segment_start[s] - begin);
               }
+            for (unsigned int k = begin; k < end; ++k)
+              dst.local_element(local_dofs[k]) = y[k - begin];
           }
       }
 
+      /// Memory of the factors (bytes, this rank).
+      std::size_t
+      memory_consumption() const
+      {
+        return factors.size() * sizeof(double);
+      }
+
     private:
-      /// Cells per column block: 16 Q2 cells in 3-D are 1296 DoFs, a 13 MB
-      /// inverse.
-      static constexpr unsigned int max_cells = 16;
+      unsigned int
+      size(const unsigned int s) const
+      {
+        return segment_start[s + 1] - segment_start[s];
+      }
 
       void
-      make_blocks(const discretization::FESpace<dim> &space)
+      make_segments(const discretization::FESpace<dim> &space)
       {
         const unsigned int n_owned = owned.n_elements();
-        block_of.assign(n_owned, numbers::invalid_unsigned_int);
-        block_start.assign(1, 0);
+        segment_of.assign(n_owned, numbers::invalid_unsigned_int);
+        segment_start.assign(1, 0);
+        column_start.assign(1, 0);
         local_dofs.clear();
         std::vector<types::global_dof_index> dofs;
-        for (const auto &column : cell_columns(space.dof_handler, max_cells))
+        for (const auto &column : cell_columns(space.dof_handler))
           {
-            const unsigned int block = block_start.size() - 1;
             for (const auto &cell : column)
               {
+                const unsigned int segment = segment_start.size() - 1;
                 dofs.resize(cell->get_fe().n_dofs_per_cell());
                 cell->get_dof_indices(dofs);
                 for (const auto g : dofs)
                   if (owned.is_element(g))
                     {
                       const unsigned int l = owned.index_within_set(g);
-                      if (block_of[l] == numbers::invalid_unsigned_int)
+                      if (segment_of[l] == numbers::invalid_unsigned_int)
                         {
-                          block_of[l] = block;
+                          segment_of[l] = segment;
                           local_dofs.push_back(l);
                         }
                     }
+                if (local_dofs.size() > segment_start.back())
+                  segment_start.push_back(local_dofs.size());
               }
-            if (local_dofs.size() > block_start.back())
-              block_start.push_back(local_dofs.size());
+            if (segment_start.size() - 1 > column_start.back())
+              column_start.push_back(segment_start.size() - 1);
           }
+        column_of.assign(segment_start.size() - 1, 0);
+        for (unsigned int c = 0; c + 1 < column_start.size(); ++c)
+          for (unsigned int s = column_start[c]; s < column_start[c + 1]; ++s)
+            column_of[s] = c;
         position.assign(n_owned, 0);
-        for (unsigned int b = 0; b + 1 < block_start.size(); ++b)
-          for (unsigned int k = block_start[b]; k < block_start[b + 1]; ++k)
-            position[local_dofs[k]] = k - block_start[b];
+        for (unsigned int s = 0; s + 1 < segment_start.size(); ++s)
+          for (unsigned int k = segment_start[s]; k < segment_start[s + 1]; ++k)
+            position[local_dofs[k]] = k - segment_start[s];
       }
 
+      /// D_k, L_k (below the diagonal) and U_k (above) of every segment.
       void
-      invert_blocks(const TrilinosWrappers::SparseMatrix &K)
+      extract_blocks(const TrilinosWrappers::SparseMatrix &K)
       {
-        inverse_start.assign(1, 0);
-        for (unsigned int b = 0; b + 1 < block_start.size(); ++b)
+        const unsigned int n_segments = segment_start.size() - 1;
+        diagonal.resize(n_segments);
+        below.resize(n_segments);
+        above.resize(n_segments);
+        for (unsigned int s = 0; s < n_segments; ++s)
           {
-            const unsigned int n = block_start[b + 1] - block_start[b];
-            inverse_start.push_back(inverse_start.back() + n * n);
+            const bool has_below = s > column_start[column_of[s]];
+            const bool has_above = s + 1 < column_start[column_of[s] + 1];
+            diagonal[s].reinit(size(s), size(s));
+            below[s].reinit(size(s), has_below ? size(s - 1) : 0);
+            above[s].reinit(size(s), has_above ? size(s + 1) : 0);
           }
-        inverses.assign(inverse_start.back(), 0.);
+        split_column.assign(column_start.size() - 1, false);
         // Owned local index (or -1) of each column of K's column map.
         const Epetra_CrsMatrix &A = K.trilinos_matrix();
         std::vector<int>        owned_column(A.ColMap().NumMyElements(), -1);
@@ -280,39 +362,95 @@ namespace plyfrac
             if (owned.is_element(g))
               owned_column[c] = owned.index_within_set(g);
           }
-        for (unsigned int b = 0; b + 1 < block_start.size(); ++b)
-          {
-            const unsigned int       n = block_start[b + 1] - block_start[b];
-            LAPACKFullMatrix<double> block(n, n);
-            for (unsigned int k = block_start[b]; k < block_start[b + 1]; ++k)
-              {
-                const unsigned int row = k - block_start[b];
-                const int          local_row =
-                  A.RowMap().LID(static_cast<TrilinosWrappers::types::int_type>(
-                    owned.nth_index_in_set(local_dofs[k])));
-                int     n_entries = 0;
-                double *values    = nullptr;
-                int    *columns   = nullptr;
-                A.ExtractMyRowView(local_row, n_entries, values, columns);
-                for (int e = 0; e < n_entries; ++e)
-                  {
-                    const int l = owned_column[columns[e]];
-                    if (l >= 0 && block_of[l] == b)
-                      block(row, position[l]) = values[e];
-                  }
-              }
-            block.invert();
-            double *inv = inverses.data() + inverse_start[b];
-            for (unsigned int i = 0; i < n; ++i)
-              for (unsigned int j = 0; j < n; ++j)
-                inv[i * n + j] = block(i, j);
-          }
+        for (unsigned int s = 0; s < n_segments; ++s)
+          for (unsigned int k = segment_start[s]; k < segment_start[s + 1]; ++k)
+            {
+              const unsigned int row = k - segment_start[s];
+              const int          local_row =
+                A.RowMap().LID(static_cast<TrilinosWrappers::types::int_type>(
+                  owned.nth_index_in_set(local_dofs[k])));
+              int     n_entries = 0;
+              double *values    = nullptr;
+              int    *columns   = nullptr;
+              A.ExtractMyRowView(local_row, n_entries, values, columns);
+              for (int e = 0; e < n_entries; ++e)
+                {
+                  const int l = owned_column[columns[e]];
+                  if (l < 0 || column_of[segment_of[l]] != column_of[s])
+                    continue;
+                  const unsigned int t = segment_of[l];
+                  if (t == s)
+                    diagonal[s](row, position[l]) = values[e];
+                  else if (t + 1 == s)
+                    below[s](row, position[l]) = values[e];
+                  else if (t == s + 1)
+                    above[s](row, position[l]) = values[e];
+                  else if (values[e] != 0.)
+                    split_column[column_of[s]] = true;
+                }
+            }
       }
 
-      std::vector<unsigned int> block_of, position, block_start, local_dofs,
-        inverse_start;
-      std::vector<double> inverses;
-      const IndexSet      owned;
+      /// Block Gaussian elimination down each column.
+      void
+      factorise()
+      {
+        const unsigned int n_segments = segment_start.size() - 1;
+        inverse.resize(n_segments);
+        coupling_below.resize(n_segments);
+        coupling_above.resize(n_segments);
+        std::size_t n_factors = 0;
+        for (unsigned int s = 0; s < n_segments; ++s)
+          {
+            inverse[s] = n_factors;
+            n_factors += size(s) * size(s);
+            coupling_below[s] = n_factors;
+            n_factors += below[s].m() * below[s].n();
+            coupling_above[s] = n_factors;
+            n_factors += above[s].m() * above[s].n();
+          }
+        factors.assign(n_factors, 0.);
+        LAPACKFullMatrix<double> schur;
+        FullMatrix<double>       previous_inverse, G, GU;
+        for (unsigned int s = 0; s < n_segments; ++s)
+          {
+            const bool         split  = split_column[column_of[s]];
+            const bool         inside = below[s].n() > 0 && !split;
+            FullMatrix<double> S(diagonal[s]);
+            if (inside)
+              {
+                // G = L S_(k-1)^-1, S = D - G U_(k-1).
+                G.reinit(size(s), size(s - 1));
+                below[s].mmult(G, previous_inverse);
+                GU.reinit(size(s), size(s));
+                G.mmult(GU, above[s - 1]);
+                S.add(-1., GU);
+                store(G, factors.data() + coupling_below[s]);
+              }
+            if (above[s].n() > 0 && !split)
+              store(above[s], factors.data() + coupling_above[s]);
+            schur.reinit(size(s), size(s));
+            schur = S;
+            schur.invert();
+            previous_inverse.reinit(size(s), size(s));
+            for (unsigned int i = 0; i < size(s); ++i)
+              for (unsigned int j = 0; j < size(s); ++j)
+                previous_inverse(i, j) = schur(i, j);
+            store(previous_inverse, factors.data() + inverse[s]);
+          }
+        diagonal.clear();
+        below.clear();
+        above.clear();
+      }
+
+      std::vector<unsigned int> segment_of, position, segment_start,
+        column_start, column_of, local_dofs;
+      std::vector<bool>               split_column;
+      std::vector<FullMatrix<double>> diagonal, below, above;
+      /// Offsets into factors: S_k^-1, G_k and U_k of each segment.
+      std::vector<std::size_t> inverse, coupling_below, coupling_above;
+      std::vector<double>      factors;
+      const IndexSet           owned;
     };
 
 

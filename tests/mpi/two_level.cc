@@ -13,13 +13,17 @@
 //    (mJ) of both within 1e-8, and the GMRES iterations at most 30 (22
 //    when written, to the default tolerance 1e-12; plain AMG needs 312 to
 //    1e-8 on this tangent, see benchmarks/laminate_solvers.sh);
-//  - the 3-D DCB of tests.h (Q1 DG, crack-opening path following past the
-//    peak) by GMRES with the two-level preconditioner against KLU: the same
+//  - the 3-D DCB of t300_dcb_3d.h (Q1 DG, crack-opening path following
+//    past the peak), and the small 2-D IM7/8552 DCB of tests.h (Q2 DG,
+//    plane strain) by GMRES with the two-level preconditioner against KLU:
+//    the same
 //    increments and Newton iterations, every Newton residual the same
 //    within the Newton tolerance (or 1e-6 of itself), the peak within
-//    1e-8, and at most 60 GMRES iterations per Newton iteration on average
-//    (its cells are not thin: single-cell blocks; the coarse space is
-//    continuous across the opened crack).
+//    1e-8, and at most 60 (3-D) and 100 (2-D) GMRES iterations per Newton
+//    iteration on average (41 and 70 on one rank when written; the coarse
+//    space stays continuous across the opened crack). GMRES solves to
+//    1e-14 of the residual here: at the default 1e-12 the 2-D DCB took 81
+//    Newton iterations where KLU takes 79.
 #include <cmath>
 
 #include "../t300_dcb_3d.h"
@@ -29,6 +33,7 @@ using namespace plyfrac_tests;
 
 namespace
 {
+  template <int dim>
   struct History
   {
     std::vector<std::vector<double>> residuals;
@@ -36,13 +41,14 @@ namespace
     solver::StaticSummary            summary;
   };
 
-  History
+  template <int dim>
+  History<dim>
   run(const std::string &text, const unsigned int load_component)
   {
-    solver::SolidModel<3> model(model_from_text<3>(text), MPI_COMM_WORLD);
+    solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
     model.setup();
-    Recorder<3> recorder(true);
-    History     history;
+    Recorder<dim> recorder(true);
+    History<dim>  history;
     history.summary = solver::run_static(model, recorder);
     for (const auto &r : recorder.reports)
       {
@@ -88,15 +94,19 @@ namespace
     const auto        at     = text.find(anchor);
     if (at == std::string::npos)
       throw std::runtime_error("test input without a direct solver");
-    return text.replace(at, anchor.size(), two_level);
+    return text.replace(at,
+                        anchor.size(),
+                        two_level +
+                          "    set Linear solver tolerance = 1e-14\n");
   }
 
   /// Whether @p a and @p b have the same Newton history, and the largest
   /// residual difference in units of max(@p tolerance, 1e-6 |residual|).
+  template <int dim>
   std::pair<bool, double>
-  residual_difference(const History &a,
-                      const History &b,
-                      const double   tolerance)
+  residual_difference(const History<dim> &a,
+                      const History<dim> &b,
+                      const double        tolerance)
   {
     bool   same_counts = a.residuals.size() == b.residuals.size();
     double worst       = 0.;
@@ -111,6 +121,43 @@ namespace
       }
     return {same_counts, worst};
   }
+  /// The DCB @p text by GMRES with the two-level preconditioner against
+  /// KLU (see the top of the file); at most @p bound GMRES iterations per
+  /// Newton iteration on average.
+  template <int dim>
+  void
+  compare_dcb(const std::string &name,
+              const std::string &text,
+              const unsigned int load_component,
+              const unsigned int bound)
+  {
+    const auto direct    = run<dim>(text, load_component);
+    const auto iterative = run<dim>(with_two_level(text), load_component);
+    const auto [same_counts, worst] =
+      residual_difference<dim>(direct, iterative, 1e-6);
+    if (root())
+      std::cout << name << ": " << iterative.summary.increments
+                << " increments, " << iterative.summary.newton_iterations
+                << " Newton iterations, " << iterative.summary.n_dofs << " DoFs"
+                << std::endl;
+    check(name + ": two-level GMRES takes the same increments and Newton "
+                 "iterations as KLU",
+          same_counts &&
+            direct.summary.newton_iterations ==
+              iterative.summary.newton_iterations &&
+            direct.summary.increments == iterative.summary.increments);
+    check(name + ": every Newton residual the same within the tolerance",
+          same_counts && worst <= 1.);
+    check_relative(name + ": peak reaction (N), two-level GMRES against KLU",
+                   iterative.peak,
+                   direct.peak,
+                   1e-8);
+    // The count itself is not printed: round-off may move it.
+    check(name + ": at most " + std::to_string(bound) +
+            " GMRES iterations per Newton iteration on average",
+          iterative.summary.linear_iterations <=
+            bound * iterative.summary.newton_iterations);
+  }
 } // namespace
 
 
@@ -121,8 +168,8 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   {
     const auto direct =
-      run(cantilever_text("    set Linear solver = direct\n"), 2);
-    const auto iterative = run(cantilever_text(two_level), 2);
+      run<3>(cantilever_text("    set Linear solver = direct\n"), 2);
+    const auto iterative = run<3>(cantilever_text(two_level), 2);
     if (root())
       std::cout << "cantilever: " << iterative.summary.n_dofs << " DoFs, "
                 << iterative.summary.linear_solver << std::endl;
@@ -135,32 +182,7 @@ main(int argc, char **argv)
     check("cantilever: at most 30 GMRES iterations (22 when written)",
           iterative.summary.linear_iterations <= 30);
   }
-  {
-    const std::string base      = t300_dcb_3d_text();
-    const auto        direct    = run(base, 2);
-    const auto        iterative = run(with_two_level(base), 2);
-    const auto [same_counts, worst] =
-      residual_difference(direct, iterative, 1e-6);
-    if (root())
-      std::cout << "3-D DCB: " << iterative.summary.increments
-                << " increments, " << iterative.summary.newton_iterations
-                << " Newton iterations" << std::endl;
-    check("3-D DCB: two-level GMRES takes the same increments and Newton "
-          "iterations as KLU",
-          same_counts &&
-            direct.summary.newton_iterations ==
-              iterative.summary.newton_iterations &&
-            direct.summary.increments == iterative.summary.increments);
-    check("3-D DCB: every Newton residual the same within the tolerance",
-          same_counts && worst <= 1.);
-    check_relative("3-D DCB: peak reaction (N), two-level GMRES against KLU",
-                   iterative.peak,
-                   direct.peak,
-                   1e-8);
-    check("3-D DCB: at most 60 GMRES iterations per Newton iteration on "
-          "average (45 on one rank and 48 on two when written)",
-          iterative.summary.linear_iterations <=
-            60 * iterative.summary.newton_iterations);
-  }
+  compare_dcb<3>("3-D DCB", t300_dcb_3d_text(), 2, 60);
+  compare_dcb<2>("2-D IM7/8552 DCB", small_dcb_text(0.33, 33), 1, 100);
   return failures();
 }

@@ -39,9 +39,11 @@ namespace plyfrac
      *    the interpolation P at each cell's support points; coarse
      *    operator K_c = P^T K P (Galerkin), approximated by ML AMG with the
      *    coarse rigid-body modes;
-     *  - smoother: Chebyshev iteration on the cell blocks of K (each DG
-     *    cell's DoFs, and a non-overlapping partition of the continuous
-     *    ones by the first owned cell that holds them), inverted exactly.
+     *  - smoother: Chebyshev iteration (degree 2) with the exact inverse
+     *    of K's blocks on columns of cells: thin cells are joined to their
+     *    neighbours across their large faces, so a column holds a stack of
+     *    cells across the plies; its block (block tridiagonal: one segment
+     *    of DoFs per cell) is factorised by block Gaussian elimination.
      *
      * One application is the symmetric V-cycle: pre-smoothing, coarse
      * correction, post-smoothing, so the preconditioner is symmetric for a
