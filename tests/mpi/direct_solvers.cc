@@ -30,6 +30,7 @@
 // solves went through GMRES, with fewer numeric factorisations.
 #include <cmath>
 
+#include "../newton_history.h"
 #include "../t300_dcb_3d.h"
 #include "../tests.h"
 
@@ -38,62 +39,11 @@ using namespace plyfrac_tests;
 namespace
 {
   template <int dim>
-  struct History
-  {
-    std::vector<std::vector<double>> residuals;
-    double                           peak = 0., tolerance = 0.;
-    solver::StaticSummary            summary;
-  };
-
-  template <int dim>
-  History<dim>
-  run(const std::string &text, const unsigned int load_component)
-  {
-    solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
-    model.setup();
-    Recorder<dim> recorder(true);
-    History<dim>  history;
-    history.summary = solver::run_static(model, recorder);
-    for (const auto &r : recorder.reports)
-      {
-        history.residuals.push_back(r.newton_residuals);
-        for (const auto &[id, force] : r.reactions)
-          history.peak =
-            std::max(history.peak, std::abs(force[load_component]));
-      }
-    return history;
-  }
-
-  /// Whether @p a and @p b have the same Newton history (reports and
-  /// iterations per report), and the largest residual difference in units
-  /// of max(@p tolerance, 1e-6 |residual|) (<= 1: the same within the
-  /// tolerance).
-  template <int dim>
-  std::pair<bool, double>
-  residual_difference(const History<dim> &a,
-                      const History<dim> &b,
-                      const double        tolerance)
-  {
-    bool   same_counts = a.residuals.size() == b.residuals.size();
-    double worst       = 0.;
-    for (unsigned int k = 0; same_counts && k < a.residuals.size(); ++k)
-      {
-        same_counts = a.residuals[k].size() == b.residuals[k].size();
-        for (unsigned int i = 0; same_counts && i < a.residuals[k].size(); ++i)
-          worst =
-            std::max(worst,
-                     std::abs(a.residuals[k][i] - b.residuals[k][i]) /
-                       std::max(tolerance, 1e-6 * std::abs(a.residuals[k][i])));
-      }
-    return {same_counts, worst};
-  }
-
-  template <int dim>
   void
-  compare(const std::string  &name,
-          const History<dim> &klu,
-          const History<dim> &mumps,
-          const double        tolerance)
+  compare(const std::string        &name,
+          const NewtonHistory<dim> &klu,
+          const NewtonHistory<dim> &mumps,
+          const double              tolerance)
   {
     const auto [same_counts, worst] =
       residual_difference<dim>(klu, mumps, tolerance);
@@ -142,11 +92,11 @@ namespace
   /// @p exact, the one that factorises every tangent.
   template <int dim>
   void
-  compare_reuse(const std::string  &name,
-                const History<dim> &exact,
-                const History<dim> &reused,
-                const unsigned int  allowance,
-                const double        tolerance)
+  compare_reuse(const std::string        &name,
+                const NewtonHistory<dim> &exact,
+                const NewtonHistory<dim> &reused,
+                const unsigned int        allowance,
+                const double              tolerance)
   {
     const auto [same_counts, worst] =
       residual_difference<dim>(exact, reused, tolerance);
@@ -202,18 +152,24 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   constexpr unsigned int                   allowance = 8;
   {
-    const std::string base  = small_dcb_text(0.33, 33);
-    const auto        klu   = run<2>(with_solver(base, "Amesos_Klu", 0), 1);
-    const auto        mumps = run<2>(with_solver(base, "Amesos_Mumps", 0), 1);
-    const auto reused = run<2>(with_solver(base, "Amesos_Mumps", allowance), 1);
+    const std::string base = small_dcb_text(0.33, 33);
+    const auto        klu =
+      run_newton_history<2>(with_solver(base, "Amesos_Klu", 0), 1);
+    const auto mumps =
+      run_newton_history<2>(with_solver(base, "Amesos_Mumps", 0), 1);
+    const auto reused =
+      run_newton_history<2>(with_solver(base, "Amesos_Mumps", allowance), 1);
     compare<2>("2-D IM7/8552 DCB", klu, mumps, 1e-6);
     compare_reuse<2>("2-D IM7/8552 DCB", mumps, reused, allowance, 1e-6);
   }
   {
-    const std::string base  = t300_dcb_3d_text();
-    const auto        klu   = run<3>(with_solver(base, "Amesos_Klu", 0), 2);
-    const auto        mumps = run<3>(with_solver(base, "Amesos_Mumps", 0), 2);
-    const auto reused = run<3>(with_solver(base, "Amesos_Mumps", allowance), 2);
+    const std::string base = t300_dcb_3d_text();
+    const auto        klu =
+      run_newton_history<3>(with_solver(base, "Amesos_Klu", 0), 2);
+    const auto mumps =
+      run_newton_history<3>(with_solver(base, "Amesos_Mumps", 0), 2);
+    const auto reused =
+      run_newton_history<3>(with_solver(base, "Amesos_Mumps", allowance), 2);
     compare<3>("3-D T300/1034-C DCB", klu, mumps, 1e-6);
     compare_reuse<3>("3-D T300/1034-C DCB", mumps, reused, allowance, 1e-6);
   }

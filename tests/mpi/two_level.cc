@@ -26,6 +26,7 @@
 //    Newton iterations where KLU takes 79.
 #include <cmath>
 
+#include "../newton_history.h"
 #include "../t300_dcb_3d.h"
 #include "../tests.h"
 
@@ -33,34 +34,6 @@ using namespace plyfrac_tests;
 
 namespace
 {
-  template <int dim>
-  struct History
-  {
-    std::vector<std::vector<double>> residuals;
-    double                           peak = 0., energy = 0.;
-    solver::StaticSummary            summary;
-  };
-
-  template <int dim>
-  History<dim>
-  run(const std::string &text, const unsigned int load_component)
-  {
-    solver::SolidModel<dim> model(model_from_text<dim>(text), MPI_COMM_WORLD);
-    model.setup();
-    Recorder<dim> recorder(true);
-    History<dim>  history;
-    history.summary = solver::run_static(model, recorder);
-    for (const auto &r : recorder.reports)
-      {
-        history.residuals.push_back(r.newton_residuals);
-        history.energy = r.internal_energy;
-        for (const auto &[id, force] : r.reactions)
-          history.peak =
-            std::max(history.peak, std::abs(force[load_component]));
-      }
-    return history;
-  }
-
   /// The cantilever of the top of the file, solved by @p solver.
   std::string
   cantilever_text(const std::string &solver)
@@ -100,27 +73,6 @@ namespace
                           "    set Linear solver tolerance = 1e-14\n");
   }
 
-  /// Whether @p a and @p b have the same Newton history, and the largest
-  /// residual difference in units of max(@p tolerance, 1e-6 |residual|).
-  template <int dim>
-  std::pair<bool, double>
-  residual_difference(const History<dim> &a,
-                      const History<dim> &b,
-                      const double        tolerance)
-  {
-    bool   same_counts = a.residuals.size() == b.residuals.size();
-    double worst       = 0.;
-    for (unsigned int k = 0; same_counts && k < a.residuals.size(); ++k)
-      {
-        same_counts = a.residuals[k].size() == b.residuals[k].size();
-        for (unsigned int i = 0; same_counts && i < a.residuals[k].size(); ++i)
-          worst =
-            std::max(worst,
-                     std::abs(a.residuals[k][i] - b.residuals[k][i]) /
-                       std::max(tolerance, 1e-6 * std::abs(a.residuals[k][i])));
-      }
-    return {same_counts, worst};
-  }
   /// The DCB @p text by GMRES with the two-level preconditioner against
   /// KLU (see the top of the file); at most @p bound GMRES iterations per
   /// Newton iteration on average.
@@ -131,8 +83,9 @@ namespace
               const unsigned int load_component,
               const unsigned int bound)
   {
-    const auto direct    = run<dim>(text, load_component);
-    const auto iterative = run<dim>(with_two_level(text), load_component);
+    const auto direct = run_newton_history<dim>(text, load_component);
+    const auto iterative =
+      run_newton_history<dim>(with_two_level(text), load_component);
     const auto [same_counts, worst] =
       residual_difference<dim>(direct, iterative, 1e-6);
     if (root())
@@ -168,8 +121,9 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   {
     const auto direct =
-      run<3>(cantilever_text("    set Linear solver = direct\n"), 2);
-    const auto iterative = run<3>(cantilever_text(two_level), 2);
+      run_newton_history<3>(cantilever_text("    set Linear solver = direct\n"),
+                            2);
+    const auto iterative = run_newton_history<3>(cantilever_text(two_level), 2);
     if (root())
       std::cout << "cantilever: " << iterative.summary.n_dofs << " DoFs, "
                 << iterative.summary.linear_solver << std::endl;
