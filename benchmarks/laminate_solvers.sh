@@ -7,7 +7,7 @@
 # 16 x 2 cells of in-plane size 0.25 mm times the aspect ratio (5, 10, 20),
 # clamped at x = 0, 1 N across the plies at the free end, one load step,
 # linear tolerance 1e-8 of the residual. "-" marks a solve that did not
-# converge in Max linear iterations (2000). One core.
+# converge in Max linear iterations (2000; no cut-backs). One core.
 # Usage: [AMG=0] benchmarks/laminate_solvers.sh [build folder, default build]
 # (AMG=0 leaves out the AMG runs, which take some minutes.)
 set -euo pipefail
@@ -60,6 +60,7 @@ subsection Solver
     set Linear solver           = GMRES
     set Preconditioner          = $3
     set Linear solver tolerance = 1e-8
+    set Max cut-backs           = 0
   end
 end
 subsection Output
