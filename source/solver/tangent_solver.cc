@@ -6,7 +6,6 @@
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 
-#include <Teuchos_ParameterList.hpp>
 #include <cmath>
 #include <sstream>
 
@@ -127,19 +126,8 @@ namespace plyfrac
           two_level->initialize(K);
           return;
         }
-      TrilinosWrappers::PreconditionAMG::AdditionalData data;
-      data.elliptic              = true;
-      data.higher_order_elements = (degree > 1);
-      data.smoother_sweeps       = 2;
-      data.aggregation_threshold = 0.02;
-      Teuchos::ParameterList              ml;
-      std::unique_ptr<Epetra_MultiVector> constant_modes;
-      data.set_parameters(ml, constant_modes, K);
-      ml.set("null space: type", "pre-computed");
-      ml.set("null space: dimension", dim == 2 ? 3 : 6);
-      ml.set("null space: vectors", modes.data());
       amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-      amg->initialize(K, ml);
+      initialize_rigid_body_amg<dim>(*amg, K, modes, degree);
     }
 
 

@@ -207,6 +207,29 @@ namespace plyfrac
 
 
 
+    template <int dim>
+    void
+    initialize_rigid_body_amg(TrilinosWrappers::PreconditionAMG    &amg,
+                              const TrilinosWrappers::SparseMatrix &K,
+                              std::vector<double>                  &modes,
+                              const unsigned int                    degree)
+    {
+      TrilinosWrappers::PreconditionAMG::AdditionalData data;
+      data.elliptic              = true;
+      data.higher_order_elements = (degree > 1);
+      data.smoother_sweeps       = 2;
+      data.aggregation_threshold = 0.02;
+      Teuchos::ParameterList              ml;
+      std::unique_ptr<Epetra_MultiVector> constant_modes;
+      data.set_parameters(ml, constant_modes, K);
+      ml.set("null space: type", "pre-computed");
+      ml.set("null space: dimension", dim == 2 ? 3 : 6);
+      ml.set("null space: vectors", modes.data());
+      amg.initialize(K, ml);
+    }
+
+
+
     /**
      * dst = D^-1 src with D the blocks of K on the cell columns, solved
      * exactly. A column's DoFs fall into one segment per cell (the DoFs of
@@ -645,18 +668,10 @@ namespace plyfrac
     void
     TwoLevelPreconditioner<dim>::initialize_coarse_amg()
     {
-      TrilinosWrappers::PreconditionAMG::AdditionalData data;
-      data.elliptic              = true;
-      data.higher_order_elements = coarse_degree > 1;
-      data.smoother_sweeps       = 2;
-      data.aggregation_threshold = 0.02;
-      Teuchos::ParameterList              ml;
-      std::unique_ptr<Epetra_MultiVector> constant_modes;
-      data.set_parameters(ml, constant_modes, coarse_matrix);
-      ml.set("null space: type", "pre-computed");
-      ml.set("null space: dimension", dim == 2 ? 3 : 6);
-      ml.set("null space: vectors", coarse_modes.data());
-      coarse_amg.initialize(coarse_matrix, ml);
+      initialize_rigid_body_amg<dim>(coarse_amg,
+                                     coarse_matrix,
+                                     coarse_modes,
+                                     coarse_degree);
     }
 
 
@@ -713,6 +728,16 @@ namespace plyfrac
     rigid_body_modes(const hp::MappingCollection<2> &, const DoFHandler<2> &);
     template std::vector<double>
     rigid_body_modes(const hp::MappingCollection<3> &, const DoFHandler<3> &);
+    template void
+    initialize_rigid_body_amg<2>(TrilinosWrappers::PreconditionAMG &,
+                                 const TrilinosWrappers::SparseMatrix &,
+                                 std::vector<double> &,
+                                 const unsigned int);
+    template void
+    initialize_rigid_body_amg<3>(TrilinosWrappers::PreconditionAMG &,
+                                 const TrilinosWrappers::SparseMatrix &,
+                                 std::vector<double> &,
+                                 const unsigned int);
     template class TwoLevelPreconditioner<2>;
     template class TwoLevelPreconditioner<3>;
   } // namespace solver

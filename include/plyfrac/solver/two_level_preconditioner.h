@@ -30,6 +30,19 @@ namespace plyfrac
                      const dealii::DoFHandler<dim>            &dof_handler);
 
     /**
+     * @p amg made of @p K: ML smoothed aggregation (elliptic, two smoother
+     * sweeps, aggregation threshold 0.02) with the near null space
+     * @p modes of rigid_body_modes(), which ML refers to while @p amg lives;
+     * @p degree is the polynomial degree of the space.
+     */
+    template <int dim>
+    void
+    initialize_rigid_body_amg(dealii::TrilinosWrappers::PreconditionAMG    &amg,
+                              const dealii::TrilinosWrappers::SparseMatrix &K,
+                              std::vector<double> &modes,
+                              const unsigned int   degree);
+
+    /**
      * The two-level (auxiliary-space) preconditioner of a tangent K on the
      * model's hp space (FE_Q and FE_DGQ cells, SIPG-coupled DE faces and
      * interlaminar laws), Solver/Static/Preconditioner = two-level:
